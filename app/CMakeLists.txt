@@ -1,0 +1,8 @@
+add_executable(rheomap main.cpp run_command.cpp)
+target_link_libraries(rheomap PRIVATE rheomap_app CLI11::CLI11)
+# The executable sits at the top of the build folder: build/rheomap.
+set_target_properties(rheomap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_library(rheomap_app STATIC progress.cpp summary_json.cpp)
+target_include_directories(rheomap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rheomap_app PUBLIC rheomap_sim nlohmann_json::nlohmann_json)

@@ -1,0 +1,19 @@
+// rheomap: the one command-line program. Exit codes: 0 ok, 1 usage, 2 bad input, 3 failed run.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rheomap: granular-damper simulation, fields and phase maps"};
+  app.require_subcommand(1);
+  rheomap::add_run_command(app);
+  rheomap::add_scene_keys_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return rheomap::exit_code();
+}

@@ -1,0 +1,92 @@
+// rheomap run SCENE.toml --out DIR [--set k=v ...]
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "h5.hpp"
+#include "progress.hpp"
+#include "run.hpp"
+#include "summary_json.hpp"
+
+namespace rheomap {
+namespace {
+int g_exit = 0;
+
+struct RunArgs {
+  std::string scene, out, cache_dir;
+  std::vector<std::string> set;
+  bool quiet = false, no_cache = false;
+};
+
+int run_command(const RunArgs& a) {
+  Scene scene;
+  try {
+    scene = load_scene_file(a.scene, a.set);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "rheomap run: %s\n", e.what());
+    return 2;
+  }
+  RunOptions opt;
+  opt.out_dir = a.out;
+  opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
+  ProgressLine progress(a.quiet);
+  opt.progress = [&](const RunProgress& p) { progress.update(p); };
+  RunResult r;
+  try {
+    r = run_scene(scene, opt);
+  } catch (const SceneError& e) {
+    progress.finish();
+    std::fprintf(stderr, "rheomap run: %s\n", e.what());
+    return 2;
+  } catch (const h5::Error& e) {
+    progress.finish();
+    std::fprintf(stderr, "rheomap run: %s\n", e.what());
+    return 3;
+  }
+  progress.finish();
+  const auto j = summary_json(scene, r);
+  write_json_atomically(a.out + "/summary.json", j);
+  if (!a.quiet) {
+    std::printf("%s: %s, A = %.3g mm, f = %.3g Hz, Gamma = %.3g, S = %.3g\n", a.out.c_str(), r.status.c_str(),
+                scene.amplitude_m * 1e3, scene.frequency_hz, j["gamma"].get<double>(),
+                j["shaking_strength"].get<double>());
+    std::printf("  %zu spheres, dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, %.1f s wall\n",
+                r.particles, r.time_step.dt_s, r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s,
+                r.wall_s);
+    std::printf("  dissipated per recorded cycle %.4g J; ledger residual %.2e; largest overlap %.3g %% of d "
+                "(Hertz predicts %.3g %%)\n",
+                r.dissipated_per_cycle_J, r.energy_balance_residual, 100 * r.max_overlap_over_d,
+                100 * r.hertz_overlap_over_d);
+    for (const auto& w : j["warnings"]) std::printf("  warning: %s\n", w.get<std::string>().c_str());
+  }
+  if (r.status != "ok") {
+    std::fprintf(stderr, "rheomap run: failed: %s\n", r.error.c_str());
+    return 3;
+  }
+  return 0;
+}
+}  // namespace
+
+int exit_code() { return g_exit; }
+void set_exit_code(int code) { g_exit = code; }
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Simulate a scene and write DIR/run.h5, run.xdmf and summary.json");
+  cmd->add_option("scene", args->scene, "Scene file (TOML; see docs/scene.md)")->required();
+  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("--set", args->set, "Override a scene key: section.key=value (repeatable)");
+  cmd->add_option("--cache-dir", args->cache_dir,
+                  "Where settled fills are cached (default $RHEOMAP_CACHE, else ~/.cache/rheomap)");
+  cmd->add_flag("--no-cache", args->no_cache, "Settle afresh and do not store the fill");
+  cmd->add_flag("--quiet", args->quiet, "No progress line and no printed summary");
+  cmd->callback([args] { set_exit_code(run_command(*args)); });
+}
+
+void add_scene_keys_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("scene-keys", "Print the scene reference (docs/scene.md) as Markdown");
+  cmd->callback([] { std::cout << scene_reference_markdown(); });
+}
+
+}  // namespace rheomap

@@ -1,0 +1,237 @@
+#include "fill.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "h5.hpp"
+#include "time_step.hpp"
+
+namespace rheomap {
+namespace {
+
+// splitmix64: a fixed, portable generator so a seed means the same fill everywhere.
+struct Rng {
+  std::uint64_t s;
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+};
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+void save_cache(const std::string& path, const std::vector<SphereState>& sp, const FillInfo& info) {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    h5::Handle f = h5::create_file(tmp);
+    const hsize_t n = sp.size();
+    std::vector<double> d(n), x(3 * n), v(3 * n), w(3 * n);
+    for (hsize_t k = 0; k < n; ++k) {
+      d[k] = sp[k].diameter_m;
+      const Vec3 a[3] = {sp[k].position_m, sp[k].velocity_m_s, sp[k].angular_velocity_rad_s};
+      std::vector<double>* out[3] = {&x, &v, &w};
+      for (int q = 0; q < 3; ++q) {
+        (*out[q])[3 * k] = a[q].x;
+        (*out[q])[3 * k + 1] = a[q].y;
+        (*out[q])[3 * k + 2] = a[q].z;
+      }
+    }
+    h5::write_array(f, "diameter", d, {n});
+    h5::write_array(f, "position", x, {n, 3});
+    h5::write_array(f, "velocity", v, {n, 3});
+    h5::write_array(f, "angular_velocity", w, {n, 3});
+    h5::write_double_attribute(f, "settle_time_s", info.settle_time_s);
+    h5::write_double_attribute(f, "final_energy_ratio", info.final_energy_ratio);
+    h5::write_double_attribute(f, "settled", info.settled ? 1 : 0);
+  }
+  std::filesystem::rename(tmp, path);  // atomic: a reader sees a whole cache or none
+}
+
+bool load_cache(const std::string& path, std::size_t n, std::vector<SphereState>& sp, FillInfo& info) {
+  if (!std::filesystem::exists(path)) return false;
+  try {
+    h5::Handle f = h5::open_file_read(path);
+    const auto d = h5::read_doubles(f, "diameter");
+    const auto x = h5::read_doubles(f, "position");
+    const auto v = h5::read_doubles(f, "velocity");
+    const auto w = h5::read_doubles(f, "angular_velocity");
+    if (d.size() != n) return false;
+    sp.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      sp[k] = {{x[3 * k], x[3 * k + 1], x[3 * k + 2]}, {v[3 * k], v[3 * k + 1], v[3 * k + 2]},
+               {w[3 * k], w[3 * k + 1], w[3 * k + 2]}, d[k]};
+    info.settle_time_s = h5::read_double_attribute(f, "settle_time_s");
+    info.final_energy_ratio = h5::read_double_attribute(f, "final_energy_ratio");
+    info.settled = h5::read_double_attribute(f, "settled") > 0;
+    return true;
+  } catch (const h5::Error&) {
+    return false;  // a damaged cache is rebuilt, not trusted
+  }
+}
+
+}  // namespace
+
+std::vector<double> sphere_diameters(const Scene& s) {
+  std::vector<double> d(s.count, s.diameter_m);
+  Rng rng{s.seed * 0x2545F4914F6CDD1DULL + 7};
+  for (int k = 0; k < s.count; ++k) {
+    if (!s.diameter_list_m.empty())
+      d[k] = s.diameter_list_m[k % s.diameter_list_m.size()];
+    else if (s.diameter_hi_m > 0)
+      d[k] = s.diameter_lo_m + (s.diameter_hi_m - s.diameter_lo_m) * rng.uniform();
+  }
+  return d;
+}
+
+std::vector<SphereState> random_insertion(const Scene& s) {
+  auto diam = sphere_diameters(s);
+  // Largest first: small spheres still find room between big ones.
+  std::vector<int> order(diam.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return diam[a] > diam[b]; });
+  const double dmax = s.max_diameter_m();
+  const Vec3 L = s.size_m;
+  const int nx = std::max(1, static_cast<int>(L.x / dmax)), ny = std::max(1, static_cast<int>(L.y / dmax)),
+            nz = std::max(1, static_cast<int>(L.z / dmax));
+  std::vector<std::vector<int>> grid(static_cast<std::size_t>(nx) * ny * nz);
+  auto cell = [&](double v, double len, int n) { return std::clamp(static_cast<int>(v / len * n), 0, n - 1); };
+  std::vector<SphereState> out(diam.size());
+  Rng rng{s.seed};
+  const long max_tries = 20000;
+  for (int k : order) {
+    const double r = 0.5 * diam[k];
+    bool placed = false;
+    for (long t = 0; t < max_tries && !placed; ++t) {
+      const Vec3 c{r + (L.x - 2 * r) * rng.uniform(), r + (L.y - 2 * r) * rng.uniform(),
+                   r + (L.z - 2 * r) * rng.uniform()};
+      const int cx = cell(c.x, L.x, nx), cy = cell(c.y, L.y, ny), cz = cell(c.z, L.z, nz);
+      bool free = true;
+      for (int dz = -1; dz <= 1 && free; ++dz)
+        for (int dy = -1; dy <= 1 && free; ++dy)
+          for (int dx = -1; dx <= 1 && free; ++dx) {
+            const int X = cx + dx, Y = cy + dy, Z = cz + dz;
+            if (X < 0 || Y < 0 || Z < 0 || X >= nx || Y >= ny || Z >= nz) continue;
+            for (int m : grid[(static_cast<std::size_t>(Z) * ny + Y) * nx + X]) {
+              const double rr = r + 0.5 * diam[m];
+              if (norm2(c - out[m].position_m) < rr * rr) {
+                free = false;
+                break;
+              }
+            }
+          }
+      if (free) {
+        out[k] = {c, {}, {}, diam[k]};
+        grid[(static_cast<std::size_t>(cz) * ny + cy) * nx + cx].push_back(k);
+        placed = true;
+      }
+    }
+    if (!placed)
+      throw SceneError(s.source + ": particles.count: could not place " + std::to_string(s.count) +
+                       " non-overlapping spheres in the box by random insertion; use fewer or smaller "
+                       "spheres or a larger box");
+  }
+  return out;
+}
+
+std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
+                                const FillOptions& opt) {
+  const double g = norm(s.gravity_m_s2);
+  const TimeStep ts = choose_time_step(s, std::sqrt(2 * g * s.size_m.z));
+  System sys = make_system(s, spheres, ts.dt_s);
+  info.dt_s = ts.dt_s;
+  const double d = s.mean_diameter_m();
+  const double m = sys.total_mass_kg() / sys.p.n;
+  const double scale = m * std::max(g, 1e-12) * d;
+  // At least two fall times from the lid, so "at rest" is not the insertion's own rest.
+  const double t_min = g > 0 ? 2 * std::sqrt(2 * s.size_m.z / g) : 0.0;
+  const long check_every = std::max(1L, static_cast<long>(1e-3 / ts.dt_s));
+  double ratio = 1;
+  while (true) {
+    sys.forces_and_kick();
+    if (sys.steps % check_every == 0) {
+      ratio = sys.stored_energy().kinetic_J / sys.p.n / scale;
+      if (opt.progress) opt.progress(sys.t_s, ratio);
+      if (sys.t_s >= t_min && ratio < s.settle_energy_ratio) break;
+      if (sys.t_s >= s.settle_max_s) {
+        info.settled = false;
+        break;
+      }
+    }
+    sys.drift();
+  }
+  info.settle_time_s = sys.t_s;
+  info.final_energy_ratio = ratio;
+  info.steps = sys.steps;
+  std::vector<SphereState> out(sys.p.n);
+  for (std::size_t k = 0; k < sys.p.n; ++k) {
+    const int id = sys.p.id[k];
+    out[id] = {{sys.p.x[k], sys.p.y[k], sys.p.z[k]}, sys.synced_velocity(k), sys.synced_angular_velocity(k),
+               2 * sys.p.radius[k]};
+  }
+  return out;
+}
+
+std::string fill_cache_key(const Scene& s) {
+  // Everything the settled bed depends on, and nothing of the drive.
+  std::ostringstream k;
+  k.precision(17);
+  auto mat = [&](const Material& m) { k << m.name << ' ' << m.density_kg_m3 << ' ' << m.youngs_modulus_pa << ' ' << m.poisson << ';'; };
+  k << "v1;" << s.size_m.x << ' ' << s.size_m.y << ' ' << s.size_m.z << ';' << s.count << ' ' << s.diameter_m << ' '
+    << s.diameter_lo_m << ' ' << s.diameter_hi_m << ';';
+  for (double x : s.diameter_list_m) k << x << ',';
+  mat(s.material(s.particle_material));
+  mat(s.material(s.wall_material));
+  k << s.seed << ';' << s.settle_energy_ratio << ' ' << s.settle_max_s << ';';
+  for (const ContactSpec* c : {&s.pair, &s.wall}) k << c->restitution << ' ' << c->friction << ' ' << c->rolling_friction << ';';
+  k << s.gravity_m_s2.x << ' ' << s.gravity_m_s2.y << ' ' << s.gravity_m_s2.z << ';' << s.stiffness_scale << ' '
+    << s.rayleigh_fraction << ' ' << s.contact_time_fraction << ' ' << s.dt_s << ' ' << s.skin_over_d;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(k.str())));
+  return buf;
+}
+
+std::string default_cache_dir() {
+  if (const char* c = std::getenv("RHEOMAP_CACHE")) return c;
+  if (const char* x = std::getenv("XDG_CACHE_HOME")) return std::string(x) + "/rheomap";
+  if (const char* h = std::getenv("HOME")) return std::string(h) + "/.cache/rheomap";
+  return "";
+}
+
+std::vector<SphereState> initial_spheres(const Scene& s, const FillOptions& opt, FillInfo& info) {
+  if (s.fill == "explicit") return explicit_spheres(s);
+  std::string path;
+  if (!opt.cache_dir.empty()) {
+    path = opt.cache_dir + "/fill-" + fill_cache_key(s) + ".h5";
+    info.cache_file = path;
+    std::vector<SphereState> cached;
+    if (load_cache(path, s.count, cached, info)) {
+      info.from_cache = true;
+      return cached;
+    }
+  }
+  auto spheres = settle(s, random_insertion(s), info, opt);
+  if (!path.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.cache_dir, ec);
+    try {
+      save_cache(path, spheres, info);
+    } catch (const std::exception&) {
+      // A cache we cannot write only costs time next run.
+    }
+  }
+  return spheres;
+}
+
+}  // namespace rheomap

@@ -1,0 +1,40 @@
+#pragma once
+// Filling the box: random non-overlapping insertion, then settling under gravity
+// with the box at rest. The settled bed is cached by a hash of everything it
+// depends on (not the drive), so a sweep settles once.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scene.hpp"
+#include "setup.hpp"
+
+namespace rheomap {
+
+struct FillInfo {
+  bool from_cache = false;
+  std::string cache_file;
+  double settle_time_s = 0;
+  double final_energy_ratio = 0;  // E_kin per sphere / (m g d) when settling stopped
+  bool settled = true;            // false: stopped at settle_max_s
+  long steps = 0;
+  double dt_s = 0;
+};
+
+struct FillOptions {
+  std::string cache_dir;  // empty: no cache
+  std::function<void(double t_s, double energy_ratio)> progress;
+};
+
+std::vector<double> sphere_diameters(const Scene& s);
+// Non-overlapping random positions (container frame); throws SceneError when they do not fit.
+std::vector<SphereState> random_insertion(const Scene& s);
+std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
+                                const FillOptions& opt);
+// The spheres a run starts from: explicit, or random + settled (cached).
+std::vector<SphereState> initial_spheres(const Scene& s, const FillOptions& opt, FillInfo& info);
+
+std::string fill_cache_key(const Scene& s);
+std::string default_cache_dir();
+
+}  // namespace rheomap

@@ -1,0 +1,154 @@
+#include "h5.hpp"
+
+#include <numeric>
+
+namespace rheomap::h5 {
+
+void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+Handle create_file(const std::string& path) {
+  quiet();
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) throw Error(path + ": cannot create the HDF5 file");
+  return Handle(f, H5Fclose);
+}
+
+Handle open_file_read(const std::string& path) {
+  quiet();
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw Error(path + ": missing or not an HDF5 file");
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw Error(path + ": cannot open the HDF5 file (truncated?)");
+  return Handle(f, H5Fclose);
+}
+
+Handle create_group(hid_t parent, const std::string& name) {
+  return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+}
+
+Series::Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type,
+               std::vector<hsize_t> tail, hsize_t chunk_rows, bool compress)
+    : mem_type_(mem_type), tail_(std::move(tail)) {
+  std::vector<hsize_t> cur{0}, max{H5S_UNLIMITED}, chunk{chunk_rows};
+  for (hsize_t t : tail_) {
+    cur.push_back(t);
+    max.push_back(t);
+    chunk.push_back(t);
+  }
+  Handle space(H5Screate_simple(static_cast<int>(cur.size()), cur.data(), max.data()), H5Sclose);
+  Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_chunk(props, static_cast<int>(chunk.size()), chunk.data());
+  if (compress) {
+    H5Pset_shuffle(props);
+    H5Pset_deflate(props, 1);
+  }
+  // The chunk cache must hold a whole chunk, or every append rewrites it.
+  const hsize_t chunk_bytes = std::accumulate(chunk.begin(), chunk.end(), hsize_t{1}, std::multiplies<>()) *
+                              H5Tget_size(file_type);
+  Handle access(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
+  H5Pset_chunk_cache(access, 521, std::max<hsize_t>(2 * chunk_bytes, 1 << 20), 1.0);
+  set_ = Handle(H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, props, access), H5Dclose);
+}
+
+void Series::append(const void* row) {
+  std::vector<hsize_t> size{rows_ + 1}, start{rows_}, count{1};
+  for (hsize_t t : tail_) {
+    size.push_back(t);
+    start.push_back(0);
+    count.push_back(t);
+  }
+  if (H5Dset_extent(set_, size.data()) < 0) throw Error("cannot extend a dataset");
+  Handle file_space(H5Dget_space(set_), H5Sclose);
+  H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  Handle mem_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose);
+  if (H5Dwrite(set_, mem_type_, mem_space, file_space, H5P_DEFAULT, row) < 0)
+    throw Error("cannot write a dataset row");
+  ++rows_;
+}
+
+void write_array(hid_t parent, const std::string& name, const std::vector<double>& data,
+                 std::vector<hsize_t> d) {
+  Handle space(H5Screate_simple(static_cast<int>(d.size()), d.data(), nullptr), H5Sclose);
+  Handle set(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose);
+  if (H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw Error("cannot write " + name);
+}
+
+void write_string_attribute(hid_t obj, const std::string& name, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, value.size() + 1);  // room for the terminator
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  H5Awrite(attr, type, value.c_str());
+}
+
+void write_double_attribute(hid_t obj, const std::string& name, double value) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+}
+
+bool exists(hid_t parent, const std::string& path) {
+  // Walk the path so a missing group is "no" rather than an error.
+  std::size_t pos = 0;
+  while (true) {
+    pos = path.find('/', pos + 1);
+    const std::string part = path.substr(0, pos);
+    if (H5Lexists(parent, part.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (pos == std::string::npos) return true;
+  }
+}
+
+std::vector<hsize_t> dims(hid_t parent, const std::string& path) {
+  if (!exists(parent, path)) throw Error("no dataset " + path);
+  Handle set(H5Dopen2(parent, path.c_str(), H5P_DEFAULT), H5Dclose);
+  Handle space(H5Dget_space(set), H5Sclose);
+  std::vector<hsize_t> d(H5Sget_simple_extent_ndims(space));
+  H5Sget_simple_extent_dims(space, d.data(), nullptr);
+  return d;
+}
+
+std::vector<double> read_doubles(hid_t parent, const std::string& path) {
+  const auto d = dims(parent, path);
+  const hsize_t rows = d.empty() ? 1 : d[0];
+  return read_rows(parent, path, 0, rows);
+}
+
+std::vector<double> read_rows(hid_t parent, const std::string& path, hsize_t first, hsize_t count) {
+  auto d = dims(parent, path);
+  Handle set(H5Dopen2(parent, path.c_str(), H5P_DEFAULT), H5Dclose);
+  Handle file_space(H5Dget_space(set), H5Sclose);
+  if (d.empty()) d = {1};
+  if (first + count > d[0]) throw Error(path + ": rows out of range");
+  std::vector<hsize_t> start(d.size(), 0), cnt = d;
+  start[0] = first;
+  cnt[0] = count;
+  H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, cnt.data(), nullptr);
+  Handle mem(H5Screate_simple(static_cast<int>(cnt.size()), cnt.data(), nullptr), H5Sclose);
+  std::vector<double> out(std::accumulate(cnt.begin(), cnt.end(), hsize_t{1}, std::multiplies<>()));
+  if (H5Dread(set, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, out.data()) < 0)
+    throw Error(path + ": cannot read (truncated file?)");
+  return out;
+}
+
+std::string read_string_attribute(hid_t obj, const std::string& name) {
+  if (H5Aexists(obj, name.c_str()) <= 0) throw Error("no attribute " + name);
+  Handle attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle type(H5Aget_type(attr), H5Tclose);
+  std::string s(H5Tget_size(type), '\0');
+  Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mem, s.size());
+  H5Aread(attr, mem, s.data());
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+double read_double_attribute(hid_t obj, const std::string& name) {
+  if (H5Aexists(obj, name.c_str()) <= 0) throw Error("no attribute " + name);
+  Handle attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
+  double v = 0;
+  H5Aread(attr, H5T_NATIVE_DOUBLE, &v);
+  return v;
+}
+
+}  // namespace rheomap::h5

@@ -1,0 +1,110 @@
+#include "neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rheomap {
+namespace {
+std::uint64_t pair_key(int a, int b) {
+  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
+  return (std::uint64_t{lo} << 32) | hi;
+}
+}  // namespace
+
+void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_history) {
+  const std::size_t n = p.n;
+  // Springs of touching pairs, by id, to survive the re-sort.
+  std::vector<std::pair<std::uint64_t, Vec3>> saved;
+  if (keep_history) {
+    for (std::size_t i = 0; i + 1 < start.size(); ++i)
+      for (int k = start[i]; k < start[i + 1]; ++k)
+        if (norm2(xi[k]) > 0) saved.emplace_back(pair_key(p.id[i], p.id[j[k]]), xi[k]);
+    std::sort(saved.begin(), saved.end(), [](auto& a, auto& b) { return a.first < b.first; });
+  }
+
+  double r_max = 0;
+  for (std::size_t i = 0; i < n; ++i) r_max = std::max(r_max, p.radius[i]);
+  const double cell = 2 * r_max + skin_m;
+  const int nx = std::max(1, static_cast<int>(box.x / cell));
+  const int ny = std::max(1, static_cast<int>(box.y / cell));
+  const int nz = std::max(1, static_cast<int>(box.z / cell));
+  const double sx = nx / box.x, sy = ny / box.y, sz = nz / box.z;
+  auto cell_of = [&](std::size_t i, int& cx, int& cy, int& cz) {
+    cx = std::clamp(static_cast<int>(p.x[i] * sx), 0, nx - 1);
+    cy = std::clamp(static_cast<int>(p.y[i] * sy), 0, ny - 1);
+    cz = std::clamp(static_cast<int>((p.z[i] - box_z) * sz), 0, nz - 1);
+  };
+
+  // Counting sort by cell, so neighbours sit close in memory.
+  const int ncell = nx * ny * nz;
+  std::vector<int> cell_start(ncell + 1, 0), cell_index(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int cx, cy, cz;
+    cell_of(i, cx, cy, cz);
+    cell_index[i] = (cz * ny + cy) * nx + cx;
+    ++cell_start[cell_index[i] + 1];
+  }
+  for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
+  std::vector<int> order(n), fill(cell_start.begin(), cell_start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[fill[cell_index[i]]++] = static_cast<int>(i);
+  p.permute(order);
+
+  start.assign(n + 1, 0);
+  j.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    int cx, cy, cz;
+    cell_of(i, cx, cy, cz);
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int kz = cz + dz;
+      if (kz < 0 || kz >= nz) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int ky = cy + dy;
+        if (ky < 0 || ky >= ny) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int kx = cx + dx;
+          if (kx < 0 || kx >= nx) continue;
+          const int c = (kz * ny + ky) * nx + kx;
+          for (int m = cell_start[c]; m < cell_start[c + 1]; ++m) {
+            if (m <= static_cast<int>(i)) continue;
+            const double ddx = p.x[i] - p.x[m], ddy = p.y[i] - p.y[m], ddz = p.z[i] - p.z[m];
+            const double reach = p.radius[i] + p.radius[m] + skin_m;
+            if (ddx * ddx + ddy * ddy + ddz * ddz < reach * reach) j.push_back(m);
+          }
+        }
+      }
+    }
+    start[i + 1] = static_cast<int>(j.size());
+    std::sort(j.begin() + start[i], j.end());
+  }
+
+  xi.assign(j.size(), Vec3{});
+  if (!saved.empty()) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = start[i]; k < start[i + 1]; ++k) {
+        const auto key = pair_key(p.id[i], p.id[j[k]]);
+        auto it = std::lower_bound(saved.begin(), saved.end(), key,
+                                   [](auto& e, std::uint64_t v) { return e.first < v; });
+        if (it != saved.end() && it->first == key) xi[k] = it->second;
+      }
+  }
+
+  x0 = p.x;
+  y0 = p.y;
+  z0.resize(n);
+  for (std::size_t i = 0; i < n; ++i) z0[i] = p.z[i] - box_z;
+  box_z_at_build = box_z;
+  ++builds;
+}
+
+bool NeighbourList::stale(const Particles& p, double box_z) const {
+  if (start.size() != p.n + 1) return true;
+  const double limit2 = 0.25 * skin_m * skin_m;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - box_z - z0[i];
+    if (dx * dx + dy * dy + dz * dz > limit2) return true;
+  }
+  return false;
+}
+
+}  // namespace rheomap

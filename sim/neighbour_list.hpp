@@ -1,0 +1,27 @@
+#pragma once
+// Cell grid with a Verlet skin: a half pair list (j > i) in CSR form over
+// particles sorted by cell. Tangential springs live in flat arrays parallel to
+// the pair list and are carried over, by particle id, when the list is rebuilt.
+#include <cstdint>
+#include <vector>
+
+#include "particles.hpp"
+
+namespace rheomap {
+
+struct NeighbourList {
+  std::vector<int> start;  // pairs of i: [start[i], start[i+1])
+  std::vector<int> j;
+  std::vector<Vec3> xi;    // tangential spring of each pair (zero when not touching)
+  std::vector<double> x0, y0, z0;  // container-frame positions at the last build
+  double skin_m = 0;
+  double box_z_at_build = 0;
+  long builds = 0;
+
+  // Sort particles by cell (permuting p) and rebuild pairs within r_i + r_j + skin.
+  void build(Particles& p, Vec3 box_size_m, double box_z_m, bool keep_history);
+  // True when some particle moved more than half the skin relative to the container.
+  bool stale(const Particles& p, double box_z_m) const;
+};
+
+}  // namespace rheomap

@@ -1,0 +1,30 @@
+#pragma once
+// Particle state as structure of arrays, kept sorted by neighbour cell; id[k] is the
+// input index of the sphere stored at k (outputs are written in input order).
+#include <cstddef>
+#include <vector>
+
+#include "vec3.hpp"
+
+namespace rheomap {
+
+constexpr int kWalls = 6;  // x=0, x=Lx, y=0, y=Ly, floor, lid
+
+struct Particles {
+  std::size_t n = 0;
+  std::vector<double> x, y, z;     // lab frame, m
+  std::vector<double> vx, vy, vz;  // at half steps (leapfrog)
+  std::vector<double> ax, ay, az;  // acceleration of the last kick
+  std::vector<double> wx, wy, wz;  // angular velocity, half steps
+  std::vector<double> bx, by, bz;  // angular acceleration of the last kick
+  std::vector<double> fx, fy, fz, tx, ty, tz;  // force and torque accumulators
+  std::vector<double> radius, mass, inv_mass, inv_inertia;
+  std::vector<int> id;
+  std::vector<Vec3> wall_xi;  // tangential spring per (particle, wall): [k * kWalls + w]
+
+  void resize(std::size_t count);
+  // Reorder every per-particle array: new slot k takes old slot order[k].
+  void permute(const std::vector<int>& order);
+};
+
+}  // namespace rheomap

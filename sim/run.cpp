@@ -1,0 +1,217 @@
+#include "run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "setup.hpp"
+
+namespace rheomap {
+
+const char* const kVersion = "0.1.0";
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<std::string> active_parts(const Scene& s, const ActiveTerms& t) {
+  std::vector<std::string> a = {"hertz_normal"};
+  if (s.pair.restitution < 1 || s.wall.restitution < 1) a.push_back("normal_damping");
+  if (t.tangential) a.insert(a.end(), {"mindlin_tangential", "coulomb_sliding"});
+  if (t.rolling) a.push_back("rolling_friction");
+  if (t.rotation()) a.push_back("rotation");
+  if (norm2(s.gravity_m_s2) > 0) a.push_back("gravity");
+  if (s.driven()) a.push_back("drive");
+  if (s.fill == "random") a.push_back("settling");
+  return a;
+}
+
+EnergyLedger minus(const EnergyLedger& a, const EnergyLedger& b) {
+  EnergyLedger d = a;
+  d.wall_work_J -= b.wall_work_J;
+  d.normal_damping_J -= b.normal_damping_J;
+  d.tangential_damping_J -= b.tangential_damping_J;
+  d.sliding_J -= b.sliding_J;
+  d.rolling_J -= b.rolling_J;
+  d.tangential_stiffening_J -= b.tangential_stiffening_J;
+  for (int w = 0; w < kWalls; ++w) {
+    d.wall_work_by_wall_J[w] -= b.wall_work_by_wall_J[w];
+    d.wall_impulse_Ns[w] -= b.wall_impulse_Ns[w];
+  }
+  return d;
+}
+
+// A state that no further step can mend: NaN or a sphere outside the box.
+std::string broken_state(const System& sys) {
+  const double zb = sys.box.z_m(sys.t_s);
+  for (std::size_t k = 0; k < sys.p.n; ++k) {
+    const double x = sys.p.x[k], y = sys.p.y[k], z = sys.p.z[k] - zb;
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(sys.p.vx[k]) ||
+        !std::isfinite(sys.p.vy[k]) || !std::isfinite(sys.p.vz[k]))
+      return "a sphere's state became NaN at t = " + std::to_string(sys.t_s) +
+             " s; use a smaller time step (numerics.rayleigh_fraction) or stiffer spheres";
+    const Vec3 L = sys.box.size_m;
+    if (x < 0 || y < 0 || z < 0 || x > L.x || y > L.y || z > L.z)
+      return "a sphere left the box at t = " + std::to_string(sys.t_s) +
+             " s; use a smaller time step or stiffer walls (numerics.stiffness_scale)";
+  }
+  return "";
+}
+}  // namespace
+
+double balance_residual(const StoredEnergy& a, const StoredEnergy& b, const EnergyLedger& L, double max_kin) {
+  const double scale = std::max(std::fabs(L.wall_work_J), max_kin);
+  if (scale <= 0) return 0;
+  return std::fabs(b.total_J() - a.total_J() - L.wall_work_J + L.dissipated_J() - L.tangential_stiffening_J) / scale;
+}
+
+RunResult run_scene(const Scene& s, const RunOptions& opt) {
+  RunResult r;
+  const auto t0 = Clock::now();
+  FillOptions fill_opt = opt.fill;
+  if (opt.progress && !fill_opt.progress)
+    fill_opt.progress = [&](double t, double) {
+      opt.progress({"settling", t, s.settle_max_s, seconds_since(t0), seconds_since(t0), 0});
+    };
+  const auto spheres = initial_spheres(s, fill_opt, r.fill);
+
+  r.time_step = choose_time_step(s, drive_impact_speed_m_s(s));
+  const double dt = r.time_step.dt_s;
+  System sys = make_system(s, spheres, dt);
+  sys.box.amplitude_m = s.amplitude_m;
+  sys.box.frequency_hz = s.frequency_hz;
+  r.particles = sys.p.n;
+  r.total_mass_kg = sys.total_mass_kg();
+  r.active = active_parts(s, sys.terms);
+  const std::size_t n = sys.p.n;
+
+  const double period = 1.0 / s.frequency_hz;
+  const long n_steps = std::max(1L, std::lround(s.cycles * period / dt));
+  const double record_start = (s.cycles - s.record_cycles) * period;
+  auto step_at = [&](double t) { return std::lround(t / dt); };
+
+  std::unique_ptr<RunFileWriter> file;
+  std::vector<double> frame_times;
+  if (!opt.out_dir.empty()) {
+    // Created only now: bad input (the fill included) leaves no folder behind.
+    std::filesystem::create_directories(opt.out_dir);
+    std::filesystem::remove(opt.out_dir + "/summary.json");  // a run in progress has none
+    RunFileHeader h{s.text, kVersion, dt, s.amplitude_m, s.frequency_hz, s.frames_per_cycle, record_start,
+                    sys.terms.rotation(), {}};
+    h.radius_m.resize(n);
+    for (std::size_t k = 0; k < n; ++k) h.radius_m[sys.p.id[k]] = sys.p.radius[k];
+    file = std::make_unique<RunFileWriter>(opt.out_dir + "/run.h5", h);
+  }
+
+  long next_sample = 0, sample_index = 0;
+  long frame_index = 1, next_frame = s.record_cycles > 0 ? step_at(record_start + period / s.frames_per_cycle) : -1;
+  const long frames_total = static_cast<long>(s.record_cycles) * s.frames_per_cycle;
+  int cycle = 0;
+  long next_cycle = step_at(period);
+  EnergyLedger at_cycle_start;
+  std::vector<float> pos(3 * n), vel(3 * n), ang(sys.terms.rotation() ? 3 * n : 0);
+  const auto t_drive = Clock::now();
+  auto last_report = t_drive;
+
+  for (long step = 0; step <= n_steps; ++step) {
+    sys.forces_and_kick();
+    const bool sample = step == next_sample || step == n_steps;
+    if (sample) {
+      const StoredEnergy e = sys.stored_energy();
+      if (step == 0) r.stored_start = e;
+      r.stored_end = e;
+      r.max_kinetic_J = std::max(r.max_kinetic_J, e.kinetic_J + e.rotational_J);
+      if (file) file->append_energy({sys.t_s, sys.box.z_m(sys.t_s), sys.box.vz_m_s(sys.t_s), e, sys.ledger});
+      next_sample = step_at(++sample_index * period / s.energy_samples_per_cycle);
+      const std::string broken = broken_state(sys);
+      if (!broken.empty()) {
+        r.status = "failed";
+        r.error = broken;
+        break;
+      }
+    }
+    if (step == next_frame && frame_index <= frames_total) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t o = 3 * static_cast<std::size_t>(sys.p.id[k]);
+        const Vec3 v = sys.synced_velocity(k);
+        pos[o] = static_cast<float>(sys.p.x[k]);
+        pos[o + 1] = static_cast<float>(sys.p.y[k]);
+        pos[o + 2] = static_cast<float>(sys.p.z[k]);
+        vel[o] = static_cast<float>(v.x);
+        vel[o + 1] = static_cast<float>(v.y);
+        vel[o + 2] = static_cast<float>(v.z);
+        if (!ang.empty()) {
+          const Vec3 w = sys.synced_angular_velocity(k);
+          ang[o] = static_cast<float>(w.x);
+          ang[o + 1] = static_cast<float>(w.y);
+          ang[o + 2] = static_cast<float>(w.z);
+        }
+      }
+      if (file) file->append_frame(sys.t_s, sys.box.z_m(sys.t_s), sys.box.vz_m_s(sys.t_s), pos, vel, ang);
+      frame_times.push_back(sys.t_s);
+      ++frame_index;
+      next_frame = step_at(record_start + frame_index * period / s.frames_per_cycle);
+    }
+    if (step == next_cycle && cycle < s.cycles) {
+      const EnergyLedger d = minus(sys.ledger, at_cycle_start);
+      CycleRecord c{cycle, cycle * period, d.wall_work_J, d.normal_damping_J, d.tangential_damping_J, d.sliding_J,
+                    d.rolling_J, sys.ledger.max_overlap_over_d};
+      r.cycles.push_back(c);
+      if (file) file->append_cycle(c);
+      r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);
+      sys.ledger.max_overlap_over_d = 0;  // per-cycle maximum
+      at_cycle_start = sys.ledger;
+      next_cycle = step_at(++cycle * period + period);
+    }
+    if (step == n_steps) break;
+    sys.drift();
+    if (opt.progress && (step & 1023) == 0 && seconds_since(last_report) > 1.0) {
+      last_report = Clock::now();
+      const double w = seconds_since(t_drive);
+      opt.progress({"driving", sys.t_s, n_steps * dt, seconds_since(t0), w, w > 0 ? n * double(step) / w : 0});
+    }
+  }
+  r.steps = sys.steps;
+  r.drive_wall_s = seconds_since(t_drive);
+  r.wall_s = seconds_since(t0);
+  r.particle_steps_per_s = r.drive_wall_s > 0 ? double(n) * r.steps / r.drive_wall_s : 0;
+  r.totals = sys.ledger;
+  r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);
+  r.totals.max_overlap_over_d = r.max_overlap_over_d;
+  r.energy_balance_residual = balance_residual(r.stored_start, r.stored_end, r.totals, r.max_kinetic_J);
+  r.frames = static_cast<long>(frame_times.size());
+
+  // Mean wall work over the recorded cycles.
+  double w = 0;
+  int nc = 0;
+  for (const auto& c : r.cycles)
+    if (c.index >= s.cycles - s.record_cycles) {
+      w += c.wall_work_J;
+      ++nc;
+    }
+  r.dissipated_per_cycle_J = nc ? w / nc : 0;
+
+  // Hertz's largest overlap at the largest impact speeds seen, scaled and real moduli.
+  const Material& pm = s.material(s.particle_material);
+  const Material& wm = s.material(s.wall_material);
+  const double d = s.mean_diameter_m(), R = d / 2;
+  const double m = pm.density_kg_m3 * std::numbers::pi / 6 * d * d * d;
+  auto predicted = [&](double scale) {
+    const double pair = hertz_max_overlap_m(m / 2, R / 2, effective_youngs_pa(pm, pm, scale), r.totals.max_pair_impact_m_s);
+    const double wall = hertz_max_overlap_m(m, R, effective_youngs_pa(pm, wm, scale), r.totals.max_wall_impact_m_s);
+    return std::max(pair, wall) / d;
+  };
+  r.hertz_overlap_over_d = predicted(s.stiffness_scale);
+  r.hertz_overlap_real_over_d = predicted(1.0);
+
+  if (file) {
+    file->flush();
+    file.reset();
+    write_xdmf(opt.out_dir + "/run.xdmf", "run.h5", frame_times, n, sys.terms.rotation());
+  }
+  return r;
+}
+
+}  // namespace rheomap

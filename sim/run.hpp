@@ -1,0 +1,60 @@
+#pragma once
+// One whole run: fill (or cached settled bed), drive, record, account. The
+// single entry point the app and the analysis use (a facade over sim/).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fill.hpp"
+#include "run_file.hpp"
+#include "scene.hpp"
+#include "time_step.hpp"
+
+namespace rheomap {
+
+extern const char* const kVersion;
+
+struct RunProgress {
+  std::string stage;  // "settling" or "driving"
+  double t_s = 0, t_end_s = 0;
+  double wall_s = 0;        // since the run started
+  double stage_wall_s = 0;  // since this stage started
+  double particle_steps_per_s = 0;
+};
+
+struct RunOptions {
+  std::string out_dir;  // empty: nothing written (tests, benchmarks)
+  FillOptions fill;
+  std::function<void(const RunProgress&)> progress;
+};
+
+struct RunResult {
+  std::string status = "ok";  // or "failed", with error
+  std::string error;
+  TimeStep time_step;
+  FillInfo fill;
+  long steps = 0;  // driven steps
+  std::size_t particles = 0;
+  double wall_s = 0;        // whole run, settling included
+  double drive_wall_s = 0;  // driven part
+  double particle_steps_per_s = 0;
+  EnergyLedger totals;      // over the driven part
+  StoredEnergy stored_start, stored_end;
+  double max_kinetic_J = 0;
+  double energy_balance_residual = 0;
+  double max_overlap_over_d = 0;
+  double hertz_overlap_over_d = 0;
+  double hertz_overlap_real_over_d = 0;
+  double dissipated_per_cycle_J = 0;  // mean wall work per recorded cycle
+  std::vector<CycleRecord> cycles;
+  std::vector<std::string> active;
+  double total_mass_kg = 0;
+  long frames = 0;
+};
+
+RunResult run_scene(const Scene& s, const RunOptions& opt);
+
+// |dE_stored - W_walls + D - W_stiffening| / max(|W_walls|, max kinetic energy).
+double balance_residual(const StoredEnergy& start, const StoredEnergy& end, const EnergyLedger& L, double max_kinetic_J);
+
+}  // namespace rheomap

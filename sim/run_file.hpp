@@ -1,0 +1,63 @@
+#pragma once
+// run.h5 (DESIGN.md section 5): particle frames, the container, the energy
+// ledger per sample and per drive cycle; flushed after every frame so a killed
+// run leaves a readable file.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "energy_ledger.hpp"
+#include "h5.hpp"
+
+namespace rheomap {
+
+struct RunFileHeader {
+  std::string scene_text;
+  std::string version;
+  double dt_s = 0;
+  double amplitude_m = 0;
+  double frequency_hz = 0;
+  int frames_per_cycle = 0;
+  double record_start_s = 0;
+  bool rotation = false;
+  std::vector<double> radius_m;  // in input order
+};
+
+struct EnergySample {
+  double t_s, container_z_m, container_vz_m_s;
+  StoredEnergy stored;
+  EnergyLedger ledger;  // cumulative since the drive started
+};
+
+struct CycleRecord {
+  int index = 0;
+  double t_start_s = 0;
+  double wall_work_J = 0, normal_damping_J = 0, tangential_damping_J = 0, sliding_J = 0, rolling_J = 0;
+  double max_overlap_over_d = 0;
+  double dissipated_J() const { return normal_damping_J + tangential_damping_J + sliding_J + rolling_J; }
+};
+
+class RunFileWriter {
+ public:
+  RunFileWriter(const std::string& path, const RunFileHeader& h);
+  // Positions, velocities (and angular velocities when rotation is on): N x 3, input order.
+  void append_frame(double t_s, double box_z_m, double box_vz_m_s, const std::vector<float>& position,
+                    const std::vector<float>& velocity, const std::vector<float>& angular_velocity);
+  void append_energy(const EnergySample& e);
+  void append_cycle(const CycleRecord& c);
+  void flush();
+  hsize_t frames() const { return time_.rows(); }
+
+ private:
+  h5::Handle file_;
+  h5::Series time_, box_z_, box_vz_, position_, velocity_, angular_;
+  std::vector<std::pair<std::string, h5::Series>> energy_;
+  h5::Series wall_work_by_wall_, wall_impulse_;
+  std::vector<std::pair<std::string, h5::Series>> cycles_;
+  bool rotation_;
+};
+
+void write_xdmf(const std::string& path, const std::string& h5_name, const std::vector<double>& times,
+                std::size_t n_particles, bool rotation);
+
+}  // namespace rheomap

@@ -1,0 +1,363 @@
+// TOML -> Scene: overrides, unknown-key and type checks, ranges, cross-checks.
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <toml.hpp>
+
+#include "scene.hpp"
+#include "scene_schema.hpp"
+
+namespace rheomap {
+namespace {
+
+class Loader {
+ public:
+  explicit Loader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    throw SceneError(source_ + ": " + key + ": " + problem);
+  }
+
+  // Every key present must be in the schema.
+  void check_known(const toml::value& table, const std::string& prefix, const std::string& spec_prefix) {
+    for (const auto& [name, v] : table.as_table()) {
+      const std::string path = prefix.empty() ? name : prefix + "." + name;
+      std::string spec_path = spec_prefix.empty() ? name : spec_prefix + "." + name;
+      if (spec_prefix == "materials") spec_path = "materials.*";
+      if (v.is_table()) {
+        check_known(v, path, spec_path);
+      } else if (spec_path == "particles.explicit") {
+        if (!v.is_array()) fail(path, "expected an array of tables [[particles.explicit]]");
+        std::size_t i = 0;
+        for (const auto& e : v.as_array()) {
+          if (!e.is_table()) fail(path, "expected an array of tables [[particles.explicit]]");
+          check_known(e, path + "[" + std::to_string(i++) + "]", "particles.explicit[]");
+        }
+      } else if (!find_key_spec(spec_path)) {
+        fail(path, "unknown key (see docs/scene.md for the keys)");
+      }
+    }
+  }
+
+  static const toml::value* lookup(const toml::value& root, const std::string& path) {
+    const toml::value* v = &root;
+    std::size_t start = 0;
+    while (start <= path.size()) {
+      const std::size_t dot = path.find('.', start);
+      const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (!v->is_table()) return nullptr;
+      const auto& t = v->as_table();
+      const auto it = t.find(part);
+      if (it == t.end()) return nullptr;
+      v = &it->second;
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    return v;
+  }
+
+  double as_number(const toml::value& v, const std::string& key) const {
+    if (v.is_floating()) return v.as_floating();
+    if (v.is_integer()) return static_cast<double>(v.as_integer());
+    fail(key, "expected a number, got " + type_name(v));
+  }
+
+  void check_range(double x, const KeySpec& k, const std::string& key) const {
+    const bool ok = std::isfinite(x) && (k.lo_open ? x > k.lo : x >= k.lo) &&
+                    (k.hi_open ? x < k.hi : x <= k.hi);
+    if (!ok) {
+      std::ostringstream s;
+      s << "value " << x << " is out of range (valid: " << range_text(k) << ")";
+      fail(key, s.str());
+    }
+  }
+
+  static std::string type_name(const toml::value& v) {
+    std::ostringstream s;
+    s << v.type();
+    return s.str();
+  }
+
+  // Values are read with the spec of `spec_path` from node `v` (named `key` in messages).
+  double number(const toml::value* v, const std::string& key, const std::string& spec_path, double dflt) const {
+    if (!v) return dflt;
+    const double x = as_number(*v, key);
+    check_range(x, *find_key_spec(spec_path), key);
+    return x;
+  }
+  long long integer(const toml::value* v, const std::string& key, const std::string& spec_path, long long dflt) const {
+    if (!v) return dflt;
+    if (!v->is_integer()) fail(key, "expected an integer, got " + type_name(*v));
+    const long long x = v->as_integer();
+    check_range(static_cast<double>(x), *find_key_spec(spec_path), key);
+    return x;
+  }
+  std::string string(const toml::value* v, const std::string& key, std::string dflt) const {
+    if (!v) return dflt;
+    if (!v->is_string()) fail(key, "expected a string, got " + type_name(*v));
+    return v->as_string().str;
+  }
+  std::vector<double> list(const toml::value* v, const std::string& key, const std::string& spec_path,
+                           std::size_t expected) const {
+    if (!v->is_array()) fail(key, "expected an array of numbers, got " + type_name(*v));
+    std::vector<double> out;
+    for (const auto& e : v->as_array()) {
+      const double x = as_number(e, key);
+      check_range(x, *find_key_spec(spec_path), key);
+      out.push_back(x);
+    }
+    if (expected && out.size() != expected)
+      fail(key, "expected " + std::to_string(expected) + " numbers, got " + std::to_string(out.size()));
+    if (out.empty()) fail(key, "the list is empty");
+    return out;
+  }
+  Vec3 vec3(const toml::value* v, const std::string& key, const std::string& spec_path, Vec3 dflt) const {
+    if (!v) return dflt;
+    const auto l = list(v, key, spec_path, 3);
+    return {l[0], l[1], l[2]};
+  }
+
+ private:
+  std::string source_;
+};
+
+void apply_override(toml::value& root, const std::string& assignment, const Loader& L) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    L.fail("--set " + assignment, "expected section.key=value");
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  toml::value value;
+  try {
+    std::istringstream in("v = " + text);
+    value = toml::parse(in, "--set").as_table().at("v");
+  } catch (const std::exception&) {
+    value = toml::value(text);  // a bare word is a string: --set particles.material=glass
+  }
+  toml::value* node = &root;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) L.fail("--set " + path, "empty key segment");
+    if (!node->is_table()) L.fail("--set " + path, "a parent of this key is not a table");
+    auto& table = node->as_table();
+    if (dot == std::string::npos) {
+      table[part] = value;
+      return;
+    }
+    if (!table.count(part)) table[part] = toml::table{};
+    node = &table[part];
+    start = dot + 1;
+  }
+}
+
+Scene build_scene(const toml::value& root, const std::string& source) {
+  Loader L(source);
+  L.check_known(root, "", "");
+  auto at = [&](const std::string& p) { return Loader::lookup(root, p); };
+  auto num = [&](const std::string& p, double d) { return L.number(at(p), p, p, d); };
+  auto integer = [&](const std::string& p, long long d) { return L.integer(at(p), p, p, d); };
+  Scene s;
+  s.source = source;
+  s.size_m = L.vec3(at("container.size_m"), "container.size_m", "container.size_m", s.size_m);
+  s.wall_material = L.string(at("container.wall_material"), "container.wall_material", s.wall_material);
+  s.amplitude_m = num("drive.amplitude_m", s.amplitude_m);
+  s.frequency_hz = num("drive.frequency_hz", s.frequency_hz);
+  s.cycles = static_cast<int>(integer("drive.cycles", s.cycles));
+  s.record_cycles = static_cast<int>(integer("drive.record_cycles", s.record_cycles));
+  if (s.record_cycles > s.cycles)
+    L.fail("drive.record_cycles", "more recorded cycles (" + std::to_string(s.record_cycles) +
+                                      ") than simulated ones (drive.cycles = " + std::to_string(s.cycles) + ")");
+
+  s.fill = L.string(at("particles.fill"), "particles.fill", s.fill);
+  if (s.fill != "random" && s.fill != "explicit")
+    L.fail("particles.fill", "expected \"random\" or \"explicit\", got \"" + s.fill + "\"");
+  s.count = static_cast<int>(integer("particles.count", s.count));
+  s.diameter_m = num("particles.diameter_m", s.diameter_m);
+  if (const auto* v = at("particles.diameter_range_m")) {
+    const auto r = L.list(v, "particles.diameter_range_m", "particles.diameter_range_m", 2);
+    if (r[0] > r[1]) L.fail("particles.diameter_range_m", "lo must not exceed hi");
+    s.diameter_lo_m = r[0];
+    s.diameter_hi_m = r[1];
+  }
+  if (const auto* v = at("particles.diameter_list_m")) {
+    if (s.diameter_hi_m > 0) L.fail("particles.diameter_list_m", "give diameter_range_m or diameter_list_m, not both");
+    s.diameter_list_m = L.list(v, "particles.diameter_list_m", "particles.diameter_list_m", 0);
+  }
+  s.particle_material = L.string(at("particles.material"), "particles.material", s.particle_material);
+  s.seed = static_cast<std::uint64_t>(integer("particles.seed", static_cast<long long>(s.seed)));
+  s.settle_energy_ratio = num("particles.settle_energy_ratio", s.settle_energy_ratio);
+  s.settle_max_s = num("particles.settle_max_s", s.settle_max_s);
+
+  if (const auto* ex = at("particles.explicit")) {
+    if (s.fill != "explicit") L.fail("particles.explicit", "given, but particles.fill is not \"explicit\"");
+    std::size_t i = 0;
+    for (const auto& e : ex->as_array()) {
+      const std::string key = "particles.explicit[" + std::to_string(i++) + "]";
+      const std::string spec = "particles.explicit[]";
+      auto field = [&](const char* name) { return Loader::lookup(e, name); };
+      ExplicitParticle p;
+      if (!field("position_m")) L.fail(key + ".position_m", "required key missing");
+      p.position_m = L.vec3(field("position_m"), key + ".position_m", spec + ".position_m", {});
+      p.velocity_m_s = L.vec3(field("velocity_m_s"), key + ".velocity_m_s", spec + ".velocity_m_s", {});
+      p.angular_velocity_rad_s = L.vec3(field("angular_velocity_rad_s"), key + ".angular_velocity_rad_s",
+                                        spec + ".angular_velocity_rad_s", {});
+      p.diameter_m = L.number(field("diameter_m"), key + ".diameter_m", spec + ".diameter_m", s.diameter_m);
+      s.explicit_particles.push_back(p);
+    }
+  }
+  if (s.fill == "explicit") {
+    if (s.explicit_particles.empty()) L.fail("particles.explicit", "fill is \"explicit\" but no [[particles.explicit]] is given");
+    if (at("particles.count") && s.count != static_cast<int>(s.explicit_particles.size()))
+      L.fail("particles.count", "is " + std::to_string(s.count) + " but " +
+                                    std::to_string(s.explicit_particles.size()) + " explicit spheres are listed");
+    s.count = static_cast<int>(s.explicit_particles.size());
+  }
+
+  // Materials: built-ins, then [materials.NAME] tables (completing or replacing them).
+  for (const char* name : {"steel", "perspex", "glass", "aluminium"}) {
+    bool found = false;
+    s.materials[name] = builtin_material(name, &found);
+  }
+  if (const auto* mats = at("materials")) {
+    if (!mats->is_table()) L.fail("materials", "expected tables [materials.NAME]");
+    for (const auto& [name, m] : mats->as_table()) {
+      if (!m.is_table()) L.fail("materials." + name, "expected a table");
+      Material mat = s.materials.count(name) ? s.materials[name] : Material{name, 0, 0, 0};
+      const bool builtin = s.materials.count(name) > 0;
+      const std::string pre = "materials." + name + ".";
+      for (const char* field : {"density_kg_m3", "youngs_modulus_pa", "poisson"}) {
+        const auto* v = Loader::lookup(m, field);
+        if (!v && !builtin) L.fail(pre + field, "required for a material that is not built in");
+      }
+      mat.density_kg_m3 = L.number(Loader::lookup(m, "density_kg_m3"), pre + "density_kg_m3",
+                                   "materials.*.density_kg_m3", mat.density_kg_m3);
+      mat.youngs_modulus_pa = L.number(Loader::lookup(m, "youngs_modulus_pa"), pre + "youngs_modulus_pa",
+                                       "materials.*.youngs_modulus_pa", mat.youngs_modulus_pa);
+      mat.poisson = L.number(Loader::lookup(m, "poisson"), pre + "poisson", "materials.*.poisson", mat.poisson);
+      s.materials[name] = mat;
+    }
+  }
+  auto known = [&](const std::string& key, const std::string& name) {
+    if (!s.materials.count(name)) {
+      std::string list;
+      for (const auto& [n, m] : s.materials) list += (list.empty() ? "" : ", ") + n;
+      L.fail(key, "unknown material \"" + name + "\" (known: " + list + ")");
+    }
+  };
+  known("container.wall_material", s.wall_material);
+  known("particles.material", s.particle_material);
+
+  s.pair.restitution = num("contact.restitution", s.pair.restitution);
+  s.pair.friction = num("contact.friction", s.pair.friction);
+  s.pair.rolling_friction = num("contact.rolling_friction", s.pair.rolling_friction);
+  s.wall.restitution = num("contact.wall.restitution", s.pair.restitution);
+  s.wall.friction = num("contact.wall.friction", s.pair.friction);
+  s.wall.rolling_friction = num("contact.wall.rolling_friction", s.pair.rolling_friction);
+
+  s.gravity_m_s2 = L.vec3(at("gravity.g_m_s2"), "gravity.g_m_s2", "gravity.g_m_s2", s.gravity_m_s2);
+  s.stiffness_scale = num("numerics.stiffness_scale", s.stiffness_scale);
+  s.rayleigh_fraction = num("numerics.rayleigh_fraction", s.rayleigh_fraction);
+  s.contact_time_fraction = num("numerics.contact_time_fraction", s.contact_time_fraction);
+  s.dt_s = num("numerics.dt_s", s.dt_s);
+  s.skin_over_d = num("numerics.skin_over_d", s.skin_over_d);
+  s.frames_per_cycle = static_cast<int>(integer("output.frames_per_cycle", s.frames_per_cycle));
+  s.energy_samples_per_cycle = static_cast<int>(integer("output.energy_samples_per_cycle", s.energy_samples_per_cycle));
+
+  // Geometry cross-checks.
+  const double dmax = s.max_diameter_m();
+  const double box_min = std::min({s.size_m.x, s.size_m.y, s.size_m.z});
+  if (dmax >= box_min)
+    L.fail("container.size_m", "the box (smallest side " + std::to_string(box_min) +
+                                   " m) is not wider than the largest sphere (" + std::to_string(dmax) + " m)");
+  double particle_volume = 0;
+  if (s.fill == "explicit") {
+    for (const auto& p : s.explicit_particles) particle_volume += std::numbers::pi / 6 * std::pow(p.diameter_m, 3);
+  } else {
+    const double dm = s.diameter_hi_m > 0 ? 0.5 * (s.diameter_lo_m + s.diameter_hi_m) : s.mean_diameter_m();
+    particle_volume = s.count * std::numbers::pi / 6 * dm * dm * dm;
+  }
+  const double box_volume = s.size_m.x * s.size_m.y * s.size_m.z;
+  if (particle_volume > 0.6 * box_volume) {
+    std::ostringstream m;
+    m << "more particles than fit in the box: their volume is " << particle_volume / box_volume
+      << " of the box's, above the 0.6 that a packing can reach";
+    L.fail("particles.count", m.str());
+  }
+  for (std::size_t i = 0; i < s.explicit_particles.size(); ++i) {
+    const auto& p = s.explicit_particles[i];
+    const double r = p.diameter_m / 2;
+    const Vec3 c = p.position_m;
+    if (c.x < r || c.y < r || c.z < r || c.x > s.size_m.x - r || c.y > s.size_m.y - r || c.z > s.size_m.z - r)
+      L.fail("particles.explicit[" + std::to_string(i) + "].position_m", "the sphere is not inside the box");
+  }
+  std::ostringstream text;
+  text << root;
+  s.text = text.str();
+  return s;
+}
+
+}  // namespace
+
+double Scene::max_diameter_m() const {
+  if (!explicit_particles.empty()) {
+    double d = 0;
+    for (const auto& p : explicit_particles) d = std::max(d, p.diameter_m);
+    return d;
+  }
+  if (diameter_hi_m > 0) return diameter_hi_m;
+  if (!diameter_list_m.empty()) return *std::max_element(diameter_list_m.begin(), diameter_list_m.end());
+  return diameter_m;
+}
+
+double Scene::min_diameter_m() const {
+  if (!explicit_particles.empty()) {
+    double d = explicit_particles[0].diameter_m;
+    for (const auto& p : explicit_particles) d = std::min(d, p.diameter_m);
+    return d;
+  }
+  if (diameter_hi_m > 0) return diameter_lo_m;
+  if (!diameter_list_m.empty()) return *std::min_element(diameter_list_m.begin(), diameter_list_m.end());
+  return diameter_m;
+}
+
+double Scene::mean_diameter_m() const {
+  if (!explicit_particles.empty()) {
+    double d = 0;
+    for (const auto& p : explicit_particles) d += p.diameter_m;
+    return d / explicit_particles.size();
+  }
+  if (diameter_hi_m > 0) return 0.5 * (diameter_lo_m + diameter_hi_m);
+  if (!diameter_list_m.empty()) {
+    double d = 0;
+    for (double x : diameter_list_m) d += x;
+    return d / diameter_list_m.size();
+  }
+  return diameter_m;
+}
+
+Scene load_scene_text(const std::string& toml_text, const std::string& source_name,
+                      const std::vector<std::string>& overrides) {
+  toml::value root;
+  try {
+    std::istringstream in(toml_text);
+    root = toml::parse(in, source_name);
+  } catch (const toml::exception& e) {
+    throw SceneError(source_name + ": not valid TOML:\n" + e.what());
+  }
+  Loader L(source_name);
+  for (const auto& o : overrides) apply_override(root, o, L);
+  return build_scene(root, source_name);
+}
+
+Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return load_scene_text(buf.str(), path, overrides);
+}
+
+}  // namespace rheomap

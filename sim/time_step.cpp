@@ -1,0 +1,53 @@
+#include "time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace rheomap {
+
+double hertz_contact_time_s(double m_star, double R_star, double E_star, double v) {
+  return 2.87 * std::pow(m_star * m_star / (R_star * E_star * E_star * v), 0.2);
+}
+
+double hertz_max_overlap_m(double m_star, double R_star, double E_star, double v) {
+  return std::pow(15.0 * m_star * v * v / (16.0 * E_star * std::sqrt(R_star)), 0.4);
+}
+
+double drive_impact_speed_m_s(const Scene& s) {
+  const double g = norm(s.gravity_m_s2);
+  const double drive = s.driven() ? 2 * s.amplitude_m * 2 * std::numbers::pi * s.frequency_hz : 0.0;
+  return drive + std::sqrt(2 * g * s.size_m.z);
+}
+
+TimeStep choose_time_step(const Scene& s, double v) {
+  TimeStep ts;
+  const Material& pm = s.material(s.particle_material);
+  const Material& wm = s.material(s.wall_material);
+  const double R = 0.5 * s.min_diameter_m();
+  const double G = s.stiffness_scale * pm.shear_modulus_pa();
+  ts.rayleigh_s = std::numbers::pi * R * std::sqrt(pm.density_kg_m3 / G) / (0.1631 * pm.poisson + 0.8766);
+  // The smallest sphere has the shortest contacts (t_c scales with R at fixed density).
+  const double m = pm.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+  ts.impact_speed_m_s = std::max(v, 1e-3);
+  const double tc_pair = hertz_contact_time_s(m / 2, R / 2, effective_youngs_pa(pm, pm, s.stiffness_scale),
+                                              ts.impact_speed_m_s);
+  const double tc_wall = hertz_contact_time_s(m, R, effective_youngs_pa(pm, wm, s.stiffness_scale),
+                                              ts.impact_speed_m_s);
+  ts.hertz_contact_s = std::min(tc_pair, tc_wall);
+  const double by_rayleigh = s.rayleigh_fraction * ts.rayleigh_s;
+  const double by_hertz = s.contact_time_fraction * ts.hertz_contact_s;
+  if (s.dt_s > 0) {
+    ts.dt_s = s.dt_s;
+    ts.limited_by = "fixed";
+  } else if (by_rayleigh <= by_hertz) {
+    ts.dt_s = by_rayleigh;
+    ts.limited_by = "rayleigh";
+  } else {
+    ts.dt_s = by_hertz;
+    ts.limited_by = "hertz";
+  }
+  return ts;
+}
+
+}  // namespace rheomap

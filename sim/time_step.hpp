@@ -1,0 +1,26 @@
+#pragma once
+// The automatic time step: a fraction of the Rayleigh time, and no more than a
+// fraction of the Hertz contact time at the largest impact speed expected.
+#include <string>
+
+#include "scene.hpp"
+
+namespace rheomap {
+
+struct TimeStep {
+  double rayleigh_s = 0;        // t_R of the smallest sphere (scaled stiffness)
+  double hertz_contact_s = 0;   // shortest t_c (pair or wall) at impact_speed
+  double impact_speed_m_s = 0;  // 2 A omega + sqrt(2 g L_z)
+  double dt_s = 0;
+  std::string limited_by;       // "rayleigh", "hertz" or "fixed"
+};
+
+// Hertz contact time 2.87 (m*^2 / (R* E*^2 v))^(1/5) of a head-on impact at speed v.
+double hertz_contact_time_s(double m_star_kg, double R_star_m, double E_star_pa, double v_m_s);
+// Largest Hertz overlap (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) of an impact at speed v.
+double hertz_max_overlap_m(double m_star_kg, double R_star_m, double E_star_pa, double v_m_s);
+
+double drive_impact_speed_m_s(const Scene& s);
+TimeStep choose_time_step(const Scene& s, double impact_speed_m_s);
+
+}  // namespace rheomap
