@@ -32,6 +32,15 @@ struct ContactGeometry {
   double lever_j_m;  // of j (0 for a wall)
 };
 
+// The tangential history of one contact: the spring (at half steps) and the stiffness it had.
+struct TangentialSpring {
+  Vec3 xi;
+  double stiffness = 0;  // S_t of the last step, to book the energy of stiffening exactly
+  Vec3 force;            // F_t of the last step
+  double pending_J = 0;  // its work not yet booked, less the part that needs v(t+dt/2)
+  bool sliding = false;
+};
+
 // Energy channels of one contact in one step (J), all >= 0 for a passive contact.
 struct ContactPower {
   double normal_damping = 0;
@@ -50,11 +59,12 @@ struct ContactOutput {
   double elastic_J;       // stored normal + tangential elastic energy
 };
 
-// v_rel: velocity of i's contact point minus j's; w_i, w_j: angular velocities (0 for a wall).
-// xi: the tangential spring (history), updated in place.
+// v_rel: velocity at t (predicted) of i's contact point minus j's; v_half: the same from the
+// leapfrog velocities of the last step; w_i, w_j: angular velocities at t (0 for a wall).
+// spring: the tangential history, updated in place.
 template <bool Tangential, bool Rolling>
-inline ContactOutput hertz_mindlin(const ContactLaw& law, const ContactGeometry& g, Vec3 v_rel,
-                                   Vec3 w_i, Vec3 w_j, Vec3& xi, double dt, ContactPower& p) {
+inline ContactOutput hertz_mindlin(const ContactLaw& law, const ContactGeometry& g, Vec3 v_rel, Vec3 v_half,
+                                   Vec3 w_i, Vec3 w_j, TangentialSpring& spring, double dt, ContactPower& p) {
   ContactOutput out{};
   const double delta = g.overlap_m;
   const double sqrt_Rd = std::sqrt(g.R_star_m * delta);
@@ -69,7 +79,13 @@ inline ContactOutput hertz_mindlin(const ContactLaw& law, const ContactGeometry&
   Vec3 force = F_n * g.n;
 
   if constexpr (Tangential) {
+    Vec3& xi = spring.xi;
     const Vec3 v_t = v_rel - v_n * g.n;
+    const Vec3 v_half_t = v_half - dot(v_half, g.n) * g.n;
+    // The force of the last step did its work over the actual motion, (v(t-dt/2) + v(t+dt/2))/2;
+    // it was booked with the prediction v(t), so the difference is booked now that v(t+dt/2) is known.
+    const double late = spring.pending_J - 0.5 * dt * dot(spring.force, v_half_t);
+    (spring.sliding ? p.sliding : p.tangential_damping) += late;
     // Keep the spring in the current tangent plane at its old length, so it neither grows nor
     // leaks through the normal force as the contact rolls.
     const double xi_len2 = norm2(xi);
@@ -78,17 +94,19 @@ inline ContactOutput hertz_mindlin(const ContactLaw& law, const ContactGeometry&
     if (proj_len2 > 0) xi = std::sqrt(xi_len2 / proj_len2) * xi;
     const double S_t = 8.0 * law.G_star_pa * sqrt_Rd;
     const double gamma_t = law.damping_ratio * std::sqrt(S_t * g.m_star_kg);
-    const double spring_before = 0.5 * S_t * norm2(xi);
     // Total-form Mindlin: the spring's energy 1/2 S_t |xi|^2 also changes as S_t follows the
-    // overlap, without any work being done (dS_t/dt = S_t / (2 delta) * d(delta)/dt).
-    p.stiffening += S_t / (4.0 * delta) * (-v_n) * norm2(xi) * dt;
+    // overlap, without any work being done; booked exactly from the last step's stiffness.
+    p.stiffening += 0.5 * (S_t - spring.stiffness) * norm2(xi);
+    spring.stiffness = S_t;
+    const double spring_before = 0.5 * S_t * norm2(xi);
     // The spring is kept at half steps, like the velocities: the force uses its value at t,
     // xi(t) = xi(t - dt/2) + v_t dt/2, so the spring's work equals its change of energy.
     const Vec3 xi_mid = xi + (0.5 * dt) * v_t;
     Vec3 F_t = -S_t * xi_mid - gamma_t * v_t;
     const double cap = law.friction * std::fabs(F_n);
     const double F_t_len2 = norm2(F_t);
-    if (F_t_len2 > cap * cap) {
+    spring.sliding = F_t_len2 > cap * cap;
+    if (spring.sliding) {
       // Slip: the force is the Coulomb cap and the spring is set to match it. What the cap's
       // force takes from the relative motion, less what the spring keeps, is lost to sliding.
       F_t = (cap / std::sqrt(F_t_len2)) * F_t;
@@ -98,6 +116,8 @@ inline ContactOutput hertz_mindlin(const ContactLaw& law, const ContactGeometry&
       xi = xi_mid + (0.5 * dt) * v_t;
       p.tangential_damping += gamma_t * norm2(v_t) * dt;
     }
+    spring.force = F_t;
+    spring.pending_J = -dot(F_t, 0.5 * v_half_t - v_t) * dt;
     out.elastic_J += 0.5 * S_t * norm2(xi);
     force += F_t;
     const Vec3 nxF = cross(g.n, F_t);

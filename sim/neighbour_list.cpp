@@ -15,11 +15,11 @@ std::uint64_t pair_key(int a, int b) {
 void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_history) {
   const std::size_t n = p.n;
   // Springs of touching pairs, by id, to survive the re-sort.
-  std::vector<std::pair<std::uint64_t, Vec3>> saved;
+  std::vector<std::pair<std::uint64_t, TangentialSpring>> saved;
   if (keep_history) {
     for (std::size_t i = 0; i + 1 < start.size(); ++i)
       for (int k = start[i]; k < start[i + 1]; ++k)
-        if (norm2(xi[k]) > 0) saved.emplace_back(pair_key(p.id[i], p.id[j[k]]), xi[k]);
+        if (spring[k].stiffness > 0) saved.emplace_back(pair_key(p.id[i], p.id[j[k]]), spring[k]);
     std::sort(saved.begin(), saved.end(), [](auto& a, auto& b) { return a.first < b.first; });
   }
 
@@ -78,14 +78,14 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
     std::sort(j.begin() + start[i], j.end());
   }
 
-  xi.assign(j.size(), Vec3{});
+  spring.assign(j.size(), TangentialSpring{});
   if (!saved.empty()) {
     for (std::size_t i = 0; i < n; ++i)
       for (int k = start[i]; k < start[i + 1]; ++k) {
         const auto key = pair_key(p.id[i], p.id[j[k]]);
         auto it = std::lower_bound(saved.begin(), saved.end(), key,
                                    [](auto& e, std::uint64_t v) { return e.first < v; });
-        if (it != saved.end() && it->first == key) xi[k] = it->second;
+        if (it != saved.end() && it->first == key) spring[k] = it->second;
       }
   }
 

@@ -12,7 +12,7 @@ namespace rheomap {
 struct NeighbourList {
   std::vector<int> start;  // pairs of i: [start[i], start[i+1])
   std::vector<int> j;
-  std::vector<Vec3> xi;    // tangential spring of each pair (zero when not touching)
+  std::vector<TangentialSpring> spring;  // of each pair (zero when not touching)
   std::vector<double> x0, y0, z0;  // container-frame positions at the last build
   double skin_m = 0;
   double box_z_at_build = 0;

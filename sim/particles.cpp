@@ -12,24 +12,25 @@ void apply(std::vector<T>& v, const std::vector<int>& order, std::vector<T>& scr
 
 void Particles::resize(std::size_t count) {
   n = count;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &wx, &wy, &wz, &bx, &by, &bz, &fx, &fy,
-                  &fz, &tx, &ty, &tz, &radius, &mass, &inv_mass, &inv_inertia})
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &ax2, &ay2, &az2, &wx, &wy, &wz, &bx, &by, &bz,
+                  &bx2, &by2, &bz2, &pvx, &pvy, &pvz, &pwx, &pwy, &pwz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
+                  &mass, &inv_mass, &inv_inertia})
     v->assign(count, 0.0);
   id.assign(count, 0);
-  wall_xi.assign(count * kWalls, Vec3{});
+  wall_spring.assign(count * kWalls, TangentialSpring{});
 }
 
 void Particles::permute(const std::vector<int>& order) {
   std::vector<double> scratch;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &wx, &wy, &wz, &bx, &by, &bz, &radius,
-                  &mass, &inv_mass, &inv_inertia})
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &ax2, &ay2, &az2, &wx, &wy, &wz, &bx, &by, &bz,
+                  &bx2, &by2, &bz2, &radius, &mass, &inv_mass, &inv_inertia})
     apply(*v, order, scratch);
   std::vector<int> iscratch;
   apply(id, order, iscratch);
-  std::vector<Vec3> wscratch(wall_xi.size());
+  std::vector<TangentialSpring> wscratch(wall_spring.size());
   for (std::size_t k = 0; k < order.size(); ++k)
-    for (int w = 0; w < kWalls; ++w) wscratch[k * kWalls + w] = wall_xi[order[k] * kWalls + w];
-  wall_xi.swap(wscratch);
+    for (int w = 0; w < kWalls; ++w) wscratch[k * kWalls + w] = wall_spring[order[k] * kWalls + w];
+  wall_spring.swap(wscratch);
 }
 
 }  // namespace rheomap

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "contact_law.hpp"
 #include "vec3.hpp"
 
 namespace rheomap {
@@ -15,12 +16,15 @@ struct Particles {
   std::vector<double> x, y, z;     // lab frame, m
   std::vector<double> vx, vy, vz;  // at half steps (leapfrog)
   std::vector<double> ax, ay, az;  // acceleration of the last kick
+  std::vector<double> ax2, ay2, az2;  // and of the kick before
   std::vector<double> wx, wy, wz;  // angular velocity, half steps
   std::vector<double> bx, by, bz;  // angular acceleration of the last kick
+  std::vector<double> bx2, by2, bz2;
+  std::vector<double> pvx, pvy, pvz, pwx, pwy, pwz;  // predicted v(t), omega(t) for the forces
   std::vector<double> fx, fy, fz, tx, ty, tz;  // force and torque accumulators
   std::vector<double> radius, mass, inv_mass, inv_inertia;
   std::vector<int> id;
-  std::vector<Vec3> wall_xi;  // tangential spring per (particle, wall): [k * kWalls + w]
+  std::vector<TangentialSpring> wall_spring;  // per (particle, wall): [k * kWalls + w]
 
   void resize(std::size_t count);
   // Reorder every per-particle array: new slot k takes old slot order[k].

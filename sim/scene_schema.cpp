@@ -80,8 +80,8 @@ const std::vector<KeySpec>& scene_keys() {
       {"numerics.rayleigh_fraction", K::Number, "", "0.2", 0, 1, true, false,
        "Time step as a fraction of the Rayleigh time of the smallest sphere."},
       {"numerics.contact_time_fraction", K::Number, "", "0.025", 0, 1, true, false,
-       "Time step at most this fraction of the Hertz contact time at the largest impact speed "
-       "the drive can make (1/40)."},
+       "Time step at most this fraction x sqrt(smallest restitution) of the Hertz contact time "
+       "at the largest impact speed the drive can make, 2 A omega + sqrt(2 g L_z) (1/40)."},
       {"numerics.dt_s", K::Number, "s", "0 (automatic)", 0, inf, false, false,
        "Fixed time step; 0 chooses it from the two rules above."},
       {"numerics.skin_over_d", K::Number, "", "0.1", 0, 2, true, false,

@@ -21,12 +21,26 @@ void System::compute_forces() {
   double elastic = 0, max_ov = ledger.max_overlap_over_d;
   double max_pair_v = ledger.max_pair_impact_m_s, max_wall_v = ledger.max_wall_impact_m_s;
 
-  auto vel = [&](std::size_t i) {
-    return Vec3{p.vx[i] + half * p.ax[i], p.vy[i] + half * p.ay[i], p.vz[i] + half * p.az[i]};
-  };
+  // v(t) = v(t - dt/2) + a(t) dt/2 with a(t) extrapolated from the last two kicks: the
+  // dissipative forces then see the velocity at t to second order.
+  for (std::size_t i = 0; i < n; ++i) {
+    p.pvx[i] = p.vx[i] + half * (2 * p.ax[i] - p.ax2[i]);
+    p.pvy[i] = p.vy[i] + half * (2 * p.ay[i] - p.ay2[i]);
+    p.pvz[i] = p.vz[i] + half * (2 * p.az[i] - p.az2[i]);
+  }
+  if constexpr (Rotation)
+    for (std::size_t i = 0; i < n; ++i) {
+      p.pwx[i] = p.wx[i] + half * (2 * p.bx[i] - p.bx2[i]);
+      p.pwy[i] = p.wy[i] + half * (2 * p.by[i] - p.by2[i]);
+      p.pwz[i] = p.wz[i] + half * (2 * p.bz[i] - p.bz2[i]);
+    }
+  auto vel = [&](std::size_t i) { return Vec3{p.pvx[i], p.pvy[i], p.pvz[i]}; };
+  // Leapfrog velocities of the last step, v(t - dt/2).
+  auto half_vel = [&](std::size_t i) { return Vec3{p.vx[i], p.vy[i], p.vz[i]}; };
+  auto half_ang = [&](std::size_t i) { return Vec3{p.wx[i], p.wy[i], p.wz[i]}; };
   auto ang = [&](std::size_t i) {
     if constexpr (Rotation)
-      return Vec3{p.wx[i] + half * p.bx[i], p.wy[i] + half * p.by[i], p.wz[i] + half * p.bz[i]};
+      return Vec3{p.pwx[i], p.pwy[i], p.pwz[i]};
     else
       return Vec3{};
   };
@@ -37,8 +51,16 @@ void System::compute_forces() {
     az[i] += v.z;
   };
 
+  // A contact that ends takes its spring's energy with it (S_t drops to 0); that is booked too.
+  auto release = [&](TangentialSpring& sp) {
+    if (sp.stiffness > 0) {
+      power.stiffening -= 0.5 * sp.stiffness * norm2(sp.xi);
+      sp = TangentialSpring{};
+    }
+  };
+
   // Particle-particle.
-  Vec3 no_spring{};
+  TangentialSpring no_spring{};
   for (std::size_t i = 0; i < n; ++i) {
     const double xi_ = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
     for (int k = nlist.start[i]; k < nlist.start[i + 1]; ++k) {
@@ -47,7 +69,7 @@ void System::compute_forces() {
       const double rs = ri + p.radius[jj];
       const double dist2 = norm2(d);
       if (dist2 >= rs * rs) {
-        if constexpr (Tangential) nlist.xi[k] = Vec3{};
+        if constexpr (Tangential) release(nlist.spring[k]);
         continue;
       }
       const double dist = std::sqrt(dist2);
@@ -58,11 +80,15 @@ void System::compute_forces() {
                         ri - 0.5 * delta, rj - 0.5 * delta};
       const Vec3 wi = ang(i), wj = ang(jj);
       Vec3 v_rel = vel(i) - vel(jj);
+      Vec3 v_half{};
       if constexpr (Rotation) v_rel += cross(wi, (-g.lever_i_m) * nrm) - cross(wj, g.lever_j_m * nrm);
+      if constexpr (Tangential)
+        v_half = half_vel(i) - half_vel(jj) + cross(half_ang(i), (-g.lever_i_m) * nrm) -
+               cross(half_ang(jj), g.lever_j_m * nrm);
       max_pair_v = std::max(max_pair_v, -dot(v_rel, nrm));
       max_ov = std::max(max_ov, delta / (2 * std::min(ri, rj)));
-      Vec3& spring = Tangential ? nlist.xi[k] : no_spring;
-      const ContactOutput c = hertz_mindlin<Tangential, Rolling>(pair_law, g, v_rel, wi, wj, spring, dt, power);
+      TangentialSpring& spring = Tangential ? nlist.spring[k] : no_spring;
+      const ContactOutput c = hertz_mindlin<Tangential, Rolling>(pair_law, g, v_rel, v_half, wi, wj, spring, dt, power);
       elastic += c.elastic_J;
       add(p.fx, p.fy, p.fz, i, c.force_i);
       add(p.fx, p.fy, p.fz, jj, -c.force_i);
@@ -75,6 +101,7 @@ void System::compute_forces() {
 
   // Particle-wall: the same law, partner of infinite radius and mass moving with the box.
   const double zb = box.z_m(t_s), vzb = box.vz_m_s(t_s);
+  const double v_wall_half = (zb - box.z_m(t_s - dt)) / dt;  // the wall's v(t - dt/2)
   const Vec3 v_wall{0, 0, vzb};
   const Vec3 normals[kWalls] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   EnergyLedger& L = ledger;
@@ -84,19 +111,22 @@ void System::compute_forces() {
                                 p.z[i] - zb, zb + box.size_m.z - p.z[i]};
     for (int w = 0; w < kWalls; ++w) {
       const double delta = ri - gap[w];
-      Vec3& spring = Tangential ? p.wall_xi[i * kWalls + w] : no_spring;
+      TangentialSpring& spring = Tangential ? p.wall_spring[i * kWalls + w] : no_spring;
       if (delta <= 0) {
-        if constexpr (Tangential) spring = Vec3{};
+        if constexpr (Tangential) release(spring);
         continue;
       }
       const Vec3 nrm = normals[w];
       ContactGeometry g{nrm, delta, ri, p.mass[i], ri - delta, 0.0};
       const Vec3 wi = ang(i);
       Vec3 v_rel = vel(i) - v_wall;
+      Vec3 v_half{};
       if constexpr (Rotation) v_rel += cross(wi, (-g.lever_i_m) * nrm);
+      if constexpr (Tangential)
+        v_half = half_vel(i) - Vec3{0, 0, v_wall_half} + cross(half_ang(i), (-g.lever_i_m) * nrm);
       max_wall_v = std::max(max_wall_v, -dot(v_rel, nrm));
       max_ov = std::max(max_ov, delta / (2 * ri));
-      const ContactOutput c = hertz_mindlin<Tangential, Rolling>(wall_law, g, v_rel, wi, Vec3{}, spring, dt, power);
+      const ContactOutput c = hertz_mindlin<Tangential, Rolling>(wall_law, g, v_rel, v_half, wi, Vec3{}, spring, dt, power);
       elastic += c.elastic_J;
       add(p.fx, p.fy, p.fz, i, c.force_i);
       if constexpr (Rotation) add(p.tx, p.ty, p.tz, i, c.torque_i);
@@ -126,6 +156,9 @@ void System::forces_and_kick() {
     terms.rolling ? compute_forces<false, true>() : compute_forces<false, false>();
 
   const double dt = dt_s;
+  p.ax2.swap(p.ax);
+  p.ay2.swap(p.ay);
+  p.az2.swap(p.az);
   for (std::size_t i = 0; i < p.n; ++i) {
     p.ax[i] = p.fx[i] * p.inv_mass[i] + gravity_m_s2.x;
     p.ay[i] = p.fy[i] * p.inv_mass[i] + gravity_m_s2.y;
@@ -135,6 +168,9 @@ void System::forces_and_kick() {
     p.vz[i] += p.az[i] * dt;
   }
   if (terms.rotation()) {
+    p.bx2.swap(p.bx);
+    p.by2.swap(p.by);
+    p.bz2.swap(p.bz);
     for (std::size_t i = 0; i < p.n; ++i) {
       p.bx[i] = p.tx[i] * p.inv_inertia[i];
       p.by[i] = p.ty[i] * p.inv_inertia[i];

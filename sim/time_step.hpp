@@ -1,6 +1,6 @@
 #pragma once
 // The automatic time step: a fraction of the Rayleigh time, and no more than a
-// fraction of the Hertz contact time at the largest impact speed expected.
+// fraction (times sqrt(e)) of the Hertz contact time at the largest impact speed expected.
 #include <string>
 
 #include "scene.hpp"

@@ -1,0 +1,11 @@
+include(GoogleTest)
+
+function(rheomap_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE rheomap_app GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE RHEOMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             RHEOMAP_BINARY="$<TARGET_FILE:rheomap>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+endfunction()
+
+rheomap_test(collision_test)
