@@ -40,6 +40,7 @@ nlohmann::json summary_json(const Scene& s, const RunResult& r) {
   j["max_overlap_over_d"] = r.max_overlap_over_d;
   j["hertz_overlap_over_d"] = r.hertz_overlap_over_d;
   j["hertz_overlap_real_over_d"] = r.hertz_overlap_real_over_d;
+  j["max_wall_overlap_over_d"] = r.totals.max_wall_overlap_over_d;
   j["max_impact_speed_m_s"] = {{"pair", r.totals.max_pair_impact_m_s}, {"wall", r.totals.max_wall_impact_m_s}};
   j["dissipated_per_cycle_J"] = r.dissipated_per_cycle_J;
   j["energy_J"] = {{"wall_work", r.totals.wall_work_J},

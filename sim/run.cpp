@@ -69,11 +69,11 @@ double balance_residual(const StoredEnergy& a, const StoredEnergy& b, const Ener
 
 RunResult run_scene(const Scene& s, const RunOptions& opt) {
   RunResult r;
-  const auto t0 = Clock::now();
+  const auto wall_t0 = Clock::now();
   FillOptions fill_opt = opt.fill;
   if (opt.progress && !fill_opt.progress)
     fill_opt.progress = [&](double t, double) {
-      opt.progress({"settling", t, s.settle_max_s, seconds_since(t0), seconds_since(t0), 0});
+      opt.progress({"settling", t, s.settle_max_s, seconds_since(wall_t0), seconds_since(wall_t0), 0});
     };
   const auto spheres = initial_spheres(s, fill_opt, r.fill);
 
@@ -89,8 +89,13 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
 
   const double period = 1.0 / s.frequency_hz;
   const long n_steps = std::max(1L, std::lround(s.cycles * period / dt));
-  const double record_start = (s.cycles - s.record_cycles) * period;
-  auto step_at = [&](double t) { return std::lround(t / dt); };
+  // The drive starts at top dead centre (z = A, velocity 0) with the bed lifted by A: switching
+  // it on is then a jump in acceleration, not a velocity shock into the resting bed.
+  const double t_start = s.driven() ? 0.25 * period : 0.0;
+  sys.t_s = t_start;
+  for (std::size_t k = 0; k < n; ++k) sys.p.z[k] += sys.box.z_m(t_start);
+  const double record_start = t_start + (s.cycles - s.record_cycles) * period;
+  auto step_at = [&](double t) { return std::lround((t - t_start) / dt); };
 
   std::unique_ptr<RunFileWriter> file;
   std::vector<double> frame_times;
@@ -109,7 +114,7 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   long frame_index = 1, next_frame = s.record_cycles > 0 ? step_at(record_start + period / s.frames_per_cycle) : -1;
   const long frames_total = static_cast<long>(s.record_cycles) * s.frames_per_cycle;
   int cycle = 0;
-  long next_cycle = step_at(period);
+  long next_cycle = step_at(t_start + period);
   EnergyLedger at_cycle_start;
   std::vector<float> pos(3 * n), vel(3 * n), ang(sys.terms.rotation() ? 3 * n : 0);
   const auto t_drive = Clock::now();
@@ -124,7 +129,7 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
       r.stored_end = e;
       r.max_kinetic_J = std::max(r.max_kinetic_J, e.kinetic_J + e.rotational_J);
       if (file) file->append_energy({sys.t_s, sys.box.z_m(sys.t_s), sys.box.vz_m_s(sys.t_s), e, sys.ledger});
-      next_sample = step_at(++sample_index * period / s.energy_samples_per_cycle);
+      next_sample = step_at(t_start + ++sample_index * period / s.energy_samples_per_cycle);
       const std::string broken = broken_state(sys);
       if (!broken.empty()) {
         r.status = "failed";
@@ -156,30 +161,34 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
     }
     if (step == next_cycle && cycle < s.cycles) {
       const EnergyLedger d = minus(sys.ledger, at_cycle_start);
-      CycleRecord c{cycle, cycle * period, d.wall_work_J, d.normal_damping_J, d.tangential_damping_J, d.sliding_J,
+      CycleRecord c{cycle, t_start + cycle * period, d.wall_work_J, d.normal_damping_J, d.tangential_damping_J, d.sliding_J,
                     d.rolling_J, sys.ledger.max_overlap_over_d};
       r.cycles.push_back(c);
       if (file) file->append_cycle(c);
       r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);
-      sys.ledger.max_overlap_over_d = 0;  // per-cycle maximum
+      r.max_wall_overlap_over_d = std::max(r.max_wall_overlap_over_d, sys.ledger.max_wall_overlap_over_d);
+      sys.ledger.max_overlap_over_d = 0;  // per-cycle maxima
+      sys.ledger.max_wall_overlap_over_d = 0;
       at_cycle_start = sys.ledger;
-      next_cycle = step_at(++cycle * period + period);
+      next_cycle = step_at(t_start + ++cycle * period + period);
     }
     if (step == n_steps) break;
     sys.drift();
     if (opt.progress && (step & 1023) == 0 && seconds_since(last_report) > 1.0) {
       last_report = Clock::now();
       const double w = seconds_since(t_drive);
-      opt.progress({"driving", sys.t_s, n_steps * dt, seconds_since(t0), w, w > 0 ? n * double(step) / w : 0});
+      opt.progress({"driving", sys.t_s, n_steps * dt, seconds_since(wall_t0), w, w > 0 ? n * double(step) / w : 0});
     }
   }
   r.steps = sys.steps;
   r.drive_wall_s = seconds_since(t_drive);
-  r.wall_s = seconds_since(t0);
+  r.wall_s = seconds_since(wall_t0);
   r.particle_steps_per_s = r.drive_wall_s > 0 ? double(n) * r.steps / r.drive_wall_s : 0;
   r.totals = sys.ledger;
   r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);
+  r.max_wall_overlap_over_d = std::max(r.max_wall_overlap_over_d, sys.ledger.max_wall_overlap_over_d);
   r.totals.max_overlap_over_d = r.max_overlap_over_d;
+  r.totals.max_wall_overlap_over_d = r.max_wall_overlap_over_d;
   r.energy_balance_residual = balance_residual(r.stored_start, r.stored_end, r.totals, r.max_kinetic_J);
   r.frames = static_cast<long>(frame_times.size());
 

@@ -43,6 +43,7 @@ struct RunResult {
   double max_kinetic_J = 0;
   double energy_balance_residual = 0;
   double max_overlap_over_d = 0;
+  double max_wall_overlap_over_d = 0;
   double hertz_overlap_over_d = 0;
   double hertz_overlap_real_over_d = 0;
   double dissipated_per_cycle_J = 0;  // mean wall work per recorded cycle

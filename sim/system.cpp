@@ -18,7 +18,7 @@ void System::compute_forces() {
     std::fill(p.tz.begin(), p.tz.end(), 0.0);
   }
   ContactPower power;
-  double elastic = 0, max_ov = ledger.max_overlap_over_d;
+  double elastic = 0, max_ov = ledger.max_overlap_over_d, max_wall_ov = ledger.max_wall_overlap_over_d;
   double max_pair_v = ledger.max_pair_impact_m_s, max_wall_v = ledger.max_wall_impact_m_s;
 
   // v(t) = v(t - dt/2) + a(t) dt/2 with a(t) extrapolated from the last two kicks: the
@@ -125,7 +125,7 @@ void System::compute_forces() {
       if constexpr (Tangential)
         v_half = half_vel(i) - Vec3{0, 0, v_wall_half} + cross(half_ang(i), (-g.lever_i_m) * nrm);
       max_wall_v = std::max(max_wall_v, -dot(v_rel, nrm));
-      max_ov = std::max(max_ov, delta / (2 * ri));
+      max_wall_ov = std::max(max_wall_ov, delta / (2 * ri));
       const ContactOutput c = hertz_mindlin<Tangential, Rolling>(wall_law, g, v_rel, v_half, wi, Vec3{}, spring, dt, power);
       elastic += c.elastic_J;
       add(p.fx, p.fy, p.fz, i, c.force_i);
@@ -141,7 +141,8 @@ void System::compute_forces() {
   L.sliding_J += power.sliding;
   L.rolling_J += power.rolling;
   L.tangential_stiffening_J += power.stiffening;
-  L.max_overlap_over_d = max_ov;
+  L.max_wall_overlap_over_d = max_wall_ov;
+  L.max_overlap_over_d = std::max(max_ov, max_wall_ov);
   L.max_pair_impact_m_s = max_pair_v;
   L.max_wall_impact_m_s = max_wall_v;
   elastic_J_ = elastic;

@@ -17,7 +17,9 @@ double hertz_max_overlap_m(double m_star, double R_star, double E_star, double v
 double drive_impact_speed_m_s(const Scene& s) {
   const double g = norm(s.gravity_m_s2);
   const double drive = s.driven() ? 2 * s.amplitude_m * 2 * std::numbers::pi * s.frequency_hz : 0.0;
-  return drive + std::sqrt(2 * g * s.size_m.z);
+  double launched = 0;  // explicit spheres may be launched; two can meet head-on
+  for (const auto& p : s.explicit_particles) launched = std::max(launched, 2 * norm(p.velocity_m_s));
+  return drive + std::sqrt(2 * g * s.size_m.z) + launched;
 }
 
 TimeStep choose_time_step(const Scene& s, double v) {

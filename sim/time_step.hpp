@@ -10,7 +10,7 @@ namespace rheomap {
 struct TimeStep {
   double rayleigh_s = 0;        // t_R of the smallest sphere (scaled stiffness)
   double hertz_contact_s = 0;   // shortest t_c (pair or wall) at impact_speed
-  double impact_speed_m_s = 0;  // 2 A omega + sqrt(2 g L_z)
+  double impact_speed_m_s = 0;  // 2 A omega + sqrt(2 g L_z) (+ twice the fastest launched sphere)
   double dt_s = 0;
   std::string limited_by;       // "rayleigh", "hertz" or "fixed"
 };

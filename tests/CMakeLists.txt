@@ -9,3 +9,4 @@ function(rheomap_test name)
 endfunction()
 
 rheomap_test(collision_test)
+rheomap_test(energy_test)
