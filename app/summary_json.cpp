@@ -40,7 +40,10 @@ nlohmann::json summary_json(const Scene& s, const RunResult& r) {
   j["max_overlap_over_d"] = r.max_overlap_over_d;
   j["hertz_overlap_over_d"] = r.hertz_overlap_over_d;
   j["hertz_overlap_real_over_d"] = r.hertz_overlap_real_over_d;
-  j["max_wall_overlap_over_d"] = r.totals.max_wall_overlap_over_d;
+  j["overlap_by_contact"] = {{"pair_max_over_d", r.max_pair_overlap_over_d},
+                             {"pair_hertz_over_d", r.hertz_pair_overlap_over_d},
+                             {"wall_max_over_d", r.max_wall_overlap_over_d},
+                             {"wall_hertz_over_d", r.hertz_wall_overlap_over_d}};
   j["max_impact_speed_m_s"] = {{"pair", r.totals.max_pair_impact_m_s}, {"wall", r.totals.max_wall_impact_m_s}};
   j["dissipated_per_cycle_J"] = r.dissipated_per_cycle_J;
   j["energy_J"] = {{"wall_work", r.totals.wall_work_J},

@@ -17,6 +17,7 @@ struct EnergyLedger {
   std::array<double, kWalls> wall_work_by_wall_J{};
   std::array<Vec3, kWalls> wall_impulse_Ns{};  // impulse of each wall on the particles
   double max_overlap_over_d = 0;
+  double max_pair_overlap_over_d = 0;
   double max_wall_overlap_over_d = 0;
   double max_pair_impact_m_s = 0;  // largest normal approach speed seen in a contact
   double max_wall_impact_m_s = 0;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 #include "setup.hpp"
 
@@ -168,7 +169,9 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
       r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);
       r.max_wall_overlap_over_d = std::max(r.max_wall_overlap_over_d, sys.ledger.max_wall_overlap_over_d);
       sys.ledger.max_overlap_over_d = 0;  // per-cycle maxima
+      r.max_pair_overlap_over_d = std::max(r.max_pair_overlap_over_d, sys.ledger.max_pair_overlap_over_d);
       sys.ledger.max_wall_overlap_over_d = 0;
+      sys.ledger.max_pair_overlap_over_d = 0;
       at_cycle_start = sys.ledger;
       next_cycle = step_at(t_start + ++cycle * period + period);
     }
@@ -189,6 +192,8 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   r.max_wall_overlap_over_d = std::max(r.max_wall_overlap_over_d, sys.ledger.max_wall_overlap_over_d);
   r.totals.max_overlap_over_d = r.max_overlap_over_d;
   r.totals.max_wall_overlap_over_d = r.max_wall_overlap_over_d;
+  r.max_pair_overlap_over_d = std::max(r.max_pair_overlap_over_d, sys.ledger.max_pair_overlap_over_d);
+  r.totals.max_pair_overlap_over_d = r.max_pair_overlap_over_d;
   r.energy_balance_residual = balance_residual(r.stored_start, r.stored_end, r.totals, r.max_kinetic_J);
   r.frames = static_cast<long>(frame_times.size());
 
@@ -210,10 +215,12 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   auto predicted = [&](double scale) {
     const double pair = hertz_max_overlap_m(m / 2, R / 2, effective_youngs_pa(pm, pm, scale), r.totals.max_pair_impact_m_s);
     const double wall = hertz_max_overlap_m(m, R, effective_youngs_pa(pm, wm, scale), r.totals.max_wall_impact_m_s);
-    return std::max(pair, wall) / d;
+    return std::pair{pair / d, wall / d};
   };
-  r.hertz_overlap_over_d = predicted(s.stiffness_scale);
-  r.hertz_overlap_real_over_d = predicted(1.0);
+  std::tie(r.hertz_pair_overlap_over_d, r.hertz_wall_overlap_over_d) = predicted(s.stiffness_scale);
+  r.hertz_overlap_over_d = std::max(r.hertz_pair_overlap_over_d, r.hertz_wall_overlap_over_d);
+  const auto real = predicted(1.0);
+  r.hertz_overlap_real_over_d = std::max(real.first, real.second);
 
   if (file) {
     file->flush();

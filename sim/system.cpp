@@ -18,7 +18,7 @@ void System::compute_forces() {
     std::fill(p.tz.begin(), p.tz.end(), 0.0);
   }
   ContactPower power;
-  double elastic = 0, max_ov = ledger.max_overlap_over_d, max_wall_ov = ledger.max_wall_overlap_over_d;
+  double elastic = 0, max_ov = ledger.max_pair_overlap_over_d, max_wall_ov = ledger.max_wall_overlap_over_d;
   double max_pair_v = ledger.max_pair_impact_m_s, max_wall_v = ledger.max_wall_impact_m_s;
 
   // v(t) = v(t - dt/2) + a(t) dt/2 with a(t) extrapolated from the last two kicks: the
@@ -142,6 +142,7 @@ void System::compute_forces() {
   L.rolling_J += power.rolling;
   L.tangential_stiffening_J += power.stiffening;
   L.max_wall_overlap_over_d = max_wall_ov;
+  L.max_pair_overlap_over_d = max_ov;
   L.max_overlap_over_d = std::max(max_ov, max_wall_ov);
   L.max_pair_impact_m_s = max_pair_v;
   L.max_wall_impact_m_s = max_wall_v;

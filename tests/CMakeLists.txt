@@ -10,3 +10,6 @@ endfunction()
 
 rheomap_test(collision_test)
 rheomap_test(energy_test)
+rheomap_test(friction_test)
+rheomap_test(cli_test)
+rheomap_test(paper_scene_test)

@@ -1,0 +1,36 @@
+// The paper scene vibrated a few cycles at reduced stiffness: the ledger closes, nothing leaves
+// the box, and pair overlaps stay within Hertz's prediction at the largest impact speed seen.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "run.hpp"
+
+namespace rheomap {
+namespace {
+
+TEST(PaperScene, VibratedBedKeepsItsBooks) {
+  const auto cache = std::filesystem::temp_directory_path() / "rheomap_test_cache";
+  const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
+                                  {"drive.cycles=4", "drive.record_cycles=2"});
+  RunOptions opt;
+  opt.fill.cache_dir = cache.string();
+  const RunResult r = run_scene(s, opt);
+  ASSERT_EQ(r.status, "ok") << r.error;  // no NaN, no sphere outside the box (checked every sample)
+  EXPECT_TRUE(r.fill.settled);
+  EXPECT_LT(r.energy_balance_residual, 1e-3);
+  EXPECT_GT(r.totals.wall_work_J, 0);
+  EXPECT_GT(r.dissipated_per_cycle_J, 0);
+  // Two-body Hertz theory bounds binary impacts: pair contacts.
+  EXPECT_LE(r.max_pair_overlap_over_d, 1.25 * r.hertz_pair_overlap_over_d);
+  // Walls: a landing bed presses its bottom layer into the soft Perspex floor with the momentum of
+  // the column above, beyond any binary impact (measured 1.33x; see the notes). Reported, not bounded.
+  EXPECT_GT(r.max_wall_overlap_over_d, 0);
+  EXPECT_GT(r.hertz_wall_overlap_over_d, 0);
+  // The time step obeys both rules.
+  EXPECT_LE(r.time_step.dt_s, s.rayleigh_fraction * r.time_step.rayleigh_s * (1 + 1e-12));
+  EXPECT_LE(r.time_step.dt_s, s.contact_time_fraction * r.time_step.hertz_contact_s * (1 + 1e-12));
+}
+
+}  // namespace
+}  // namespace rheomap
