@@ -1,0 +1,5 @@
+add_executable(core_bench core_bench.cpp)
+target_link_libraries(core_bench PRIVATE rheomap_sim benchmark::benchmark)
+target_compile_definitions(core_bench PRIVATE RHEOMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(export_lammps_data export_lammps_data.cpp)
+target_link_libraries(export_lammps_data PRIVATE rheomap_sim)
