@@ -188,7 +188,8 @@ std::string fill_cache_key(const Scene& s) {
   std::ostringstream k;
   k.precision(17);
   auto mat = [&](const Material& m) { k << m.name << ' ' << m.density_kg_m3 << ' ' << m.youngs_modulus_pa << ' ' << m.poisson << ';'; };
-  k << "v1;" << s.size_m.x << ' ' << s.size_m.y << ' ' << s.size_m.z << ';' << s.count << ' ' << s.diameter_m << ' '
+  k << "v2;"  // bump when the physics of settling changes, so stale caches are not reused
+    << s.size_m.x << ' ' << s.size_m.y << ' ' << s.size_m.z << ';' << s.count << ' ' << s.diameter_m << ' '
     << s.diameter_lo_m << ' ' << s.diameter_hi_m << ';';
   for (double x : s.diameter_list_m) k << x << ',';
   mat(s.material(s.particle_material));

@@ -1,4 +1,5 @@
 // TOML -> Scene: overrides, unknown-key and type checks, ranges, cross-checks.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -301,42 +302,30 @@ Scene build_scene(const toml::value& root, const std::string& source) {
 
 }  // namespace
 
-double Scene::max_diameter_m() const {
-  if (!explicit_particles.empty()) {
-    double d = 0;
-    for (const auto& p : explicit_particles) d = std::max(d, p.diameter_m);
-    return d;
-  }
-  if (diameter_hi_m > 0) return diameter_hi_m;
-  if (!diameter_list_m.empty()) return *std::max_element(diameter_list_m.begin(), diameter_list_m.end());
-  return diameter_m;
+namespace {
+struct DiameterRange {
+  double lo, hi, mean;
+};
+// The spheres' diameters as the scene defines them: explicit list, uniform range, cycled list, or one.
+DiameterRange diameter_range(const Scene& s) {
+  std::vector<double> d;
+  if (!s.explicit_particles.empty())
+    for (const auto& p : s.explicit_particles) d.push_back(p.diameter_m);
+  else if (s.diameter_hi_m > 0)
+    return {s.diameter_lo_m, s.diameter_hi_m, 0.5 * (s.diameter_lo_m + s.diameter_hi_m)};
+  else if (!s.diameter_list_m.empty())
+    d = s.diameter_list_m;
+  else
+    return {s.diameter_m, s.diameter_m, s.diameter_m};
+  double sum = 0;
+  for (double x : d) sum += x;
+  return {*std::min_element(d.begin(), d.end()), *std::max_element(d.begin(), d.end()), sum / d.size()};
 }
+}  // namespace
 
-double Scene::min_diameter_m() const {
-  if (!explicit_particles.empty()) {
-    double d = explicit_particles[0].diameter_m;
-    for (const auto& p : explicit_particles) d = std::min(d, p.diameter_m);
-    return d;
-  }
-  if (diameter_hi_m > 0) return diameter_lo_m;
-  if (!diameter_list_m.empty()) return *std::min_element(diameter_list_m.begin(), diameter_list_m.end());
-  return diameter_m;
-}
-
-double Scene::mean_diameter_m() const {
-  if (!explicit_particles.empty()) {
-    double d = 0;
-    for (const auto& p : explicit_particles) d += p.diameter_m;
-    return d / explicit_particles.size();
-  }
-  if (diameter_hi_m > 0) return 0.5 * (diameter_lo_m + diameter_hi_m);
-  if (!diameter_list_m.empty()) {
-    double d = 0;
-    for (double x : diameter_list_m) d += x;
-    return d / diameter_list_m.size();
-  }
-  return diameter_m;
-}
+double Scene::max_diameter_m() const { return diameter_range(*this).hi; }
+double Scene::min_diameter_m() const { return diameter_range(*this).lo; }
+double Scene::mean_diameter_m() const { return diameter_range(*this).mean; }
 
 Scene load_scene_text(const std::string& toml_text, const std::string& source_name,
                       const std::vector<std::string>& overrides) {
