@@ -101,3 +101,45 @@ TEST(Collision, RestitutionMatchesInput) {
 
 }  // namespace
 }  // namespace rheomap::test
+
+namespace rheomap::test {
+namespace {
+
+// Largest wall overlap when a vertical column of k touching spheres lands on the floor at v.
+double column_wall_overlap(int k, double v) {
+  std::string t = "[container]\nsize_m = [0.01, 0.01, 0.06]\nwall_material = \"perspex\"\n[drive]\namplitude_m = 0.0\n"
+                  "[particles]\nfill = \"explicit\"\n";
+  for (int i = 0; i < k; ++i) {
+    char b[200];
+    std::snprintf(b, sizeof b, "[[particles.explicit]]\nposition_m = [0.005, 0.005, %g]\nvelocity_m_s = [0, 0, %g]\n",
+                  0.0011 + 0.002 * i, -v);
+    t += b;
+  }
+  t += "[contact]\nrestitution = 0.92\nfriction = 0.3\nrolling_friction = 0.01\n[gravity]\ng_m_s2 = [0, 0, 0]\n";
+  System sys = system_for(scene_from(t), v);
+  for (int i = 0; i < 100000; ++i) sys.step();
+  return sys.ledger.max_wall_overlap_over_d;
+}
+
+// A single impact reaches Hertz's largest overlap (15 m* v^2 / (16 E* sqrt R*))^(2/5) (a little
+// less with damping); a column landing as one body presses its bottom sphere further into the soft
+// Perspex floor, because the stiff steel contacts above carry the column's momentum into it.
+// This is why a landing bed's wall overlaps exceed the two-body prediction (docs/dev-notes.md).
+TEST(Collision, SingleImpactOverlapIsHertzAndColumnsPressFurther) {
+  const double v = 0.8;
+  const double E_star = 1e-3 / ((1 - kSteelNu * kSteelNu) / kSteelE + (1 - kPerspexNu * kPerspexNu) / kPerspexE);
+  const double hertz = std::pow(15 * kMass * v * v / (16 * E_star * std::sqrt(1e-3)), 0.4) / 0.002;
+  const double one = column_wall_overlap(1, v);
+  EXPECT_LE(one / hertz, 1.0);
+  EXPECT_GE(one / hertz, 0.95);
+  double previous = one;
+  for (int k : {2, 4, 8}) {
+    const double o = column_wall_overlap(k, v);
+    EXPECT_GT(o, previous * 1.1) << "column of " << k;
+    previous = o;
+  }
+  EXPECT_GT(previous / hertz, 1.5);
+}
+
+}  // namespace
+}  // namespace rheomap::test
