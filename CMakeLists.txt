@@ -21,7 +21,14 @@ find_package(toml11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor FiltersSources FiltersCore
+             RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType IOImage)
+
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(RHEOMAP_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt)

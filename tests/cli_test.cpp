@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "h5.hpp"
+#include "image.hpp"
 #include "scene.hpp"
 
 namespace fs = std::filesystem;
@@ -145,6 +146,94 @@ TEST(Cli, PaperSceneLoadsWithThePapersSetup) {
   EXPECT_DOUBLE_EQ(s.wall.friction, 0.3);
   EXPECT_DOUBLE_EQ(s.pair.rolling_friction, 0.01);
   EXPECT_EQ(s.wall_material, "perspex");
+}
+
+}  // namespace
+
+namespace {
+
+std::string capture(const std::string& cmd) {
+  FILE* f = ::popen((cmd + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, f)) out.append(buf, n);
+  ::pclose(f);
+  return out;
+}
+
+// A small driven run with frames: 3 spheres, 2 cycles, the last one recorded at 8 frames.
+fs::path small_run(const std::string& name, const std::string& extra = "") {
+  const fs::path dir = temp_dir(name);
+  std::ofstream(dir / "scene.toml") << kSmall;
+  const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet " + extra);
+  EXPECT_EQ(r.code, 0) << r.err;
+  return dir / "run";
+}
+
+TEST(CliRender, SnapshotAndMovieByDefault) {
+  const fs::path out = small_run("render");
+  const Result r = run("render " + out.string() + " --quiet --size 640x360");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "snapshot.png"));
+  const rheomap::render::Image img = rheomap::render::read_png((out / "snapshot.png").string());
+  EXPECT_EQ(img.width, 640);
+  EXPECT_EQ(img.height, 360);
+  EXPECT_GT(img.non_background_fraction(), 0.01);
+  const std::string probe = capture("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                                    "stream=codec_name,width,height,pix_fmt,nb_read_frames -of csv=p=0 " +
+                                    (out / "movie.mp4").string());
+  EXPECT_EQ(probe, "h264,640,360,yuv420p,8\n");
+  // faststart: the index (moov) comes before the data (mdat).
+  std::ifstream mp4(out / "movie.mp4", std::ios::binary);
+  std::string head(4096, '\0');
+  mp4.read(head.data(), head.size());
+  EXPECT_LT(head.find("moov"), head.find("mdat"));
+  // PNG frames on request, each not blank.
+  ASSERT_EQ(run("render " + out.string() + " --movie --png-frames --quiet --size 320x180").code, 0);
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(out / "frames")) {
+    ++frames;
+    EXPECT_GT(rheomap::render::read_png(e.path().string()).non_background_fraction(), 0.01) << e.path();
+  }
+  EXPECT_EQ(frames, 8);
+  fs::remove_all(out.parent_path());
+}
+
+TEST(CliRender, BadInputIsAClearErrorNeverACrash) {
+  const fs::path out = small_run("render_bad", "--set contact.friction=0 --set contact.rolling_friction=0");
+  auto expect_2 = [](const std::string& args, const std::string& says) {
+    const Result r = run("render " + args + " --quiet");
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+  };
+  expect_2(out.string() + " --frame 8", "out of range");
+  expect_2(out.string() + " --time 99", "outside the recorded times");
+  expect_2(out.string() + " --color-by spin", "angular velocities");
+  expect_2(out.string() + " --color-by colour", "unknown quantity");
+  expect_2(out.string() + " --gl glx", "egl or osmesa");
+  expect_2(out.string() + " --range 1:0", "--range");
+  expect_2((out.parent_path() / "nothing").string(), "missing or not an HDF5 file");
+  // Truncated: the first 4 kB of a real run.
+  const fs::path cut = out.parent_path() / "cut";
+  fs::create_directories(cut);
+  {
+    std::ifstream in(out / "run.h5", std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), head.size());
+    std::ofstream(cut / "run.h5", std::ios::binary) << head;
+  }
+  const Result truncated = run("render " + cut.string() + " --quiet");
+  EXPECT_EQ(truncated.code, 2) << truncated.err;
+  EXPECT_FALSE(fs::exists(cut / "snapshot.png"));
+  // Foreign: an HDF5 file that is not a run.
+  const fs::path foreign = out.parent_path() / "foreign";
+  fs::create_directories(foreign);
+  {
+    rheomap::h5::Handle f = rheomap::h5::create_file((foreign / "run.h5").string());
+    rheomap::h5::write_array(f, "data", {1.0, 2.0}, {2});
+  }
+  expect_2(foreign.string(), "not a rheomap run file");
+  fs::remove_all(out.parent_path());
 }
 
 }  // namespace

@@ -1,0 +1,196 @@
+#include "render_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "movie.hpp"
+#include "run_reader.hpp"
+#include "snapshot.hpp"
+
+namespace rheomap {
+namespace {
+namespace fs = std::filesystem;
+
+struct Quantity {
+  const char* name;
+  const char* title;
+  render::ColourMap map;
+  bool needs_spin;
+};
+const Quantity kQuantities[] = {
+    {"speed", "speed [m/s]", render::ColourMap::Sequential, false},
+    {"vz", "vertical velocity [m/s]", render::ColourMap::Diverging, false},
+    {"height", "height [mm]", render::ColourMap::Sequential, false},
+    {"spin", "angular speed [rad/s]", render::ColourMap::Sequential, true},
+    {"none", "", render::ColourMap::Sequential, false},
+};
+
+std::vector<float> values_of(const Quantity& q, const RunFrame& f) {
+  const std::size_t n = f.position.size() / 3;
+  std::vector<float> v(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const float* u = &f.velocity[3 * k];
+    if (!std::strcmp(q.name, "speed")) v[k] = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    else if (!std::strcmp(q.name, "vz")) v[k] = u[2];
+    else if (!std::strcmp(q.name, "height")) v[k] = static_cast<float>((f.position[3 * k + 2] - f.box_z_m) * 1e3);
+    else if (!std::strcmp(q.name, "spin")) {
+      const float* w = &f.angular_velocity[3 * k];
+      v[k] = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    }
+  }
+  return v;
+}
+
+std::string title_of(const Scene& s, double t, const std::string& phase) {
+  const double g = norm(s.gravity_m_s2), w = 2 * M_PI * s.frequency_hz;
+  char b[256];
+  std::snprintf(b, sizeof b, "A = %.3g mm   f = %.3g Hz   Gamma = %.3g   t = %.3f s%s%s", s.amplitude_m * 1e3,
+                s.frequency_hz, g > 0 ? s.amplitude_m * w * w / g : 0.0, t, phase.empty() ? "" : "   ", phase.c_str());
+  return b;
+}
+}  // namespace
+
+int render_run(const RenderRequest& r) {
+  auto fail = [](const std::string& m) {
+    std::fprintf(stderr, "rheomap render: %s\n", m.c_str());
+    return 2;
+  };
+  const Quantity* q = nullptr;
+  for (const auto& c : kQuantities)
+    if (r.colour_by == c.name) q = &c;
+  if (!q) return fail("--color-by: unknown quantity \"" + r.colour_by + "\" (speed, vz, height, spin, none)");
+  try {
+    const RunReader run((fs::path(r.dir) / "run.h5").string());
+    if (run.frames() == 0) return fail(r.dir + "/run.h5: the run recorded no frames (drive.record_cycles = 0?)");
+    if (q->needs_spin && !run.has_angular_velocity())
+      return fail("--color-by spin: the run did not record angular velocities (rotation was off)");
+    std::size_t snap = run.frames() - 1;
+    if (r.frame >= 0) {
+      if (static_cast<std::size_t>(r.frame) >= run.frames())
+        return fail("--frame " + std::to_string(r.frame) + ": out of range, the run has frames 0.." +
+                    std::to_string(run.frames() - 1));
+      snap = static_cast<std::size_t>(r.frame);
+    } else if (r.time_s >= 0) {
+      if (r.time_s < run.times().front() - 1e-9 || r.time_s > run.times().back() + 1e-9)
+        return fail("--time: outside the recorded times " + std::to_string(run.times().front()) + ".." +
+                    std::to_string(run.times().back()) + " s");
+      snap = run.frame_at_time(r.time_s);
+    }
+    std::string phase;
+    if (std::ifstream in(fs::path(r.dir) / "summary.json"); in) {
+      try {
+        const auto j = nlohmann::json::parse(in);
+        if (j.contains("phase") && j["phase"].is_string()) phase = j["phase"].get<std::string>();
+      } catch (const std::exception&) {
+      }
+    }
+    const Scene& s = run.scene();
+    render::SnapshotStyle style;
+    style.box_width_m = s.size_m.x;
+    style.box_height_m = s.size_m.z;
+    style.travel_m = s.driven() ? s.amplitude_m : 0.0;
+    style.quantity = q->title;
+    style.map = q->map;
+    // One range for every picture of this call: given, or over all recorded frames.
+    if (r.range_given) {
+      style.lo = r.lo;
+      style.hi = r.hi;
+    } else if (!std::strcmp(q->name, "height")) {
+      style.lo = 0;
+      style.hi = s.size_m.z * 1e3;
+    } else {
+      double m = 0;
+      for (std::size_t k = 0; k < run.frames(); ++k)
+        for (float v : values_of(*q, run.frame(k))) m = std::max(m, static_cast<double>(std::fabs(v)));
+      if (m <= 0) m = 1;
+      style.lo = q->map == render::ColourMap::Diverging ? -m : 0.0;
+      style.hi = m;
+    }
+    std::vector<float> x(run.particles()), z(run.particles()), radius(run.radius_m().begin(), run.radius_m().end());
+    auto split = [&](const RunFrame& f) {
+      for (std::size_t k = 0; k < x.size(); ++k) x[k] = f.position[3 * k], z[k] = f.position[3 * k + 2];
+    };
+    render::HeadlessContext ctx(render::parse_backend(r.gl), r.width, r.height);
+    render::SnapshotRenderer draw(ctx, style);
+    if (r.snapshot) {
+      const RunFrame f = run.frame(snap);
+      split(f);
+      render::write_png(draw.draw(x, z, radius, values_of(*q, f), f.box_z_m, title_of(s, f.t_s, phase)),
+                        (fs::path(r.dir) / "snapshot.png").string());
+      if (!r.quiet) std::printf("%s/snapshot.png: frame %zu, t = %.4f s\n", r.dir.c_str(), snap, f.t_s);
+    }
+    if (r.movie || r.png_frames) {
+      std::unique_ptr<render::MovieWriter> movie;
+      if (r.movie) movie = std::make_unique<render::MovieWriter>((fs::path(r.dir) / "movie.mp4").string(), r.width, r.height, r.fps);
+      if (r.png_frames) fs::create_directories(fs::path(r.dir) / "frames");
+      for (std::size_t k = 0; k < run.frames(); ++k) {
+        const RunFrame f = run.frame(k);
+        split(f);
+        const render::Image img = draw.draw(x, z, radius, values_of(*q, f), f.box_z_m, title_of(s, f.t_s, phase));
+        if (movie) movie->add(img);
+        if (r.png_frames) {
+          char name[32];
+          std::snprintf(name, sizeof name, "frame_%05zu.png", k);
+          render::write_png(img, (fs::path(r.dir) / "frames" / name).string());
+        }
+        if (!r.quiet && (k % 20 == 0 || k + 1 == run.frames()))
+          std::fprintf(stderr, "\rmovie: frame %zu / %zu", k + 1, run.frames());
+      }
+      if (!r.quiet) std::fprintf(stderr, "\n");
+      if (movie) {
+        movie->close();
+        if (!r.quiet) std::printf("%s/movie.mp4: %ld frames at %g frames/s\n", r.dir.c_str(), movie->frames(), r.fps);
+      }
+    }
+  } catch (const h5::Error& e) {
+    return fail(e.what());
+  } catch (const render::RenderError& e) {
+    return fail(e.what());
+  }
+  return 0;
+}
+
+void add_render_command(CLI::App& app) {
+  auto req = std::make_shared<RenderRequest>();
+  auto opts = std::make_shared<std::pair<std::string, std::string>>();  // size, range
+  auto flags = std::make_shared<std::pair<bool, bool>>(false, false);    // --snapshot, --movie
+  auto* cmd = app.add_subcommand("render", "Draw a run: DIR/snapshot.png and DIR/movie.mp4 (default: both)");
+  cmd->add_option("dir", req->dir, "Run folder (with run.h5)")->required();
+  cmd->add_flag("--snapshot", flags->first, "A snapshot (of the last frame unless --frame/--time)");
+  cmd->add_flag("--movie", flags->second, "A movie of the recorded frames");
+  cmd->add_flag("--png-frames", req->png_frames, "Also write every movie frame as DIR/frames/frame_NNNNN.png");
+  cmd->add_option("--frame", req->frame, "Frame index for the snapshot");
+  cmd->add_option("--time", req->time_s, "Time (s) for the snapshot: the nearest frame");
+  cmd->add_option("--color-by", req->colour_by, "speed (default), vz, height, spin or none");
+  cmd->add_option("--gl", req->gl, "egl (default) or osmesa");
+  cmd->add_option("--size", opts->first, "WxH in pixels (default 1280x720)");
+  cmd->add_option("--range", opts->second, "lo:hi colour range, to compare runs side by side");
+  cmd->add_option("--fps", req->fps, "Movie frames per second (default 25)");
+  cmd->add_flag("--quiet", req->quiet, "No progress line");
+  cmd->callback([req, opts, flags] {
+    RenderRequest r = *req;
+    if (flags->first || flags->second) {
+      r.snapshot = flags->first;
+      r.movie = flags->second;
+    }
+    if (!opts->first.empty() && std::sscanf(opts->first.c_str(), "%dx%d", &r.width, &r.height) != 2) {
+      std::fprintf(stderr, "rheomap render: --size: expected WxH, got \"%s\"\n", opts->first.c_str());
+      return set_exit_code(2);
+    }
+    if (!opts->second.empty()) {
+      if (std::sscanf(opts->second.c_str(), "%lf:%lf", &r.lo, &r.hi) != 2 || !(r.hi > r.lo)) {
+        std::fprintf(stderr, "rheomap render: --range: expected lo:hi with lo < hi, got \"%s\"\n", opts->second.c_str());
+        return set_exit_code(2);
+      }
+      r.range_given = true;
+    }
+    set_exit_code(render_run(r));
+  });
+}
+
+}  // namespace rheomap

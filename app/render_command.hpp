@@ -1,0 +1,24 @@
+#pragma once
+// rheomap render DIR: run.h5 -> snapshot.png, movie.mp4 (and frames/*.png).
+#include <string>
+
+namespace rheomap {
+
+struct RenderRequest {
+  std::string dir;
+  bool snapshot = true, movie = true, png_frames = false;
+  long frame = -1;      // -1: the last (or --time)
+  double time_s = -1;   // < 0: not given
+  std::string colour_by = "speed";
+  std::string gl = "egl";
+  int width = 1280, height = 720;
+  bool range_given = false;
+  double lo = 0, hi = 0;
+  double fps = 25;
+  bool quiet = false;
+};
+
+// Returns the exit code: 0 ok, 2 bad input (message printed).
+int render_run(const RenderRequest& r);
+
+}  // namespace rheomap

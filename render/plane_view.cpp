@@ -1,0 +1,307 @@
+#include "plane_view.hpp"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkArrowSource.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCoordinate.h>
+#include <vtkDataSetMapper.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGlyph3D.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace rheomap::render {
+
+namespace {
+// Shaded disc: full colour at the centre, darkening to the rim, as a lit sphere seen head-on.
+const char* kSphereSplat =
+    "//VTK::Color::Impl\n"
+    "float dist = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
+    "if (dist > 1.0) { discard; } else {\n"
+    "  float shade = 0.45 + 0.55 * sqrt(1.0 - dist);\n"
+    "  ambientColor *= shade; diffuseColor *= shade; }\n";
+
+void set_colour(vtkProperty* p, Rgb c) { p->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0); }
+}  // namespace
+
+struct PlaneView::Impl {
+  HeadlessContext* ctx;
+  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkPolyData> spheres = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkActor> sphere_actor;
+  std::vector<vtkSmartPointer<vtkPoints>> rectangles;
+  std::vector<vtkSmartPointer<vtkTextActor>> texts;
+  std::vector<vtkSmartPointer<vtkLookupTable>> luts;
+};
+
+PlaneView::PlaneView(HeadlessContext& ctx, WorldRect world, PixelRect plot) : impl_(std::make_unique<Impl>()) {
+  impl_->ctx = &ctx;
+  width_ = ctx.width();
+  height_ = ctx.height();
+  plot_ = plot;
+  // Largest scale that fits the world rectangle in the plot rectangle; centred in it.
+  scale_ = std::min((plot.right - plot.left) / (world.x1 - world.x0), (plot.top - plot.bottom) / (world.z1 - world.z0));
+  const double cx = 0.5 * (plot.left + plot.right), cy = 0.5 * (plot.bottom + plot.top);
+  focus_x_ = 0.5 * (world.x0 + world.x1) + (0.5 * width_ - cx) / scale_;
+  focus_z_ = 0.5 * (world.z0 + world.z1) + (0.5 * height_ - cy) / scale_;
+  vtkRenderer* r = impl_->renderer;
+  r->SetBackground(1, 1, 1);
+  vtkCamera* cam = r->GetActiveCamera();
+  cam->ParallelProjectionOn();
+  cam->SetFocalPoint(focus_x_, 0, focus_z_);
+  cam->SetPosition(focus_x_, -1.0, focus_z_);  // looking along +y: x to the right, z up
+  cam->SetViewUp(0, 0, 1);
+  cam->SetParallelScale(0.5 * height_ / scale_);
+  cam->SetClippingRange(0.5, 1.5);
+  ctx.window()->AddRenderer(r);
+}
+
+PlaneView::~PlaneView() { impl_->ctx->window()->RemoveRenderer(impl_->renderer); }
+
+double PlaneView::px_x(double x) const { return 0.5 * width_ + (x - focus_x_) * scale_; }
+double PlaneView::px_y(double z) const { return 0.5 * height_ + (z - focus_z_) * scale_; }
+
+void PlaneView::set_spheres(const std::vector<float>& x, const std::vector<float>& z, const std::vector<float>& radius,
+                            const std::vector<Rgb>& colour) {
+  const vtkIdType n = static_cast<vtkIdType>(x.size());
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToFloat();
+  pts->SetNumberOfPoints(n);
+  vtkNew<vtkFloatArray> r;
+  r->SetName("radius");
+  r->SetNumberOfValues(n);
+  vtkNew<vtkUnsignedCharArray> c;
+  c->SetName("colour");
+  c->SetNumberOfComponents(3);
+  c->SetNumberOfTuples(n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    pts->SetPoint(k, x[k], 0.0, z[k]);
+    r->SetValue(k, radius[k]);
+    c->SetTypedTuple(k, &colour[k].r);
+  }
+  impl_->spheres->SetPoints(pts);
+  impl_->spheres->GetPointData()->SetScalars(c);
+  impl_->spheres->GetPointData()->AddArray(r);
+  if (!impl_->sphere_actor) {
+    vtkNew<vtkPointGaussianMapper> m;
+    m->SetInputData(impl_->spheres);
+    m->SetScaleArray("radius");
+    m->SetScaleFactor(1.0);
+    m->EmissiveOff();
+    m->SetSplatShaderCode(kSphereSplat);
+    m->SetColorModeToDirectScalars();
+    impl_->sphere_actor = vtkSmartPointer<vtkActor>::New();
+    impl_->sphere_actor->SetMapper(m);
+    impl_->sphere_actor->GetProperty()->SetAmbient(1.0);
+    impl_->sphere_actor->GetProperty()->SetDiffuse(0.0);
+    impl_->renderer->AddActor(impl_->sphere_actor);
+  }
+  impl_->spheres->Modified();
+}
+
+int PlaneView::add_rectangle(WorldRect w, Rgb colour, double width_px) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  pts->SetNumberOfPoints(4);
+  const vtkIdType loop[5] = {0, 1, 2, 3, 0};
+  lines->InsertNextCell(5, loop);
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputData(pd);
+  vtkNew<vtkActor> a;
+  a->SetMapper(m);
+  set_colour(a->GetProperty(), colour);
+  a->GetProperty()->SetLineWidth(static_cast<float>(width_px));
+  a->GetProperty()->LightingOff();
+  a->SetPosition(0, -0.1, 0);  // in front of the spheres
+  impl_->renderer->AddActor(a);
+  impl_->rectangles.push_back(pts.Get());
+  move_rectangle(static_cast<int>(impl_->rectangles.size()) - 1, w);
+  return static_cast<int>(impl_->rectangles.size()) - 1;
+}
+
+void PlaneView::move_rectangle(int i, WorldRect w) {
+  vtkPoints* p = impl_->rectangles.at(i);
+  p->SetPoint(0, w.x0, 0, w.z0);
+  p->SetPoint(1, w.x1, 0, w.z0);
+  p->SetPoint(2, w.x1, 0, w.z1);
+  p->SetPoint(3, w.x0, 0, w.z1);
+  p->Modified();
+}
+
+void PlaneView::add_scalar_field(const PlaneGrid& g, const std::vector<double>& values, ColourMap map, double lo,
+                                 double hi) {
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(g.nx + 1, 1, g.nz + 1);
+  img->SetOrigin(g.x0, 0.05, g.z0);  // behind the spheres and arrows
+  img->SetSpacing(g.dx, 1, g.dz);
+  vtkNew<vtkDoubleArray> v;
+  v->SetName("value");
+  v->SetNumberOfValues(static_cast<vtkIdType>(g.nx) * g.nz);
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) v->SetValue(static_cast<vtkIdType>(k) * g.nx + i, values[static_cast<std::size_t>(k) * g.nx + i]);
+  img->GetCellData()->SetScalars(v);
+  auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi));
+  lut->SetNanColor(1, 1, 1, 1);
+  impl_->luts.push_back(lut);
+  vtkNew<vtkDataSetMapper> m;
+  m->SetInputData(img);
+  m->SetLookupTable(lut);
+  m->SetScalarRange(lo, hi);
+  m->SetScalarModeToUseCellData();
+  m->SetColorModeToMapScalars();
+  vtkNew<vtkActor> a;
+  a->SetMapper(m);
+  a->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(a);
+}
+
+void PlaneView::add_arrows(const PlaneGrid& g, const std::vector<double>& vx, const std::vector<double>& vz,
+                           double m_per_unit, Rgb colour) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkDoubleArray> vec;
+  vec->SetName("v");
+  vec->SetNumberOfComponents(3);
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = static_cast<std::size_t>(k) * g.nx + i;
+      if (!(std::hypot(vx[c], vz[c]) > 0)) continue;
+      pts->InsertNextPoint(g.x0 + (i + 0.5) * g.dx, -0.05, g.z0 + (k + 0.5) * g.dz);
+      const double t[3] = {vx[c], 0, vz[c]};
+      vec->InsertNextTuple(t);
+    }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->GetPointData()->SetVectors(vec);
+  vtkNew<vtkArrowSource> arrow;
+  arrow->SetTipResolution(8);
+  arrow->SetShaftResolution(8);
+  arrow->SetShaftRadius(0.04);
+  arrow->SetTipRadius(0.12);
+  arrow->SetTipLength(0.3);
+  vtkNew<vtkGlyph3D> glyph;
+  glyph->SetInputData(pd);
+  glyph->SetSourceConnection(arrow->GetOutputPort());
+  glyph->SetVectorModeToUseVector();
+  glyph->SetScaleModeToScaleByVector();
+  glyph->SetScaleFactor(m_per_unit);
+  glyph->OrientOn();
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputConnection(glyph->GetOutputPort());
+  m->ScalarVisibilityOff();
+  vtkNew<vtkActor> a;
+  a->SetMapper(m);
+  set_colour(a->GetProperty(), colour);
+  a->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(a);
+}
+
+int PlaneView::add_text(const std::string& text, int x, int y, int size, Rgb colour, int align) {
+  auto t = vtkSmartPointer<vtkTextActor>::New();
+  t->SetInput(text.c_str());
+  t->SetDisplayPosition(x, y);
+  vtkTextProperty* p = t->GetTextProperty();
+  p->SetFontSize(size);
+  p->SetColor(colour.r / 255.0, colour.g / 255.0, colour.b / 255.0);
+  p->SetFontFamilyToArial();
+  p->SetJustification(align == 0 ? VTK_TEXT_LEFT : align == 1 ? VTK_TEXT_CENTERED : VTK_TEXT_RIGHT);
+  impl_->renderer->AddActor2D(t);
+  impl_->texts.push_back(t);
+  return static_cast<int>(impl_->texts.size()) - 1;
+}
+
+void PlaneView::set_text(int i, const std::string& text) { impl_->texts.at(i)->SetInput(text.c_str()); }
+
+void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where) {
+  auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi));
+  impl_->luts.push_back(lut);
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(lut);
+  bar->SetTitle(title.c_str());
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat("%-#6.3g");
+  bar->UnconstrainedFontSizeOn();
+  bar->SetBarRatio(0.25);
+  bar->SetVerticalTitleSeparation(std::max(6, height_ / 40));
+  bar->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  bar->GetPositionCoordinate()->SetValue(where.left, where.bottom);
+  bar->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
+  bar->GetPosition2Coordinate()->SetValue(where.right - where.left, where.top - where.bottom);
+  for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+    p->SetColor(0.1, 0.1, 0.1);
+    p->SetFontFamilyToArial();
+    p->ShadowOff();
+    p->ItalicOff();
+    p->BoldOff();
+    p->SetFontSize(std::max(10, height_ / 45));
+  }
+  impl_->renderer->AddActor2D(bar);
+}
+
+void PlaneView::add_scale_bar(double length_m, const std::string& label) {
+  const double x0 = plot_.left + 10, y0 = plot_.bottom - height_ / 30.0;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(x0, y0, 0);
+  pts->InsertNextPoint(x0 + length_m * scale_, y0, 0);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType seg[2] = {0, 1};
+  lines->InsertNextCell(2, seg);
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  vtkNew<vtkPolyDataMapper2D> m;
+  m->SetInputData(pd);
+  vtkNew<vtkActor2D> a;
+  a->SetMapper(m);
+  a->GetProperty()->SetColor(0.1, 0.1, 0.1);
+  a->GetProperty()->SetLineWidth(std::max(2.0f, height_ / 240.0f));
+  impl_->renderer->AddActor2D(a);
+  add_text(label, static_cast<int>(x0 + length_m * scale_ + 8), static_cast<int>(y0 - height_ / 90.0),
+           std::max(10, height_ / 45), {25, 25, 25});
+}
+
+Image PlaneView::render() {
+  vtkGenericOpenGLRenderWindow* w = impl_->ctx->window();
+  w->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(w);
+  grab->ShouldRerenderOff();  // or it renders every frame twice
+  grab->ReadFrontBufferOff();
+  grab->SetInputBufferTypeToRGB();
+  grab->Update();
+  vtkImageData* d = grab->GetOutput();
+  Image img;
+  img.width = d->GetDimensions()[0];
+  img.height = d->GetDimensions()[1];
+  img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
+  std::memcpy(img.rgb.data(), d->GetScalarPointer(), img.rgb.size());
+  return img;
+}
+
+}  // namespace rheomap::render

@@ -1,0 +1,69 @@
+#pragma once
+// A picture of the (x, z) plane seen along y: world coordinates in metres mapped to pixels with a
+// fixed camera (parallel projection), so every frame and run drawn with the same rectangles lines
+// up. Layers: spheres, rectangles, scalar fields, arrows, text, a colour bar, a scale bar.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "colour_map.hpp"
+#include "headless_context.hpp"
+#include "image.hpp"
+
+class vtkRenderer;
+class vtkPolyData;
+class vtkTextActor;
+
+namespace rheomap::render {
+
+struct WorldRect {
+  double x0, z0, x1, z1;  // m
+};
+struct PixelRect {
+  int left, bottom, right, top;  // pixels from the bottom-left corner
+};
+
+// A regular grid of cells on the plane: nx x nz cells from (x0, z0), cell size dx x dz.
+struct PlaneGrid {
+  int nx, nz;
+  double x0, z0, dx, dz;
+};
+
+class PlaneView {
+ public:
+  PlaneView(HeadlessContext& ctx, WorldRect world, PixelRect plot);
+  ~PlaneView();
+
+  double px_per_m() const { return scale_; }
+  double px_x(double x_m) const;
+  double px_y(double z_m) const;
+
+  // Spheres drawn as shaded discs; positions (x, z) and radii in m, one colour each.
+  void set_spheres(const std::vector<float>& x, const std::vector<float>& z, const std::vector<float>& radius,
+                   const std::vector<Rgb>& colour);
+  // An outline that can be moved later (the container): returns its index.
+  int add_rectangle(WorldRect r, Rgb colour, double width_px);
+  void move_rectangle(int index, WorldRect r);
+  // Cell values on a grid, coloured through the map over [lo, hi]; NaN cells are left empty.
+  void add_scalar_field(const PlaneGrid& g, const std::vector<double>& values, ColourMap map, double lo, double hi);
+  // Arrows at cell centres, length = |v| * m_per_unit (m), where |v| > 0.
+  void add_arrows(const PlaneGrid& g, const std::vector<double>& vx, const std::vector<double>& vz, double m_per_unit,
+                  Rgb colour);
+  // Text at a pixel position; align 0 left, 1 centre, 2 right. Returns an index for set_text.
+  int add_text(const std::string& text, int x_px, int y_px, int size_px, Rgb colour, int align = 0);
+  void set_text(int index, const std::string& text);
+  void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where);
+  // A bar of the given length (m) in the bottom-left corner of the plot, labelled.
+  void add_scale_bar(double length_m, const std::string& label);
+
+  Image render();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double scale_ = 1, focus_x_ = 0, focus_z_ = 0;
+  int width_, height_;
+  PixelRect plot_;
+};
+
+}  // namespace rheomap::render

@@ -1,0 +1,50 @@
+#include "run_reader.hpp"
+
+#include <cmath>
+
+namespace rheomap {
+
+RunReader::RunReader(const std::string& path) : path_(path) {
+  file_ = h5::open_file_read(path);
+  for (const char* need : {"/time", "/container/z", "/particles/radius", "/particles/position", "/particles/velocity"})
+    if (!h5::exists(file_, need)) throw h5::Error(path + ": not a rheomap run file (no " + std::string(need) + ")");
+  times_ = h5::read_doubles(file_, "/time");
+  box_z_ = h5::read_doubles(file_, "/container/z");
+  radius_ = h5::read_doubles(file_, "/particles/radius");
+  rotation_ = h5::exists(file_, "/particles/angular_velocity");
+  const auto d = h5::dims(file_, "/particles/position");
+  if (d.size() != 3 || d[1] != radius_.size() || d[2] != 3 || d[0] < times_.size())
+    throw h5::Error(path + ": /particles/position does not match /time and /particles/radius");
+  try {
+    scene_ = load_scene_text(h5::read_string_attribute(file_, "scene"), path + " (scene attribute)");
+    frames_per_cycle_ = static_cast<int>(h5::read_double_attribute(file_, "frames_per_cycle"));
+  } catch (const std::exception& e) {
+    throw h5::Error(path + ": the run's scene cannot be read: " + e.what());
+  }
+}
+
+RunFrame RunReader::frame(std::size_t k) const {
+  if (k >= frames())
+    throw h5::Error(path_ + ": frame " + std::to_string(k) + " is out of range (the run has " +
+                    std::to_string(frames()) + " frames, 0.." + std::to_string(frames() ? frames() - 1 : 0) + ")");
+  RunFrame f;
+  f.t_s = times_[k];
+  f.box_z_m = box_z_[k];
+  auto floats = [&](const char* set) {
+    const auto d = h5::read_rows(file_, set, k, 1);
+    return std::vector<float>(d.begin(), d.end());
+  };
+  f.position = floats("/particles/position");
+  f.velocity = floats("/particles/velocity");
+  if (rotation_) f.angular_velocity = floats("/particles/angular_velocity");
+  return f;
+}
+
+std::size_t RunReader::frame_at_time(double t) const {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < times_.size(); ++k)
+    if (std::fabs(times_[k] - t) < std::fabs(times_[best] - t)) best = k;
+  return best;
+}
+
+}  // namespace rheomap

@@ -1,0 +1,38 @@
+#pragma once
+// Reading run.h5 back: layout checks with clear errors, one frame at a time.
+#include <string>
+#include <vector>
+
+#include "h5.hpp"
+#include "scene.hpp"
+
+namespace rheomap {
+
+struct RunFrame {
+  double t_s = 0, box_z_m = 0;
+  std::vector<float> position, velocity, angular_velocity;  // N x 3, input order
+};
+
+class RunReader {
+ public:
+  explicit RunReader(const std::string& path);  // throws h5::Error naming what is wrong
+  std::size_t frames() const { return times_.size(); }
+  std::size_t particles() const { return radius_.size(); }
+  bool has_angular_velocity() const { return rotation_; }
+  const std::vector<double>& times() const { return times_; }
+  const std::vector<double>& radius_m() const { return radius_; }
+  const Scene& scene() const { return scene_; }
+  int frames_per_cycle() const { return frames_per_cycle_; }
+  RunFrame frame(std::size_t index) const;
+  std::size_t frame_at_time(double t_s) const;  // nearest frame
+
+ private:
+  std::string path_;
+  h5::Handle file_;
+  std::vector<double> times_, box_z_, radius_;
+  bool rotation_ = false;
+  int frames_per_cycle_ = 0;
+  Scene scene_;
+};
+
+}  // namespace rheomap

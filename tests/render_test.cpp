@@ -1,0 +1,123 @@
+// Rendering looks at its pixels: known spheres at known places in known colours, background
+// elsewhere; fields give their colours; EGL and OSMesa agree; nothing is blank.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "colour_map.hpp"
+#include "plane_view.hpp"
+#include "snapshot.hpp"
+
+namespace rheomap::render {
+namespace {
+
+int channel_distance(const unsigned char* p, Rgb c) {
+  return std::max({std::abs(p[0] - c.r), std::abs(p[1] - c.g), std::abs(p[2] - c.b)});
+}
+
+struct Sphere {
+  float x, z, r;
+  Rgb c;
+};
+const Sphere kSpheres[] = {{0.02f, 0.015f, 0.004f, {220, 30, 30}},
+                           {0.05f, 0.030f, 0.005f, {30, 200, 40}},
+                           {0.08f, 0.020f, 0.003f, {40, 60, 230}}};
+
+// The context outlives the view that draws into it (members are destroyed in reverse order).
+struct Drawn {
+  std::unique_ptr<HeadlessContext> ctx;
+  std::unique_ptr<PlaneView> view;
+  Image img;
+};
+
+Drawn draw_spheres(GlBackend gl) {
+  Drawn d;
+  d.ctx = std::make_unique<HeadlessContext>(gl, 400, 240);
+  d.view = std::make_unique<PlaneView>(*d.ctx, WorldRect{0, 0, 0.1, 0.05}, PixelRect{20, 20, 380, 220});
+  std::vector<float> x, z, r;
+  std::vector<Rgb> c;
+  for (const auto& s : kSpheres) x.push_back(s.x), z.push_back(s.z), r.push_back(s.r), c.push_back(s.c);
+  d.view->set_spheres(x, z, r, c);
+  d.img = d.view->render();
+  return d;
+}
+
+TEST(Render, SpheresAppearInTheirColoursAtTheirPlaces) {
+  for (GlBackend gl : {GlBackend::Egl, GlBackend::OsMesa}) {
+    const Drawn d = draw_spheres(gl);
+    const Image& img = d.img;
+    const PlaneView* v = d.view.get();
+    ASSERT_EQ(img.width, 400);
+    ASSERT_EQ(img.height, 240);
+    EXPECT_NEAR(v->px_per_m(), 3600.0, 1e-9);  // 360 px for 0.1 m (width-limited)
+    for (const auto& s : kSpheres) {
+      const int cx = static_cast<int>(std::lround(v->px_x(s.x))), cy = static_cast<int>(std::lround(v->px_y(s.z)));
+      const double r_px = s.r * v->px_per_m();
+      EXPECT_LE(channel_distance(img.at(cx, cy), s.c), 12) << "centre of a sphere";
+      // Inside the rim: the sphere's hue, darker by the shading; outside: background.
+      const unsigned char* in = img.at(cx + static_cast<int>(0.7 * r_px), cy);
+      EXPECT_GT(channel_distance(in, {255, 255, 255}), 60) << "inside the disc";
+      EXPECT_EQ(channel_distance(img.at(cx + static_cast<int>(1.25 * r_px) + 1, cy), {255, 255, 255}), 0) << "outside";
+    }
+    EXPECT_EQ(channel_distance(img.at(5, 5), {255, 255, 255}), 0);
+    EXPECT_EQ(channel_distance(img.at(200, 60), {255, 255, 255}), 0);  // below the middle sphere
+  }
+}
+
+TEST(Render, EglAndOsMesaGiveTheSamePicture) {
+  const Image a = draw_spheres(GlBackend::Egl).img;
+  const Image b = draw_spheres(GlBackend::OsMesa).img;
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < a.rgb.size(); ++k) differ += std::abs(a.rgb[k] - b.rgb[k]) > 8;
+  EXPECT_LT(static_cast<double>(differ) / a.rgb.size(), 0.001);
+}
+
+TEST(Render, ScalarFieldAndArrowsShowTheirValues) {
+  HeadlessContext ctx(GlBackend::Egl, 400, 240);
+  PlaneView v(ctx, WorldRect{0, 0, 0.1, 0.05}, PixelRect{20, 20, 380, 220});
+  const PlaneGrid g{10, 5, 0, 0, 0.01, 0.01};
+  std::vector<double> f(50), vx(50, 0), vz(50, 0);
+  for (int k = 0; k < 5; ++k)
+    for (int i = 0; i < 10; ++i) f[k * 10 + i] = i < 5 ? 0.0 : 2.0;  // left low, right high
+  vz[2 * 10 + 2] = 1.0;                                                  // one arrow, up, in cell (2, 2)
+  v.add_scalar_field(g, f, ColourMap::Sequential, 0.0, 2.0);
+  v.add_arrows(g, vx, vz, 0.02, {0, 0, 0});
+  const Image img = v.render();
+  const int left = static_cast<int>(v.px_x(0.015)), right = static_cast<int>(v.px_x(0.085));
+  const int mid = static_cast<int>(v.px_y(0.045));
+  EXPECT_LE(channel_distance(img.at(left, mid), map_colour(ColourMap::Sequential, 0.0)), 3);
+  EXPECT_LE(channel_distance(img.at(right, mid), map_colour(ColourMap::Sequential, 1.0)), 3);
+  // The arrow: black along its shaft above the centre of cell (2, 2).
+  const int ax = static_cast<int>(std::lround(v.px_x(0.025))), ay = static_cast<int>(std::lround(v.px_y(0.025 + 0.008)));
+  EXPECT_LE(channel_distance(img.at(ax, ay), {0, 0, 0}), 40);
+  EXPECT_LE(channel_distance(img.at(5, 5), {255, 255, 255}), 0);  // outside the field
+}
+
+TEST(Render, SnapshotIsNotBlankAndHasItsColourBar) {
+  HeadlessContext ctx(GlBackend::Egl, 640, 360);
+  SnapshotStyle st;
+  st.box_width_m = 0.1;
+  st.box_height_m = 0.05;
+  st.travel_m = 0.002;
+  st.quantity = "speed [m/s]";
+  st.lo = 0;
+  st.hi = 1;
+  SnapshotRenderer r(ctx, st);
+  std::vector<float> x, z, rad, val;
+  for (int i = 0; i < 40; ++i)
+    for (int k = 0; k < 10; ++k) x.push_back(0.002f + 0.0025f * i), z.push_back(0.001f + 0.002f * k), rad.push_back(0.001f), val.push_back(k / 9.0f);
+  const Image img = r.draw(x, z, rad, val, 0.0, "test");
+  EXPECT_GT(img.non_background_fraction(), 0.05);
+  // The colour bar's top and bottom carry the map's ends (its swatches sample just inside them).
+  bool low = false, high = false;
+  for (int y = 0; y < img.height; ++y)
+    for (int xx = img.width * 7 / 8; xx < img.width; ++xx) {
+      low |= channel_distance(img.at(xx, y), map_colour(ColourMap::Sequential, 0.0)) <= 10;
+      high |= channel_distance(img.at(xx, y), map_colour(ColourMap::Sequential, 1.0)) <= 10;
+    }
+  EXPECT_TRUE(low && high);
+}
+
+}  // namespace
+}  // namespace rheomap::render
