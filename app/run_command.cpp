@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "h5.hpp"
 #include "progress.hpp"
+#include "render_command.hpp"
 #include "run.hpp"
 #include "summary_json.hpp"
 
@@ -16,7 +17,8 @@ int g_exit = 0;
 struct RunArgs {
   std::string scene, out, cache_dir;
   std::vector<std::string> set;
-  bool quiet = false, no_cache = false;
+  bool quiet = false, no_cache = false, render = false;
+  std::string gl = "egl";
 };
 
 int run_command(const RunArgs& a) {
@@ -64,6 +66,17 @@ int run_command(const RunArgs& a) {
     std::fprintf(stderr, "rheomap run: failed: %s\n", r.error.c_str());
     return 3;
   }
+  // Pictures only when asked for, and only what the scene's [output] names.
+  if (a.render && (scene.snapshot || scene.movie)) {
+    RenderRequest req;
+    req.dir = a.out;
+    req.snapshot = scene.snapshot;
+    req.movie = scene.movie;
+    req.colour_by = scene.color_by;
+    req.gl = a.gl;
+    req.quiet = a.quiet;
+    return render_run(req);
+  }
   return 0;
 }
 }  // namespace
@@ -81,6 +94,8 @@ void add_run_command(CLI::App& app) {
                   "Where settled fills are cached (default $RHEOMAP_CACHE, else ~/.cache/rheomap)");
   cmd->add_flag("--no-cache", args->no_cache, "Settle afresh and do not store the fill");
   cmd->add_flag("--quiet", args->quiet, "No progress line and no printed summary");
+  cmd->add_flag("--render", args->render, "Then draw what the scene's [output] asks for (snapshot, movie)");
+  cmd->add_option("--gl", args->gl, "With --render: egl (default) or osmesa");
   cmd->callback([args] { set_exit_code(run_command(*args)); });
 }
 

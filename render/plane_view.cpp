@@ -3,6 +3,7 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkArrowSource.h>
+#include <vtkAxisActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -262,6 +263,37 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
     p->SetFontSize(std::max(10, height_ / 45));
   }
   impl_->renderer->AddActor2D(bar);
+}
+
+void PlaneView::add_axes(WorldRect w, const std::string& x_title, const std::string& z_title) {
+  const int font = std::max(10, height_ / 45);
+  auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi, const std::string& title) {
+    vtkNew<vtkAxisActor2D> a;
+    a->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+    a->GetPositionCoordinate()->SetValue(x0, y0);
+    a->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
+    a->GetPosition2Coordinate()->SetValue(x1, y1);
+    a->SetRange(lo, hi);
+    a->SetTitle(title.c_str());
+    a->SetNumberOfLabels(6);
+    a->AdjustLabelsOn();
+    a->SetLabelFormat("%g");
+    a->SetFontFactor(1.0);
+    a->GetProperty()->SetColor(0.1, 0.1, 0.1);
+    for (vtkTextProperty* p : {a->GetTitleTextProperty(), a->GetLabelTextProperty()}) {
+      p->SetColor(0.1, 0.1, 0.1);
+      p->SetFontFamilyToArial();
+      p->ShadowOff();
+      p->ItalicOff();
+      p->BoldOff();
+      p->SetFontSize(font);
+    }
+    a->UseFontSizeFromPropertyOn();
+    impl_->renderer->AddActor2D(a);
+  };
+  // vtkAxisActor2D puts its ticks on the right of the direction point1 -> point2.
+  axis(px_x(w.x0), px_y(w.z0), px_x(w.x1), px_y(w.z0), w.x0 * 1e3, w.x1 * 1e3, x_title);
+  axis(px_x(w.x0), px_y(w.z1), px_x(w.x0), px_y(w.z0), w.z1 * 1e3, w.z0 * 1e3, z_title);
 }
 
 void PlaneView::add_scale_bar(double length_m, const std::string& label) {

@@ -53,6 +53,8 @@ class PlaneView {
   int add_text(const std::string& text, int x_px, int y_px, int size_px, Rgb colour, int align = 0);
   void set_text(int index, const std::string& text);
   void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where);
+  // Axes along the bottom and left of the world rectangle, ticks in mm.
+  void add_axes(WorldRect w, const std::string& x_title, const std::string& z_title);
   // A bar of the given length (m) in the bottom-left corner of the plot, labelled.
   void add_scale_bar(double length_m, const std::string& label);
 

@@ -65,6 +65,9 @@ struct Scene {
 
   int frames_per_cycle = 8;
   int energy_samples_per_cycle = 64;
+  bool snapshot = false;  // what `run --render` draws
+  bool movie = false;
+  std::string color_by = "speed";
 
   const Material& material(const std::string& name) const { return materials.at(name); }
   double max_diameter_m() const;

@@ -94,6 +94,11 @@ class Loader {
     check_range(static_cast<double>(x), *find_key_spec(spec_path), key);
     return x;
   }
+  bool boolean(const toml::value* v, const std::string& key, bool dflt) const {
+    if (!v) return dflt;
+    if (!v->is_boolean()) fail(key, "expected true or false, got " + type_name(*v));
+    return v->as_boolean();
+  }
   std::string string(const toml::value* v, const std::string& key, std::string dflt) const {
     if (!v) return dflt;
     if (!v->is_string()) fail(key, "expected a string, got " + type_name(*v));
@@ -266,6 +271,11 @@ Scene build_scene(const toml::value& root, const std::string& source) {
   s.skin_over_d = num("numerics.skin_over_d", s.skin_over_d);
   s.frames_per_cycle = static_cast<int>(integer("output.frames_per_cycle", s.frames_per_cycle));
   s.energy_samples_per_cycle = static_cast<int>(integer("output.energy_samples_per_cycle", s.energy_samples_per_cycle));
+  s.snapshot = L.boolean(at("output.snapshot"), "output.snapshot", s.snapshot);
+  s.movie = L.boolean(at("output.movie"), "output.movie", s.movie);
+  s.color_by = L.string(at("output.color_by"), "output.color_by", s.color_by);
+  if (s.color_by != "speed" && s.color_by != "vz" && s.color_by != "height" && s.color_by != "spin" && s.color_by != "none")
+    L.fail("output.color_by", "expected speed, vz, height, spin or none, got \"" + s.color_by + "\"");
 
   // Geometry cross-checks.
   const double dmax = s.max_diameter_m();

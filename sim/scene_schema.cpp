@@ -88,6 +88,12 @@ const std::vector<KeySpec>& scene_keys() {
        "Verlet skin of the neighbour list, in mean diameters."},
       {"output.frames_per_cycle", K::Integer, "", "8", 1, 10000, false, false,
        "Particle frames written per recorded drive cycle."},
+      {"output.snapshot", K::Boolean, "", "false", 0, 0, false, false,
+       "With `rheomap run --render`: draw snapshot.png of the last frame."},
+      {"output.movie", K::Boolean, "", "false", 0, 0, false, false,
+       "With `rheomap run --render`: draw movie.mp4 of the recorded frames."},
+      {"output.color_by", K::String, "", "\"speed\"", 0, 0, false, false,
+       "What colours the spheres in pictures: speed, vz, height, spin or none."},
       {"output.energy_samples_per_cycle", K::Integer, "", "64", 1, 100000, false, false,
        "Energy-ledger and wall-force samples per drive cycle (whole driven run)."},
   };

@@ -237,3 +237,20 @@ TEST(CliRender, BadInputIsAClearErrorNeverACrash) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliRender, RunRendersWhatTheSceneAsksForAndNothingElse) {
+  const fs::path dir = temp_dir("run_render");
+  std::ofstream(dir / "asks.toml") << kSmall << "[output]\nsnapshot = true\ncolor_by = \"height\"\n";
+  std::ofstream(dir / "silent.toml") << kSmall;
+  ASSERT_EQ(run("run " + (dir / "asks.toml").string() + " --out " + (dir / "a").string() + " --quiet --render").code, 0);
+  EXPECT_TRUE(fs::exists(dir / "a" / "snapshot.png"));
+  EXPECT_FALSE(fs::exists(dir / "a" / "movie.mp4"));
+  ASSERT_EQ(run("run " + (dir / "silent.toml").string() + " --out " + (dir / "b").string() + " --quiet --render").code, 0);
+  EXPECT_FALSE(fs::exists(dir / "b" / "snapshot.png"));
+  EXPECT_FALSE(fs::exists(dir / "b" / "movie.mp4"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

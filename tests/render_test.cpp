@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "colour_map.hpp"
 #include "plane_view.hpp"
@@ -117,6 +118,51 @@ TEST(Render, SnapshotIsNotBlankAndHasItsColourBar) {
       high |= channel_distance(img.at(xx, y), map_colour(ColourMap::Sequential, 1.0)) <= 10;
     }
   EXPECT_TRUE(low && high);
+}
+
+}  // namespace
+}  // namespace rheomap::render
+
+#include "field_picture.hpp"
+
+namespace rheomap::render {
+namespace {
+
+// A synthetic bed: packing fraction falling linearly with height, and a single convection roll.
+TEST(Render, FieldPictureShowsTheFieldItsBarAndArrows) {
+  HeadlessContext ctx(GlBackend::Egl, 800, 450);
+  const PlaneGrid g{20, 10, 0, 0, 0.005, 0.005};
+  std::vector<double> phi(200), vx(200), vz(200);
+  for (int k = 0; k < 10; ++k)
+    for (int i = 0; i < 20; ++i) {
+      const double x = (i + 0.5) * 0.005 - 0.05, z = (k + 0.5) * 0.005 - 0.025;
+      phi[k * 20 + i] = 0.6 * (1.0 - (k + 0.5) / 10.0);
+      vx[k * 20 + i] = -z;
+      vz[k * 20 + i] = x;
+    }
+  FieldStyle st;
+  st.quantity = "packing fraction [-]";
+  st.lo = 0;
+  st.hi = 0.6;
+  st.title = "synthetic";
+  const Image with = draw_field(ctx, g, phi, vx, vz, st);
+  const Image without = draw_field(ctx, g, phi, {}, {}, st);
+  EXPECT_GT(with.non_background_fraction(), 0.3);
+  // Same placement as draw_field's plot: find the heat map's bottom-left and top-left cells by colour.
+  const Rgb dense = map_colour(ColourMap::Sequential, 0.95), dilute = map_colour(ColourMap::Sequential, 0.05);
+  bool found_dense = false, found_dilute = false;
+  for (int y = 0; y < without.height; ++y)
+    for (int x = 0; x < without.width * 3 / 4; ++x) {
+      found_dense |= channel_distance(without.at(x, y), dense) <= 3;
+      found_dilute |= channel_distance(without.at(x, y), dilute) <= 3;
+    }
+  EXPECT_TRUE(found_dense && found_dilute);
+  // The arrows darken pixels that the plain field leaves coloured.
+  std::size_t darker = 0;
+  for (std::size_t p = 0; p < with.rgb.size(); p += 3)
+    darker += with.rgb[p] + with.rgb[p + 1] + with.rgb[p + 2] + 150 < without.rgb[p] + without.rgb[p + 1] + without.rgb[p + 2];
+  EXPECT_GT(darker, 500u);
+  write_png(with, (std::filesystem::temp_directory_path() / "rheomap_field_test.png").string());
 }
 
 }  // namespace
