@@ -124,11 +124,28 @@ int render_run(const RenderRequest& r) {
                         (fs::path(r.dir) / "snapshot.png").string());
       if (!r.quiet) std::printf("%s/snapshot.png: frame %zu, t = %.4f s\n", r.dir.c_str(), snap, f.t_s);
     }
+    // The movie's frames: the chosen cycles, at the chosen number per cycle.
+    std::vector<std::size_t> movie_frames;
+    const int rec_fpc = run.frames_per_cycle();
+    if (r.frames_per_cycle && (r.frames_per_cycle > rec_fpc || rec_fpc % r.frames_per_cycle))
+      return fail("--frames-per-cycle " + std::to_string(r.frames_per_cycle) + ": must divide the " +
+                  std::to_string(rec_fpc) + " frames per cycle the run recorded");
+    const int every = r.frames_per_cycle ? rec_fpc / r.frames_per_cycle : 1;
+    const int c_first = run.cycle_of_frame(0), c_last = run.cycle_of_frame(run.frames() - 1);
+    const int a = r.first_cycle >= 0 ? r.first_cycle : c_first, b = r.last_cycle >= 0 ? r.last_cycle : c_last;
+    if (a < c_first || b > c_last || a > b)
+      return fail("--cycles " + std::to_string(a) + ":" + std::to_string(b) + ": the run recorded cycles " +
+                  std::to_string(c_first) + ".." + std::to_string(c_last));
+    for (std::size_t k = 0; k < run.frames(); ++k) {
+      const int c = run.cycle_of_frame(k);
+      if (c >= a && c <= b && (k + 1) % every == 0) movie_frames.push_back(k);
+    }
     if (r.movie || r.png_frames) {
       std::unique_ptr<render::MovieWriter> movie;
       if (r.movie) movie = std::make_unique<render::MovieWriter>((fs::path(r.dir) / "movie.mp4").string(), r.width, r.height, r.fps);
       if (r.png_frames) fs::create_directories(fs::path(r.dir) / "frames");
-      for (std::size_t k = 0; k < run.frames(); ++k) {
+      for (std::size_t n = 0; n < movie_frames.size(); ++n) {
+        const std::size_t k = movie_frames[n];
         const RunFrame f = run.frame(k);
         split(f);
         const render::Image img = draw.draw(x, z, radius, values_of(*q, f), f.box_z_m, title_of(s, f.t_s, phase));
@@ -138,8 +155,8 @@ int render_run(const RenderRequest& r) {
           std::snprintf(name, sizeof name, "frame_%05zu.png", k);
           render::write_png(img, (fs::path(r.dir) / "frames" / name).string());
         }
-        if (!r.quiet && (k % 20 == 0 || k + 1 == run.frames()))
-          std::fprintf(stderr, "\rmovie: frame %zu / %zu", k + 1, run.frames());
+        if (!r.quiet && (n % 20 == 0 || n + 1 == movie_frames.size()))
+          std::fprintf(stderr, "\rmovie: frame %zu / %zu", n + 1, movie_frames.size());
       }
       if (!r.quiet) std::fprintf(stderr, "\n");
       if (movie) {
@@ -157,7 +174,10 @@ int render_run(const RenderRequest& r) {
 
 void add_render_command(CLI::App& app) {
   auto req = std::make_shared<RenderRequest>();
-  auto opts = std::make_shared<std::pair<std::string, std::string>>();  // size, range
+  struct Texts {
+    std::string first, second, third;  // size, range, cycles
+  };
+  auto opts = std::make_shared<Texts>();
   auto flags = std::make_shared<std::pair<bool, bool>>(false, false);    // --snapshot, --movie
   auto* cmd = app.add_subcommand("render", "Draw a run: DIR/snapshot.png and DIR/movie.mp4 (default: both)");
   cmd->add_option("dir", req->dir, "Run folder (with run.h5)")->required();
@@ -171,6 +191,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--size", opts->first, "WxH in pixels (default 1280x720)");
   cmd->add_option("--range", opts->second, "lo:hi colour range, to compare runs side by side");
   cmd->add_option("--fps", req->fps, "Movie frames per second (default 25)");
+  cmd->add_option("--frames-per-cycle", req->frames_per_cycle, "Movie frames per drive cycle (a divisor of the recorded)");
+  cmd->add_option("--cycles", opts->third, "FIRST:LAST drive cycles in the movie (default: all recorded)");
   cmd->add_flag("--quiet", req->quiet, "No progress line");
   cmd->callback([req, opts, flags] {
     RenderRequest r = *req;
@@ -188,6 +210,10 @@ void add_render_command(CLI::App& app) {
         return set_exit_code(2);
       }
       r.range_given = true;
+    }
+    if (!opts->third.empty() && std::sscanf(opts->third.c_str(), "%d:%d", &r.first_cycle, &r.last_cycle) != 2) {
+      std::fprintf(stderr, "rheomap render: --cycles: expected FIRST:LAST, got \"%s\"\n", opts->third.c_str());
+      return set_exit_code(2);
     }
     set_exit_code(render_run(r));
   });

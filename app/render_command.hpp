@@ -15,6 +15,8 @@ struct RenderRequest {
   bool range_given = false;
   double lo = 0, hi = 0;
   double fps = 25;
+  int first_cycle = -1, last_cycle = -1;  // movie: drive cycles to show (default: all recorded)
+  int frames_per_cycle = 0;               // movie: 0 = as recorded; else a divisor of it
   bool quiet = false;
 };
 

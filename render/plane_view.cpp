@@ -183,6 +183,57 @@ void PlaneView::add_scalar_field(const PlaneGrid& g, const std::vector<double>& 
   impl_->renderer->AddActor(a);
 }
 
+void PlaneView::add_category_field(const PlaneGrid& g, const std::vector<int>& category, const std::vector<Rgb>& palette) {
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(g.nx + 1, 1, g.nz + 1);
+  img->SetOrigin(g.x0, 0.05, g.z0);
+  img->SetSpacing(g.dx, 1, g.dz);
+  vtkNew<vtkUnsignedCharArray> c;
+  c->SetName("category");
+  c->SetNumberOfComponents(4);
+  c->SetNumberOfTuples(static_cast<vtkIdType>(g.nx) * g.nz);
+  for (vtkIdType k = 0; k < c->GetNumberOfTuples(); ++k) {
+    const int cat = category[k];
+    const Rgb col = cat >= 0 && cat < static_cast<int>(palette.size()) ? palette[cat] : Rgb{255, 255, 255};
+    const unsigned char rgba[4] = {col.r, col.g, col.b, static_cast<unsigned char>(cat >= 0 ? 255 : 0)};
+    c->SetTypedTuple(k, rgba);
+  }
+  img->GetCellData()->SetScalars(c);
+  vtkNew<vtkDataSetMapper> m;
+  m->SetInputData(img);
+  m->SetScalarModeToUseCellData();
+  m->SetColorModeToDirectScalars();  // the colours as given, no lookup table in between
+  vtkNew<vtkActor> a;
+  a->SetMapper(m);
+  a->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(a);
+}
+
+void PlaneView::add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x, int y) {
+  const int box = std::max(10, height_ / 40), gap = box / 2;
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const double top = y - static_cast<double>(k) * (box + gap);
+    vtkNew<vtkPoints> pts;
+    pts->InsertNextPoint(x, top - box, 0);
+    pts->InsertNextPoint(x + box, top - box, 0);
+    pts->InsertNextPoint(x + box, top, 0);
+    pts->InsertNextPoint(x, top, 0);
+    vtkNew<vtkCellArray> quad;
+    const vtkIdType ids[4] = {0, 1, 2, 3};
+    quad->InsertNextCell(4, ids);
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(pts);
+    pd->SetPolys(quad);
+    vtkNew<vtkPolyDataMapper2D> m;
+    m->SetInputData(pd);
+    vtkNew<vtkActor2D> a;
+    a->SetMapper(m);
+    a->GetProperty()->SetColor(colours[k].r / 255.0, colours[k].g / 255.0, colours[k].b / 255.0);
+    impl_->renderer->AddActor2D(a);
+    add_text(labels[k], x + box + gap, static_cast<int>(top - box), std::max(10, height_ / 45), {25, 25, 25});
+  }
+}
+
 void PlaneView::add_arrows(const PlaneGrid& g, const std::vector<double>& vx, const std::vector<double>& vz,
                            double m_per_unit, Rgb colour) {
   vtkNew<vtkPoints> pts;

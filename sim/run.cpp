@@ -105,7 +105,7 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
     std::filesystem::create_directories(opt.out_dir);
     std::filesystem::remove(opt.out_dir + "/summary.json");  // a run in progress has none
     RunFileHeader h{s.text, kVersion, dt, s.amplitude_m, s.frequency_hz, s.frames_per_cycle, record_start,
-                    sys.terms.rotation(), {}};
+                    t_start, sys.terms.rotation(), {}};
     h.radius_m.resize(n);
     for (std::size_t k = 0; k < n; ++k) h.radius_m[sys.p.id[k]] = sys.p.radius[k];
     file = std::make_unique<RunFileWriter>(opt.out_dir + "/run.h5", h);

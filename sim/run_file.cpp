@@ -20,6 +20,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& h) : 
   h5::write_double_attribute(file_, "frequency_hz", h.frequency_hz);
   h5::write_double_attribute(file_, "frames_per_cycle", h.frames_per_cycle);
   h5::write_double_attribute(file_, "record_start_s", h.record_start_s);
+  h5::write_double_attribute(file_, "drive_start_s", h.drive_start_s);
   const hsize_t n = h.radius_m.size();
   const hsize_t chunk = std::max<hsize_t>(1, std::min<hsize_t>(16, (4u << 20) / (n * 12)));
   auto f64 = [&](hid_t parent, const char* name) {

@@ -19,6 +19,7 @@ struct RunFileHeader {
   double frequency_hz = 0;
   int frames_per_cycle = 0;
   double record_start_s = 0;
+  double drive_start_s = 0;  // the drive's phase is 2 pi f t; cycle c spans drive_start + [c, c+1] / f
   bool rotation = false;
   std::vector<double> radius_m;  // in input order
 };

@@ -18,6 +18,7 @@ RunReader::RunReader(const std::string& path) : path_(path) {
   try {
     scene_ = load_scene_text(h5::read_string_attribute(file_, "scene"), path + " (scene attribute)");
     frames_per_cycle_ = static_cast<int>(h5::read_double_attribute(file_, "frames_per_cycle"));
+    drive_start_s_ = h5::read_double_attribute(file_, "drive_start_s");
   } catch (const std::exception& e) {
     throw h5::Error(path + ": the run's scene cannot be read: " + e.what());
   }
@@ -38,6 +39,12 @@ RunFrame RunReader::frame(std::size_t k) const {
   f.velocity = floats("/particles/velocity");
   if (rotation_) f.angular_velocity = floats("/particles/angular_velocity");
   return f;
+}
+
+int RunReader::cycle_of_frame(std::size_t k) const {
+  const double cycles = (times_.at(k) - drive_start_s_) * scene_.frequency_hz;
+  // Half a frame spacing of slack: frame times are rounded to whole steps.
+  return static_cast<int>(std::ceil(cycles - 0.5 / std::max(1, frames_per_cycle_))) - 1;
 }
 
 std::size_t RunReader::frame_at_time(double t) const {

@@ -23,6 +23,8 @@ class RunReader {
   const std::vector<double>& radius_m() const { return radius_; }
   const Scene& scene() const { return scene_; }
   int frames_per_cycle() const { return frames_per_cycle_; }
+  // The drive cycle a frame closes (frames sit at the ends of the 1/frames_per_cycle steps).
+  int cycle_of_frame(std::size_t index) const;
   RunFrame frame(std::size_t index) const;
   std::size_t frame_at_time(double t_s) const;  // nearest frame
 
@@ -32,6 +34,7 @@ class RunReader {
   std::vector<double> times_, box_z_, radius_;
   bool rotation_ = false;
   int frames_per_cycle_ = 0;
+  double drive_start_s_ = 0;
   Scene scene_;
 };
 

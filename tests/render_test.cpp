@@ -167,3 +167,33 @@ TEST(Render, FieldPictureShowsTheFieldItsBarAndArrows) {
 
 }  // namespace
 }  // namespace rheomap::render
+
+namespace rheomap::render {
+namespace {
+
+TEST(Render, CategoricalCellsAndLegendUseTheirExactColours) {
+  HeadlessContext ctx(GlBackend::Egl, 400, 300);
+  PlaneView v(ctx, WorldRect{0, 0, 0.3, 0.3}, PixelRect{20, 20, 280, 280});
+  const PlaneGrid g{3, 3, 0, 0, 0.1, 0.1};
+  const std::vector<Rgb> palette = {{228, 26, 28}, {55, 126, 184}, {77, 175, 74}, {152, 78, 163}};
+  const std::vector<int> cats = {0, 1, 2, 3, 0, 1, -1, 3, 2};
+  v.add_category_field(g, cats, palette);
+  v.add_legend({"a", "b", "c", "d"}, palette, 300, 280);
+  const Image img = v.render();
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) {
+      const unsigned char* p = img.at(static_cast<int>(v.px_x(0.05 + 0.1 * i)), static_cast<int>(v.px_y(0.05 + 0.1 * k)));
+      const int c = cats[k * 3 + i];
+      EXPECT_EQ(channel_distance(p, c >= 0 ? palette[c] : Rgb{255, 255, 255}), 0) << "cell " << i << "," << k;
+    }
+  // Each legend square shows its colour.
+  for (const Rgb& c : palette) {
+    bool seen = false;
+    for (int y = 0; y < img.height && !seen; ++y)
+      for (int x = 300; x < img.width && !seen; ++x) seen = channel_distance(img.at(x, y), c) == 0;
+    EXPECT_TRUE(seen);
+  }
+}
+
+}  // namespace
+}  // namespace rheomap::render
