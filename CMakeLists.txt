@@ -29,6 +29,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor 
 
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(maps)
 add_subdirectory(app)
 
 if(RHEOMAP_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt)
