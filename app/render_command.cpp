@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "energy_pictures.hpp"
+#include "fields_pictures.hpp"
 #include "movie.hpp"
 #include "run_reader.hpp"
 #include "snapshot.hpp"
@@ -194,8 +196,12 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--frames-per-cycle", req->frames_per_cycle, "Movie frames per drive cycle (a divisor of the recorded)");
   cmd->add_option("--cycles", opts->third, "FIRST:LAST drive cycles in the movie (default: all recorded)");
   cmd->add_flag("--quiet", req->quiet, "No progress line");
-  cmd->callback([req, opts, flags] {
+  auto fields = std::make_shared<bool>(false), energy = std::make_shared<bool>(false);
+  cmd->add_flag("--energy", *energy, "Draw the energy budget (dissipation by channel, power over a cycle) into DIR/energy/");
+  cmd->add_flag("--fields", *fields, "Draw the coarse-grained fields (DIR/fields.h5, from rheomap analyze) into DIR/fields/");
+  cmd->callback([req, opts, flags, fields, energy] {
     RenderRequest r = *req;
+    if ((*fields || *energy) && !flags->first && !flags->second) r.snapshot = r.movie = false;  // only what was asked for
     if (flags->first || flags->second) {
       r.snapshot = flags->first;
       r.movie = flags->second;
@@ -215,7 +221,10 @@ void add_render_command(CLI::App& app) {
       std::fprintf(stderr, "rheomap render: --cycles: expected FIRST:LAST, got \"%s\"\n", opts->third.c_str());
       return set_exit_code(2);
     }
-    set_exit_code(render_run(r));
+    int code = r.snapshot || r.movie || r.png_frames ? render_run(r) : 0;
+    if (code == 0 && *fields) code = draw_fields(r.dir, r.gl, r.width, r.height, r.quiet);
+    if (code == 0 && *energy) code = draw_energy(r.dir, r.gl, r.width, r.height, r.quiet);
+    set_exit_code(code);
   });
 }
 

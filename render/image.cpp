@@ -24,6 +24,22 @@ double Image::non_background_fraction() const {
   return static_cast<double>(differ) / (rgb.size() / 3);
 }
 
+Image tile(const std::vector<Image>& panels, int columns) {
+  Image out;
+  if (panels.empty()) return out;
+  const int w = panels[0].width, h = panels[0].height;
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  out.width = w * columns;
+  out.height = h * rows;
+  out.rgb.assign(static_cast<std::size_t>(out.width) * out.height * 3, 255);
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const int col = static_cast<int>(p) % columns, row = rows - 1 - static_cast<int>(p) / columns;  // first panel top-left
+    for (int y = 0; y < h; ++y)
+      std::memcpy(&out.rgb[((static_cast<std::size_t>(row) * h + y) * out.width + col * w) * 3], panels[p].at(0, y), w * 3);
+  }
+  return out;
+}
+
 void write_png(const Image& img, const std::string& path) {
   vtkNew<vtkImageData> data;
   data->SetDimensions(img.width, img.height, 1);

@@ -14,6 +14,9 @@ struct Image {
   double non_background_fraction() const;
 };
 
+// Panels side by side (rows of `columns`), on white; all panels the same size.
+Image tile(const std::vector<Image>& panels, int columns);
+
 void write_png(const Image& img, const std::string& path);  // fast deflate level, atomic rename
 Image read_png(const std::string& path);
 

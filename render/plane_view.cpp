@@ -317,8 +317,53 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
 }
 
 void PlaneView::add_axes(WorldRect w, const std::string& x_title, const std::string& z_title) {
+  // Labels every fifth (or tenth) of the box: round numbers of mm for the usual sizes.
+  add_axes(w, w.x0 * 1e3, w.x1 * 1e3, w.z0 * 1e3, w.z1 * 1e3, x_title, z_title, 6, 6);
+}
+
+void PlaneView::add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> line;
+  line->InsertNextCell(static_cast<vtkIdType>(x.size()));
+  for (std::size_t k = 0; k < x.size(); ++k) line->InsertCellPoint(pts->InsertNextPoint(x[k], -0.15, z[k]));
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetLines(line);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputData(pd);
+  vtkNew<vtkActor> a;
+  a->SetMapper(m);
+  set_colour(a->GetProperty(), colour);
+  a->GetProperty()->SetLineWidth(static_cast<float>(width_px));
+  a->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(a);
+}
+
+void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour) {
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(r.x0, 0.02, r.z0);
+  pts->InsertNextPoint(r.x1, 0.02, r.z0);
+  pts->InsertNextPoint(r.x1, 0.02, r.z1);
+  pts->InsertNextPoint(r.x0, 0.02, r.z1);
+  vtkNew<vtkCellArray> quad;
+  const vtkIdType ids[4] = {0, 1, 2, 3};
+  quad->InsertNextCell(4, ids);
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetPolys(quad);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputData(pd);
+  vtkNew<vtkActor> a;
+  a->SetMapper(m);
+  set_colour(a->GetProperty(), colour);
+  a->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(a);
+}
+
+void PlaneView::add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,
+                         const std::string& z_title, int x_labels, int z_labels) {
   const int font = std::max(10, height_ / 45);
-  auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi, const std::string& title) {
+  auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi, const std::string& title, int labels) {
     vtkNew<vtkAxisActor2D> a;
     a->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
     a->GetPositionCoordinate()->SetValue(x0, y0);
@@ -326,9 +371,10 @@ void PlaneView::add_axes(WorldRect w, const std::string& x_title, const std::str
     a->GetPosition2Coordinate()->SetValue(x1, y1);
     a->SetRange(lo, hi);
     a->SetTitle(title.c_str());
-    a->SetNumberOfLabels(6);
-    a->AdjustLabelsOn();
-    a->SetLabelFormat("%g");
+    a->SetNumberOfLabels(labels);
+    a->AdjustLabelsOff();  // "nice" labels would be placed on an axis that keeps its data range
+    a->SetLabelFormat("%.3g");
+    a->SetLabelVisibility(labels > 0);
     a->SetFontFactor(1.0);
     a->GetProperty()->SetColor(0.1, 0.1, 0.1);
     for (vtkTextProperty* p : {a->GetTitleTextProperty(), a->GetLabelTextProperty()}) {
@@ -343,8 +389,8 @@ void PlaneView::add_axes(WorldRect w, const std::string& x_title, const std::str
     impl_->renderer->AddActor2D(a);
   };
   // vtkAxisActor2D puts its ticks on the right of the direction point1 -> point2.
-  axis(px_x(w.x0), px_y(w.z0), px_x(w.x1), px_y(w.z0), w.x0 * 1e3, w.x1 * 1e3, x_title);
-  axis(px_x(w.x0), px_y(w.z1), px_x(w.x0), px_y(w.z0), w.z1 * 1e3, w.z0 * 1e3, z_title);
+  axis(px_x(w.x0), px_y(w.z0), px_x(w.x1), px_y(w.z0), x_lo, x_hi, x_title, x_labels);
+  axis(px_x(w.x0), px_y(w.z1), px_x(w.x0), px_y(w.z0), z_hi, z_lo, z_title, z_labels);
 }
 
 void PlaneView::add_scale_bar(double length_m, const std::string& label) {

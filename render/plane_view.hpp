@@ -59,6 +59,12 @@ class PlaneView {
   void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where);
   // Axes along the bottom and left of the world rectangle, ticks in mm.
   void add_axes(WorldRect w, const std::string& x_title, const std::string& z_title);
+  // Axes along the world rectangle labelled with the given data ranges (charts).
+  // `labels`: how many evenly spaced labels (0: none) on each axis.
+  void add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,
+                const std::string& z_title, int x_labels, int z_labels);
+  void add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px);
+  void add_filled_rectangle(WorldRect r, Rgb colour);
   // A bar of the given length (m) in the bottom-left corner of the plot, labelled.
   void add_scale_bar(double length_m, const std::string& label);
 

@@ -18,7 +18,11 @@ RunReader::RunReader(const std::string& path) : path_(path) {
   try {
     scene_ = load_scene_text(h5::read_string_attribute(file_, "scene"), path + " (scene attribute)");
     frames_per_cycle_ = static_cast<int>(h5::read_double_attribute(file_, "frames_per_cycle"));
-    drive_start_s_ = h5::read_double_attribute(file_, "drive_start_s");
+    // Files from before drive_start_s was written: the recording began (cycles - record_cycles) after it.
+    drive_start_s_ = H5Aexists(file_, "drive_start_s") > 0
+                         ? h5::read_double_attribute(file_, "drive_start_s")
+                         : h5::read_double_attribute(file_, "record_start_s") -
+                               (scene_.cycles - scene_.record_cycles) / scene_.frequency_hz;
   } catch (const std::exception& e) {
     throw h5::Error(path + ": the run's scene cannot be read: " + e.what());
   }
@@ -39,6 +43,21 @@ RunFrame RunReader::frame(std::size_t k) const {
   f.velocity = floats("/particles/velocity");
   if (rotation_) f.angular_velocity = floats("/particles/angular_velocity");
   return f;
+}
+
+std::vector<double> RunReader::energy(const std::string& name) const {
+  return h5::read_doubles(file_, "/energy/" + name);
+}
+
+std::vector<double> RunReader::cycles(const std::string& name) const {
+  return h5::read_doubles(file_, "/cycles/" + name);
+}
+
+double RunReader::total_mass_kg() const {
+  const double rho = scene_.material(scene_.particle_material).density_kg_m3;
+  double m = 0;
+  for (double r : radius_) m += rho * 4.0 / 3.0 * M_PI * r * r * r;
+  return m;
 }
 
 int RunReader::cycle_of_frame(std::size_t k) const {

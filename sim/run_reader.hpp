@@ -27,6 +27,11 @@ class RunReader {
   int cycle_of_frame(std::size_t index) const;
   RunFrame frame(std::size_t index) const;
   std::size_t frame_at_time(double t_s) const;  // nearest frame
+  // Per energy sample (/energy/NAME) and per drive cycle (/cycles/NAME).
+  std::vector<double> energy(const std::string& name) const;
+  std::vector<double> cycles(const std::string& name) const;
+  double drive_start_s() const { return drive_start_s_; }
+  double total_mass_kg() const;
 
  private:
   std::string path_;

@@ -1,0 +1,9 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace rheomap {
+// Analyse a finished run in DIR: fields.h5 and the analysis merged into summary.json (atomically).
+// Returns the exit code (0, or 2 with a message).
+int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fields, bool quiet);
+}  // namespace rheomap

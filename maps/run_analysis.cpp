@@ -1,0 +1,220 @@
+#include "run_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <stdexcept>
+#include <numbers>
+
+#include "h5.hpp"
+
+namespace rheomap {
+
+const std::vector<std::string> kFieldNames = {"packing_fraction", "density", "velocity_x", "velocity_z", "speed",
+                                              "temperature"};
+
+namespace {
+
+// Largest amplitude of the horizontal Fourier modes 1..4 of a row of values (NaN-free).
+double max_mode(const std::vector<double>& row) {
+  const std::size_t n = row.size();
+  double best = 0;
+  for (int k = 1; k <= 4 && static_cast<std::size_t>(2 * k) < n; ++k) {
+    std::complex<double> s = 0;
+    for (std::size_t i = 0; i < n; ++i) s += row[i] * std::polar(1.0, -2 * std::numbers::pi * k * (i + 0.5) / n);
+    best = std::max(best, 2.0 * std::abs(s) / n);
+  }
+  return best;
+}
+
+std::vector<double> speed_of(const cg::Fields& f) {
+  std::vector<double> s(f.vx_m_s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) s[k] = std::hypot(f.vx_m_s[k], f.vz_m_s[k]);
+  return s;
+}
+}  // namespace
+
+const std::vector<double>& field_by_name(const cg::Fields& f, const std::string& name) {
+  static thread_local std::vector<double> derived;
+  if (name == "packing_fraction") return f.packing_fraction;
+  if (name == "density") return f.density_kg_m3;
+  if (name == "velocity_x") return f.vx_m_s;
+  if (name == "velocity_z") return f.vz_m_s;
+  if (name == "temperature") return f.temperature_m2_s2;
+  if (name == "speed") return derived = speed_of(f);
+  throw std::invalid_argument("unknown field \"" + name + "\"");
+}
+
+RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
+  RunAnalysis a;
+  const Scene& s = run.scene();
+  if (run.frames() == 0 || s.record_cycles == 0) throw h5::Error("the run has no recorded cycles to analyse");
+  a.damping = damping_measures(run);
+  const double d = s.mean_diameter_m();
+  const cg::PlaneCells cells = cg::cells_for_box(s.size_m.x, s.size_m.y, s.size_m.z, opt.cell_over_d * d);
+  const cg::CoarseGrainer cg(cells, cg::GaussianKernel{opt.kernel_width_over_d * d});
+  cg::FieldSums all;
+  all.resize(cells.cells());
+  std::vector<cg::FieldSums> bins(opt.phase_bins);
+  for (auto& b : bins) b.resize(cells.cells());
+  const double omega = 2 * std::numbers::pi * s.frequency_hz;
+  const double rho = s.material(s.particle_material).density_kg_m3;
+  // Surface height along x (bins of 2 d): the height under which 90 % of a bin's spheres lie.
+  const int hx = std::max(4, static_cast<int>(s.size_m.x / (2 * d)));
+  double undulation = 0;
+  for (std::size_t k = 0; k < run.frames(); ++k) {
+    const RunFrame f = run.frame(k);
+    const cg::SphereFrame sf{f.position.data(), f.velocity.data(), run.radius_m().data(), run.particles(), f.box_z_m, rho};
+    cg::FieldSums one;
+    one.resize(cells.cells());
+    cg.accumulate(sf, one);
+    all.add(one);
+    const double phase = std::fmod(omega * f.t_s, 2 * std::numbers::pi);
+    const int b = static_cast<int>(std::floor(phase / (2 * std::numbers::pi) * opt.phase_bins + 1e-6)) % opt.phase_bins;
+    bins[b].add(one);
+    std::vector<std::vector<double>> heights(hx);
+    for (std::size_t p = 0; p < run.particles(); ++p) {
+      const int i = std::clamp(static_cast<int>(f.position[3 * p] / s.size_m.x * hx), 0, hx - 1);
+      heights[i].push_back(f.position[3 * p + 2] - f.box_z_m);
+    }
+    std::vector<double> h(hx, 0.0);
+    double mean = 0;
+    for (int i = 0; i < hx; ++i) {
+      auto& v = heights[i];
+      if (!v.empty()) {
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(0.9 * (v.size() - 1)), v.end());
+        h[i] = v[static_cast<std::size_t>(0.9 * (v.size() - 1))];
+      }
+      mean += h[i] / hx;
+    }
+    for (double& x : h) x -= mean;
+    undulation += max_mode(h) / run.frames();
+  }
+  a.time_averaged = cg::fields_from(cells, all);
+  for (const auto& b : bins) a.phase_binned.push_back(cg::fields_from(cells, b));
+
+  // Order parameters.
+  OrderParameters& o = a.order;
+  const double g = norm(s.gravity_m_s2);
+  o.gamma = s.driven() && g > 0 ? s.amplitude_m * omega * omega / g : 0.0;
+  o.shaking_strength = s.driven() && g > 0 ? std::pow(s.amplitude_m * omega, 2) / (g * d) : 0.0;
+  o.box_height_over_d = s.size_m.z / d;
+  o.undulation_over_d = undulation / d;
+  // The packing-fraction profile phi(z): its peak from the time average; how close the cluster comes
+  // to the floor (and the lid) from the drive-phase bins, because a bouncing bed's time average also
+  // floats while the bed itself touches down once a cycle. A Leidenfrost cluster floats at every phase.
+  const auto profile = cg::profile_over_x(cells, a.time_averaged.packing_fraction);
+  int kmax = 0;
+  for (int k = 0; k < cells.nz; ++k)
+    if (profile[k] > profile[kmax]) kmax = k;
+  o.phi_max = profile[kmax];
+  auto layer = [&](const std::vector<double>& prof, bool at_floor) {
+    double sum = 0;
+    int n = 0;
+    for (int k = 0; k < cells.nz; ++k)
+      if (at_floor ? cells.z_m(k) < d : cells.z_m(k) > s.size_m.z - d) sum += prof[k], ++n;
+    return n ? sum / n : 0.0;
+  };
+  o.z_at_max_over_d = cells.z_m(kmax) / d;
+  o.phi_floor = o.phi_lid = 0;
+  for (const auto& b : a.phase_binned) {
+    const auto prof = cg::profile_over_x(cells, b.packing_fraction);
+    if (std::isnan(prof[0]) && std::isnan(prof[cells.nz - 1])) continue;  // an empty bin
+    int kb = 0;
+    for (int k = 0; k < cells.nz; ++k)
+      if (prof[k] > prof[kb]) kb = k;
+    o.z_at_max_over_d = std::min(o.z_at_max_over_d, cells.z_m(kb) / d);
+    o.phi_floor = std::max(o.phi_floor, layer(prof, true));
+    o.phi_lid = std::max(o.phi_lid, layer(prof, false));
+  }
+  // Rolls: horizontal Fourier modes of the mean vertical velocity in the dense rows, against the
+  // thermal speed (after Rivas et al.). Each mode is averaged over the drive-phase bins with equal
+  // weight: a plain time average would weight each cell by when the moving bed fills it, and a
+  // bouncing bed's edges would pass for rolls. Rolls persist at every phase and survive the average.
+  std::vector<std::complex<double>> mode_sum(5, 0.0);
+  int used_bins = 0;
+  for (const auto& b : a.phase_binned) {
+    std::vector<std::complex<double>> m(5, 0.0);
+    int rows = 0;
+    for (int k = 0; k < cells.nz; ++k) {
+      if (!(profile[k] >= 0.5 * o.phi_max)) continue;
+      bool complete = true;
+      std::vector<std::complex<double>> row(5, 0.0);
+      for (int i = 0; i < cells.nx; ++i) {
+        const double v = b.vz_m_s[k * cells.nx + i];
+        if (std::isnan(v)) complete = false;
+        for (int q = 1; q <= 4; ++q) row[q] += v * std::polar(1.0, -2 * std::numbers::pi * q * (i + 0.5) / cells.nx);
+      }
+      if (!complete) continue;
+      for (int q = 1; q <= 4; ++q) m[q] += row[q] * (2.0 / cells.nx);
+      ++rows;
+    }
+    if (!rows) continue;
+    for (int q = 1; q <= 4; ++q) mode_sum[q] += m[q] / double(rows);
+    ++used_bins;
+  }
+  double temp = 0, wsum = 0;
+  for (int k = 0; k < cells.nz; ++k)
+    for (int i = 0; i < cells.nx; ++i) {
+      const double t = a.time_averaged.temperature_m2_s2[k * cells.nx + i], w = a.time_averaged.density_kg_m3[k * cells.nx + i];
+      if (profile[k] >= 0.5 * o.phi_max && !std::isnan(t)) temp += t * w, wsum += w;
+    }
+  double best = 0;
+  for (int q = 1; q <= 4; ++q) best = std::max(best, used_bins ? std::abs(mode_sum[q]) / used_bins : 0.0);
+  o.convection = wsum > 0 && temp > 0 ? best / std::sqrt(temp / wsum) : 0.0;
+
+  // Flight and lid contact from the walls' impulses over the cycles analysed.
+  const auto t = run.energy("time_s");
+  const auto imp = run.energy("wall_impulse_Ns");
+  const double M = run.total_mass_kg(), period = 1.0 / s.frequency_hz;
+  const double t0 = run.drive_start_s() + a.damping.first_cycle * period, t1 = run.drive_start_s() + (a.damping.last_cycle + 1) * period;
+  int off = 0, samples = 0;
+  std::vector<double> lid_per_cycle(a.damping.last_cycle - a.damping.first_cycle + 1, 0.0);
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    const double tm = 0.5 * (t[k] + t[k - 1]);
+    if (tm < t0 || tm >= t1) continue;
+    const double floor_f = (imp[(k * 6 + 4) * 3 + 2] - imp[((k - 1) * 6 + 4) * 3 + 2]) / (t[k] - t[k - 1]);
+    off += floor_f < 0.05 * M * g;
+    ++samples;
+    const int c = std::min(static_cast<int>((tm - t0) / period), static_cast<int>(lid_per_cycle.size()) - 1);
+    lid_per_cycle[c] += std::fabs(imp[(k * 6 + 5) * 3 + 2] - imp[((k - 1) * 6 + 5) * 3 + 2]);
+  }
+  o.flight_fraction = samples ? static_cast<double>(off) / samples : 0;
+  int lid_cycles = 0;
+  for (double x : lid_per_cycle) lid_cycles += x > 0.01 * M * g * period;
+  o.lid_contact_fraction = lid_per_cycle.empty() ? 0 : static_cast<double>(lid_cycles) / lid_per_cycle.size();
+  a.phase = classify_phase(o);
+  return a;
+}
+
+void write_fields_h5(const std::string& path, const RunAnalysis& a, const AnalysisOptions& opt) {
+  const std::string tmp = path + ".tmp";
+  {
+    h5::Handle f = h5::create_file(tmp);
+    const cg::PlaneCells& c = a.time_averaged.cells;
+    for (auto [name, v] : {std::pair{"dx_m", c.dx}, {"dz_m", c.dz}, {"depth_m", c.depth_m}, {"nx", double(c.nx)},
+                           {"nz", double(c.nz)}, {"phase_bins", double(opt.phase_bins)},
+                           {"kernel_width_over_d", opt.kernel_width_over_d}})
+      h5::write_double_attribute(f, name, v);
+    const hsize_t nz = c.nz, nx = c.nx, nb = a.phase_binned.size();
+    h5::Handle avg = h5::create_group(f, "time_averaged");
+    h5::Handle bin = h5::create_group(f, "phase_binned");
+    h5::Handle prof = h5::create_group(f, "profiles");
+    for (const std::string& name : kFieldNames) {
+      const auto& field = field_by_name(a.time_averaged, name);
+      h5::write_array(avg, name, field, {nz, nx});
+      const bool per_mass = name != "packing_fraction" && name != "density";
+      h5::write_array(prof, name, cg::profile_over_x(c, field, per_mass ? &a.time_averaged.density_kg_m3 : nullptr), {nz});
+      std::vector<double> all;
+      for (const auto& b : a.phase_binned) {
+        const auto& v = field_by_name(b, name);
+        all.insert(all.end(), v.begin(), v.end());
+      }
+      h5::write_array(bin, name, all, {nb, nz, nx});
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace rheomap

@@ -1,0 +1,89 @@
+#include "chart.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace rheomap::render {
+namespace {
+constexpr double kWidth = 1.6, kHeight = 1.0;  // the chart's own world units
+
+// A range covering [lo, hi] in whole steps of 1, 2 or 5 x 10^n, with about 5 intervals.
+void nice_range(double& lo, double& hi, int& labels) {
+  const double raw = (hi - lo) / 5;
+  const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
+  const double step = raw / p10 <= 1 ? p10 : raw / p10 <= 2 ? 2 * p10 : raw / p10 <= 5 ? 5 * p10 : 10 * p10;
+  lo = std::floor(lo / step + 1e-9) * step;
+  hi = std::ceil(hi / step - 1e-9) * step;
+  labels = static_cast<int>(std::lround((hi - lo) / step)) + 1;
+}
+
+struct Frame {
+  std::unique_ptr<PlaneView> view;
+  double x_lo, x_hi, y_lo, y_hi;
+  double wx(double x) const { return (x - x_lo) / (x_hi - x_lo) * kWidth; }
+  double wy(double y) const { return (y - y_lo) / (y_hi - y_lo) * kHeight; }
+};
+
+Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double x_hi, double y_lo, double y_hi,
+            const std::string& x_title, const std::string& y_title, const std::vector<Series>& series, int x_labels) {
+  const int W = ctx.width(), H = ctx.height();
+  const PixelRect plot{std::max(160, W / 7), std::max(60, H / 7), W - std::max(220, W / 5), H - std::max(50, H / 9)};
+  if (!(y_hi > y_lo)) y_hi = y_lo + 1;
+  int y_labels = 6;
+  nice_range(y_lo, y_hi, y_labels);
+  // An x range of whole quarters (a drive cycle in degrees) is labelled as it is.
+  const double quarter = (x_hi - x_lo) / 4;
+  if (x_labels > 0 && !(quarter == std::round(quarter) && x_lo == std::round(x_lo))) nice_range(x_lo, x_hi, x_labels);
+  Frame f{std::make_unique<PlaneView>(ctx, WorldRect{0, 0, kWidth, kHeight}, plot), x_lo, x_hi, y_lo, y_hi};
+  f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, x_title, y_title, x_labels, y_labels);
+  f.view->add_text(title, plot.left, H - std::max(30, H / 16), std::max(12, H / 36), {20, 20, 20});
+  std::vector<std::string> names;
+  std::vector<Rgb> colours;
+  for (const auto& s : series) names.push_back(s.name), colours.push_back(s.colour);
+  f.view->add_legend(names, colours, W - std::max(200, W / 5) + 20, plot.top);
+  return f;
+}
+}  // namespace
+
+Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x, const std::string& x_title,
+                 const std::string& y_title, const std::vector<Series>& series) {
+  double lo = 0, hi = 0;
+  for (const auto& s : series)
+    for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
+  Frame f = frame(ctx, title, x.front(), x.back(), lo, hi, x_title, y_title, series, 5);
+  if (lo < 0 && hi > 0) f.view->add_polyline({0, kWidth}, {f.wy(0), f.wy(0)}, {160, 160, 160}, 1);  // the zero line
+  for (const auto& s : series) {
+    std::vector<double> wx, wy;
+    for (std::size_t k = 0; k < x.size(); ++k) wx.push_back(f.wx(x[k])), wy.push_back(f.wy(s.y[k]));
+    f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
+  }
+  return f.view->render();
+}
+
+Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x,
+                        const std::string& x_title, const std::string& y_title, const std::vector<Series>& stacks) {
+  double hi = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    double sum = 0;
+    for (const auto& s : stacks) sum += std::max(0.0, s.y[k]);
+    hi = std::max(hi, sum);
+  }
+  const double step = x.size() > 1 ? x[1] - x[0] : 1.0;
+  Frame f = frame(ctx, title, x.front() - 0.5 * step, x.back() + 0.5 * step, 0, 1.05 * hi, x_title, y_title, stacks, 0);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", x[k]);  // each bar labelled under itself
+    f.view->add_text(label, static_cast<int>(f.view->px_x(f.wx(x[k]))), static_cast<int>(f.view->px_y(0)) - ctx.height() / 22,
+                     std::max(10, ctx.height() / 45), {25, 25, 25}, 1);
+    double base = 0;
+    for (const auto& s : stacks) {
+      const double top = base + std::max(0.0, s.y[k]);
+      f.view->add_filled_rectangle({f.wx(x[k] - 0.4 * step), f.wy(base), f.wx(x[k] + 0.4 * step), f.wy(top)}, s.colour);
+      base = top;
+    }
+  }
+  return f.view->render();
+}
+
+}  // namespace rheomap::render

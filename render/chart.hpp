@@ -1,0 +1,23 @@
+#pragma once
+// Charts on the plane view: lines against x, and stacked bars, with axes, legend and title.
+#include <string>
+#include <vector>
+
+#include "plane_view.hpp"
+
+namespace rheomap::render {
+
+struct Series {
+  std::string name;
+  std::vector<double> y;  // one value per x (lines) or per bar (stacks)
+  Rgb colour;
+};
+
+// Lines y(x) for every series over one x; the y range covers all of them.
+Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x, const std::string& x_title,
+                 const std::string& y_title, const std::vector<Series>& series);
+// One bar per x label, the series stacked in order (values >= 0).
+Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x,
+                        const std::string& x_title, const std::string& y_title, const std::vector<Series>& stacks);
+
+}  // namespace rheomap::render
