@@ -5,6 +5,9 @@
 
 #include "commands.hpp"
 #include "h5.hpp"
+#include "analyze_command.hpp"
+#include "run_analysis.hpp"
+#include <algorithm>
 #include "progress.hpp"
 #include "render_command.hpp"
 #include "run.hpp"
@@ -29,6 +32,11 @@ int run_command(const RunArgs& a) {
     std::fprintf(stderr, "rheomap run: %s\n", e.what());
     return 2;
   }
+  for (const auto& f : scene.fields)
+    if (std::find(kFieldNames.begin(), kFieldNames.end(), f) == kFieldNames.end()) {
+      std::fprintf(stderr, "rheomap run: %s: output.fields: unknown field \"%s\"\n", a.scene.c_str(), f.c_str());
+      return 2;
+    }
   RunOptions opt;
   opt.out_dir = a.out;
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
@@ -65,6 +73,10 @@ int run_command(const RunArgs& a) {
   if (r.status != "ok") {
     std::fprintf(stderr, "rheomap run: failed: %s\n", r.error.c_str());
     return 3;
+  }
+  if (scene.analyze) {
+    const int code = analyze_run_dir(a.out, scene.fields, a.quiet);
+    if (code != 0) return code;
   }
   // Pictures only when asked for, and only what the scene's [output] names.
   if (a.render && (scene.snapshot || scene.movie)) {

@@ -65,6 +65,8 @@ struct Scene {
 
   int frames_per_cycle = 8;
   int energy_samples_per_cycle = 64;
+  bool analyze = false;             // analyse when the run ends
+  std::vector<std::string> fields;  // fields asked for
   bool snapshot = false;  // what `run --render` draws
   bool movie = false;
   std::string color_by = "speed";

@@ -271,6 +271,14 @@ Scene build_scene(const toml::value& root, const std::string& source) {
   s.skin_over_d = num("numerics.skin_over_d", s.skin_over_d);
   s.frames_per_cycle = static_cast<int>(integer("output.frames_per_cycle", s.frames_per_cycle));
   s.energy_samples_per_cycle = static_cast<int>(integer("output.energy_samples_per_cycle", s.energy_samples_per_cycle));
+  s.analyze = L.boolean(at("output.analyze"), "output.analyze", s.analyze);
+  if (const auto* v = at("output.fields")) {
+    if (!v->is_array()) L.fail("output.fields", "expected a list of field names");
+    for (const auto& e : v->as_array()) {
+      if (!e.is_string()) L.fail("output.fields", "expected a list of field names (strings)");
+      s.fields.push_back(e.as_string().str);
+    }
+  }
   s.snapshot = L.boolean(at("output.snapshot"), "output.snapshot", s.snapshot);
   s.movie = L.boolean(at("output.movie"), "output.movie", s.movie);
   s.color_by = L.string(at("output.color_by"), "output.color_by", s.color_by);

@@ -88,6 +88,10 @@ const std::vector<KeySpec>& scene_keys() {
        "Verlet skin of the neighbour list, in mean diameters."},
       {"output.frames_per_cycle", K::Integer, "", "8", 1, 10000, false, false,
        "Particle frames written per recorded drive cycle."},
+      {"output.analyze", K::Boolean, "", "false", 0, 0, false, false,
+       "Analyse the run when it ends (as `rheomap analyze DIR`): fields.h5, damping, phase label."},
+      {"output.fields", K::StringList, "", "[] (all are written)", 0, 0, false, false,
+       "Fields the analysis is asked for: packing_fraction, density, velocity_x, velocity_z, speed, temperature."},
       {"output.snapshot", K::Boolean, "", "false", 0, 0, false, false,
        "With `rheomap run --render`: draw snapshot.png of the last frame."},
       {"output.movie", K::Boolean, "", "false", 0, 0, false, false,
@@ -107,7 +111,7 @@ const KeySpec* find_key_spec(const std::string& path) {
 }
 
 std::string range_text(const KeySpec& k) {
-  if (k.kind == KeyKind::String || k.kind == KeyKind::Boolean) return "";
+  if (k.kind == KeyKind::String || k.kind == KeyKind::Boolean || k.kind == KeyKind::StringList) return "";
   std::ostringstream s;
   const bool has_lo = k.lo > -inf, has_hi = k.hi < inf;
   if (has_lo && has_hi)
@@ -142,6 +146,7 @@ std::string scene_reference_markdown() {
       case KeyKind::Vector3: type = "[x, y, z]"; break;
       case KeyKind::Pair: type = "[lo, hi]"; break;
       case KeyKind::NumberList: type = "list of numbers"; break;
+      case KeyKind::StringList: type = "list of strings"; break;
     }
     md << "| `" << k.path << "` | " << type << " | " << k.unit << " | " << k.default_text
        << " | " << range_text(k) << " | " << k.doc << " |\n";

@@ -7,7 +7,7 @@
 
 namespace rheomap {
 
-enum class KeyKind { Number, Integer, Boolean, String, Vector3, Pair, NumberList };
+enum class KeyKind { Number, Integer, Boolean, String, Vector3, Pair, NumberList, StringList };
 
 struct KeySpec {
   std::string path;  // dotted; "*" matches any table name, "[]" an array-of-tables entry

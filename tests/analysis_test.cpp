@@ -121,3 +121,23 @@ TEST(Analysis, EachPhaseRuleFiresOnItsOwnSyntheticFieldAndNoOther) {
 
 }  // namespace
 }  // namespace rheomap
+
+namespace rheomap {
+namespace {
+
+TEST(Analysis, RunAnalysesWhenTheSceneAsks) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_ask_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "asks.toml") << kSmall << "[output]\nanalyze = true\nfields = [\"packing_fraction\", \"temperature\"]\n";
+  std::ofstream(dir / "bad.toml") << kSmall << "[output]\nanalyze = true\nfields = [\"vorticity\"]\n";
+  const std::string bin = RHEOMAP_BINARY;
+  ASSERT_EQ(shell(bin + " run " + (dir / "asks.toml").string() + " --out " + (dir / "a").string() + " --quiet"), 0);
+  EXPECT_TRUE(fs::exists(dir / "a" / "fields.h5"));
+  EXPECT_TRUE(summary(dir / "a").contains("phase"));
+  EXPECT_EQ(shell(bin + " run " + (dir / "bad.toml").string() + " --out " + (dir / "b").string() + " --quiet"), 2);
+  EXPECT_FALSE(fs::exists(dir / "b"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rheomap
