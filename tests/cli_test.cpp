@@ -261,3 +261,24 @@ TEST(CliRender, RunRendersWhatTheSceneAsksForAndNothingElse) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliRender, FieldsAndEnergyPicturesAfterAnalysis) {
+  const fs::path out = small_run("render_fields");
+  const Result before = run("render " + out.string() + " --fields --quiet");
+  EXPECT_EQ(before.code, 2) << before.err;
+  EXPECT_NE(before.err.find("rheomap analyze"), std::string::npos) << before.err;
+  ASSERT_EQ(run("analyze " + out.string() + " --quiet").code, 0);
+  ASSERT_EQ(run("render " + out.string() + " --fields --energy --quiet --size 640x360").code, 0);
+  for (const char* p : {"fields/packing_fraction.png", "fields/temperature.png", "fields/speed.png",
+                        "fields/packing_fraction_by_phase.png", "energy/dissipation_by_channel.png",
+                        "energy/power_over_cycle.png", "energy/energy_over_cycle.png"}) {
+    ASSERT_TRUE(fs::exists(out / p)) << p;
+    EXPECT_GT(rheomap::render::read_png((out / p).string()).non_background_fraction(), 0.01) << p;
+  }
+  EXPECT_FALSE(fs::exists(out / "snapshot.png"));  // only what was asked for
+  fs::remove_all(out.parent_path());
+}
+
+}  // namespace
