@@ -6,13 +6,14 @@
 
 #include "chart.hpp"
 #include "damping.hpp"
+#include "drawing_errors.hpp"
 #include "run_reader.hpp"
 
 namespace rheomap {
 namespace fs = std::filesystem;
 
 int draw_energy(const std::string& dir, const std::string& gl, int W, int H, bool quiet) {
-  try {
+  return exit_code_of_drawing([&] {
     const RunReader run((fs::path(dir) / "run.h5").string());
     const Scene& s = run.scene();
     const DampingMeasures d = damping_measures(run);
@@ -95,14 +96,7 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
     render::write_png(render::draw_lines(ctx, title, phase_deg, "drive phase [deg]", "energy [J]", energy),
                       (fs::path(dir) / "energy" / "energy_over_cycle.png").string());
     if (!quiet) std::printf("%s/energy/: dissipation_by_channel, power_over_cycle, energy_over_cycle (.png)\n", dir.c_str());
-  } catch (const h5::Error& e) {
-    std::fprintf(stderr, "rheomap render: %s\n", e.what());
-    return 2;
-  } catch (const render::RenderError& e) {
-    std::fprintf(stderr, "rheomap render: %s\n", e.what());
-    return 2;
-  }
-  return 0;
+  });
 }
 
 }  // namespace rheomap

@@ -8,6 +8,7 @@
 
 #include "field_picture.hpp"
 #include "h5.hpp"
+#include "drawing_errors.hpp"
 #include "run_reader.hpp"
 
 namespace rheomap {
@@ -15,7 +16,7 @@ namespace fs = std::filesystem;
 
 int draw_fields(const std::string& dir, const std::string& gl, int W, int H, bool quiet) {
   const fs::path path = fs::path(dir) / "fields.h5";
-  try {
+  return exit_code_of_drawing([&] {
     if (!fs::exists(path)) throw h5::Error(path.string() + ": missing; run `rheomap analyze " + dir + "` first");
     const RunReader run((fs::path(dir) / "run.h5").string());
     const Scene& s = run.scene();
@@ -83,14 +84,7 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     }
     render::write_png(render::tile(panels, 4), (fs::path(dir) / "fields" / "packing_fraction_by_phase.png").string());
     if (!quiet) std::printf("%s/fields/: packing_fraction, temperature, speed, packing_fraction_by_phase (.png)\n", dir.c_str());
-  } catch (const h5::Error& e) {
-    std::fprintf(stderr, "rheomap render: %s\n", e.what());
-    return 2;
-  } catch (const render::RenderError& e) {
-    std::fprintf(stderr, "rheomap render: %s\n", e.what());
-    return 2;
-  }
-  return 0;
+  });
 }
 
 }  // namespace rheomap

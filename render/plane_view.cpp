@@ -47,6 +47,18 @@ const char* kSphereSplat =
     "  ambientColor *= shade; diffuseColor *= shade; }\n";
 
 void set_colour(vtkProperty* p, Rgb c) { p->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0); }
+
+// An unlit actor of one colour for lines or polygons in the plane.
+vtkSmartPointer<vtkActor> flat_actor(vtkPolyData* pd, Rgb colour, double line_width_px) {
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputData(pd);
+  auto a = vtkSmartPointer<vtkActor>::New();
+  a->SetMapper(m);
+  set_colour(a->GetProperty(), colour);
+  a->GetProperty()->SetLineWidth(static_cast<float>(line_width_px));
+  a->GetProperty()->LightingOff();
+  return a;
+}
 }  // namespace
 
 struct PlaneView::Impl {
@@ -133,13 +145,7 @@ int PlaneView::add_rectangle(WorldRect w, Rgb colour, double width_px) {
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(pts);
   pd->SetLines(lines);
-  vtkNew<vtkPolyDataMapper> m;
-  m->SetInputData(pd);
-  vtkNew<vtkActor> a;
-  a->SetMapper(m);
-  set_colour(a->GetProperty(), colour);
-  a->GetProperty()->SetLineWidth(static_cast<float>(width_px));
-  a->GetProperty()->LightingOff();
+  auto a = flat_actor(pd, colour, width_px);
   a->SetPosition(0, -0.1, 0);  // in front of the spheres
   impl_->renderer->AddActor(a);
   impl_->rectangles.push_back(pts.Get());
@@ -329,14 +335,7 @@ void PlaneView::add_polyline(const std::vector<double>& x, const std::vector<dou
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(pts);
   pd->SetLines(line);
-  vtkNew<vtkPolyDataMapper> m;
-  m->SetInputData(pd);
-  vtkNew<vtkActor> a;
-  a->SetMapper(m);
-  set_colour(a->GetProperty(), colour);
-  a->GetProperty()->SetLineWidth(static_cast<float>(width_px));
-  a->GetProperty()->LightingOff();
-  impl_->renderer->AddActor(a);
+  impl_->renderer->AddActor(flat_actor(pd, colour, width_px));
 }
 
 void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour) {
@@ -351,13 +350,7 @@ void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour) {
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(pts);
   pd->SetPolys(quad);
-  vtkNew<vtkPolyDataMapper> m;
-  m->SetInputData(pd);
-  vtkNew<vtkActor> a;
-  a->SetMapper(m);
-  set_colour(a->GetProperty(), colour);
-  a->GetProperty()->LightingOff();
-  impl_->renderer->AddActor(a);
+  impl_->renderer->AddActor(flat_actor(pd, colour, 1.0));
 }
 
 void PlaneView::add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,
