@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <limits>
 
 #include "field_picture.hpp"
@@ -40,8 +42,16 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
       return v;
     };
     char title[200];
-    std::snprintf(title, sizeof title, "A = %.3g mm   f = %.3g Hz   time-averaged over %zu frames", s.amplitude_m * 1e3,
-                  s.frequency_hz, run.frames());
+    std::string phase;
+    if (std::ifstream in(fs::path(dir) / "summary.json"); in) {
+      try {
+        const auto j = nlohmann::json::parse(in);
+        if (j.contains("phase") && j["phase"].is_string()) phase = "   " + j["phase"].get<std::string>();
+      } catch (const std::exception&) {
+      }
+    }
+    std::snprintf(title, sizeof title, "A = %.3g mm   f = %.3g Hz   time-averaged over %zu frames%s", s.amplitude_m * 1e3,
+                  s.frequency_hz, run.frames(), phase.c_str());
     fs::create_directories(fs::path(dir) / "fields");
     render::HeadlessContext ctx(render::parse_backend(gl), W, H);
     render::FieldStyle st;
@@ -52,8 +62,19 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     st.quantity = "packing fraction [-]";
     st.lo = 0;
     st.hi = 0.65;
+    // The mean flow: each drive-phase bin's mean velocity, bins weighted alike (a mass-weighted time
+    // average would credit each cell with the velocity the bouncing bed has when it fills the cell).
+    auto bin_mean = [&](const char* name) {
+      const auto all = field("phase_binned", name);  // bins x nz x nx
+      std::vector<double> out(static_cast<std::size_t>(nx) * nz, 0.0), n(out.size(), 0.0);
+      for (int b = 0; b < bins; ++b)
+        for (std::size_t c = 0; c < out.size(); ++c)
+          if (std::isfinite(all[b * out.size() + c])) out[c] += all[b * out.size() + c], n[c] += 1;
+      for (std::size_t c = 0; c < out.size(); ++c) out[c] = n[c] == bins ? out[c] / bins : 0.0;
+      return out;
+    };
     // Arrows where there is a bed (phi >= 0.1): a few ballistic spheres make no mean flow.
-    auto vx = thin(field("time_averaged", "velocity_x")), vz = thin(field("time_averaged", "velocity_z"));
+    auto vx = thin(bin_mean("velocity_x")), vz = thin(bin_mean("velocity_z"));
     for (std::size_t k = 0; k < vx.size(); ++k)
       if (!(phi[k] >= 0.1)) vx[k] = vz[k] = 0;
     double vmax = 0;
@@ -70,14 +91,14 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     st.hi = finite_max(speed);
     render::write_png(render::draw_field(ctx, grid, speed, {}, {}, st), (fs::path(dir) / "fields" / "speed.png").string());
     // By drive phase: one small panel per bin, on one colour range.
-    const auto all = field("phase_binned", "packing_fraction");
+    const auto phi_bins = field("phase_binned", "packing_fraction");
     render::HeadlessContext small(render::parse_backend(gl), W / 2 - W / 2 % 2, H / 2 - H / 2 % 2);
     std::vector<render::Image> panels;
     st.quantity = "packing fraction [-]";
     st.lo = 0;
     st.hi = 0.65;
     for (int b = 0; b < bins; ++b) {
-      std::vector<double> one(all.begin() + static_cast<long>(b) * nx * nz, all.begin() + static_cast<long>(b + 1) * nx * nz);
+      std::vector<double> one(phi_bins.begin() + static_cast<long>(b) * nx * nz, phi_bins.begin() + static_cast<long>(b + 1) * nx * nz);
       std::snprintf(title, sizeof title, "drive phase %d/%d: %.0f-%.0f deg", b + 1, bins, 360.0 * b / bins, 360.0 * (b + 1) / bins);
       st.title = title;
       panels.push_back(render::draw_field(small, grid, one, {}, {}, st));

@@ -132,22 +132,30 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   // thermal speed (after Rivas et al.). Each mode is averaged over the drive-phase bins with equal
   // weight: a plain time average would weight each cell by when the moving bed fills it, and a
   // bouncing bed's edges would pass for rolls. Rolls persist at every phase and survive the average.
+  // Only the interior counts (>= 3 d from the side walls): friction at the side walls drives a
+  // down-flow along them in every shaken bed, which is not buoyancy convection.
+  const int i_lo = std::min(cells.nx / 4, static_cast<int>(std::ceil(3 * d / cells.dx)));
+  const int i_hi = cells.nx - i_lo, span = i_hi - i_lo;
+  // And only the cluster's bulk (phi >= 0.8 of the peak): its edges move with the bounce.
+  constexpr double kBulk = 0.8;
   std::vector<std::complex<double>> mode_sum(5, 0.0);
   int used_bins = 0;
   for (const auto& b : a.phase_binned) {
     std::vector<std::complex<double>> m(5, 0.0);
     int rows = 0;
     for (int k = 0; k < cells.nz; ++k) {
-      if (!(profile[k] >= 0.5 * o.phi_max)) continue;
+      if (!(profile[k] >= kBulk * o.phi_max)) continue;
       bool complete = true;
+      double mean = 0;
+      for (int i = i_lo; i < i_hi; ++i) mean += b.vz_m_s[k * cells.nx + i] / span;
       std::vector<std::complex<double>> row(5, 0.0);
-      for (int i = 0; i < cells.nx; ++i) {
-        const double v = b.vz_m_s[k * cells.nx + i];
+      for (int i = i_lo; i < i_hi; ++i) {
+        const double v = b.vz_m_s[k * cells.nx + i] - mean;
         if (std::isnan(v)) complete = false;
-        for (int q = 1; q <= 4; ++q) row[q] += v * std::polar(1.0, -2 * std::numbers::pi * q * (i + 0.5) / cells.nx);
+        for (int q = 1; q <= 4; ++q) row[q] += v * std::polar(1.0, -2 * std::numbers::pi * q * (i - i_lo + 0.5) / span);
       }
       if (!complete) continue;
-      for (int q = 1; q <= 4; ++q) m[q] += row[q] * (2.0 / cells.nx);
+      for (int q = 1; q <= 4; ++q) m[q] += row[q] * (2.0 / span);
       ++rows;
     }
     if (!rows) continue;
@@ -158,7 +166,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   for (int k = 0; k < cells.nz; ++k)
     for (int i = 0; i < cells.nx; ++i) {
       const double t = a.time_averaged.temperature_m2_s2[k * cells.nx + i], w = a.time_averaged.density_kg_m3[k * cells.nx + i];
-      if (profile[k] >= 0.5 * o.phi_max && !std::isnan(t)) temp += t * w, wsum += w;
+      if (profile[k] >= kBulk * o.phi_max && !std::isnan(t)) temp += t * w, wsum += w;
     }
   double best = 0;
   for (int q = 1; q <= 4; ++q) best = std::max(best, used_bins ? std::abs(mode_sum[q]) / used_bins : 0.0);
