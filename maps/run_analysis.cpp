@@ -136,15 +136,34 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   // down-flow along them in every shaken bed, which is not buoyancy convection.
   const int i_lo = std::min(cells.nx / 4, static_cast<int>(std::ceil(3 * d / cells.dx)));
   const int i_hi = cells.nx - i_lo, span = i_hi - i_lo;
-  // And only the cluster's bulk (phi >= 0.8 of the peak): its edges move with the bounce.
+  // And only rows inside the dense cluster at every drive phase (phi >= 0.8 of each bin's peak):
+  // the cluster's edges move with the bounce and their mean flow is not rolls.
   constexpr double kBulk = 0.8;
+  std::vector<char> bulk_row(cells.nz, 1);
+  for (const auto& b : a.phase_binned) {
+    const auto prof = cg::profile_over_x(cells, b.packing_fraction);
+    double peak = 0;
+    for (double v : prof)
+      if (v > peak) peak = v;
+    for (int k = 0; k < cells.nz; ++k) bulk_row[k] &= prof[k] >= kBulk * peak;
+  }
+  // Eroded by the kernel's reach: even inside that band, within one phase bin the rows next to its
+  // edges fill while spheres rain onto the cluster or drop from it, which biases their mean velocity.
+  const int erode = static_cast<int>(std::ceil(opt.kernel_width_over_d * 3 * d / cells.dz));
+  std::vector<char> eroded(cells.nz, 0);
+  for (int k = 0; k < cells.nz; ++k) {
+    bool all = true;
+    for (int q = k - erode; q <= k + erode && all; ++q) all = q >= 0 && q < cells.nz && bulk_row[q];
+    eroded[k] = all;
+  }
+  bulk_row.swap(eroded);
   std::vector<std::complex<double>> mode_sum(5, 0.0);
   int used_bins = 0;
   for (const auto& b : a.phase_binned) {
     std::vector<std::complex<double>> m(5, 0.0);
     int rows = 0;
     for (int k = 0; k < cells.nz; ++k) {
-      if (!(profile[k] >= kBulk * o.phi_max)) continue;
+      if (!bulk_row[k]) continue;
       bool complete = true;
       double mean = 0;
       for (int i = i_lo; i < i_hi; ++i) mean += b.vz_m_s[k * cells.nx + i] / span;
@@ -166,7 +185,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   for (int k = 0; k < cells.nz; ++k)
     for (int i = 0; i < cells.nx; ++i) {
       const double t = a.time_averaged.temperature_m2_s2[k * cells.nx + i], w = a.time_averaged.density_kg_m3[k * cells.nx + i];
-      if (profile[k] >= kBulk * o.phi_max && !std::isnan(t)) temp += t * w, wsum += w;
+      if (bulk_row[k] && !std::isnan(t)) temp += t * w, wsum += w;
     }
   double best = 0;
   for (int q = 1; q <= 4; ++q) best = std::max(best, used_bins ? std::abs(mode_sum[q]) / used_bins : 0.0);
