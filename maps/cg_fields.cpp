@@ -35,9 +35,10 @@ void FieldSums::add(const FieldSums& o) {
   frames += o.frames;
 }
 
-void CoarseGrainer::accumulate(const SphereFrame& f, FieldSums& out) const {
-  const PlaneCells& c = cells_;
-  const double reach = kernel_.cutoff_m();
+// The kernel is called through one function pointer per sphere-cell pair: this runs once per
+// recorded frame in the analysis, not in the force loop.
+void accumulate_frame(const PlaneCells& c, double reach, double (*weight)(const void*, double), const void* kernel,
+                      const SphereFrame& f, FieldSums& out) {
   const double inv_volume = 1.0 / c.cell_volume_m3();
   std::vector<double> w;
   std::vector<int> idx;
@@ -59,7 +60,7 @@ void CoarseGrainer::accumulate(const SphereFrame& f, FieldSums& out) const {
     for (int k = k0; k <= k1; ++k)
       for (int i = i0; i <= i1; ++i) {
         const double ddx = c.x_m(i) - x, ddz = c.z_m(k) - z;
-        const double wk = kernel_.weight(ddx * ddx + ddz * ddz);
+        const double wk = weight(kernel, ddx * ddx + ddz * ddz);
         if (wk > 0) {
           w.push_back(wk);
           idx.push_back(k * c.nx + i);

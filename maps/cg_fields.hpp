@@ -30,18 +30,31 @@ struct SphereFrame {
   double density_kg_m3;
 };
 
+// Kernel (any type with weight(r2) and cutoff_m()), coordinates (PlaneCells) and fields
+// (FieldSums) are independent parts.
+template <class Kernel>
 class CoarseGrainer {
  public:
-  CoarseGrainer(PlaneCells cells, GaussianKernel kernel) : cells_(cells), kernel_(kernel) {}
+  CoarseGrainer(PlaneCells cells, Kernel kernel) : cells_(cells), kernel_(kernel) {}
   // Adds one frame's sums into `out` (sized to the grid).
   void accumulate(const SphereFrame& f, FieldSums& out) const;
   const PlaneCells& cells() const { return cells_; }
-  const GaussianKernel& kernel() const { return kernel_; }
+  const Kernel& kernel() const { return kernel_; }
 
  private:
   PlaneCells cells_;
-  GaussianKernel kernel_;
+  Kernel kernel_;
 };
+
+// One frame of spheres into per-cell sums, each sphere's weights normalised over the cells in the box.
+void accumulate_frame(const PlaneCells& c, double reach_m, double (*weight)(const void*, double), const void* kernel,
+                      const SphereFrame& f, FieldSums& out);
+
+template <class Kernel>
+void CoarseGrainer<Kernel>::accumulate(const SphereFrame& f, FieldSums& out) const {
+  accumulate_frame(cells_, kernel_.cutoff_m(), [](const void* k, double r2) { return static_cast<const Kernel*>(k)->weight(r2); },
+                   &kernel_, f, out);
+}
 
 // Averages over the frames a FieldSums holds, per cell (NaN where there is no mass).
 struct Fields {

@@ -13,4 +13,16 @@ struct GaussianKernel {
   double weight(double r2) const { return r2 < 9.0 * width_m * width_m ? std::exp(-0.5 * r2 / (width_m * width_m)) : 0.0; }
 };
 
+// Lucy's polynomial kernel of cutoff c (smooth, compact; MercuryCG offers it too). Any kernel
+// with weight(r2) and cutoff_m() serves CoarseGrainer.
+struct LucyKernel {
+  double cutoff;
+  double cutoff_m() const { return cutoff; }
+  double weight(double r2) const {
+    if (r2 >= cutoff * cutoff) return 0.0;
+    const double q = std::sqrt(r2) / cutoff;
+    return (1 + 3 * q) * (1 - q) * (1 - q) * (1 - q);
+  }
+};
+
 }  // namespace rheomap::cg

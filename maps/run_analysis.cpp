@@ -53,7 +53,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   a.damping = damping_measures(run);
   const double d = s.mean_diameter_m();
   const cg::PlaneCells cells = cg::cells_for_box(s.size_m.x, s.size_m.y, s.size_m.z, opt.cell_over_d * d);
-  const cg::CoarseGrainer cg(cells, cg::GaussianKernel{opt.kernel_width_over_d * d});
+  const cg::CoarseGrainer<cg::GaussianKernel> cg(cells, cg::GaussianKernel{opt.kernel_width_over_d * d});
   cg::FieldSums all;
   all.resize(cells.cells());
   std::vector<cg::FieldSums> bins(opt.phase_bins);

@@ -30,7 +30,7 @@ struct Lattice {
 };
 
 const PlaneCells kCells = cells_for_box(0.04, 0.006, 0.04, kD / 2);
-const CoarseGrainer kCg(kCells, GaussianKernel{kD / 2});
+const CoarseGrainer<GaussianKernel> kCg(kCells, GaussianKernel{kD / 2});
 
 Fields grain(const std::vector<SphereFrame>& frames) {
   FieldSums s;
@@ -91,6 +91,23 @@ TEST(CoarseGraining, RandomVelocitiesGiveTheirVariance) {
     for (int i = 0; i < kCells.nx; ++i)
       if (bulk(i, k)) t += f.temperature_m2_s2[k * kCells.nx + i] * f.density_kg_m3[k * kCells.nx + i], w += f.density_kg_m3[k * kCells.nx + i];
   EXPECT_NEAR(t / w / (sigma * sigma), 1.0, 0.02);
+}
+
+// The kernel is a swappable part: Lucy's kernel (cutoff 3 d/2) keeps the mass and finds the
+// lattice's packing fraction too.
+TEST(CoarseGraining, AnotherKernelServesTheSameFields) {
+  const CoarseGrainer<LucyKernel> lucy(kCells, LucyKernel{1.5 * kD});
+  const Lattice L;
+  FieldSums s;
+  s.resize(kCells.cells());
+  lucy.accumulate(L.frame(), s);
+  const Fields f = fields_from(kCells, s);
+  double mass = 0;
+  for (double rho : f.density_kg_m3) mass += rho * kCells.cell_volume_m3();
+  EXPECT_NEAR(mass / (L.radius.size() * kRho * std::numbers::pi / 6 * kD * kD * kD), 1.0, 1e-3);
+  for (int k = 0; k < kCells.nz; ++k)
+    for (int i = 0; i < kCells.nx; ++i)
+      if (bulk(i, k)) EXPECT_NEAR(f.packing_fraction[k * kCells.nx + i] / (std::numbers::pi / 6), 1.0, 0.01) << i << "," << k;
 }
 
 }  // namespace
