@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   rheomap::add_scene_keys_command(app);
   rheomap::add_render_command(app);
   rheomap::add_analyze_command(app);
+  rheomap::add_sweep_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

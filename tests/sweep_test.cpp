@@ -1,0 +1,122 @@
+// Sweeps: a 3 x 3 grid completes and maps one correctly coloured cell per point; a sweep killed
+// mid-way and restarted equals an uninterrupted one; bad sweep files stop before anything runs.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <array>
+#include <map>
+#include <sstream>
+
+#include "image.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int shell(const std::string& cmd) {
+  const int s = std::system((cmd + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+}
+
+// 60 spheres in a small box: each point runs in about a second.
+fs::path make_sweep(const std::string& name, const std::string& grid, const std::string& extra_set = "") {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_sweep_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "small.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\nfrequency_hz = 40.0\ncycles = 4\n"
+                                       "record_cycles = 4\n[particles]\ncount = 60\nseed = 3\n";
+  std::ofstream(dir / "sweep.toml") << "base = \"small.toml\"\n[grid]\n" << grid << "[set]\n\"output.frames_per_cycle\" = 8\n" << extra_set;
+  return dir;
+}
+
+const std::string kGrid = "\"drive.amplitude_m\" = { linspace = [0.0003, 0.002, 3] }\n\"drive.frequency_hz\" = [20.0, 40.0, 60.0]\n";
+
+std::string csv_without_times(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    // Drop wall_s (the second to last column): it is the only one allowed to differ.
+    const auto last = line.rfind(','), before = line.rfind(',', last - 1);
+    out += line.substr(0, before) + line.substr(last) + "\n";
+  }
+  return out;
+}
+
+TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
+  const fs::path dir = make_sweep("grid", kGrid);
+  const std::string bin = RHEOMAP_BINARY;
+  ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --cache-dir " +
+                  (dir / "cache").string() + " --jobs 2 --quiet"), 0);
+  std::ifstream csv(dir / "out" / "sweep.csv");
+  std::string line;
+  int rows = 0;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 9);
+  // The map's cells: the layout of write_maps (1280 x 800, plot x 150..950, y 110..710, 3 x 3 cells).
+  const auto img = rheomap::render::read_png((dir / "out" / "phase_map.png").string());
+  const double scale = std::min(800.0 / 3, 600.0 / 3), cx = 150 + 800 / 2.0, cy = 110 + 600 / 2.0;
+  const std::map<std::string, std::array<int, 3>> colour = {{"solid", {120, 120, 120}}, {"bouncing_bed", {31, 119, 180}},
+      {"undulations", {23, 190, 207}}, {"leidenfrost", {214, 39, 40}}, {"buoyancy_convection", {255, 127, 14}},
+      {"bidirectional_leidenfrost", {148, 103, 189}}, {"gas", {188, 189, 34}}};
+  std::ifstream sj(dir / "out" / "sweep.json");
+  const auto sweep = nlohmann::json::parse(sj);
+  for (const auto& p : sweep["points"]) {
+    std::ifstream in(dir / "out" / p["folder"].get<std::string>() / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    const int n = p["index"].get<int>(), ia = n / 3, jf = n % 3;  // amplitude across, frequency up
+    const int x = static_cast<int>(cx + (ia + 0.5 - 1.5) * scale + 0.35 * scale), y = static_cast<int>(cy + (jf + 0.5 - 1.5) * scale);
+    const unsigned char* px = img.at(x, y);
+    const auto c = colour.at(j["phase"].get<std::string>());
+    EXPECT_TRUE(std::abs(px[0] - c[0]) <= 2 && std::abs(px[1] - c[1]) <= 2 && std::abs(px[2] - c[2]) <= 2)
+        << p["folder"] << " " << j["phase"] << " got " << int(px[0]) << "," << int(px[1]) << "," << int(px[2]);
+  }
+  // rheomap map redraws the same table from the summaries.
+  const std::string before = csv_without_times(dir / "out" / "sweep.csv");
+  fs::remove(dir / "out" / "sweep.csv");
+  ASSERT_EQ(shell(bin + " map " + (dir / "out").string() + " --quiet"), 0);
+  EXPECT_EQ(csv_without_times(dir / "out" / "sweep.csv"), before);
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, KilledAndRestartedEqualsUninterrupted) {
+  const fs::path dir = make_sweep("kill", kGrid, "\"drive.cycles\" = 40\n");
+  const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(), cache = (dir / "cache").string();
+  ASSERT_EQ(shell(bin + " sweep " + sweep + " --out " + (dir / "whole").string() + " --cache-dir " + cache + " --quiet"), 0);
+  // The same sweep, SIGKILLed (with the points it was running) after about half its time.
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::execl(bin.c_str(), bin.c_str(), "sweep", sweep.c_str(), "--out", (dir / "cut").string().c_str(), "--cache-dir",
+            cache.c_str(), "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  ::usleep(4000 * 1000);
+  ::kill(-pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  int finished = 0;
+  for (int k = 0; k < 9; ++k) finished += fs::exists(dir / "cut" / ("p00" + std::to_string(k)) / "summary.json");
+  EXPECT_LT(finished, 9) << "the kill came too late to test a restart";
+  ASSERT_EQ(shell(bin + " sweep " + sweep + " --out " + (dir / "cut").string() + " --cache-dir " + cache + " --quiet"), 0);
+  EXPECT_EQ(csv_without_times(dir / "cut" / "sweep.csv"), csv_without_times(dir / "whole" / "sweep.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, BadSweepFilesFailBeforeRunningAnything) {
+  const std::string bin = RHEOMAP_BINARY;
+  for (const std::string& grid : {std::string("\"drive.amplitud_m\" = [0.001, 0.002]\n"), std::string(""),
+                                  std::string("\"drive.amplitude_m\" = []\n"), std::string("\"drive.amplitude_m\" = [-0.001]\n")}) {
+    const fs::path dir = make_sweep("bad", grid);
+    EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet"), 2) << grid;
+    EXPECT_FALSE(fs::exists(dir / "out")) << grid;
+    fs::remove_all(dir);
+  }
+}
+
+}  // namespace
