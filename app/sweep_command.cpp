@@ -17,6 +17,8 @@
 #include "fill.hpp"
 #include "plane_view.hpp"
 #include "progress.hpp"
+#include "run_reader.hpp"
+#include "snapshot.hpp"
 #include "summary_json.hpp"
 #include "sweep_spec.hpp"
 
@@ -72,6 +74,9 @@ std::string axis_title(const std::string& key) {
   return key;
 }
 double axis_scale(const std::string& key) { return key == "drive.amplitude_m" ? 1e3 : 1.0; }
+
+int write_montage(const fs::path& out, const nlohmann::json& sweep, int ax, int az, const std::vector<int>& cat,
+                  const std::vector<std::string>& psi_text, const std::vector<render::Rgb>& palette, bool quiet);
 
 int write_maps(const fs::path& out, bool quiet) {
   std::ifstream in(out / "sweep.json");
@@ -137,7 +142,7 @@ int write_maps(const fs::path& out, bool quiet) {
   std::vector<render::Rgb> legend_colours;
   for (std::size_t k = 0; k < used.size(); ++k)
     if (used[k]) names.push_back(kPhaseColours[k].first), legend_colours.push_back(palette[k]);
-  return exit_code_of_drawing([&] {
+  const int map_code = exit_code_of_drawing([&] {
     const int W = 1280, H = 800;
     render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
     render::PlaneView view(ctx, {0, 0, double(nx), double(nz)}, {150, 110, W - 330, H - 90});
@@ -166,6 +171,81 @@ int write_maps(const fs::path& out, bool quiet) {
     view.add_legend(names, legend_colours, W - 300, H - 110);
     render::write_png(view.render(), (out / "phase_map.png").string());
     if (!quiet) std::printf("%s/sweep.csv, %s/phase_map.png\n", out.string().c_str(), out.string().c_str());
+  });
+  return map_code ? map_code : write_montage(out, sweep, ax, az, cat, psi_text, palette, quiet);
+}
+
+// The paper's visual method: a snapshot per point, framed in its phase's colour, psi on it,
+// the points placed on the (A, f) grid.
+int write_montage(const fs::path& out, const nlohmann::json& sweep, int ax, int az, const std::vector<int>& cat,
+                  const std::vector<std::string>& psi_text, const std::vector<render::Rgb>& palette, bool quiet) {
+  const auto& axes = sweep["axes"];
+  const int nx = static_cast<int>(axes[ax]["values"].size()), nz = static_cast<int>(axes[az]["values"].size());
+  const int tw = 320, th = 180, border = 6;
+  std::vector<render::Image> thumbs(cat.size());
+  return exit_code_of_drawing([&] {
+    {
+      render::HeadlessContext ctx(render::GlBackend::Egl, tw, th);
+      for (const auto& p : sweep["points"]) {
+        const fs::path run_file = out / p["folder"].get<std::string>() / "run.h5";
+        if (!fs::exists(run_file)) continue;
+        const RunReader run(run_file.string());
+        if (run.frames() == 0) continue;
+        const int n = p["index"].get<int>();
+        const int i0 = n / static_cast<int>(axes[1]["values"].size()), i1 = n % static_cast<int>(axes[1]["values"].size());
+        const std::size_t cell = static_cast<std::size_t>(az == 0 ? i0 : i1) * nx + (ax == 0 ? i0 : i1);
+        const Scene& sc = run.scene();
+        render::SnapshotStyle st;
+        st.box_width_m = sc.size_m.x;
+        st.box_height_m = sc.size_m.z;
+        st.travel_m = sc.driven() ? sc.amplitude_m : 0.0;
+        render::SnapshotRenderer draw(ctx, st);
+        const RunFrame f = run.frame(run.frames() - 1);
+        std::vector<float> x(run.particles()), z(run.particles()), r(run.radius_m().begin(), run.radius_m().end());
+        for (std::size_t k = 0; k < x.size(); ++k) x[k] = f.position[3 * k], z[k] = f.position[3 * k + 2];
+        render::Image img = draw.draw(x, z, r, {}, f.box_z_m, "");
+        const render::Rgb c = cat[cell] >= 0 ? palette[cat[cell]] : render::Rgb{255, 255, 255};
+        for (int y = 0; y < th; ++y)
+          for (int xx = 0; xx < tw; ++xx)
+            if (y < border || y >= th - border || xx < border || xx >= tw - border) {
+              unsigned char* px = &img.rgb[(static_cast<std::size_t>(y) * tw + xx) * 3];
+              px[0] = c.r, px[1] = c.g, px[2] = c.b;
+            }
+        thumbs[cell] = std::move(img);
+      }
+    }
+    const int W = 1600, H = 1000;
+    render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
+    const double cw = 1.7, ch = 1.0;  // a thumbnail of 1.6 x 0.9 world units and its gap
+    render::PlaneView view(ctx, {0, 0, nx * cw, nz * ch}, {150, 110, W - 60, H - 90});
+    const int font = std::max(10, static_cast<int>(std::min(view.px_per_m() * 0.12, 18.0)));
+    for (int k = 0; k < nz; ++k)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t cell = static_cast<std::size_t>(k) * nx + i;
+        if (thumbs[cell].rgb.empty()) continue;
+        view.add_image({i * cw + 0.05, k * ch + 0.05, i * cw + 1.65, k * ch + 0.95}, thumbs[cell]);
+        if (!psi_text[cell].empty())
+          view.add_text(psi_text[cell], static_cast<int>(view.px_x(i * cw + 0.15)), static_cast<int>(view.px_y(k * ch + 0.8)),
+                        font, {20, 20, 20});
+      }
+    for (int i = 0; i < nx; ++i) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", axes[ax]["values"][i].get<double>() * axis_scale(axes[ax]["key"]));
+      view.add_text(b, static_cast<int>(view.px_x(i * cw + 0.85)), static_cast<int>(view.px_y(0)) - 28, font, {25, 25, 25}, 1);
+    }
+    for (int k = 0; k < nz; ++k) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", axes[az]["values"][k].get<double>() * axis_scale(axes[az]["key"]));
+      view.add_text(b, static_cast<int>(view.px_x(0)) - 12, static_cast<int>(view.px_y(k * ch + 0.5)) - font / 2, font, {25, 25, 25}, 2);
+    }
+    view.add_text(axis_title(axes[ax]["key"]), static_cast<int>(view.px_x(nx * cw / 2)), static_cast<int>(view.px_y(0)) - 62,
+                  font + 2, {25, 25, 25}, 1);
+    view.add_text(axis_title(axes[az]["key"]), static_cast<int>(view.px_x(0)) - 70, static_cast<int>(view.px_y(nz * ch / 2)),
+                  font + 2, {25, 25, 25}, 2);
+    view.add_text("Montage: the last frame of each point, framed in its phase's colour (legend: phase_map.png)", 150, H - 50, 20,
+                  {20, 20, 20});
+    render::write_png(view.render(), (out / "montage.png").string());
+    if (!quiet) std::printf("%s/montage.png\n", out.string().c_str());
   });
 }
 

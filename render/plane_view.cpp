@@ -20,7 +20,9 @@
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPlaneSource.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkTexture.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
@@ -351,6 +353,27 @@ void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour) {
   pd->SetPoints(pts);
   pd->SetPolys(quad);
   impl_->renderer->AddActor(flat_actor(pd, colour, 1.0));
+}
+
+void PlaneView::add_image(WorldRect r, const Image& img) {
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(img.width, img.height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::memcpy(data->GetScalarPointer(), img.rgb.data(), img.rgb.size());
+  vtkNew<vtkTexture> tex;
+  tex->SetInputData(data);
+  tex->InterpolateOn();
+  vtkNew<vtkPlaneSource> plane;  // in the (x, z) plane, image rows bottom-up along z
+  plane->SetOrigin(r.x0, 0.03, r.z0);
+  plane->SetPoint1(r.x1, 0.03, r.z0);
+  plane->SetPoint2(r.x0, 0.03, r.z1);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> a;
+  a->SetMapper(m);
+  a->SetTexture(tex);
+  a->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(a);
 }
 
 void PlaneView::add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,

@@ -65,6 +65,8 @@ class PlaneView {
                 const std::string& z_title, int x_labels, int z_labels);
   void add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px);
   void add_filled_rectangle(WorldRect r, Rgb colour);
+  // A picture shown on the world rectangle (thumbnails in a montage).
+  void add_image(WorldRect r, const Image& img);
   // A bar of the given length (m) in the bottom-left corner of the plot, labelled.
   void add_scale_bar(double length_m, const std::string& label);
 

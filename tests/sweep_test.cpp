@@ -76,6 +76,21 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
     EXPECT_TRUE(std::abs(px[0] - c[0]) <= 2 && std::abs(px[1] - c[1]) <= 2 && std::abs(px[2] - c[2]) <= 2)
         << p["folder"] << " " << j["phase"] << " got " << int(px[0]) << "," << int(px[1]) << "," << int(px[2]);
   }
+  // The montage: each phase present frames its points in its colour (borders of 6 px around 320 x 180).
+  const auto montage = rheomap::render::read_png((dir / "out" / "montage.png").string());
+  EXPECT_GT(montage.non_background_fraction(), 0.05);
+  std::map<std::string, int> points_of;
+  for (const auto& p : sweep["points"]) {
+    std::ifstream in(dir / "out" / p["folder"].get<std::string>() / "summary.json");
+    ++points_of[nlohmann::json::parse(in)["phase"].get<std::string>()];
+  }
+  for (const auto& [phase, n] : points_of) {
+    const auto c = colour.at(phase);
+    std::size_t pixels = 0;
+    for (std::size_t k = 0; k < montage.rgb.size(); k += 3)
+      pixels += std::abs(montage.rgb[k] - c[0]) <= 2 && std::abs(montage.rgb[k + 1] - c[1]) <= 2 && std::abs(montage.rgb[k + 2] - c[2]) <= 2;
+    EXPECT_GT(pixels, 1000u * n) << phase;  // a frame of ~ 3000 px per point at this size
+  }
   // rheomap map redraws the same table from the summaries.
   const std::string before = csv_without_times(dir / "out" / "sweep.csv");
   fs::remove(dir / "out" / "sweep.csv");
