@@ -41,14 +41,16 @@ bool point_done(const fs::path& dir) {
 }
 
 pid_t start_point(const SweepSpec& spec, const SweepPoint& p, const fs::path& out, const std::string& cache) {
-  std::vector<std::string> args = {"/proc/self/exe", "run", spec.base_path, "--out", (out / p.folder).string(), "--quiet",
+  // This very program, by its real path, so `ps` shows what runs.
+  static const std::string self = fs::read_symlink("/proc/self/exe").string();
+  std::vector<std::string> args = {self, "run", spec.base_path, "--out", (out / p.folder).string(), "--quiet",
                                    "--cache-dir", cache, "--set", "output.analyze=true"};
   for (const auto& o : p.overrides) args.insert(args.end(), {"--set", o});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  if (posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
   return pid;
 }
 
