@@ -24,7 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor FiltersSources FiltersCore
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor FiltersSources FiltersCore FiltersModeling
              RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType IOImage)
 
 add_subdirectory(sim)

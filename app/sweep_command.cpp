@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -80,6 +81,9 @@ double axis_scale(const std::string& key) { return key == "drive.amplitude_m" ? 
 int write_montage(const fs::path& out, const nlohmann::json& sweep, int ax, int az, const std::vector<int>& cat,
                   const std::vector<std::string>& psi_text, const std::vector<render::Rgb>& palette, bool quiet);
 
+int write_damping_contour(const fs::path& out, const nlohmann::json& sweep, int ax, int az, const std::vector<int>& cat,
+                          const std::vector<double>& psi, bool quiet);
+
 int write_maps(const fs::path& out, bool quiet) {
   std::ifstream in(out / "sweep.json");
   if (!in) {
@@ -121,6 +125,7 @@ int write_maps(const fs::path& out, bool quiet) {
   const int nx = static_cast<int>(axes[ax]["values"].size()), nz = static_cast<int>(axes[az]["values"].size());
   std::vector<int> cat(static_cast<std::size_t>(nx) * nz, -1);
   std::vector<std::string> psi_text(cat.size());
+  std::vector<double> psi(cat.size(), std::numeric_limits<double>::quiet_NaN());
   std::map<std::string, int> index;
   std::vector<render::Rgb> palette;
   std::vector<std::string> names;
@@ -139,6 +144,7 @@ int write_maps(const fs::path& out, bool quiet) {
       char b[32];
       std::snprintf(b, sizeof b, "psi %.2f", j["specific_damping_capacity"].get<double>());
       psi_text[static_cast<std::size_t>(k) * nx + i] = b;
+      psi[static_cast<std::size_t>(k) * nx + i] = j["specific_damping_capacity"].get<double>();
     }
   }
   std::vector<render::Rgb> legend_colours;
@@ -174,7 +180,72 @@ int write_maps(const fs::path& out, bool quiet) {
     render::write_png(view.render(), (out / "phase_map.png").string());
     if (!quiet) std::printf("%s/sweep.csv, %s/phase_map.png\n", out.string().c_str(), out.string().c_str());
   });
-  return map_code ? map_code : write_montage(out, sweep, ax, az, cat, psi_text, palette, quiet);
+  if (map_code) return map_code;
+  const int contour_code = write_damping_contour(out, sweep, ax, az, cat, psi, quiet);
+  return contour_code ? contour_code : write_montage(out, sweep, ax, az, cat, psi_text, palette, quiet);
+}
+
+// Filled contours of psi over the grid, labelled iso-lines, and the phase boundaries over them.
+int write_damping_contour(const fs::path& out, const nlohmann::json& sweep, int ax, int az, const std::vector<int>& cat,
+                          const std::vector<double>& psi, bool quiet) {
+  const auto& axes = sweep["axes"];
+  const int nx = static_cast<int>(axes[ax]["values"].size()), nz = static_cast<int>(axes[az]["values"].size());
+  if (nx < 2 || nz < 2) return 0;  // contours need a plane
+  double lo = 1e300, hi = -1e300;
+  for (double v : psi)
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!(hi > lo)) return 0;
+  // Levels in round steps, about 8 bands.
+  const double raw = (hi - lo) / 8, p10 = std::pow(10.0, std::floor(std::log10(raw)));
+  const double step = raw / p10 <= 1 ? p10 : raw / p10 <= 2 ? 2 * p10 : raw / p10 <= 5 ? 5 * p10 : 10 * p10;
+  std::vector<double> levels;
+  for (double l = std::floor(lo / step) * step; l <= hi + step * 1e-9; l += step) levels.push_back(l);
+  levels.push_back(levels.back() + step);
+  std::vector<double> filled = psi;  // missing points take the mean: contours need every node
+  double mean = 0;
+  int n = 0;
+  for (double v : psi)
+    if (std::isfinite(v)) mean += v, ++n;
+  for (double& v : filled)
+    if (!std::isfinite(v)) v = mean / n;
+  return exit_code_of_drawing([&] {
+    const int W = 1280, H = 800;
+    render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
+    render::PlaneView view(ctx, {0, 0, double(nx), double(nz)}, {150, 110, W - 330, H - 90});
+    const render::PlaneGrid nodes{nx, nz, 0.5, 0.5, 1, 1};
+    view.add_filled_contours(nodes, filled, levels, render::ColourMap::Sequential);
+    std::vector<double> inner(levels.begin() + 1, levels.end() - 1);
+    const int font = std::max(10, static_cast<int>(std::min(view.px_per_m() / 6, 16.0)));
+    view.add_iso_lines(nodes, filled, inner, {20, 20, 20}, font);
+    // Phase boundaries: the edges between cells of different phases (cells [i, i+1] x [k, k+1]).
+    for (int k = 0; k < nz; ++k)
+      for (int i = 0; i < nx; ++i) {
+        const int c = cat[static_cast<std::size_t>(k) * nx + i];
+        if (i + 1 < nx && cat[static_cast<std::size_t>(k) * nx + i + 1] != c)
+          view.add_polyline({i + 1.0, i + 1.0}, {double(k), k + 1.0}, {255, 255, 255}, 5);
+        if (k + 1 < nz && cat[static_cast<std::size_t>(k + 1) * nx + i] != c)
+          view.add_polyline({double(i), i + 1.0}, {k + 1.0, k + 1.0}, {255, 255, 255}, 5);
+      }
+    view.add_rectangle({0, 0, double(nx), double(nz)}, {40, 40, 40}, 1.5);
+    for (int i = 0; i < nx; ++i) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", axes[ax]["values"][i].get<double>() * axis_scale(axes[ax]["key"]));
+      view.add_text(b, static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(0)) - 28, font, {25, 25, 25}, 1);
+    }
+    for (int k = 0; k < nz; ++k) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", axes[az]["values"][k].get<double>() * axis_scale(axes[az]["key"]));
+      view.add_text(b, static_cast<int>(view.px_x(0)) - 12, static_cast<int>(view.px_y(k + 0.5)) - font / 2, font, {25, 25, 25}, 2);
+    }
+    view.add_text(axis_title(axes[ax]["key"]), static_cast<int>(view.px_x(nx / 2.0)), static_cast<int>(view.px_y(0)) - 62, font + 2,
+                  {25, 25, 25}, 1);
+    view.add_text(axis_title(axes[az]["key"]), static_cast<int>(view.px_x(0)) - 90, static_cast<int>(view.px_y(nz / 2.0)), font + 2,
+                  {25, 25, 25}, 2);
+    view.add_colour_bar(render::ColourMap::Sequential, levels.front(), levels.back(), "psi [-]", {W - 300, 160, W - 220, H - 140});
+    view.add_text("Specific damping capacity psi; white lines: phase boundaries", 150, H - 50, 20, {20, 20, 20});
+    render::write_png(view.render(), (out / "damping_contour.png").string());
+    if (!quiet) std::printf("%s/damping_contour.png\n", out.string().c_str());
+  });
 }
 
 // The paper's visual method: a snapshot per point, framed in its phase's colour, psi on it,
@@ -322,6 +393,11 @@ int sweep_command(const SweepArgs& a) {
     }
     running.erase(pid);
     ++done;
+    while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size()) {
+      const pid_t again = start_point(spec, *todo[next], out, cache);
+      if (again < 0) break;
+      running[again] = todo[next++];
+    }
     report();
   }
   const int code = write_maps(out, a.quiet);

@@ -3,6 +3,8 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkArrowSource.h>
+#include <vtkBandedPolyDataContourFilter.h>
+#include <vtkContourFilter.h>
 #include <vtkAxisActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -353,6 +355,90 @@ void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour) {
   pd->SetPoints(pts);
   pd->SetPolys(quad);
   impl_->renderer->AddActor(flat_actor(pd, colour, 1.0));
+}
+
+namespace {
+vtkSmartPointer<vtkPolyData> node_surface(const PlaneGrid& g, const std::vector<double>& values, double y) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkDoubleArray> v;
+  v->SetName("value");
+  vtkNew<vtkCellArray> quads;
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) {
+      pts->InsertNextPoint(g.x0 + i * g.dx, y, g.z0 + k * g.dz);
+      v->InsertNextValue(values[static_cast<std::size_t>(k) * g.nx + i]);
+    }
+  for (int k = 0; k + 1 < g.nz; ++k)
+    for (int i = 0; i + 1 < g.nx; ++i) {
+      const vtkIdType a = k * g.nx + i;
+      const vtkIdType ids[4] = {a, a + 1, a + 1 + g.nx, a + g.nx};
+      quads->InsertNextCell(4, ids);
+    }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(quads);
+  pd->GetPointData()->SetScalars(v);
+  return pd;
+}
+}  // namespace
+
+void PlaneView::add_filled_contours(const PlaneGrid& g, const std::vector<double>& values, const std::vector<double>& levels,
+                                    ColourMap map) {
+  auto surface = node_surface(g, values, 0.04);
+  vtkNew<vtkBandedPolyDataContourFilter> bands;
+  bands->SetInputData(surface);
+  bands->SetNumberOfContours(static_cast<int>(levels.size()));
+  for (std::size_t k = 0; k < levels.size(); ++k) bands->SetValue(static_cast<int>(k), levels[k]);
+  bands->SetScalarModeToValue();
+  bands->ClippingOn();
+  // Each band takes the colour of its middle: the map sampled at the band centres.
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  const int n = static_cast<int>(levels.size()) - 1;
+  lut->SetNumberOfTableValues(std::max(1, n));
+  for (int b = 0; b < n; ++b) {
+    const Rgb c = map_colour(map, (b + 0.5) / n);
+    lut->SetTableValue(b, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
+  }
+  lut->SetTableRange(levels.front(), levels.back());
+  lut->Build();
+  impl_->luts.push_back(lut);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputConnection(bands->GetOutputPort());
+  m->SetLookupTable(lut);
+  m->SetScalarRange(levels.front(), levels.back());
+  m->SetScalarModeToUseCellData();
+  vtkNew<vtkActor> a;
+  a->SetMapper(m);
+  a->GetProperty()->LightingOff();
+  impl_->renderer->AddActor(a);
+}
+
+void PlaneView::add_iso_lines(const PlaneGrid& g, const std::vector<double>& values, const std::vector<double>& levels,
+                              Rgb colour, int font_px) {
+  auto surface = node_surface(g, values, -0.12);
+  for (double level : levels) {
+    vtkNew<vtkContourFilter> iso;
+    iso->SetInputData(surface);
+    iso->SetValue(0, level);
+    iso->Update();
+    vtkPolyData* lines = iso->GetOutput();
+    if (lines->GetNumberOfPoints() == 0) continue;
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(lines);
+    copy->GetPointData()->SetScalars(nullptr);
+    impl_->renderer->AddActor(flat_actor(copy, colour, 2.0));
+    // The label where the line passes nearest the middle of the grid.
+    const double mx = g.x0 + 0.5 * (g.nx - 1) * g.dx, mz = g.z0 + 0.5 * (g.nz - 1) * g.dz;
+    double best = 1e300, p[3], at[3] = {0, 0, 0};
+    for (vtkIdType k = 0; k < copy->GetNumberOfPoints(); ++k) {
+      copy->GetPoint(k, p);
+      const double d2 = (p[0] - mx) * (p[0] - mx) + (p[2] - mz) * (p[2] - mz);
+      if (d2 < best) best = d2, at[0] = p[0], at[2] = p[2];
+    }
+    char label[32];
+    std::snprintf(label, sizeof label, "%.3g", level);
+    add_text(label, static_cast<int>(px_x(at[0])), static_cast<int>(px_y(at[2])) + 2, font_px, colour, 1);
+  }
 }
 
 void PlaneView::add_image(WorldRect r, const Image& img) {

@@ -65,6 +65,13 @@ class PlaneView {
                 const std::string& z_title, int x_labels, int z_labels);
   void add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px);
   void add_filled_rectangle(WorldRect r, Rgb colour);
+  // Values at the nodes of a grid (node (i, k) at (x0 + i dx, z0 + k dz), nx x nz nodes): filled
+  // bands between the levels, coloured through the map over [levels.front(), levels.back()].
+  void add_filled_contours(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,
+                           ColourMap map);
+  // Iso-lines at the levels, each labelled with its value where it passes nearest the middle.
+  void add_iso_lines(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,
+                     Rgb colour, int font_px);
   // A picture shown on the world rectangle (thumbnails in a montage).
   void add_image(WorldRect r, const Image& img);
   // A bar of the given length (m) in the bottom-left corner of the plot, labelled.

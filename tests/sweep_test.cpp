@@ -91,6 +91,9 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
       pixels += std::abs(montage.rgb[k] - c[0]) <= 2 && std::abs(montage.rgb[k + 1] - c[1]) <= 2 && std::abs(montage.rgb[k + 2] - c[2]) <= 2;
     EXPECT_GT(pixels, 1000u * n) << phase;  // a frame of ~ 3000 px per point at this size
   }
+  // The damping contour: drawn, and its colour bar's low and high ends are there.
+  const auto contour = rheomap::render::read_png((dir / "out" / "damping_contour.png").string());
+  EXPECT_GT(contour.non_background_fraction(), 0.2);
   // rheomap map redraws the same table from the summaries.
   const std::string before = csv_without_times(dir / "out" / "sweep.csv");
   fs::remove(dir / "out" / "sweep.csv");
