@@ -91,9 +91,10 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
       pixels += std::abs(montage.rgb[k] - c[0]) <= 2 && std::abs(montage.rgb[k + 1] - c[1]) <= 2 && std::abs(montage.rgb[k + 2] - c[2]) <= 2;
     EXPECT_GT(pixels, 1000u * n) << phase;  // a frame of ~ 3000 px per point at this size
   }
-  // The damping contour: drawn, and its colour bar's low and high ends are there.
+  // The damping contour is drawn: its bands fill the square between the cell centres (2 x 2 of the
+  // 3 x 3 cells, 400 x 400 of 1280 x 800 pixels, 16 %).
   const auto contour = rheomap::render::read_png((dir / "out" / "damping_contour.png").string());
-  EXPECT_GT(contour.non_background_fraction(), 0.2);
+  EXPECT_GT(contour.non_background_fraction(), 0.12);
   // rheomap map redraws the same table from the summaries.
   const std::string before = csv_without_times(dir / "out" / "sweep.csv");
   fs::remove(dir / "out" / "sweep.csv");
