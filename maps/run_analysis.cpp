@@ -35,6 +35,15 @@ std::vector<double> speed_of(const cg::Fields& f) {
 }
 }  // namespace
 
+int phase_bin(double phase_rad, int bins, int frames_per_cycle) {
+  // Frames sit at phases pi/2 + 2 pi j / fpc, on the bins' edges when fpc is a multiple of the bin
+  // count, where rounding puts two frames in one bin and none in the next; edges shifted by half a
+  // frame spacing put every frame inside a bin.
+  const double shift = 0.5 * bins / std::max(1, frames_per_cycle);
+  const double u = phase_rad / (2 * std::numbers::pi) * bins + shift;
+  return ((static_cast<int>(std::floor(u)) % bins) + bins) % bins;
+}
+
 const std::vector<double>& field_by_name(const cg::Fields& f, const std::string& name) {
   static thread_local std::vector<double> derived;
   if (name == "packing_fraction") return f.packing_fraction;
@@ -70,8 +79,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
     one.resize(cells.cells());
     cg.accumulate(sf, one);
     all.add(one);
-    const double phase = std::fmod(omega * f.t_s, 2 * std::numbers::pi);
-    const int b = static_cast<int>(std::floor(phase / (2 * std::numbers::pi) * opt.phase_bins + 1e-6)) % opt.phase_bins;
+    const int b = phase_bin(std::fmod(omega * f.t_s, 2 * std::numbers::pi), opt.phase_bins, run.frames_per_cycle());
     bins[b].add(one);
     std::vector<std::vector<double>> heights(hx);
     for (std::size_t p = 0; p < run.particles(); ++p) {

@@ -20,12 +20,17 @@ struct AnalysisOptions {
 struct RunAnalysis {
   DampingMeasures damping;
   cg::Fields time_averaged;
-  std::vector<cg::Fields> phase_binned;  // bin b covers drive phase [2 pi b / B, 2 pi (b+1) / B)
+  // Bin b covers drive phase [2 pi (b - s) / B, 2 pi (b + 1 - s) / B), s = half a frame spacing in
+  // bins (B / (2 fpc)), so that no recorded frame sits on an edge.
+  std::vector<cg::Fields> phase_binned;
   OrderParameters order;
   std::string phase;
 };
 
-extern const std::vector<std::string> kFieldNames;  // what fields.h5 holds and --fields may name
+extern const std::vector<std::string> kFieldNames;
+
+// The drive-phase bin of a frame at this phase (see RunAnalysis::phase_binned).
+int phase_bin(double phase_rad, int bins, int frames_per_cycle);  // what fields.h5 holds and --fields may name
 
 RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt);
 void write_fields_h5(const std::string& path, const RunAnalysis& a, const AnalysisOptions& opt);

@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "phase_classifier.hpp"
@@ -136,6 +138,45 @@ TEST(Analysis, RunAnalysesWhenTheSceneAsks) {
   EXPECT_TRUE(summary(dir / "a").contains("phase"));
   EXPECT_EQ(shell(bin + " run " + (dir / "bad.toml").string() + " --out " + (dir / "b").string() + " --quiet"), 2);
   EXPECT_FALSE(fs::exists(dir / "b"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rheomap
+
+namespace rheomap {
+namespace {
+
+// Frames sit exactly on unshifted bins' edges (at 8 or 16 per cycle into 8 bins); rounding either
+// way must not put two frames of a cycle in one bin and none in the next.
+TEST(Analysis, FramesOnBinEdgesFillEveryBinEvenly) {
+  for (int fpc : {8, 16})
+    for (double wobble : {-1e-9, 0.0, 1e-9}) {
+      std::vector<int> count(8, 0);
+      for (int j = 0; j < fpc; ++j) {
+        const double phase = std::fmod(std::numbers::pi / 2 + 2 * std::numbers::pi * j / fpc + wobble + 2 * std::numbers::pi,
+                                       2 * std::numbers::pi);
+        ++count[phase_bin(phase, 8, fpc)];
+      }
+      for (int b = 0; b < 8; ++b) EXPECT_EQ(count[b], fpc / 8) << "fpc " << fpc << ", wobble " << wobble << ", bin " << b;
+    }
+}
+
+// Frames at 8 per cycle into 8 drive-phase bins: every bin of a real run gets its frames.
+TEST(Analysis, EveryDrivePhaseBinGetsItsFrames) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_bins_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.toml") << kSmall;
+  ASSERT_EQ(shell(std::string(RHEOMAP_BINARY) + " run " + (dir / "scene.toml").string() + " --out " + (dir / "r").string() +
+                  " --quiet --set drive.amplitude_m=0.001 --set output.frames_per_cycle=8"), 0);
+  const RunReader run((dir / "r" / "run.h5").string());
+  const RunAnalysis a = analyse_run(run, AnalysisOptions{});
+  ASSERT_EQ(a.phase_binned.size(), 8u);
+  for (std::size_t b = 0; b < 8; ++b) {
+    double mass = 0;
+    for (double rho : a.phase_binned[b].density_kg_m3) mass += std::isfinite(rho) ? rho : 0.0;
+    EXPECT_GT(mass, 0.0) << "bin " << b << " is empty";
+  }
   fs::remove_all(dir);
 }
 
