@@ -78,6 +78,27 @@ std::string axis_title(const std::string& key) {
 }
 double axis_scale(const std::string& key) { return key == "drive.amplitude_m" ? 1e3 : 1.0; }
 
+// Under each column and beside each row of a grid of cells (cell (i, k) spans [i cw, (i+1) cw) x
+// [k ch, (k+1) ch)): the axis values, and the axes' titles.
+void label_grid(render::PlaneView& view, const nlohmann::json& axes, int ax, int az, double cw, double ch, int font) {
+  const int nx = static_cast<int>(axes[ax]["values"].size()), nz = static_cast<int>(axes[az]["values"].size());
+  for (int i = 0; i < nx; ++i) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", axes[ax]["values"][i].get<double>() * axis_scale(axes[ax]["key"]));
+    view.add_text(b, static_cast<int>(view.px_x((i + 0.5) * cw)), static_cast<int>(view.px_y(0)) - 28, font, {25, 25, 25}, 1);
+  }
+  for (int k = 0; k < nz; ++k) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", axes[az]["values"][k].get<double>() * axis_scale(axes[az]["key"]));
+    view.add_text(b, static_cast<int>(view.px_x(0)) - 12, static_cast<int>(view.px_y((k + 0.5) * ch)) - font / 2, font,
+                  {25, 25, 25}, 2);
+  }
+  view.add_text(axis_title(axes[ax]["key"]), static_cast<int>(view.px_x(nx * cw / 2)), static_cast<int>(view.px_y(0)) - 62,
+                font + 2, {25, 25, 25}, 1);
+  view.add_text(axis_title(axes[az]["key"]), static_cast<int>(view.px_x(0)) - 90, static_cast<int>(view.px_y(nz * ch / 2)),
+                font + 2, {25, 25, 25}, 2);
+}
+
 int write_montage(const fs::path& out, const nlohmann::json& sweep, int ax, int az, const std::vector<int>& cat,
                   const std::vector<std::string>& psi_text, const std::vector<render::Rgb>& palette, bool quiet);
 
@@ -157,24 +178,12 @@ int write_maps(const fs::path& out, bool quiet) {
     view.add_category_field({nx, nz, 0, 0, 1, 1}, cat, palette);
     view.add_rectangle({0, 0, double(nx), double(nz)}, {40, 40, 40}, 1.5);
     const int font = std::max(10, static_cast<int>(std::min(view.px_per_m() / 5, 18.0)));
-    for (int i = 0; i < nx; ++i) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", axes[ax]["values"][i].get<double>() * axis_scale(axes[ax]["key"]));
-      view.add_text(b, static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(0)) - 28, font, {25, 25, 25}, 1);
+    for (int i = 0; i < nx; ++i)
       for (int k = 0; k < nz; ++k)
         if (!psi_text[static_cast<std::size_t>(k) * nx + i].empty())
           view.add_text(psi_text[static_cast<std::size_t>(k) * nx + i], static_cast<int>(view.px_x(i + 0.5)),
                         static_cast<int>(view.px_y(k + 0.5)) - font / 2, font, {255, 255, 255}, 1);
-    }
-    for (int k = 0; k < nz; ++k) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", axes[az]["values"][k].get<double>() * axis_scale(axes[az]["key"]));
-      view.add_text(b, static_cast<int>(view.px_x(0)) - 12, static_cast<int>(view.px_y(k + 0.5)) - font / 2, font, {25, 25, 25}, 2);
-    }
-    view.add_text(axis_title(axes[ax]["key"]), static_cast<int>(view.px_x(nx / 2.0)), static_cast<int>(view.px_y(0)) - 62, font + 2,
-                  {25, 25, 25}, 1);
-    view.add_text(axis_title(axes[az]["key"]), static_cast<int>(view.px_x(0)) - 90, static_cast<int>(view.px_y(nz / 2.0)), font + 2,
-                  {25, 25, 25}, 2);
+    label_grid(view, axes, ax, az, 1.0, 1.0, font);
     view.add_text("Phase map (psi: specific damping capacity)", 150, H - 50, 20, {20, 20, 20});
     view.add_legend(names, legend_colours, W - 300, H - 110);
     render::write_png(view.render(), (out / "phase_map.png").string());
@@ -227,20 +236,7 @@ int write_damping_contour(const fs::path& out, const nlohmann::json& sweep, int 
           view.add_polyline({double(i), i + 1.0}, {k + 1.0, k + 1.0}, {255, 255, 255}, 5);
       }
     view.add_rectangle({0, 0, double(nx), double(nz)}, {40, 40, 40}, 1.5);
-    for (int i = 0; i < nx; ++i) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", axes[ax]["values"][i].get<double>() * axis_scale(axes[ax]["key"]));
-      view.add_text(b, static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(0)) - 28, font, {25, 25, 25}, 1);
-    }
-    for (int k = 0; k < nz; ++k) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", axes[az]["values"][k].get<double>() * axis_scale(axes[az]["key"]));
-      view.add_text(b, static_cast<int>(view.px_x(0)) - 12, static_cast<int>(view.px_y(k + 0.5)) - font / 2, font, {25, 25, 25}, 2);
-    }
-    view.add_text(axis_title(axes[ax]["key"]), static_cast<int>(view.px_x(nx / 2.0)), static_cast<int>(view.px_y(0)) - 62, font + 2,
-                  {25, 25, 25}, 1);
-    view.add_text(axis_title(axes[az]["key"]), static_cast<int>(view.px_x(0)) - 90, static_cast<int>(view.px_y(nz / 2.0)), font + 2,
-                  {25, 25, 25}, 2);
+    label_grid(view, axes, ax, az, 1.0, 1.0, font);
     view.add_colour_bar(render::ColourMap::Sequential, levels.front(), levels.back(), "psi [-]", {W - 300, 160, W - 220, H - 140});
     view.add_text("Specific damping capacity psi; white lines: phase boundaries", 150, H - 50, 20, {20, 20, 20});
     render::write_png(view.render(), (out / "damping_contour.png").string());
@@ -301,20 +297,7 @@ int write_montage(const fs::path& out, const nlohmann::json& sweep, int ax, int 
           view.add_text(psi_text[cell], static_cast<int>(view.px_x(i * cw + 0.15)), static_cast<int>(view.px_y(k * ch + 0.8)),
                         font, {20, 20, 20});
       }
-    for (int i = 0; i < nx; ++i) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", axes[ax]["values"][i].get<double>() * axis_scale(axes[ax]["key"]));
-      view.add_text(b, static_cast<int>(view.px_x(i * cw + 0.85)), static_cast<int>(view.px_y(0)) - 28, font, {25, 25, 25}, 1);
-    }
-    for (int k = 0; k < nz; ++k) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", axes[az]["values"][k].get<double>() * axis_scale(axes[az]["key"]));
-      view.add_text(b, static_cast<int>(view.px_x(0)) - 12, static_cast<int>(view.px_y(k * ch + 0.5)) - font / 2, font, {25, 25, 25}, 2);
-    }
-    view.add_text(axis_title(axes[ax]["key"]), static_cast<int>(view.px_x(nx * cw / 2)), static_cast<int>(view.px_y(0)) - 62,
-                  font + 2, {25, 25, 25}, 1);
-    view.add_text(axis_title(axes[az]["key"]), static_cast<int>(view.px_x(0)) - 70, static_cast<int>(view.px_y(nz * ch / 2)),
-                  font + 2, {25, 25, 25}, 2);
+    label_grid(view, axes, ax, az, cw, ch, font);
     view.add_text("Montage: the last frame of each point, framed in its phase's colour (legend: phase_map.png)", 150, H - 50, 20,
                   {20, 20, 20});
     render::write_png(view.render(), (out / "montage.png").string());
