@@ -33,6 +33,7 @@ nlohmann::json summary_json(const Scene& s, const RunResult& r) {
                     {"limited_by", r.time_step.limited_by}};
   j["steps"] = r.steps;
   j["frames"] = r.frames;
+  j["neighbour_list_builds"] = r.neighbour_list_builds;
   j["wall_s"] = r.wall_s;
   j["drive_wall_s"] = r.drive_wall_s;
   j["particle_steps_per_s"] = r.particle_steps_per_s;

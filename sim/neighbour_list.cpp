@@ -93,7 +93,6 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
   y0 = p.y;
   z0.resize(n);
   for (std::size_t i = 0; i < n; ++i) z0[i] = p.z[i] - box_z;
-  box_z_at_build = box_z;
   ++builds;
 }
 

@@ -15,8 +15,7 @@ struct NeighbourList {
   std::vector<TangentialSpring> spring;  // of each pair (zero when not touching)
   std::vector<double> x0, y0, z0;  // container-frame positions at the last build
   double skin_m = 0;
-  double box_z_at_build = 0;
-  long builds = 0;
+  long builds = 0;  // how often the list was rebuilt (in summary.json)
 
   // Sort particles by cell (permuting p) and rebuild pairs within r_i + r_j + skin.
   void build(Particles& p, Vec3 box_size_m, double box_z_m, bool keep_history);

@@ -184,6 +184,7 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
     }
   }
   r.steps = sys.steps;
+  r.neighbour_list_builds = sys.nlist.builds;
   r.drive_wall_s = seconds_since(t_drive);
   r.wall_s = seconds_since(wall_t0);
   r.particle_steps_per_s = r.drive_wall_s > 0 ? double(n) * r.steps / r.drive_wall_s : 0;

@@ -53,6 +53,7 @@ struct RunResult {
   std::vector<std::string> active;
   double total_mass_kg = 0;
   long frames = 0;
+  long neighbour_list_builds = 0;
 };
 
 RunResult run_scene(const Scene& s, const RunOptions& opt);

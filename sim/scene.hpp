@@ -76,8 +76,6 @@ struct Scene {
   double mean_diameter_m() const;
   double min_diameter_m() const;
   bool driven() const { return amplitude_m > 0 && frequency_hz > 0; }
-  // The drive's period, or the duration unit when it is off.
-  double driven_duration_s() const { return cycles / frequency_hz; }
 };
 
 // Parse, apply "--set section.key=value" overrides, validate. Throws SceneError.
