@@ -52,6 +52,19 @@ const char* kSphereSplat =
 
 void set_colour(vtkProperty* p, Rgb c) { p->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0); }
 
+// One filled quadrilateral through four corners, in order.
+vtkSmartPointer<vtkPolyData> quad(const double (&c)[4][3]) {
+  vtkNew<vtkPoints> pts;
+  for (const auto& p : c) pts->InsertNextPoint(p);
+  vtkNew<vtkCellArray> cell;
+  const vtkIdType ids[4] = {0, 1, 2, 3};
+  cell->InsertNextCell(4, ids);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(cell);
+  return pd;
+}
+
 // An unlit actor of one colour for lines or polygons in the plane.
 vtkSmartPointer<vtkActor> flat_actor(vtkPolyData* pd, Rgb colour, double line_width_px) {
   vtkNew<vtkPolyDataMapper> m;
@@ -223,19 +236,9 @@ void PlaneView::add_legend(const std::vector<std::string>& labels, const std::ve
   const int box = std::max(10, height_ / 40), gap = box / 2;
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const double top = y - static_cast<double>(k) * (box + gap);
-    vtkNew<vtkPoints> pts;
-    pts->InsertNextPoint(x, top - box, 0);
-    pts->InsertNextPoint(x + box, top - box, 0);
-    pts->InsertNextPoint(x + box, top, 0);
-    pts->InsertNextPoint(x, top, 0);
-    vtkNew<vtkCellArray> quad;
-    const vtkIdType ids[4] = {0, 1, 2, 3};
-    quad->InsertNextCell(4, ids);
-    vtkNew<vtkPolyData> pd;
-    pd->SetPoints(pts);
-    pd->SetPolys(quad);
+    const double corners[4][3] = {{x, top - box, 0}, {x + box, top - box, 0}, {x + box, top, 0}, {x, top, 0}};
     vtkNew<vtkPolyDataMapper2D> m;
-    m->SetInputData(pd);
+    m->SetInputData(quad(corners));
     vtkNew<vtkActor2D> a;
     a->SetMapper(m);
     a->GetProperty()->SetColor(colours[k].r / 255.0, colours[k].g / 255.0, colours[k].b / 255.0);
@@ -343,18 +346,8 @@ void PlaneView::add_polyline(const std::vector<double>& x, const std::vector<dou
 }
 
 void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour) {
-  vtkNew<vtkPoints> pts;
-  pts->InsertNextPoint(r.x0, 0.02, r.z0);
-  pts->InsertNextPoint(r.x1, 0.02, r.z0);
-  pts->InsertNextPoint(r.x1, 0.02, r.z1);
-  pts->InsertNextPoint(r.x0, 0.02, r.z1);
-  vtkNew<vtkCellArray> quad;
-  const vtkIdType ids[4] = {0, 1, 2, 3};
-  quad->InsertNextCell(4, ids);
-  vtkNew<vtkPolyData> pd;
-  pd->SetPoints(pts);
-  pd->SetPolys(quad);
-  impl_->renderer->AddActor(flat_actor(pd, colour, 1.0));
+  const double corners[4][3] = {{r.x0, 0.02, r.z0}, {r.x1, 0.02, r.z0}, {r.x1, 0.02, r.z1}, {r.x0, 0.02, r.z1}};
+  impl_->renderer->AddActor(flat_actor(quad(corners), colour, 1.0));
 }
 
 namespace {
