@@ -20,6 +20,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(toml11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# Sweeps over MPI ranks: mpirun -n N rheomap sweep ...
+find_package(MPI REQUIRED COMPONENTS C)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

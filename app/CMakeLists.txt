@@ -1,4 +1,5 @@
-add_library(rheomap_app STATIC progress.cpp summary_json.cpp render_command.cpp analyze_command.cpp fields_pictures.cpp energy_pictures.cpp)
+add_library(rheomap_app STATIC progress.cpp summary_json.cpp render_command.cpp analyze_command.cpp fields_pictures.cpp energy_pictures.cpp
+            sweep_table.cpp sweep_maps.cpp phase_map_picture.cpp damping_contour_picture.cpp montage_picture.cpp study_picture.cpp)
 target_include_directories(rheomap_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rheomap_app PUBLIC rheomap_sim rheomap_maps rheomap_render nlohmann_json::nlohmann_json CLI11::CLI11)
 

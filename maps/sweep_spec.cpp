@@ -4,8 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <numbers>
 #include <sstream>
 #include <toml.hpp>
+
+#include "scene_schema.hpp"
 
 namespace rheomap {
 namespace {
@@ -46,41 +50,82 @@ std::vector<double> axis_values(const toml::value& v, const std::string& where) 
   if (out.empty()) throw SceneError(where + ": the grid axis is empty");
   return out;
 }
-}  // namespace
 
-std::vector<SweepPoint> SweepSpec::points() const {
+std::string override_text(const std::string& key, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string text = buf;
+  const KeySpec* spec = find_key_spec(key);
+  if (text.find_first_of(".eE") == std::string::npos && !(spec && spec->kind == KeyKind::Integer))
+    text += ".0";  // a float key given a whole number stays a float
+  return key + "=" + text;
+}
+
+bool is_drive_axis(const std::string& k) {
+  return k == kGammaAxis || k == kShakingStrengthAxis || k == "drive.amplitude_m" || k == "drive.frequency_hz";
+}
+
+// A and f from the point's two drive values (at least one dimensionless), its g and d.
+std::pair<double, double> amplitude_and_frequency(const std::map<std::string, double>& drive, double g, double d) {
+  auto has = [&](const char* k) { return drive.count(k) > 0; };
+  double a = 0, w = 0;
+  if (has(kGammaAxis) && has(kShakingStrengthAxis)) {
+    a = d * drive.at(kShakingStrengthAxis) / drive.at(kGammaAxis);  // S / Gamma = A / d
+    w = std::sqrt(drive.at(kGammaAxis) * g / a);
+  } else if (has("drive.frequency_hz")) {
+    w = 2 * std::numbers::pi * drive.at("drive.frequency_hz");
+    a = has(kGammaAxis) ? drive.at(kGammaAxis) * g / (w * w) : std::sqrt(drive.at(kShakingStrengthAxis) * g * d) / w;
+  } else {
+    a = drive.at("drive.amplitude_m");
+    w = has(kGammaAxis) ? std::sqrt(drive.at(kGammaAxis) * g / a) : std::sqrt(drive.at(kShakingStrengthAxis) * g * d) / a;
+  }
+  return {a, w / (2 * std::numbers::pi)};
+}
+
+std::vector<SweepPoint> grid_points(const SweepSpec& s, const std::string& path) {
   std::vector<SweepPoint> out;
   std::size_t total = 1;
-  for (const auto& a : axes) total *= a.values.size();
+  for (const auto& a : s.axes) total *= a.values.size();
+  bool dimensionless = false;
+  for (const auto& a : s.axes) dimensionless |= a.key == kGammaAxis || a.key == kShakingStrengthAxis;
   for (std::size_t n = 0; n < total; ++n) {
     SweepPoint p;
     p.index = static_cast<int>(n);
-    char name[16];
+    char name[32];
     std::snprintf(name, sizeof name, "p%03zu", n);
     p.folder = name;
-    p.overrides = set;
+    p.overrides = s.set;
     std::size_t rest = n;
-    // The last axis varies fastest.
-    std::vector<std::size_t> idx(axes.size());
-    for (std::size_t a = axes.size(); a-- > 0;) {
-      idx[a] = rest % axes[a].values.size();
-      rest /= axes[a].values.size();
+    std::vector<std::size_t> idx(s.axes.size());
+    for (std::size_t a = s.axes.size(); a-- > 0;) {
+      idx[a] = rest % s.axes[a].values.size();
+      rest /= s.axes[a].values.size();
     }
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      const double v = axes[a].values[idx[a]];
+    std::map<std::string, double> drive;
+    for (std::size_t a = 0; a < s.axes.size(); ++a) {
+      const double v = s.axes[a].values[idx[a]];
       p.values.push_back(v);
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.17g", v);
-      std::string text = buf;
-      if (text.find_first_of(".eE") == std::string::npos && axes[a].key != "drive.cycles" &&
-          axes[a].key != "drive.record_cycles" && axes[a].key != "particles.count" && axes[a].key != "particles.seed")
-        text += ".0";  // a float key given a whole number stays a float
-      p.overrides.push_back(axes[a].key + "=" + text);
+      if (dimensionless && is_drive_axis(s.axes[a].key)) drive[s.axes[a].key] = v;
+      else p.overrides.push_back(override_text(s.axes[a].key, v));
+    }
+    if (dimensionless) {
+      Scene sc;
+      try {
+        sc = load_scene_file(s.base_path, p.overrides);
+      } catch (const SceneError& e) {
+        throw SceneError(path + ": point " + p.folder + ": " + e.what());
+      }
+      const auto [a, f] = amplitude_and_frequency(drive, norm(sc.gravity_m_s2), sc.mean_diameter_m());
+      if (!(a > 0 && f > 0 && std::isfinite(a) && std::isfinite(f)))
+        throw SceneError(path + ": point " + p.folder + ": gamma / shaking_strength give no positive A and f (g = 0?)");
+      p.overrides.push_back(override_text("drive.amplitude_m", a));
+      p.overrides.push_back(override_text("drive.frequency_hz", f));
     }
     out.push_back(p);
   }
   return out;
 }
+}  // namespace
 
 SweepSpec load_sweep(const std::string& path) {
   toml::value root;
@@ -99,12 +144,25 @@ SweepSpec load_sweep(const std::string& path) {
     throw SceneError(path + ": [grid]: the grid is empty: give at least one axis");
   for (const auto& [k, v] : root.at("grid").as_table()) s.axes.push_back({k, axis_values(v, path + ": grid." + k)});
   std::sort(s.axes.begin(), s.axes.end(), [](auto& a, auto& b) { return a.key < b.key; });  // a stable order
+  int drive_axes = 0, dimensionless = 0;
+  for (const auto& a : s.axes) {
+    drive_axes += is_drive_axis(a.key);
+    dimensionless += a.key == kGammaAxis || a.key == kShakingStrengthAxis;
+  }
+  if (dimensionless && drive_axes != 2)
+    throw SceneError(path + ": [grid]: gamma and shaking_strength need exactly two drive axes (gamma, shaking_strength, "
+                     "drive.amplitude_m, drive.frequency_hz) to fix A and f");
+  for (const auto& a : s.axes)
+    if (dimensionless && is_drive_axis(a.key))
+      for (double v : a.values)
+        if (!(v > 0)) throw SceneError(path + ": grid." + a.key + ": with gamma / shaking_strength every drive value must be > 0");
   if (root.contains("set")) {
     if (!root.at("set").is_table()) throw SceneError(path + ": [set]: expected a table of scene keys");
     for (const auto& [k, v] : root.at("set").as_table()) s.set.push_back(k + "=" + format_value(v));
   }
   // Every point's scene must load: an unknown key or a bad value stops the sweep before it runs.
-  for (const auto& p : s.points()) {
+  s.points = grid_points(s, path);
+  for (const auto& p : s.points) {
     try {
       load_scene_file(s.base_path, p.overrides);
     } catch (const SceneError& e) {

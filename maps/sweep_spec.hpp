@@ -7,8 +7,13 @@
 
 namespace rheomap {
 
+// The dimensionless drive axes: not scene keys, but with the other drive key or each other they
+// fix A and f for each point (Gamma = A w^2 / g, S = A^2 w^2 / (g d), d the mean diameter).
+inline constexpr const char* kGammaAxis = "gamma";
+inline constexpr const char* kShakingStrengthAxis = "shaking_strength";
+
 struct SweepAxis {
-  std::string key;  // a scene key, e.g. "drive.amplitude_m"
+  std::string key;  // a scene key, e.g. "drive.amplitude_m", an element "container.size_m[1]", or gamma / shaking_strength
   std::vector<double> values;
 };
 
@@ -16,7 +21,7 @@ struct SweepPoint {
   int index = 0;
   std::string folder;                  // "p000" ...
   std::vector<double> values;          // one per axis
-  std::vector<std::string> overrides;  // the [set] ones, then the axes' ones
+  std::vector<std::string> overrides;  // the [set] ones, then the axes' ones (gamma / S as A and f)
 };
 
 struct SweepSpec {
@@ -24,7 +29,7 @@ struct SweepSpec {
   std::string base_path;  // resolved against the sweep file's folder
   std::vector<SweepAxis> axes;
   std::vector<std::string> set;  // "key=value" for every point
-  std::vector<SweepPoint> points() const;
+  std::vector<SweepPoint> points;  // the grid, the last axis varying fastest
 };
 
 // Parses and checks everything a run would (every point's scene is loaded): throws SceneError

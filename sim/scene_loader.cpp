@@ -128,6 +128,35 @@ class Loader {
   std::string source_;
 };
 
+// `key[i]=v` sets one element of an array key (container.size_m[1]=0.004: a sweep over the gap);
+// the array is the file's, or the key's documented default.
+void set_element(toml::table& table, const std::string& part, std::size_t bracket, const std::string& path,
+                 const toml::value& value, const Loader& L) {
+  const std::string name = part.substr(0, bracket);
+  std::size_t used = 0;
+  long index = -1;
+  try {
+    index = std::stol(part.substr(bracket + 1), &used);
+  } catch (const std::exception&) {
+  }
+  if (index < 0 || part.size() != bracket + 1 + used + 1 || part.back() != ']')
+    L.fail("--set " + path, "expected key[index] with a whole index >= 0");
+  const std::string array_path = path.substr(0, path.size() - (part.size() - bracket));
+  if (!table.count(name)) {
+    const KeySpec* spec = find_key_spec(array_path);
+    if (!spec || spec->default_text.empty() || spec->default_text.front() != '[')
+      L.fail("--set " + path, "no such array key (see docs/scene.md)");
+    std::istringstream in("v = " + spec->default_text);
+    table[name] = toml::parse(in, "default").as_table().at("v");
+  }
+  auto& target = table[name];
+  if (!target.is_array()) L.fail("--set " + path, "not an array");
+  if (static_cast<std::size_t>(index) >= target.as_array().size())
+    L.fail("--set " + path, "index " + std::to_string(index) + " is past the end (" +
+                                std::to_string(target.as_array().size()) + " elements)");
+  target.as_array()[static_cast<std::size_t>(index)] = value;
+}
+
 void apply_override(toml::value& root, const std::string& assignment, const Loader& L) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -150,7 +179,12 @@ void apply_override(toml::value& root, const std::string& assignment, const Load
     if (!node->is_table()) L.fail("--set " + path, "a parent of this key is not a table");
     auto& table = node->as_table();
     if (dot == std::string::npos) {
-      table[part] = value;
+      const auto bracket = part.find('[');
+      if (bracket == std::string::npos) {
+        table[part] = value;
+        return;
+      }
+      set_element(table, part, bracket, path, value, L);
       return;
     }
     if (!table.count(part)) table[part] = toml::table{};

@@ -148,6 +148,30 @@ TEST(Cli, PaperSceneLoadsWithThePapersSetup) {
   EXPECT_EQ(s.wall_material, "perspex");
 }
 
+TEST(Cli, SetOneElementOfAnArrayKey) {
+  const std::string paper = std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml";
+  const rheomap::Scene s = rheomap::load_scene_file(paper, {"container.size_m[1]=0.004"});
+  EXPECT_DOUBLE_EQ(s.size_m.y, 0.004);
+  EXPECT_DOUBLE_EQ(s.size_m.x, 0.100);
+  EXPECT_DOUBLE_EQ(s.size_m.z, 0.050);
+  // A scene without the key: the element replaces one of the documented default's.
+  const fs::path dir = temp_dir("element");
+  std::ofstream(dir / "scene.toml") << "[particles]\ncount = 10\n";
+  const rheomap::Scene d = rheomap::load_scene_file((dir / "scene.toml").string(), {"container.size_m[2]=0.03"});
+  EXPECT_DOUBLE_EQ(d.size_m.z, 0.03);
+  EXPECT_DOUBLE_EQ(d.size_m.x, 0.100);
+  for (const std::string bad : {"container.size_m[3]=0.01", "container.size_m[-1]=0.01", "container.size_m[x]=0.01",
+                                 "drive.amplitude_m[0]=0.01", "container.size_m[1]=-0.004"}) {
+    try {
+      rheomap::load_scene_file(paper, {bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const rheomap::SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad.substr(0, bad.find('['))), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {

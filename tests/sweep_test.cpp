@@ -71,10 +71,15 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
     const auto j = nlohmann::json::parse(in);
     const int n = p["index"].get<int>(), ia = n / 3, jf = n % 3;  // amplitude across, frequency up
     const int x = static_cast<int>(cx + (ia + 0.5 - 1.5) * scale + 0.35 * scale), y = static_cast<int>(cy + (jf + 0.5 - 1.5) * scale);
-    const unsigned char* px = img.at(x, y);
+    // Most of a 21 x 21 patch there (a line of constant Gamma or a label may cross it).
     const auto c = colour.at(j["phase"].get<std::string>());
-    EXPECT_TRUE(std::abs(px[0] - c[0]) <= 2 && std::abs(px[1] - c[1]) <= 2 && std::abs(px[2] - c[2]) <= 2)
-        << p["folder"] << " " << j["phase"] << " got " << int(px[0]) << "," << int(px[1]) << "," << int(px[2]);
+    int match = 0;
+    for (int dy = -10; dy <= 10; ++dy)
+      for (int dx = -10; dx <= 10; ++dx) {
+        const unsigned char* px = img.at(x + dx, y + dy);
+        match += std::abs(px[0] - c[0]) <= 2 && std::abs(px[1] - c[1]) <= 2 && std::abs(px[2] - c[2]) <= 2;
+      }
+    EXPECT_GT(match, 441 * 0.7) << p["folder"] << " " << j["phase"];
   }
   // The montage: each phase present frames its points in its colour (borders of 6 px around 320 x 180).
   const auto montage = rheomap::render::read_png((dir / "out" / "montage.png").string());
@@ -127,10 +132,43 @@ TEST(Sweep, KilledAndRestartedEqualsUninterrupted) {
   fs::remove_all(dir);
 }
 
+TEST(Sweep, TwoMpiRanksEqualTheThreadedSweep) {
+  const fs::path dir = make_sweep("mpi", kGrid);
+  const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(), cache = (dir / "cache").string();
+  ASSERT_EQ(shell(bin + " sweep " + sweep + " --out " + (dir / "threads").string() + " --cache-dir " + cache + " --jobs 2 --quiet"), 0);
+  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + sweep + " --out " +
+                  (dir / "ranks").string() + " --cache-dir " + cache + " --quiet"), 0);
+  EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "threads" / "sweep.csv"));
+  for (const char* picture : {"phase_map.png", "damping_contour.png", "montage.png"}) EXPECT_TRUE(fs::exists(dir / "ranks" / picture));
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, GammaAndShakingStrengthAxesSetTheDrive) {
+  const fs::path dir = make_sweep("gs", "gamma = [2.0, 8.0]\nshaking_strength = [1.0, 4.0]\n", "\"drive.cycles\" = 4\n");
+  const std::string bin = RHEOMAP_BINARY;
+  ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --cache-dir " +
+                  (dir / "cache").string() + " --quiet"), 0);
+  std::ifstream sj(dir / "out" / "sweep.json");
+  const auto sweep = nlohmann::json::parse(sj);
+  ASSERT_EQ(sweep["points"].size(), 4u);
+  for (const auto& p : sweep["points"]) {
+    std::ifstream in(dir / "out" / p["folder"].get<std::string>() / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    // Axes in key order: gamma, shaking_strength. The run's own Gamma and S are computed from its A and f.
+    EXPECT_NEAR(j["gamma"].get<double>(), p["values"][0].get<double>(), 1e-9 * p["values"][0].get<double>()) << p["folder"];
+    EXPECT_NEAR(j["shaking_strength"].get<double>(), p["values"][1].get<double>(), 1e-9 * p["values"][1].get<double>()) << p["folder"];
+    // S / Gamma = A / d with d = 2 mm.
+    EXPECT_NEAR(j["amplitude_m"].get<double>(), 0.002 * p["values"][1].get<double>() / p["values"][0].get<double>(), 1e-12);
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, BadSweepFilesFailBeforeRunningAnything) {
   const std::string bin = RHEOMAP_BINARY;
   for (const std::string& grid : {std::string("\"drive.amplitud_m\" = [0.001, 0.002]\n"), std::string(""),
-                                  std::string("\"drive.amplitude_m\" = []\n"), std::string("\"drive.amplitude_m\" = [-0.001]\n")}) {
+                                  std::string("\"drive.amplitude_m\" = []\n"), std::string("\"drive.amplitude_m\" = [-0.001]\n"),
+                                  std::string("gamma = [2.0, 3.0]\n"),  // Gamma alone does not fix A and f
+                                  std::string("\"container.size_m[3]\" = [0.004]\n")}) {
     const fs::path dir = make_sweep("bad", grid);
     EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet"), 2) << grid;
     EXPECT_FALSE(fs::exists(dir / "out")) << grid;

@@ -1,0 +1,114 @@
+// The phase map: a cell per point coloured by its phase, with lines of constant Gamma.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "headless_context.hpp"
+#include "sweep_pictures.hpp"
+
+namespace rheomap {
+namespace {
+
+// The cell coordinate of value v on an axis whose cell k is centred at k + 0.5: piecewise linear
+// between the centres, extended past the ends by the end spacings. The axis must be increasing.
+double cell_coordinate(const std::vector<double>& vals, double v) {
+  const std::size_t n = vals.size();
+  std::size_t k = 0;
+  while (k + 2 < n && v > vals[k + 1]) ++k;
+  return k + 0.5 + (v - vals[k]) / (vals[k + 1] - vals[k]);
+}
+// Its inverse: the value at cell coordinate c.
+double value_at(const std::vector<double>& vals, double c) {
+  const std::size_t n = vals.size();
+  const std::size_t k = static_cast<std::size_t>(std::clamp(std::floor(c - 0.5), 0.0, static_cast<double>(n - 2)));
+  return vals[k] + (c - 0.5 - k) * (vals[k + 1] - vals[k]);
+}
+bool increasing(const std::vector<double>& v) {
+  if (v.size() < 2) return false;
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (!(v[k] > v[k - 1])) return false;
+  return v.front() > 0;
+}
+
+// g as the runs saw it (Gamma = A w^2 / g), 9.81 when no point has run.
+double gravity_of(const SweepTable& t) {
+  for (const auto& q : t.points) {
+    const auto& j = q.summary;
+    if (j.contains("gamma") && j["gamma"].is_number() && j["gamma"].get<double>() > 0 && j.contains("amplitude_m")) {
+      const double w = 2 * std::numbers::pi * j["frequency_hz"].get<double>();
+      return j["amplitude_m"].get<double>() * w * w / j["gamma"].get<double>();
+    }
+  }
+  return 9.81;
+}
+
+// Gamma = A (2 pi f)^2 / g through the plane: A(f) = Gamma g / (2 pi f)^2, sampled up the f axis.
+void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, int font) {
+  const auto& a = t.axes[p.ax].values;
+  const auto& f = t.axes[p.az].values;
+  if (!increasing(a) || !increasing(f)) return;
+  const double g = gravity_of(t);
+  auto gamma = [&](double amp, double hz) { return amp * std::pow(2 * std::numbers::pi * hz, 2) / g; };
+  const double lo = gamma(a.front(), f.front()), hi = gamma(a.back(), f.back());  // the lines the points span
+  const render::Rgb ink{20, 20, 20};
+  for (double decade = 0.1; decade < 1e5; decade *= 10)
+    for (double m : {1.0, 3.0}) {
+      const double G = m * decade;
+      if (G <= lo || G >= hi) continue;
+      std::vector<double> xs, zs;
+      for (int s = 0; s <= 400; ++s) {
+        const double z = p.nz * s / 400.0, hz = value_at(f, z);
+        if (hz <= 0) continue;
+        const double x = cell_coordinate(a, G * g / std::pow(2 * std::numbers::pi * hz, 2));
+        if (x >= 0 && x <= p.nx) xs.push_back(x), zs.push_back(z);
+      }
+      if (xs.size() < 2) continue;
+      view.add_polyline(xs, zs, ink, 2);
+      char b[32];
+      std::snprintf(b, sizeof b, "Gamma=%g", G);
+      // Where the line crosses the plane's diagonal, so that the labels spread out along it.
+      std::size_t at = 0;
+      for (std::size_t s = 1; s < xs.size(); ++s)
+        if (std::abs(xs[s] / p.nx - zs[s] / p.nz) < std::abs(xs[at] / p.nx - zs[at] / p.nz)) at = s;
+      view.add_text(b, static_cast<int>(view.px_x(xs[at])) + 5, static_cast<int>(view.px_y(zs[at])) + 3, font, ink, 0);
+    }
+}
+}  // namespace
+
+render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const std::string& title) {
+  std::vector<int> cat(p.point.size(), -1);
+  std::vector<char> used(phase_colours().size(), 0);
+  std::vector<render::Rgb> palette;
+  for (const auto& [name, c] : phase_colours()) palette.push_back(c);
+  for (std::size_t c = 0; c < cat.size(); ++c)
+    if (p.point[c] >= 0) {
+      cat[c] = phase_index(t.points[p.point[c]].phase);
+      if (cat[c] >= 0) used[cat[c]] = 1;
+    }
+  std::vector<std::string> names;
+  std::vector<render::Rgb> legend;
+  for (std::size_t k = 0; k < used.size(); ++k)
+    if (used[k]) names.push_back(phase_colours()[k].first), legend.push_back(palette[k]);
+  const int W = 1280, H = 800;
+  render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
+  render::PlaneView view(ctx, {0, 0, double(p.nx), double(p.nz)}, {150, 110, W - 330, H - 90});
+  view.add_category_field({p.nx, p.nz, 0, 0, 1, 1}, cat, palette);
+  view.add_rectangle({0, 0, double(p.nx), double(p.nz)}, {40, 40, 40}, 1.5);
+  const int font = std::max(10, static_cast<int>(std::min(view.px_per_m() / 5, 18.0)));
+  for (int k = 0; k < p.nz; ++k)
+    for (int i = 0; i < p.nx; ++i) {
+      const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
+      if (q < 0 || !t.points[q].has_psi()) continue;
+      char b[32];
+      std::snprintf(b, sizeof b, "psi %.2f", t.points[q].psi);
+      view.add_text(b, static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - font / 2, font,
+                    {255, 255, 255}, 1);
+    }
+  if (t.axes[p.ax].key == "drive.amplitude_m" && t.axes[p.az].key == "drive.frequency_hz") add_gamma_lines(view, t, p, font - 2);
+  label_plane(view, t, p, 1.0, 1.0, font);
+  view.add_text(title, 150, H - 50, 20, {20, 20, 20});
+  view.add_legend(names, legend, W - 300, H - 110);
+  return view.render();
+}
+
+}  // namespace rheomap

@@ -1,0 +1,88 @@
+#include "sweep_pool.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace rheomap {
+namespace fs = std::filesystem;
+
+bool point_done(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return false;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    return j.contains("phase") || j.value("status", "") == "failed";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& points, const fs::path& out) {
+  std::vector<const SweepPoint*> todo;
+  for (const auto& p : points)
+    if (!point_done(out / p.folder)) todo.push_back(&p);
+  return todo;
+}
+
+// This very program, by its real path, so `ps` shows what runs.
+pid_t start_point(const SweepSpec& spec, const SweepPoint& p, const PoolOptions& opts) {
+  static const std::string self = fs::read_symlink("/proc/self/exe").string();
+  std::vector<std::string> args = {self, "run", spec.base_path, "--out", (opts.out / p.folder).string(), "--quiet",
+                                   "--cache-dir", opts.cache_dir, "--set", "output.analyze=true"};
+  for (const auto& o : p.overrides) args.insert(args.end(), {"--set", o});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return pid;
+}
+
+bool exited_ok(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+
+int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint*>& todo, const PoolOptions& opts) {
+  std::map<pid_t, const SweepPoint*> running;
+  std::size_t next = 0;
+  SweepProgress pr;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto fill_slots = [&] {
+    while (running.size() < static_cast<std::size_t>(opts.jobs) && next < todo.size()) {
+      const pid_t pid = start_point(spec, *todo[next], opts);
+      if (pid < 0) return false;
+      running[pid] = todo[next++];
+    }
+    return true;
+  };
+  if (!fill_slots()) return -1;
+  while (!running.empty()) {
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    if (!running.count(pid)) continue;
+    running.erase(pid);
+    ++pr.done;
+    if (!exited_ok(status)) ++pr.failed;
+    if (!fill_slots()) return -1;
+    pr.running = running.size();
+    pr.left = todo.size() - next;
+    pr.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (opts.progress) opts.progress(pr);
+  }
+  return static_cast<int>(pr.failed);
+}
+
+bool launched_by_mpirun() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* s = std::getenv(v); s && std::atoi(s) > 1) return true;
+  return false;
+}
+
+}  // namespace rheomap
