@@ -41,7 +41,7 @@ render::Image study_picture(const SweepTable& t) {
           if (!inside(i, k - 1)) view.add_polyline({i + d, i + 1 + d}, {k + d, k + d}, c, 3);
           if (!inside(i, k + 1)) view.add_polyline({i + d, i + 1 + d}, {k + 1 + d, k + 1 + d}, c, 3);
         }
-      labels.push_back(axis_title(param.key) + " = " + axis_value_text(param.key, param.values[v]) +
+      labels.push_back(axis_title(param.key) + " = " + param.text(param.values[v]) +
                        (cells ? "" : " (none)"));
       colours.push_back(c);
     }

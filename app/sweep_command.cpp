@@ -18,14 +18,17 @@ namespace {
 struct SweepArgs {
   std::string sweep, out, cache_dir;
   int jobs = 0;
-  bool quiet = false;
+  bool quiet = false, list = false;
 };
 
 void write_sweep_json(const SweepSpec& spec, const fs::path& out) {
   nlohmann::json sj;
   sj["base"] = spec.base_path;
   sj["set"] = spec.set;
-  for (const auto& ax : spec.axes) sj["axes"].push_back({{"key", ax.key}, {"values", ax.values}});
+  for (const auto& ax : spec.axes) {
+    sj["axes"].push_back({{"key", ax.key}, {"values", ax.values}});
+    if (!ax.labels.empty()) sj["axes"].back()["labels"] = ax.labels;
+  }
   for (const auto& p : spec.points) sj["points"].push_back({{"index", p.index}, {"folder", p.folder}, {"values", p.values}});
   write_json_atomically((out / "sweep.json").string(), sj);
 }
@@ -53,6 +56,19 @@ int sweep_command(const SweepArgs& a) {
   } catch (const SceneError& e) {
     std::fprintf(stderr, "rheomap sweep: %s\n", e.what());
     return 2;
+  }
+  if (!a.list && a.out.empty()) {
+    std::fprintf(stderr, "rheomap sweep: --out DIR is required\n");
+    return 1;
+  }
+  if (a.list) {  // every point's scene has loaded: print them, run nothing
+    for (const auto& p : spec.points) {
+      std::printf("%s", p.folder.c_str());
+      for (std::size_t k = spec.set.size(); k < p.overrides.size(); ++k) std::printf("  %s", p.overrides[k].c_str());
+      std::printf("\n");
+    }
+    std::printf("%zu points, base %s\n", spec.points.size(), spec.base_path.c_str());
+    return 0;
   }
   const fs::path out = a.out;
   PoolOptions opts;
@@ -96,7 +112,8 @@ void add_sweep_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "Run a grid of scenes: DIR/pNNN/, sweep.csv, phase_map.png, damping_contour.png, "
                                           "montage.png (resumable; under mpirun, points go to the ranks)");
   cmd->add_option("sweep", a->sweep, "Sweep file (TOML: base, [grid], [set])")->required();
-  cmd->add_option("--out", a->out, "Sweep folder")->required();
+  cmd->add_option("--out", a->out, "Sweep folder (required unless --list)");
+  cmd->add_flag("--list", a->list, "Check every point's scene and list the points; run nothing");
   cmd->add_option("--jobs", a->jobs, "Points run at once (default: one per core; under mpirun one per rank)");
   cmd->add_option("--cache-dir", a->cache_dir, "Where settled fills are cached");
   cmd->add_flag("--quiet", a->quiet, "No progress lines");

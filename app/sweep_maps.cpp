@@ -40,7 +40,9 @@ void write_csv(const fs::path& dir, const SweepTable& t, const std::vector<int>&
     const auto& p = t.points[q];
     const auto& j = p.summary;
     csv << p.folder;
-    for (double v : p.values) csv << "," << v;
+    for (std::size_t a = 0; a < p.values.size(); ++a)
+      if (t.axes[a].labels.empty()) csv << "," << p.values[a];
+      else csv << "," << t.axes[a].text(p.values[a]);
     csv << "," << number_text(j, "gamma") << "," << number_text(j, "shaking_strength") << "," << j.value("phase", "") << ","
         << number_text(j, "specific_damping_capacity") << "," << number_text(j, "loss_factor") << ","
         << number_text(j, "dissipated_per_cycle_J") << "," << number_text(j, "energy_balance_residual") << ","
@@ -54,12 +56,12 @@ void write_csv(const fs::path& dir, const SweepTable& t, const std::vector<int>&
 // Candidates of a design sweep ranked by psi; * marks a high-damping suspended phase.
 void print_ranking(const SweepTable& t, const std::vector<int>& ranked) {
   std::printf("\nrank  point ");
-  for (const auto& a : t.axes) std::printf(" %14.14s", axis_title(a.key).c_str());
+  for (const auto& a : t.axes) std::printf(" %16.16s", axis_title(a.key).c_str());
   std::printf("  %-26s %8s\n", "phase", "psi");
   for (std::size_t r = 0; r < ranked.size(); ++r) {
     const auto& p = t.points[ranked[r]];
     std::printf("%4zu  %-6s", r + 1, p.folder.c_str());
-    for (std::size_t a = 0; a < t.axes.size(); ++a) std::printf(" %14s", axis_value_text(t.axes[a].key, p.values[a]).c_str());
+    for (std::size_t a = 0; a < t.axes.size(); ++a) std::printf(" %16s", t.axes[a].text(p.values[a]).c_str());
     std::printf("  %-26s %8.3f%s\n", p.phase.c_str(), p.psi, is_high_damping_suspended(p.phase) ? " *" : "");
   }
   std::printf("* a high-damping suspended phase (leidenfrost, buoyancy_convection, bidirectional_leidenfrost)\n");
@@ -79,7 +81,7 @@ void write_tiled(const fs::path& file, const SweepTable& t, Draw&& draw, bool qu
   std::vector<render::Image> panels;
   for (int s = 0; s < slices; ++s) {
     const SweepPlane p = sweep_plane(t, s);
-    const std::string at = p.a3 < 0 ? "" : " at " + axis_title(t.axes[p.a3].key) + " = " + axis_value_text(t.axes[p.a3].key, t.axes[p.a3].values[s]);
+    const std::string at = p.a3 < 0 ? "" : " at " + axis_title(t.axes[p.a3].key) + " = " + t.axes[p.a3].text(t.axes[p.a3].values[s]);
     render::Image img = draw(p, at);
     if (img.rgb.empty()) return;  // nothing to draw on this plane
     panels.push_back(std::move(img));

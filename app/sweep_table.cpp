@@ -22,7 +22,8 @@ SweepTable read_sweep_table(const fs::path& dir) {
     throw std::runtime_error((dir / "sweep.json").string() + ": unreadable: " + e.what());
   }
   SweepTable t;
-  for (const auto& a : sweep["axes"]) t.axes.push_back({a["key"], a["values"].get<std::vector<double>>()});
+  for (const auto& a : sweep["axes"])
+    t.axes.push_back({a["key"], a["values"].get<std::vector<double>>(), a.value("labels", std::vector<std::string>{})});
   for (const auto& p : sweep["points"]) {
     SweepTable::Point q;
     q.index = p["index"];
@@ -105,6 +106,8 @@ std::string axis_title(const std::string& key) {
   if (key == "container.size_m[2]") return "container height Lz [mm]";
   if (key == "particles.diameter_m") return "d [mm]";
   if (key == "particles.count") return "spheres";
+  if (key == "particles.material") return "material";
+  if (key == "container.wall_material") return "wall material";
   const bool metres = key.size() > 2 && (key.ends_with("_m") || key.find("_m[") != std::string::npos);
   return metres ? key + " [mm]" : key;
 }
@@ -113,7 +116,9 @@ double axis_scale(const std::string& key) {
   return key.ends_with("_m") || key.find("_m[") != std::string::npos ? 1e3 : 1.0;
 }
 
-std::string axis_value_text(const std::string& key, double v) {
+std::string SweepTable::Axis::text(double v) const {
+  const auto k = static_cast<std::size_t>(v);
+  if (!labels.empty()) return k < labels.size() ? labels[k] : "?";
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v * axis_scale(key));
   return b;
@@ -124,10 +129,10 @@ void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane&
   const auto& ax = t.axes[p.ax];
   const auto& az = t.axes[p.az];
   for (int i = 0; i < p.nx; ++i)
-    view.add_text(axis_value_text(ax.key, ax.values[i]), static_cast<int>(view.px_x((i + 0.5) * cw)),
+    view.add_text(ax.text(ax.values[i]), static_cast<int>(view.px_x((i + 0.5) * cw)),
                   static_cast<int>(view.px_y(0)) - 28, font, ink, 1);
   for (int k = 0; k < p.nz; ++k)
-    view.add_text(axis_value_text(az.key, az.values[k]), static_cast<int>(view.px_x(0)) - 12,
+    view.add_text(az.text(az.values[k]), static_cast<int>(view.px_x(0)) - 12,
                   static_cast<int>(view.px_y((k + 0.5) * ch)) - font / 2, font, ink, 2);
   view.add_text(axis_title(ax.key), static_cast<int>(view.px_x(p.nx * cw / 2)), static_cast<int>(view.px_y(0)) - 62,
                 font + 2, ink, 1);

@@ -15,6 +15,8 @@ struct SweepTable {
   struct Axis {
     std::string key;
     std::vector<double> values;
+    std::vector<std::string> labels;  // a list of words (materials): values are 0, 1, ...
+    std::string text(double v) const;  // the value as the maps write it (mm for metres)
   };
   struct Point {
     int index = 0;
@@ -50,7 +52,6 @@ bool is_high_damping_suspended(const std::string& phase);
 
 std::string axis_title(const std::string& key);  // "A [mm]", "f [Hz]", "Gamma", ... or the key
 double axis_scale(const std::string& key);       // metres shown in mm
-std::string axis_value_text(const std::string& key, double v);
 
 // Under each column and beside each row of the plane's cells (cell (i, k) spans [i cw, (i+1) cw) x
 // [k ch, (k+1) ch) in the view): the axis values, and the axes' titles.

@@ -105,7 +105,8 @@ std::vector<SweepPoint> grid_points(const SweepSpec& s, const std::string& path)
     for (std::size_t a = 0; a < s.axes.size(); ++a) {
       const double v = s.axes[a].values[idx[a]];
       p.values.push_back(v);
-      if (dimensionless && is_drive_axis(s.axes[a].key)) drive[s.axes[a].key] = v;
+      if (!s.axes[a].labels.empty()) p.overrides.push_back(s.axes[a].key + "=\"" + s.axes[a].labels[idx[a]] + "\"");
+      else if (dimensionless && is_drive_axis(s.axes[a].key)) drive[s.axes[a].key] = v;
       else p.overrides.push_back(override_text(s.axes[a].key, v));
     }
     if (dimensionless) {
@@ -142,7 +143,19 @@ SweepSpec load_sweep(const std::string& path) {
   s.base_path = (std::filesystem::path(path).parent_path() / root.at("base").as_string().str).lexically_normal().string();
   if (!root.contains("grid") || !root.at("grid").is_table() || root.at("grid").as_table().empty())
     throw SceneError(path + ": [grid]: the grid is empty: give at least one axis");
-  for (const auto& [k, v] : root.at("grid").as_table()) s.axes.push_back({k, axis_values(v, path + ": grid." + k)});
+  for (const auto& [k, v] : root.at("grid").as_table()) {
+    if (v.is_array() && !v.as_array().empty() && v.as_array().front().is_string()) {
+      SweepAxis words{k, {}, {}};  // e.g. "particles.material" = ["steel", "glass"]
+      for (const auto& w : v.as_array()) {
+        if (!w.is_string()) throw SceneError(path + ": grid." + k + ": expected all words or all numbers");
+        words.values.push_back(static_cast<double>(words.labels.size()));
+        words.labels.push_back(w.as_string().str);
+      }
+      s.axes.push_back(words);
+    } else {
+      s.axes.push_back({k, axis_values(v, path + ": grid." + k), {}});
+    }
+  }
   std::sort(s.axes.begin(), s.axes.end(), [](auto& a, auto& b) { return a.key < b.key; });  // a stable order
   int drive_axes = 0, dimensionless = 0;
   for (const auto& a : s.axes) {

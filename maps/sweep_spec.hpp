@@ -14,7 +14,8 @@ inline constexpr const char* kShakingStrengthAxis = "shaking_strength";
 
 struct SweepAxis {
   std::string key;  // a scene key, e.g. "drive.amplitude_m", an element "container.size_m[1]", or gamma / shaking_strength
-  std::vector<double> values;
+  std::vector<double> values;       // for a list of words (materials): 0, 1, 2, ...
+  std::vector<std::string> labels;  // the words, or empty for a numeric axis
 };
 
 struct SweepPoint {
