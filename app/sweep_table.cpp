@@ -30,11 +30,12 @@ SweepTable read_sweep_table(const fs::path& dir) {
     q.folder = p["folder"];
     q.values = p["values"].get<std::vector<double>>();
     q.psi = std::numeric_limits<double>::quiet_NaN();
+    q.summary = nlohmann::json::object();
     if (std::ifstream s(dir / q.folder / "summary.json"); s) {
       try {
         q.summary = nlohmann::json::parse(s);
       } catch (const std::exception&) {
-        q.summary = {};  // a summary being written: the point counts as not run
+        q.summary = nlohmann::json::object();  // a summary being written: the point counts as not run
       }
     }
     const auto& j = q.summary;

@@ -80,7 +80,7 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
 }
 
 bool launched_by_mpirun() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})  // OpenMPI, MPICH
     if (const char* s = std::getenv(v); s && std::atoi(s) > 1) return true;
   return false;
 }

@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <toml.hpp>
 
+#include "fill.hpp"
 #include "scene_schema.hpp"
 
 namespace rheomap {
@@ -175,9 +177,14 @@ SweepSpec load_sweep(const std::string& path) {
   }
   // Every point's scene must load: an unknown key or a bad value stops the sweep before it runs.
   s.points = grid_points(s, path);
+  // Every point's scene must load, and every distinct random fill must fit in its box (the
+  // insertion takes milliseconds; settling is left to the runs): a point that could not start
+  // stops the sweep before anything runs.
+  std::set<std::string> fills;
   for (const auto& p : s.points) {
     try {
-      load_scene_file(s.base_path, p.overrides);
+      const Scene sc = load_scene_file(s.base_path, p.overrides);
+      if (sc.fill == "random" && fills.insert(fill_cache_key(sc)).second) random_insertion(sc);
     } catch (const SceneError& e) {
       throw SceneError(path + ": point " + p.folder + ": " + e.what());
     }

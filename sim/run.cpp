@@ -213,15 +213,24 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   const Material& wm = s.material(s.wall_material);
   const double d = s.mean_diameter_m(), R = d / 2;
   const double m = pm.density_kg_m3 * std::numbers::pi / 6 * d * d * d;
-  auto predicted = [&](double scale) {
-    const double pair = hertz_max_overlap_m(m / 2, R / 2, effective_youngs_pa(pm, pm, scale), r.totals.max_pair_impact_m_s);
-    const double wall = hertz_max_overlap_m(m, R, effective_youngs_pa(pm, wm, scale), r.totals.max_wall_impact_m_s);
+  auto predicted = [&](double scale, double pair_m_s, double wall_m_s) {
+    const double pair = hertz_max_overlap_m(m / 2, R / 2, effective_youngs_pa(pm, pm, scale), pair_m_s);
+    const double wall = hertz_max_overlap_m(m, R, effective_youngs_pa(pm, wm, scale), wall_m_s);
     return std::pair{pair / d, wall / d};
   };
-  std::tie(r.hertz_pair_overlap_over_d, r.hertz_wall_overlap_over_d) = predicted(s.stiffness_scale);
-  r.hertz_overlap_over_d = std::max(r.hertz_pair_overlap_over_d, r.hertz_wall_overlap_over_d);
-  const auto real = predicted(1.0);
-  r.hertz_overlap_real_over_d = std::max(real.first, real.second);
+  // Each kind of contact at its own largest impact speed (a binary-impact check, strict) ...
+  std::tie(r.hertz_pair_overlap_over_d, r.hertz_wall_overlap_over_d) =
+      predicted(s.stiffness_scale, r.totals.max_pair_impact_m_s, r.totals.max_wall_impact_m_s);
+  // ... and the bound the summary states: the scene's materials (the softer pairing) at the
+  // largest impact speed any contact saw. A landing bed presses its bottom layer into the floor
+  // with the momentum of the column above, which no binary impact at the wall's own speed gives.
+  const double fastest = std::max(r.totals.max_pair_impact_m_s, r.totals.max_wall_impact_m_s);
+  auto bound = [&](double scale) {
+    const auto [pair, wall] = predicted(scale, fastest, fastest);
+    return std::max(pair, wall);
+  };
+  r.hertz_overlap_over_d = bound(s.stiffness_scale);
+  r.hertz_overlap_real_over_d = bound(1.0);
 
   if (file) {
     file->flush();

@@ -45,8 +45,8 @@ struct RunResult {
   double max_overlap_over_d = 0;
   double max_wall_overlap_over_d = 0;
   double max_pair_overlap_over_d = 0;
-  double hertz_overlap_over_d = 0;  // the larger of the pair and wall predictions
-  double hertz_pair_overlap_over_d = 0, hertz_wall_overlap_over_d = 0;
+  double hertz_overlap_over_d = 0;  // Hertz for the scene's softer pairing at the fastest impact seen (any contact)
+  double hertz_pair_overlap_over_d = 0, hertz_wall_overlap_over_d = 0;  // each kind at its own fastest impact
   double hertz_overlap_real_over_d = 0;
   double dissipated_per_cycle_J = 0;  // mean wall work per recorded cycle
   std::vector<CycleRecord> cycles;

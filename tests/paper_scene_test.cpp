@@ -1,7 +1,8 @@
 // The paper scene vibrated a few cycles at reduced stiffness: the ledger closes, nothing leaves
-// the box, and pair overlaps stay within Hertz's prediction at the largest impact speed seen.
+// the box, and overlaps stay within Hertz's prediction at the largest impact speed seen.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "run.hpp"
@@ -21,12 +22,17 @@ TEST(PaperScene, VibratedBedKeepsItsBooks) {
   EXPECT_LT(r.energy_balance_residual, 1e-3);
   EXPECT_GT(r.totals.wall_work_J, 0);
   EXPECT_GT(r.dissipated_per_cycle_J, 0);
-  // Two-body Hertz theory bounds binary impacts: pair contacts.
+  // The largest overlap, of any contact, within 1.25 x Hertz's for the scene's materials (the
+  // softer pairing, steel on Perspex) at the largest impact speed the run saw.
+  EXPECT_LE(r.max_overlap_over_d, 1.25 * r.hertz_overlap_over_d);
+  // Pairs are binary impacts: within 1.25 x Hertz at their own fastest impact.
   EXPECT_LE(r.max_pair_overlap_over_d, 1.25 * r.hertz_pair_overlap_over_d);
-  // Walls: a landing bed presses its bottom layer into the soft Perspex floor with the momentum of
-  // the column above, beyond any binary impact (measured 1.33x; see the notes). Reported, not bounded.
+  // Walls at their own fastest impact are not bounded so: a landing bed presses its bottom layer
+  // into the soft floor with the column's momentum (1.3-1.5x; collision_test shows columns do it).
   EXPECT_GT(r.max_wall_overlap_over_d, 0);
-  EXPECT_GT(r.hertz_wall_overlap_over_d, 0);
+  std::printf("overlap/d %.4f, bound %.4f (ratio %.2f); wall %.4f vs its own Hertz %.4f; pair %.4f vs %.4f\n",
+              r.max_overlap_over_d, r.hertz_overlap_over_d, r.max_overlap_over_d / r.hertz_overlap_over_d,
+              r.max_wall_overlap_over_d, r.hertz_wall_overlap_over_d, r.max_pair_overlap_over_d, r.hertz_pair_overlap_over_d);
   // The time step obeys both rules.
   EXPECT_LE(r.time_step.dt_s, s.rayleigh_fraction * r.time_step.rayleigh_s * (1 + 1e-12));
   EXPECT_LE(r.time_step.dt_s, s.contact_time_fraction * r.time_step.hertz_contact_s * (1 + 1e-12));

@@ -168,7 +168,9 @@ TEST(Sweep, BadSweepFilesFailBeforeRunningAnything) {
   for (const std::string& grid : {std::string("\"drive.amplitud_m\" = [0.001, 0.002]\n"), std::string(""),
                                   std::string("\"drive.amplitude_m\" = []\n"), std::string("\"drive.amplitude_m\" = [-0.001]\n"),
                                   std::string("gamma = [2.0, 3.0]\n"),  // Gamma alone does not fix A and f
-                                  std::string("\"container.size_m[3]\" = [0.004]\n")}) {
+                                  std::string("\"container.size_m[3]\" = [0.004]\n"),
+                                  // 300 spheres are fewer than fit (0.52 of the box) but more than random insertion places
+                                  std::string("\"particles.count\" = [60, 300]\n")}) {
     const fs::path dir = make_sweep("bad", grid);
     EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet"), 2) << grid;
     EXPECT_FALSE(fs::exists(dir / "out")) << grid;
