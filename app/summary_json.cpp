@@ -65,6 +65,7 @@ nlohmann::json summary_json(const Scene& s, const RunResult& r) {
                {"cache_file", r.fill.cache_file},
                {"settle_time_s", r.fill.settle_time_s},
                {"settled", r.fill.settled},
+               {"insertion", r.fill.lattice_insertion ? "lattice" : "random"},
                {"final_energy_ratio", r.fill.final_energy_ratio}};
   j["active"] = r.active;
   std::vector<std::string> warnings;

@@ -1,6 +1,7 @@
 // rheomap sweep SWEEP.toml --out DIR [--jobs N]  (also under mpirun)  and  rheomap map DIR
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "commands.hpp"
@@ -21,7 +22,7 @@ struct SweepArgs {
   bool quiet = false, list = false;
 };
 
-void write_sweep_json(const SweepSpec& spec, const fs::path& out) {
+nlohmann::json sweep_json(const SweepSpec& spec) {
   nlohmann::json sj;
   sj["base"] = spec.base_path;
   sj["set"] = spec.set;
@@ -30,13 +31,24 @@ void write_sweep_json(const SweepSpec& spec, const fs::path& out) {
     if (!ax.labels.empty()) sj["axes"].back()["labels"] = ax.labels;
   }
   for (const auto& p : spec.points) sj["points"].push_back({{"index", p.index}, {"folder", p.folder}, {"values", p.values}});
-  write_json_atomically((out / "sweep.json").string(), sj);
+  return sj;
+}
+
+// A folder resumes only the sweep it holds: another grid would reuse points run with other keys.
+bool holds_another_sweep(const SweepSpec& spec, const fs::path& out) {
+  std::ifstream in(out / "sweep.json");
+  if (!in) return false;
+  try {
+    return nlohmann::json::parse(in) != sweep_json(spec);
+  } catch (const std::exception&) {
+    return true;
+  }
 }
 
 // sweep.json and the shared settled bed, before any point starts from it.
 bool prepare(const SweepSpec& spec, const fs::path& out, const std::string& cache) {
   fs::create_directories(out);
-  write_sweep_json(spec, out);
+  write_json_atomically((out / "sweep.json").string(), sweep_json(spec));
   FillOptions fo;
   fo.cache_dir = cache;
   FillInfo info;
@@ -71,6 +83,11 @@ int sweep_command(const SweepArgs& a) {
     return 0;
   }
   const fs::path out = a.out;
+  if (holds_another_sweep(spec, out)) {
+    std::fprintf(stderr, "rheomap sweep: %s holds a different sweep (its sweep.json): give another --out, or delete it\n",
+                 out.string().c_str());
+    return 2;
+  }
   PoolOptions opts;
   opts.out = out;
   opts.cache_dir = a.cache_dir.empty() ? default_cache_dir() : a.cache_dir;

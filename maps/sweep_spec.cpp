@@ -142,7 +142,10 @@ SweepSpec load_sweep(const std::string& path) {
   for (const auto& [k, v] : root.as_table())
     if (k != "base" && k != "grid" && k != "set") throw SceneError(path + ": " + k + ": unknown key (base, [grid], [set])");
   if (!root.contains("base") || !root.at("base").is_string()) throw SceneError(path + ": base: the base scene (a path) is required");
-  s.base_path = (std::filesystem::path(path).parent_path() / root.at("base").as_string().str).lexically_normal().string();
+  // Absolute: the folder's sweep.json must name the same base from any working directory.
+  s.base_path = std::filesystem::absolute(std::filesystem::path(path).parent_path() / root.at("base").as_string().str)
+                     .lexically_normal()
+                     .string();
   if (!root.contains("grid") || !root.at("grid").is_table() || root.at("grid").as_table().empty())
     throw SceneError(path + ": [grid]: the grid is empty: give at least one axis");
   for (const auto& [k, v] : root.at("grid").as_table()) {

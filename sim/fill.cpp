@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -55,6 +56,7 @@ void save_cache(const std::string& path, const std::vector<SphereState>& sp, con
     h5::write_double_attribute(f, "settle_time_s", info.settle_time_s);
     h5::write_double_attribute(f, "final_energy_ratio", info.final_energy_ratio);
     h5::write_double_attribute(f, "settled", info.settled ? 1 : 0);
+    h5::write_double_attribute(f, "lattice_insertion", info.lattice_insertion ? 1 : 0);
   }
   std::filesystem::rename(tmp, path);  // atomic: a reader sees a whole cache or none
 }
@@ -75,6 +77,11 @@ bool load_cache(const std::string& path, std::size_t n, std::vector<SphereState>
     info.settle_time_s = h5::read_double_attribute(f, "settle_time_s");
     info.final_energy_ratio = h5::read_double_attribute(f, "final_energy_ratio");
     info.settled = h5::read_double_attribute(f, "settled") > 0;
+    try {
+      info.lattice_insertion = h5::read_double_attribute(f, "lattice_insertion") > 0;
+    } catch (const h5::Error&) {
+      info.lattice_insertion = false;  // caches from before the lattice fallback: random insertion
+    }
     return true;
   } catch (const h5::Error&) {
     return false;  // a damaged cache is rebuilt, not trusted
@@ -95,7 +102,10 @@ std::vector<double> sphere_diameters(const Scene& s) {
   return d;
 }
 
-std::vector<SphereState> random_insertion(const Scene& s) {
+namespace {
+// Random sequential insertion: each sphere at uniform random positions until it overlaps none.
+// Empty when one cannot be placed (it jams near a third of the box's volume).
+std::vector<SphereState> sequential_insertion(const Scene& s) {
   auto diam = sphere_diameters(s);
   // Largest first: small spheres still find room between big ones.
   std::vector<int> order(diam.size());
@@ -137,11 +147,60 @@ std::vector<SphereState> random_insertion(const Scene& s) {
         placed = true;
       }
     }
-    if (!placed)
-      throw SceneError(s.source + ": particles.count: could not place " + std::to_string(s.count) +
-                       " non-overlapping spheres in the box by random insertion; use fewer or smaller "
-                       "spheres or a larger box");
+    if (!placed) return {};
   }
+  return out;
+}
+
+// Denser fills: sites of a loose hexagonal lattice (rows along x, layers staggered by half a
+// spacing, a spacing of 1.02 d_max), as many columns across y as fit, filled from the floor up,
+// the top layer's sites and each sphere's place jittered at random. Empty when the sites are too few.
+std::vector<SphereState> lattice_insertion(const Scene& s) {
+  const auto diam = sphere_diameters(s);
+  const double dmax = s.max_diameter_m(), r = dmax / 2, a = 1.02 * dmax, jitter = 0.004 * dmax;
+  const Vec3 L = s.size_m;
+  if (L.x < dmax || L.y < dmax || L.z < dmax) return {};
+  const int ny = 1 + static_cast<int>((L.y - dmax) / a);
+  const double dy = ny > 1 ? (L.y - dmax) / (ny - 1) : 0;
+  const double dz = a * std::sqrt(3.0) / 2;
+  const int nz = 1 + static_cast<int>((L.z - dmax - 2 * jitter) / dz);
+  std::vector<Vec3> sites;
+  Rng rng{s.seed * 0x9E3779B97F4A7C15ULL + 11};
+  for (int k = 0; k < nz && sites.size() < diam.size(); ++k) {
+    std::vector<Vec3> layer;
+    const double x0 = r + jitter + (k % 2 ? a / 2 : 0);
+    for (int j = 0; j < ny; ++j)
+      for (double x = x0; x <= L.x - r - jitter; x += a)
+        layer.push_back({x, ny > 1 ? r + j * dy : L.y / 2, r + jitter + k * dz});
+    for (std::size_t i = layer.size(); i > 1; --i)  // a partly filled top layer is a random subset
+      std::swap(layer[i - 1], layer[static_cast<std::size_t>(rng.uniform() * i)]);
+    for (const Vec3& c : layer)
+      if (sites.size() < diam.size()) sites.push_back(c);
+  }
+  if (sites.size() < diam.size()) return {};
+  std::vector<SphereState> out(diam.size());
+  for (std::size_t k = 0; k < diam.size(); ++k) {
+    // Off the site by at most jitter per axis: neighbours stay >= 1.02 d_max - 2 sqrt(3) jitter > d_max apart.
+    Vec3 c = sites[k];
+    c.x += jitter * (2 * rng.uniform() - 1);
+    c.z += jitter * (2 * rng.uniform() - 1);
+    if (ny > 1) c.y = std::clamp(c.y + jitter * (2 * rng.uniform() - 1), 0.5 * diam[k], L.y - 0.5 * diam[k]);
+    out[k] = {c, {}, {}, diam[k]};
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<SphereState> random_insertion(const Scene& s, bool* lattice) {
+  if (lattice) *lattice = false;
+  auto out = sequential_insertion(s);
+  if (!out.empty()) return out;
+  out = lattice_insertion(s);
+  if (lattice) *lattice = true;
+  if (out.empty())
+    throw SceneError(s.source + ": particles.count: could not place " + std::to_string(s.count) +
+                     " non-overlapping spheres in the box, neither at random nor on a loose lattice; use "
+                     "fewer or smaller spheres or a larger box");
   return out;
 }
 
@@ -222,7 +281,7 @@ std::vector<SphereState> initial_spheres(const Scene& s, const FillOptions& opt,
       return cached;
     }
   }
-  auto spheres = settle(s, random_insertion(s), info, opt);
+  auto spheres = settle(s, random_insertion(s, &info.lattice_insertion), info, opt);
   if (!path.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(opt.cache_dir, ec);

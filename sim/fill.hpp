@@ -17,6 +17,7 @@ struct FillInfo {
   double settle_time_s = 0;
   double final_energy_ratio = 0;  // E_kin per sphere / (m g d) when settling stopped
   bool settled = true;            // false: stopped at settle_max_s
+  bool lattice_insertion = false; // random insertion jammed: the spheres started on a loose lattice
   long steps = 0;
   double dt_s = 0;
 };
@@ -27,8 +28,9 @@ struct FillOptions {
 };
 
 std::vector<double> sphere_diameters(const Scene& s);
-// Non-overlapping random positions (container frame); throws SceneError when they do not fit.
-std::vector<SphereState> random_insertion(const Scene& s);
+// Non-overlapping positions (container frame): random sequential insertion, or, for fills too
+// dense for it, a jittered loose lattice (*lattice set); throws SceneError when neither fits them.
+std::vector<SphereState> random_insertion(const Scene& s, bool* lattice = nullptr);
 std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
                                 const FillOptions& opt);
 // The spheres a run starts from: explicit, or random + settled (cached).

@@ -35,7 +35,7 @@ const std::vector<KeySpec>& scene_keys() {
       {"particles.material", K::String, "", "\"steel\"", 0, 0, false, false,
        "Material of the spheres."},
       {"particles.fill", K::String, "", "\"random\"", 0, 0, false, false,
-       "\"random\": non-overlapping insertion then settling under gravity (cached); "
+       "\"random\": random non-overlapping insertion (a jittered loose lattice for fills too dense for it) then settling under gravity (cached); "
        "\"explicit\": the [[particles.explicit]] list, used as given."},
       {"particles.seed", K::Integer, "", "1", 0, 9e15, false, false,
        "Seed of the random insertion."},

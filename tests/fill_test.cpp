@@ -1,6 +1,9 @@
-// Random insertion: polydisperse diameters as asked, every sphere inside the box, none overlapping;
+// Insertion: polydisperse diameters as asked, every sphere inside the box, none overlapping (at
+// random, or on a loose lattice for dense fills);
 // the fill cache key follows the bed's inputs and ignores the drive.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "fill.hpp"
 #include "test_support.hpp"
@@ -51,6 +54,22 @@ TEST(Fill, TooFullForInsertionIsABadInputNamingTheCount) {
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("particles.count"), std::string::npos);
   }
+}
+
+TEST(Fill, DenseFillsStartOnALooseLattice) {
+  // 0.42 of the box: beyond random insertion, within the lattice's 841 sites.
+  const Scene dense = scene_from("[container]\nsize_m = [0.02, 0.02, 0.02]\n[particles]\ncount = 800\n");
+  bool lattice = false;
+  const auto sp = random_insertion(dense, &lattice);
+  EXPECT_TRUE(lattice);
+  ASSERT_EQ(sp.size(), 800u);
+  expect_inside_and_apart(dense, sp);
+  // Filled from the floor up: nothing higher than the layers 800 spheres need (10 of 11).
+  for (const auto& p : sp) EXPECT_LT(p.position_m.z, 0.001 + 9.5 * 1.02 * 0.002 * std::sqrt(3.0) / 2 + 0.001);
+  // A fill random insertion manages stays random.
+  const Scene loose = scene_from("[container]\nsize_m = [0.02, 0.02, 0.02]\n[particles]\ncount = 300\n");
+  random_insertion(loose, &lattice);
+  EXPECT_FALSE(lattice);
 }
 
 TEST(Fill, CacheKeyIgnoresTheDriveAndFollowsTheBed) {

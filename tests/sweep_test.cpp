@@ -163,13 +163,26 @@ TEST(Sweep, GammaAndShakingStrengthAxesSetTheDrive) {
   fs::remove_all(dir);
 }
 
+TEST(Sweep, AFolderResumesOnlyTheSweepItHolds) {
+  const fs::path dir = make_sweep("other", "\"drive.amplitude_m\" = [0.001]\n");
+  const std::string bin = RHEOMAP_BINARY, out = " --out " + (dir / "out").string() + " --cache-dir " + (dir / "cache").string() + " --quiet";
+  ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + out), 0);
+  const auto first = fs::last_write_time(dir / "out" / "p000" / "summary.json");
+  EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + out), 0);  // the same sweep: nothing left to run
+  EXPECT_EQ(fs::last_write_time(dir / "out" / "p000" / "summary.json"), first);
+  std::ofstream(dir / "other.toml") << "base = \"small.toml\"\n[grid]\n\"drive.amplitude_m\" = [0.002]\n[set]\n\"output.frames_per_cycle\" = 8\n";
+  EXPECT_EQ(shell(bin + " sweep " + (dir / "other.toml").string() + out), 2);  // p000 would be the other A's
+  EXPECT_EQ(fs::last_write_time(dir / "out" / "p000" / "summary.json"), first);
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, BadSweepFilesFailBeforeRunningAnything) {
   const std::string bin = RHEOMAP_BINARY;
   for (const std::string& grid : {std::string("\"drive.amplitud_m\" = [0.001, 0.002]\n"), std::string(""),
                                   std::string("\"drive.amplitude_m\" = []\n"), std::string("\"drive.amplitude_m\" = [-0.001]\n"),
                                   std::string("gamma = [2.0, 3.0]\n"),  // Gamma alone does not fix A and f
                                   std::string("\"container.size_m[3]\" = [0.004]\n"),
-                                  // 300 spheres are fewer than fit (0.52 of the box) but more than random insertion places
+                                  // 300 spheres are fewer than fit (0.52 of the box) but more than insertion places (at random or on the lattice)
                                   std::string("\"particles.count\" = [60, 300]\n")}) {
     const fs::path dir = make_sweep("bad", grid);
     EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet"), 2) << grid;
