@@ -82,7 +82,7 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
                            {"z_at_max_over_d", o.z_at_max_over_d},
                            {"phi_floor", o.phi_floor},
                            {"phi_lid", o.phi_lid},
-                           {"convection", o.convection},
+                           {"convection", o.convection}, {"convection_noise", o.convection_noise},
                            {"undulation_over_d", o.undulation_over_d}};
   if (!fields.empty()) j["fields"] = fields;
   auto warnings = j.value("warnings", nlohmann::json::array());

@@ -121,7 +121,7 @@ std::string SweepTable::Axis::text(double v) const {
   const auto k = static_cast<std::size_t>(v);
   if (!labels.empty()) return k < labels.size() ? labels[k] : "?";
   char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v * axis_scale(key));
+  std::snprintf(b, sizeof b, axis_scale(key) != 1.0 ? "%.3g" : "%.6g", v * axis_scale(key));  // counts in full
   return b;
 }
 

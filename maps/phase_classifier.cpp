@@ -9,6 +9,7 @@ constexpr double kFloatRatio = 0.5;       // a layer at half the peak density or
 constexpr double kFloatHeight = 4.0;      // the peak at least 4 d up: a cluster on a gas cushion
 constexpr double kLidContact = 0.5;       // the lid pushes in more than half of the cycles
 constexpr double kConvection = 0.2;       // mean-flow modes at a fifth of the thermal speed: rolls
+constexpr double kSignalToNoise = 3.0;    // ... and three times their noise: not a chance pattern
 constexpr double kUndulation = 1.0;       // surface modes of a diameter or more: waves
 
 bool dense(const OrderParameters& o) { return o.flight_fraction >= kFlightSolid && o.phi_max >= kDilute; }
@@ -19,7 +20,7 @@ bool lid_gas(const OrderParameters& o) {
   return o.phi_lid <= kFloatRatio * o.phi_max && o.z_at_max_over_d <= o.box_height_over_d - kFloatHeight &&
          o.lid_contact_fraction > kLidContact;
 }
-bool rolls(const OrderParameters& o) { return o.convection >= kConvection; }
+bool rolls(const OrderParameters& o) { return o.convection >= kConvection && o.convection >= kSignalToNoise * o.convection_noise; }
 }  // namespace
 
 const std::vector<PhaseRule>& phase_rules() {
@@ -29,7 +30,8 @@ const std::vector<PhaseRule>& phase_rules() {
       {"gas", [](const OrderParameters& o) { return o.flight_fraction >= kFlightSolid && o.phi_max < kDilute; },
        "no dense region anywhere: peak of phi(z) < 0.15"},
       {"buoyancy_convection", [](const OrderParameters& o) { return dense(o) && rolls(o); },
-       "dense and with rolls: horizontal modes of the mean vertical velocity >= 0.2 of the thermal speed"},
+       "dense and with rolls: horizontal modes of the mean vertical velocity >= 0.2 of the thermal speed and >= 3 "
+       "times their noise (from the scatter of the recording's four quarters)"},
       {"bidirectional_leidenfrost",
        [](const OrderParameters& o) { return dense(o) && !rolls(o) && floated(o) && lid_gas(o); },
        "a dense cluster >= 4 d from floor and lid with dilute layers (phi <= 0.5 peak) at both, the lid "

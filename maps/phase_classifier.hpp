@@ -17,6 +17,7 @@ struct OrderParameters {
                                       // at any drive phase
   double box_height_over_d = 0;
   double convection = 0;            // horizontal Fourier modes of the mean vertical velocity / thermal speed
+  double convection_noise = 0;      // its noise, from the scatter of the recording's four quarters
   double undulation_over_d = 0;     // surface-height modes along x, time-averaged amplitude / d
 };
 

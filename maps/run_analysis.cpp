@@ -1,6 +1,7 @@
 #include "run_analysis.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include <numbers>
 
 #include "h5.hpp"
+#include "roll_modes.hpp"
+#include "surface_waves.hpp"
 
 namespace rheomap {
 
@@ -15,18 +18,6 @@ const std::vector<std::string> kFieldNames = {"packing_fraction", "density", "ve
                                               "temperature"};
 
 namespace {
-
-// Largest amplitude of the horizontal Fourier modes 1..4 of a row of values (NaN-free).
-double max_mode(const std::vector<double>& row) {
-  const std::size_t n = row.size();
-  double best = 0;
-  for (int k = 1; k <= 4 && static_cast<std::size_t>(2 * k) < n; ++k) {
-    std::complex<double> s = 0;
-    for (std::size_t i = 0; i < n; ++i) s += row[i] * std::polar(1.0, -2 * std::numbers::pi * k * (i + 0.5) / n);
-    best = std::max(best, 2.0 * std::abs(s) / n);
-  }
-  return best;
-}
 
 std::vector<double> speed_of(const cg::Fields& f) {
   std::vector<double> s(f.vx_m_s.size());
@@ -67,11 +58,14 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   all.resize(cells.cells());
   std::vector<cg::FieldSums> bins(opt.phase_bins);
   for (auto& b : bins) b.resize(cells.cells());
+  // The same bins for each quarter of the recording: independent estimates of the mean flow.
+  constexpr int kParts = 4;
+  std::vector<std::vector<cg::FieldSums>> part_bins(kParts, bins);
   const double omega = 2 * std::numbers::pi * s.frequency_hz;
   const double rho = s.material(s.particle_material).density_kg_m3;
   // Surface height along x (bins of 2 d): the height under which 90 % of a bin's spheres lie.
   const int hx = std::max(4, static_cast<int>(s.size_m.x / (2 * d)));
-  double undulation = 0;
+  std::vector<std::vector<double>> surface;  // h(x) of each frame, about its mean over x
   for (std::size_t k = 0; k < run.frames(); ++k) {
     const RunFrame f = run.frame(k);
     const cg::SphereFrame sf{f.position.data(), f.velocity.data(), run.radius_m().data(), run.particles(), f.box_z_m, rho};
@@ -81,6 +75,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
     all.add(one);
     const int b = phase_bin(std::fmod(omega * f.t_s, 2 * std::numbers::pi), opt.phase_bins, run.frames_per_cycle());
     bins[b].add(one);
+    part_bins[std::min<std::size_t>(kParts - 1, kParts * k / run.frames())][b].add(one);
     std::vector<std::vector<double>> heights(hx);
     for (std::size_t p = 0; p < run.particles(); ++p) {
       const int i = std::clamp(static_cast<int>(f.position[3 * p] / s.size_m.x * hx), 0, hx - 1);
@@ -97,7 +92,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
       mean += h[i] / hx;
     }
     for (double& x : h) x -= mean;
-    undulation += max_mode(h) / run.frames();
+    surface.push_back(std::move(h));
   }
   a.time_averaged = cg::fields_from(cells, all);
   for (const auto& b : bins) a.phase_binned.push_back(cg::fields_from(cells, b));
@@ -108,7 +103,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   o.gamma = s.driven() && g > 0 ? s.amplitude_m * omega * omega / g : 0.0;
   o.shaking_strength = s.driven() && g > 0 ? std::pow(s.amplitude_m * omega, 2) / (g * d) : 0.0;
   o.box_height_over_d = s.size_m.z / d;
-  o.undulation_over_d = undulation / d;
+  o.undulation_over_d = wave_amplitude(std::move(surface)) / d;
   // The packing-fraction profile phi(z): its peak from the time average; how close the cluster comes
   // to the floor (and the lid) from the drive-phase bins, because a bouncing bed's time average also
   // floats while the bed itself touches down once a cycle. A Leidenfrost cluster floats at every phase.
@@ -143,7 +138,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   // Only the interior counts (>= 3 d from the side walls): friction at the side walls drives a
   // down-flow along them in every shaken bed, which is not buoyancy convection.
   const int i_lo = std::min(cells.nx / 4, static_cast<int>(std::ceil(3 * d / cells.dx)));
-  const int i_hi = cells.nx - i_lo, span = i_hi - i_lo;
+  const int i_hi = cells.nx - i_lo;
   // And only rows inside the dense cluster at every drive phase (phi >= 0.8 of each bin's peak):
   // the cluster's edges move with the bounce and their mean flow is not rolls.
   constexpr double kBulk = 0.8;
@@ -165,29 +160,11 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
     eroded[k] = all;
   }
   bulk_row.swap(eroded);
-  std::vector<std::complex<double>> mode_sum(5, 0.0);
-  int used_bins = 0;
-  for (const auto& b : a.phase_binned) {
-    std::vector<std::complex<double>> m(5, 0.0);
-    int rows = 0;
-    for (int k = 0; k < cells.nz; ++k) {
-      if (!bulk_row[k]) continue;
-      bool complete = true;
-      double mean = 0;
-      for (int i = i_lo; i < i_hi; ++i) mean += b.vz_m_s[k * cells.nx + i] / span;
-      std::vector<std::complex<double>> row(5, 0.0);
-      for (int i = i_lo; i < i_hi; ++i) {
-        const double v = b.vz_m_s[k * cells.nx + i] - mean;
-        if (std::isnan(v)) complete = false;
-        for (int q = 1; q <= 4; ++q) row[q] += v * std::polar(1.0, -2 * std::numbers::pi * q * (i - i_lo + 0.5) / span);
-      }
-      if (!complete) continue;
-      for (int q = 1; q <= 4; ++q) m[q] += row[q] * (2.0 / span);
-      ++rows;
-    }
-    if (!rows) continue;
-    for (int q = 1; q <= 4; ++q) mode_sum[q] += m[q] / double(rows);
-    ++used_bins;
+  std::vector<std::array<std::complex<double>, 5>> parts;
+  for (const auto& pb : part_bins) {
+    std::vector<cg::Fields> f;
+    for (const auto& b : pb) f.push_back(cg::fields_from(cells, b));
+    parts.push_back(roll_modes(f, bulk_row, i_lo, i_hi));
   }
   double temp = 0, wsum = 0;
   for (int k = 0; k < cells.nz; ++k)
@@ -195,9 +172,10 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
       const double t = a.time_averaged.temperature_m2_s2[k * cells.nx + i], w = a.time_averaged.density_kg_m3[k * cells.nx + i];
       if (bulk_row[k] && !std::isnan(t)) temp += t * w, wsum += w;
     }
-  double best = 0;
-  for (int q = 1; q <= 4; ++q) best = std::max(best, used_bins ? std::abs(mode_sum[q]) / used_bins : 0.0);
-  o.convection = wsum > 0 && temp > 0 ? best / std::sqrt(temp / wsum) : 0.0;
+  const RollEstimate rolls = roll_estimate(parts);
+  const double thermal = wsum > 0 && temp > 0 ? std::sqrt(temp / wsum) : 0.0;
+  o.convection = thermal > 0 ? rolls.amplitude_m_s / thermal : 0.0;
+  o.convection_noise = thermal > 0 ? rolls.noise_m_s / thermal : 0.0;
 
   // Flight and lid contact from the walls' impulses over the cycles analysed.
   const auto t = run.energy("time_s");

@@ -7,9 +7,12 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <nlohmann/json.hpp>
 
 #include "phase_classifier.hpp"
+#include "roll_modes.hpp"
+#include "surface_waves.hpp"
 #include "run.hpp"
 #include "run_analysis.hpp"
 
@@ -119,6 +122,14 @@ TEST(Analysis, EachPhaseRuleFiresOnItsOwnSyntheticFieldAndNoOther) {
       EXPECT_EQ(rule.holds(op), rule.name == name) << "rule " << rule.name << " on the case made for " << name;
     EXPECT_EQ(classify_phase(op), name);
   }
+  // Rolls must stand three times above their noise: the same mean flow, but as noisy, is a
+  // floating cluster without rolls.
+  auto noisy = cases[4].second;
+  ASSERT_EQ(cases[4].first, "buoyancy_convection");
+  noisy.convection_noise = 0.2;
+  EXPECT_EQ(classify_phase(noisy), "leidenfrost");
+  noisy.convection_noise = 0.16;
+  EXPECT_EQ(classify_phase(noisy), "buoyancy_convection");
 }
 
 }  // namespace
@@ -178,6 +189,79 @@ TEST(Analysis, EveryDrivePhaseBinGetsItsFrames) {
     EXPECT_GT(mass, 0.0) << "bin " << b << " is empty";
   }
   fs::remove_all(dir);
+}
+
+// Rolls: a persistent mode-2 mean flow is read at its amplitude with a small noise estimate; noise
+// alone, independent in each quarter of a recording, gives a noise estimate about as large as the
+// "amplitude" it fakes, so it fails the three-times-its-noise test that real rolls pass.
+TEST(Analysis, RollModesTellPersistentFlowFromNoise) {
+  const int nx = 40, nz = 10, bins = 8;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  auto quarter = [&](double roll_m_s, double noise_m_s) {
+    std::vector<cg::Fields> out(bins);
+    for (auto& f : out) {
+      f.cells.nx = nx, f.cells.nz = nz;
+      f.vz_m_s.resize(nx * nz);
+      for (int k = 0; k < nz; ++k)
+        for (int i = 0; i < nx; ++i)
+          f.vz_m_s[k * nx + i] = roll_m_s * std::cos(2 * std::numbers::pi * 2 * (i + 0.5) / nx) + noise_m_s * noise(rng);
+    }
+    return roll_modes(out, std::vector<char>(nz, 1), 0, nx);
+  };
+  auto recording = [&](double roll_m_s, double noise_m_s) {
+    std::vector<std::array<std::complex<double>, 5>> parts;
+    for (int p = 0; p < 4; ++p) parts.push_back(quarter(roll_m_s, noise_m_s));
+    return roll_estimate(parts);
+  };
+  // Rolls alone, 0.02 m/s: exact, no noise.
+  const RollEstimate clean = recording(0.02, 0);
+  EXPECT_NEAR(clean.amplitude_m_s, 0.02, 1e-12);
+  EXPECT_NEAR(clean.noise_m_s, 0.0, 1e-12);
+  // Noise alone (0.1 m/s per cell): over 200 recordings the mode it fakes is never three times its
+  // noise estimate.
+  int passed = 0;
+  double amplitude = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const RollEstimate e = recording(0, 0.1);
+    passed += e.amplitude_m_s >= 3 * e.noise_m_s;
+    amplitude += e.amplitude_m_s / 200;
+  }
+  EXPECT_GT(amplitude, 0.001);  // the noise does fake a mode ...
+  EXPECT_EQ(passed, 0);         // ... which the test sees through
+  // Rolls of 0.01 m/s under a fifth of that noise: read within a tenth, far above three times the noise.
+  const RollEstimate both = recording(0.01, 0.02);
+  EXPECT_NEAR(both.amplitude_m_s, 0.01, 0.001);
+  EXPECT_GT(both.amplitude_m_s, 3 * both.noise_m_s);
+  // Flow that reverses from one quarter to the next is no roll: its mean is zero.
+  const auto a = quarter(0.02, 0);
+  auto b = a;
+  for (auto& m : b) m = -m;
+  EXPECT_NEAR(roll_estimate({a, b, a, b}).amplitude_m_s, 0.0, 1e-12);
+}
+
+// Undulations: a standing wave that swings both ways from cycle to cycle counts at its amplitude; a
+// surface that keeps one tilted or dented shape (a heap, the dent over a roll) is no wave.
+TEST(Analysis, SurfaceWavesAreWhatSwingsAboutTheMeanShape) {
+  const int n = 50;
+  std::vector<std::vector<double>> wave, tilt;
+  for (int t = 0; t < 64; ++t) {
+    std::vector<double> w(n), h(n);
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n;
+      w[i] = 0.004 * std::cos(2 * std::numbers::pi * 3 * x) * (t % 2 ? 1 : -1);  // mode 3, period doubled
+      h[i] = 0.006 * std::cos(std::numbers::pi * 2 * x);                          // a fixed dent
+    }
+    wave.push_back(w), tilt.push_back(h);
+  }
+  EXPECT_NEAR(largest_mode(wave[0]), 0.004, 1e-12);
+  EXPECT_NEAR(wave_amplitude(wave), 0.004, 1e-12);
+  EXPECT_NEAR(largest_mode(tilt[0]), 0.006, 1e-12);
+  EXPECT_NEAR(wave_amplitude(tilt), 0.0, 1e-12);
+  // Both at once: only the wave.
+  for (int t = 0; t < 64; ++t)
+    for (int i = 0; i < n; ++i) tilt[t][i] += wave[t][i];
+  EXPECT_NEAR(wave_amplitude(tilt), 0.004, 1e-12);
 }
 
 }  // namespace
