@@ -143,3 +143,56 @@ TEST(Collision, SingleImpactOverlapIsHertzAndColumnsPressFurther) {
 
 }  // namespace
 }  // namespace rheomap::test
+
+namespace rheomap::test {
+namespace {
+
+// The integrator's order on a binary collision: the exit velocity's error against the step, at
+// steps of t_c / 10 ... t_c / 160. Elastic (e = 1), the exact exit velocity is the entry velocity
+// and leapfrog's error must fall as dt^2; with damping the reference is the finest step, and the
+// measured order is printed (the dissipative force uses the extrapolated velocity).
+double exit_velocity_error_order(double e, std::vector<double>* errors_out) {
+  const double v = 1.0;
+  const Scene probe = scene_from(pair_scene(e, v));
+  const double t_c = choose_time_step(probe, v).hertz_contact_s;
+  std::vector<double> dts, rest;
+  for (double div : {10.0, 20.0, 40.0, 80.0, 160.0, 1280.0}) {
+    char dt[64];
+    std::snprintf(dt, sizeof dt, "numerics.dt_s=%.17g", t_c / div);
+    const Scene s = scene_from(pair_scene(e, v), {dt});
+    dts.push_back(t_c / div);
+    rest.push_back(collide(s, v, false).restitution);
+  }
+  const double reference = e == 1.0 ? 1.0 : rest.back();
+  std::vector<double> err;
+  for (std::size_t k = 0; k + 1 < rest.size(); ++k) err.push_back(std::fabs(rest[k] - reference));
+  // Least-squares slope of log(error) against log(dt) over the first five steps.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const int n = static_cast<int>(err.size());
+  for (int k = 0; k < n; ++k) {
+    const double x = std::log(dts[k]), y = std::log(err[k]);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  if (errors_out) *errors_out = err;
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+TEST(Integrator, ElasticCollisionConvergesAtSecondOrder) {
+  std::vector<double> err;
+  const double order = exit_velocity_error_order(1.0, &err);
+  std::printf("e = 1: exit-velocity errors at t_c/10..t_c/160: %.2e %.2e %.2e %.2e %.2e, order %.2f\n", err[0], err[1],
+              err[2], err[3], err[4], order);
+  EXPECT_NEAR(order, 2.0, 0.25);
+  EXPECT_LT(err[2], 1e-3);  // t_c / 40, the default's neighbourhood
+}
+
+TEST(Integrator, DampedCollisionOrderIsMeasured) {
+  std::vector<double> err;
+  const double order = exit_velocity_error_order(0.5, &err);
+  std::printf("e = 0.5: restitution errors against t_c/1280 at t_c/10..t_c/160: %.2e %.2e %.2e %.2e %.2e, order %.2f\n",
+              err[0], err[1], err[2], err[3], err[4], order);
+  EXPECT_GT(order, 1.5);  // measured 1.76: close to second order with the extrapolated velocity
+}
+
+}  // namespace
+}  // namespace rheomap::test
