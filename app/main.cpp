@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   rheomap::add_render_command(app);
   rheomap::add_analyze_command(app);
   rheomap::add_sweep_commands(app);
+  rheomap::add_accuracy_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,6 +9,7 @@
 #include "progress.hpp"
 #include "summary_json.hpp"
 #include "sweep_maps.hpp"
+#include "sweep_run.hpp"
 #include "sweep_pool.hpp"
 #include "sweep_spec.hpp"
 
@@ -82,7 +83,16 @@ int sweep_command(const SweepArgs& a) {
     std::printf("%zu points, base %s\n", spec.points.size(), spec.base_path.c_str());
     return 0;
   }
-  const fs::path out = a.out;
+  bool report = true;
+  const int code = run_sweep(spec, a.out, {a.cache_dir, a.jobs, a.quiet}, report);
+  if (!report || code == 2) return code;
+  const int maps = write_maps(a.out, a.quiet);
+  return code ? code : maps;
+}
+}  // namespace
+
+int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions& a, bool& report_here) {
+  report_here = true;
   if (holds_another_sweep(spec, out)) {
     std::fprintf(stderr, "rheomap sweep: %s holds a different sweep (its sweep.json): give another --out, or delete it\n",
                  out.string().c_str());
@@ -106,7 +116,8 @@ int sweep_command(const SweepArgs& a) {
   if (mpi) {
     int rank = 0;
     failed = run_points_over_mpi(spec, spec.points, opts, [&] { return prepare(spec, out, opts.cache_dir); }, rank);
-    if (rank != 0) return 0;  // rank 0 reports and draws
+    report_here = rank == 0;  // rank 0 reports and draws
+    if (rank != 0) return 0;
     if (failed == -2) return 2;
   } else {
     if (!prepare(spec, out, opts.cache_dir)) return 2;
@@ -119,10 +130,8 @@ int sweep_command(const SweepArgs& a) {
     }
   }
   if (failed > 0) std::fprintf(stderr, "rheomap sweep: %d point(s) failed (see their folders)\n", failed);
-  const int code = write_maps(out, a.quiet);
-  return failed ? 3 : code;
+  return failed ? 3 : 0;
 }
-}  // namespace
 
 void add_sweep_commands(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();

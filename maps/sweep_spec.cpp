@@ -130,6 +130,34 @@ std::vector<SweepPoint> grid_points(const SweepSpec& s, const std::string& path)
 }
 }  // namespace
 
+void expand_sweep(SweepSpec& s) {
+  int drive_axes = 0, dimensionless = 0;
+  for (const auto& a : s.axes) {
+    drive_axes += is_drive_axis(a.key);
+    dimensionless += a.key == kGammaAxis || a.key == kShakingStrengthAxis;
+  }
+  if (dimensionless && drive_axes != 2)
+    throw SceneError(s.source + ": [grid]: gamma and shaking_strength need exactly two drive axes (gamma, shaking_strength, "
+                     "drive.amplitude_m, drive.frequency_hz) to fix A and f");
+  for (const auto& a : s.axes)
+    if (dimensionless && is_drive_axis(a.key))
+      for (double v : a.values)
+        if (!(v > 0)) throw SceneError(s.source + ": grid." + a.key + ": with gamma / shaking_strength every drive value must be > 0");
+  s.points = grid_points(s, s.source);
+  // Every point's scene must load, and every distinct random fill must fit in its box (the
+  // insertion takes milliseconds; settling is left to the runs): a point that could not start
+  // stops the sweep before anything runs.
+  std::set<std::string> fills;
+  for (const auto& p : s.points) {
+    try {
+      const Scene sc = load_scene_file(s.base_path, p.overrides);
+      if (sc.fill == "random" && fills.insert(fill_cache_key(sc)).second) random_insertion(sc);
+    } catch (const SceneError& e) {
+      throw SceneError(s.source + ": point " + p.folder + ": " + e.what());
+    }
+  }
+}
+
 SweepSpec load_sweep(const std::string& path) {
   toml::value root;
   try {
@@ -162,36 +190,11 @@ SweepSpec load_sweep(const std::string& path) {
     }
   }
   std::sort(s.axes.begin(), s.axes.end(), [](auto& a, auto& b) { return a.key < b.key; });  // a stable order
-  int drive_axes = 0, dimensionless = 0;
-  for (const auto& a : s.axes) {
-    drive_axes += is_drive_axis(a.key);
-    dimensionless += a.key == kGammaAxis || a.key == kShakingStrengthAxis;
-  }
-  if (dimensionless && drive_axes != 2)
-    throw SceneError(path + ": [grid]: gamma and shaking_strength need exactly two drive axes (gamma, shaking_strength, "
-                     "drive.amplitude_m, drive.frequency_hz) to fix A and f");
-  for (const auto& a : s.axes)
-    if (dimensionless && is_drive_axis(a.key))
-      for (double v : a.values)
-        if (!(v > 0)) throw SceneError(path + ": grid." + a.key + ": with gamma / shaking_strength every drive value must be > 0");
   if (root.contains("set")) {
     if (!root.at("set").is_table()) throw SceneError(path + ": [set]: expected a table of scene keys");
     for (const auto& [k, v] : root.at("set").as_table()) s.set.push_back(k + "=" + format_value(v));
   }
-  // Every point's scene must load: an unknown key or a bad value stops the sweep before it runs.
-  s.points = grid_points(s, path);
-  // Every point's scene must load, and every distinct random fill must fit in its box (the
-  // insertion takes milliseconds; settling is left to the runs): a point that could not start
-  // stops the sweep before anything runs.
-  std::set<std::string> fills;
-  for (const auto& p : s.points) {
-    try {
-      const Scene sc = load_scene_file(s.base_path, p.overrides);
-      if (sc.fill == "random" && fills.insert(fill_cache_key(sc)).second) random_insertion(sc);
-    } catch (const SceneError& e) {
-      throw SceneError(path + ": point " + p.folder + ": " + e.what());
-    }
-  }
+  expand_sweep(s);
   return s;
 }
 

@@ -36,5 +36,7 @@ struct SweepSpec {
 // Parses and checks everything a run would (every point's scene is loaded): throws SceneError
 // naming the file and the key before anything runs.
 SweepSpec load_sweep(const std::string& path);
+// The same checks and the points, for a sweep built in code (source, base_path, axes and set given).
+void expand_sweep(SweepSpec& s);
 
 }  // namespace rheomap

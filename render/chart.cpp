@@ -86,4 +86,36 @@ Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const st
   return f.view->render();
 }
 
+Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
+                   const std::vector<PointSeries>& series) {
+  double xl = 1e300, xh = -1e300, yl = 1e300, yh = -1e300;
+  for (const auto& s : series)
+    for (std::size_t k = 0; k < s.x.size(); ++k)
+      if (s.x[k] > 0 && s.y[k] > 0) {
+        xl = std::min(xl, std::log10(s.x[k])), xh = std::max(xh, std::log10(s.x[k]));
+        yl = std::min(yl, std::log10(s.y[k])), yh = std::max(yh, std::log10(s.y[k]));
+      }
+  if (!(xh >= xl)) xl = 0, xh = 1, yl = 0, yh = 1;  // nothing to draw: empty axes
+  // Whole decades around the points.
+  xl = std::floor(xl), xh = std::max(xl + 1, std::ceil(xh)), yl = std::floor(yl), yh = std::max(yl + 1, std::ceil(yh));
+  std::vector<Series> legend;
+  for (const auto& s : series) legend.push_back({s.name, {}, s.colour});
+  Frame f = frame(ctx, title, xl, xh, yl, yh, x_title, y_title, legend, static_cast<int>(xh - xl) + 1);
+  const double mark = 0.008;
+  const int font = std::max(10, ctx.height() / 50);
+  for (const auto& s : series) {
+    std::vector<double> wx, wy;
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!(s.x[k] > 0 && s.y[k] > 0)) continue;
+      const double x = f.wx(std::log10(s.x[k])), y = f.wy(std::log10(s.y[k]));
+      wx.push_back(x), wy.push_back(y);
+      f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
+      if (k < s.labels.size())
+        f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)) + 8, static_cast<int>(f.view->px_y(y)) + 4, font, s.colour);
+    }
+    if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
+  }
+  return f.view->render();
+}
+
 }  // namespace rheomap::render

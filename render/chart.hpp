@@ -20,4 +20,15 @@ Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vect
 Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x,
                         const std::string& x_title, const std::string& y_title, const std::vector<Series>& stacks);
 
+// Points (x, y) joined in order, each marked and labelled, on log10 axes (both > 0; others left out).
+struct PointSeries {
+  std::string name;
+  std::vector<double> x, y;
+  std::vector<std::string> labels;  // one per point (may be empty)
+  Rgb colour;
+  bool joined = true;  // a line through the points in order
+};
+Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
+                   const std::vector<PointSeries>& series);
+
 }  // namespace rheomap::render

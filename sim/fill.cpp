@@ -257,6 +257,7 @@ std::string fill_cache_key(const Scene& s) {
   for (const ContactSpec* c : {&s.pair, &s.wall}) k << c->restitution << ' ' << c->friction << ' ' << c->rolling_friction << ';';
   k << s.gravity_m_s2.x << ' ' << s.gravity_m_s2.y << ' ' << s.gravity_m_s2.z << ';' << s.stiffness_scale << ' '
     << s.rayleigh_fraction << ' ' << s.contact_time_fraction << ' ' << s.dt_s << ' ' << s.skin_over_d;
+  if (s.step_scale != 1) k << ' ' << s.step_scale;  // absent at 1: the caches made before the knob stay valid
   char buf[32];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(k.str())));
   return buf;

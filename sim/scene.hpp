@@ -60,6 +60,7 @@ struct Scene {
   double stiffness_scale = 1e-3;
   double rayleigh_fraction = 0.2;
   double contact_time_fraction = 1.0 / 40.0;
+  double step_scale = 1;      // multiplies the automatic step (the accuracy study's time-step knob)
   double dt_s = 0;            // 0: automatic
   double skin_over_d = 0.1;   // Verlet skin, in mean diameters
 

@@ -301,6 +301,7 @@ Scene build_scene(const toml::value& root, const std::string& source) {
   s.stiffness_scale = num("numerics.stiffness_scale", s.stiffness_scale);
   s.rayleigh_fraction = num("numerics.rayleigh_fraction", s.rayleigh_fraction);
   s.contact_time_fraction = num("numerics.contact_time_fraction", s.contact_time_fraction);
+  s.step_scale = num("numerics.step_scale", s.step_scale);
   s.dt_s = num("numerics.dt_s", s.dt_s);
   s.skin_over_d = num("numerics.skin_over_d", s.skin_over_d);
   s.frames_per_cycle = static_cast<int>(integer("output.frames_per_cycle", s.frames_per_cycle));

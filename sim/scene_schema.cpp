@@ -82,6 +82,8 @@ const std::vector<KeySpec>& scene_keys() {
       {"numerics.contact_time_fraction", K::Number, "", "0.025", 0, 1, true, false,
        "Time step at most this fraction x sqrt(smallest restitution) of the Hertz contact time "
        "at the largest impact speed the drive can make, 2 A omega + sqrt(2 g L_z) (1/40)."},
+      {"numerics.step_scale", K::Number, "", "1", 0, 10, true, false,
+       "Multiplies the automatic time step (both rules): the time-step knob of `rheomap accuracy`."},
       {"numerics.dt_s", K::Number, "s", "0 (automatic)", 0, inf, false, false,
        "Fixed time step; 0 chooses it from the two rules above."},
       {"numerics.skin_over_d", K::Number, "", "0.1", 0, 2, true, false,

@@ -37,11 +37,11 @@ TimeStep choose_time_step(const Scene& s, double v) {
   const double tc_wall = hertz_contact_time_s(m, R, effective_youngs_pa(pm, wm, s.stiffness_scale),
                                               ts.impact_speed_m_s);
   ts.hertz_contact_s = std::min(tc_pair, tc_wall);
-  const double by_rayleigh = s.rayleigh_fraction * ts.rayleigh_s;
+  const double by_rayleigh = s.step_scale * s.rayleigh_fraction * ts.rayleigh_s;
   // Damped contacts end sooner and their damping force needs resolving: scale the limit by sqrt(e)
   // (measured: e = 0.2 at t_c/40 misses its restitution by 1.5 %, at t_c/89 by < 0.5 %).
   const double e_min = std::min(s.pair.restitution, s.wall.restitution);
-  const double by_hertz = s.contact_time_fraction * std::sqrt(e_min) * ts.hertz_contact_s;
+  const double by_hertz = s.step_scale * s.contact_time_fraction * std::sqrt(e_min) * ts.hertz_contact_s;
   if (s.dt_s > 0) {
     ts.dt_s = s.dt_s;
     ts.limited_by = "fixed";

@@ -1,0 +1,33 @@
+#pragma once
+// The accuracy study: one scene run over a ladder of time steps and stiffness scales, each
+// setting's results compared with the most accurate one (stiffest, smallest step).
+#include <string>
+#include <vector>
+
+namespace rheomap {
+
+struct AccuracySetting {
+  double stiffness_scale = 0, step_scale = 0;
+  std::string folder;  // the point's folder in the study
+  // What the run measured.
+  double psi = 0, psi_standard_error = 0;  // specific damping capacity and its error over the cycles
+  double mean_height_m = 0;                // centre of mass of the time-averaged phi(z) above the floor
+  std::vector<double> phi_profile;         // time-averaged phi(z)
+  std::string phase;
+  double wall_s = 0, dt_s = 0, max_overlap_over_d = 0, residual = 0;
+  bool ok = false;  // the run finished and was analysed
+  // Against the reference: relative errors, and the profile's rms difference over its peak.
+  double psi_error = 0, height_error = 0, profile_error = 0;
+  bool phase_changed = false;
+};
+
+// The reference: the largest stiffness scale, and at it the smallest step scale (-1: none ran).
+int accuracy_reference(const std::vector<AccuracySetting>& s);
+void compare_to_reference(std::vector<AccuracySetting>& s, int reference);
+// The quickest setting whose psi, height and profile errors are all <= tol and whose phase is the
+// reference's (the reference itself qualifies); -1 when none ran.
+int cheapest_within(const std::vector<AccuracySetting>& s, double tol);
+// The height of the centroid of phi(z) sampled at z_k = (k + 0.5) dz.
+double profile_centroid_m(const std::vector<double>& phi, double dz_m);
+
+}  // namespace rheomap
