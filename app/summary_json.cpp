@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -39,6 +41,7 @@ nlohmann::json summary_json(const Scene& s, const RunResult& r) {
   j["particle_steps_per_s"] = r.particle_steps_per_s;
   j["energy_balance_residual"] = r.energy_balance_residual;
   j["max_overlap_over_d"] = r.max_overlap_over_d;
+  j["max_running_residual"] = {{"value", r.max_running_residual}, {"t_s", r.max_running_residual_t_s}};
   j["hertz_overlap_over_d"] = r.hertz_overlap_over_d;
   j["hertz_overlap_real_over_d"] = r.hertz_overlap_real_over_d;
   j["overlap_by_contact"] = {{"pair_max_over_d", r.max_pair_overlap_over_d},
@@ -70,8 +73,18 @@ nlohmann::json summary_json(const Scene& s, const RunResult& r) {
   j["active"] = r.active;
   std::vector<std::string> warnings;
   if (!r.fill.settled) warnings.push_back("the bed had not settled at particles.settle_max_s");
-  if (r.max_overlap_over_d > 0.01)
-    warnings.push_back("largest overlap above 1 % of d: results depend on the reduced stiffness");
+  // Real spheres overlap as Hertz says for the real moduli: beyond that (and 1 % of d) the
+  // reduced stiffness shows in the results.
+  const double overlap_bound = std::max(0.01, 1.25 * r.hertz_overlap_real_over_d);
+  j["overlap_warning_over_d"] = overlap_bound;
+  if (r.max_overlap_over_d > overlap_bound) {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "largest overlap %.2f %% of d, above %.2f %% (the larger of 1 %% and 1.25 x Hertz for the real materials): "
+                  "results depend on the reduced stiffness (raise numerics.stiffness_scale)",
+                  100 * r.max_overlap_over_d, 100 * overlap_bound);
+    warnings.push_back(b);
+  }
   j["warnings"] = warnings;
   return j;
 }

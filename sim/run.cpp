@@ -1,7 +1,9 @@
 #include "run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <tuple>
 
@@ -62,8 +64,8 @@ std::string broken_state(const System& sys) {
 }
 }  // namespace
 
-double balance_residual(const StoredEnergy& a, const StoredEnergy& b, const EnergyLedger& L, double max_kin) {
-  const double scale = std::max(std::fabs(L.wall_work_J), max_kin);
+double balance_residual(const StoredEnergy& a, const StoredEnergy& b, const EnergyLedger& L, double scale_J) {
+  const double scale = std::max(std::fabs(L.wall_work_J), scale_J);
   if (scale <= 0) return 0;
   return std::fabs(b.total_J() - a.total_J() - L.wall_work_J + L.dissipated_J() - L.tangential_stiffening_J) / scale;
 }
@@ -112,6 +114,9 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   }
 
   long next_sample = 0, sample_index = 0;
+  // The ledger's scale is at least the work of lifting the bed by a diameter: a bed at rest or
+  // riding the floor has little net wall work or kinetic energy to compare with.
+  const double lift_one_diameter_J = r.total_mass_kg * norm(s.gravity_m_s2) * s.mean_diameter_m();
   long frame_index = 1, next_frame = s.record_cycles > 0 ? step_at(record_start + period / s.frames_per_cycle) : -1;
   const long frames_total = static_cast<long>(s.record_cycles) * s.frames_per_cycle;
   int cycle = 0;
@@ -131,7 +136,18 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
       r.max_kinetic_J = std::max(r.max_kinetic_J, e.kinetic_J + e.rotational_J);
       if (file) file->append_energy({sys.t_s, sys.box.z_m(sys.t_s), sys.box.vz_m_s(sys.t_s), e, sys.ledger});
       next_sample = step_at(t_start + ++sample_index * period / s.energy_samples_per_cycle);
-      const std::string broken = broken_state(sys);
+      std::string broken = broken_state(sys);
+      const double running = balance_residual(r.stored_start, e, sys.ledger, std::max(r.max_kinetic_J, lift_one_diameter_J));
+      if (running > r.max_running_residual) r.max_running_residual = running, r.max_running_residual_t_s = sys.t_s;
+      if (broken.empty() && running > s.max_energy_residual) {
+        char b[320];
+        std::snprintf(b, sizeof b,
+                      "the energy ledger no longer closes at t = %.6f s: residual %.3g, above numerics.max_energy_residual = %g; "
+                      "the contacts are not resolved: use a smaller time step (numerics.step_scale) or stiffer spheres "
+                      "(numerics.stiffness_scale)",
+                      sys.t_s, running, s.max_energy_residual);
+        broken = b;
+      }
       if (!broken.empty()) {
         r.status = "failed";
         r.error = broken;
@@ -195,7 +211,8 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   r.totals.max_wall_overlap_over_d = r.max_wall_overlap_over_d;
   r.max_pair_overlap_over_d = std::max(r.max_pair_overlap_over_d, sys.ledger.max_pair_overlap_over_d);
   r.totals.max_pair_overlap_over_d = r.max_pair_overlap_over_d;
-  r.energy_balance_residual = balance_residual(r.stored_start, r.stored_end, r.totals, r.max_kinetic_J);
+  r.energy_balance_residual =
+      balance_residual(r.stored_start, r.stored_end, r.totals, std::max(r.max_kinetic_J, lift_one_diameter_J));
   r.frames = static_cast<long>(frame_times.size());
 
   // Mean wall work over the recorded cycles.

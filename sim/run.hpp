@@ -42,6 +42,8 @@ struct RunResult {
   StoredEnergy stored_start, stored_end;
   double max_kinetic_J = 0;
   double energy_balance_residual = 0;
+  double max_running_residual = 0;  // the largest residual at any energy sample (the run stops beyond the scene's bound)
+  double max_running_residual_t_s = 0;  // when
   double max_overlap_over_d = 0;
   double max_wall_overlap_over_d = 0;
   double max_pair_overlap_over_d = 0;
@@ -59,6 +61,7 @@ struct RunResult {
 RunResult run_scene(const Scene& s, const RunOptions& opt);
 
 // |dE_stored - W_walls + D - W_stiffening| / max(|W_walls|, max kinetic energy).
-double balance_residual(const StoredEnergy& start, const StoredEnergy& end, const EnergyLedger& L, double max_kinetic_J);
+// |dE_stored - W_walls + D - W_stiffening| over the larger of |W_walls| and scale_J.
+double balance_residual(const StoredEnergy& start, const StoredEnergy& end, const EnergyLedger& L, double scale_J);
 
 }  // namespace rheomap

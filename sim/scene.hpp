@@ -63,6 +63,7 @@ struct Scene {
   double step_scale = 1;      // multiplies the automatic step (the accuracy study's time-step knob)
   double dt_s = 0;            // 0: automatic
   double skin_over_d = 0.1;   // Verlet skin, in mean diameters
+  double max_energy_residual = 0.05;  // the ledger's bound, checked at every energy sample: beyond it the run stops
 
   int frames_per_cycle = 8;
   int energy_samples_per_cycle = 64;

@@ -304,6 +304,7 @@ Scene build_scene(const toml::value& root, const std::string& source) {
   s.step_scale = num("numerics.step_scale", s.step_scale);
   s.dt_s = num("numerics.dt_s", s.dt_s);
   s.skin_over_d = num("numerics.skin_over_d", s.skin_over_d);
+  s.max_energy_residual = num("numerics.max_energy_residual", s.max_energy_residual);
   s.frames_per_cycle = static_cast<int>(integer("output.frames_per_cycle", s.frames_per_cycle));
   s.energy_samples_per_cycle = static_cast<int>(integer("output.energy_samples_per_cycle", s.energy_samples_per_cycle));
   s.analyze = L.boolean(at("output.analyze"), "output.analyze", s.analyze);

@@ -86,6 +86,9 @@ const std::vector<KeySpec>& scene_keys() {
        "Multiplies the automatic time step (both rules): the time-step knob of `rheomap accuracy`."},
       {"numerics.dt_s", K::Number, "s", "0 (automatic)", 0, inf, false, false,
        "Fixed time step; 0 chooses it from the two rules above."},
+      {"numerics.max_energy_residual", K::Number, "", "0.05", 0, 1, true, false,
+       "The run stops (status failed, exit 3) when the energy ledger's residual exceeds this at any energy sample: "
+       "the step or the stiffness no longer resolves the contacts."},
       {"numerics.skin_over_d", K::Number, "", "0.1", 0, 2, true, false,
        "Verlet skin of the neighbour list, in mean diameters."},
       {"output.frames_per_cycle", K::Integer, "", "8", 1, 10000, false, false,

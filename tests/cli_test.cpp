@@ -1,5 +1,6 @@
 // The rheomap command as a user meets it: bad input, what a run writes, the scene reference.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "run_reader.hpp"
 #include "h5.hpp"
 #include "image.hpp"
 #include "scene.hpp"
@@ -192,6 +194,75 @@ fs::path small_run(const std::string& name, const std::string& extra = "") {
   const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet " + extra);
   EXPECT_EQ(r.code, 0) << r.err;
   return dir / "run";
+}
+
+TEST(Cli, OverlapWarningAgainstRealMaterialHertz) {
+  for (const char* scale : {"1e-3", "1"}) {
+    const fs::path run = small_run(std::string("overlap") + scale, std::string("--set numerics.stiffness_scale=") + scale);
+    std::ifstream in(run / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    const double bound = std::max(0.01, 1.25 * j["hertz_overlap_real_over_d"].get<double>());
+    EXPECT_DOUBLE_EQ(j["overlap_warning_over_d"].get<double>(), bound);
+    bool warned = false;
+    for (const auto& w : j["warnings"]) warned |= w.get<std::string>().find("largest overlap") != std::string::npos;
+    EXPECT_EQ(warned, j["max_overlap_over_d"].get<double>() > bound) << scale;
+    if (std::string(scale) == "1") EXPECT_FALSE(warned) << "real steel at these speeds overlaps far less than 1 % of d";
+    else EXPECT_TRUE(warned) << j["max_overlap_over_d"];
+  }
+}
+
+TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
+  const fs::path dir = temp_dir("killed");
+  std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.001\n"
+                                       "frequency_hz = 40.0\ncycles = 400\nrecord_cycles = 400\n[particles]\ncount = 60\n"
+                                       "seed = 3\n[output]\nframes_per_cycle = 8\n";
+  const std::string bin = RHEOMAP_BINARY, scene = (dir / "scene.toml").string(), out = (dir / "run").string();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--out", out.c_str(), "--quiet", "--cache-dir",
+            (dir / "cache").string().c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Killed once frames are being written (about a second of 10 s of work).
+  for (int k = 0; k < 200 && !(fs::exists(dir / "run" / "run.h5") && fs::file_size(dir / "run" / "run.h5") > 200000); ++k)
+    ::usleep(50 * 1000);
+  ::usleep(300 * 1000);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));  // written last: a killed run has none
+  const rheomap::RunReader run((dir / "run" / "run.h5").string());
+  ASSERT_GT(run.frames(), 8u);
+  EXPECT_LT(run.frames(), 3200u);
+  const rheomap::RunFrame last = run.frame(run.frames() - 1);
+  for (float v : last.position) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_GT(run.energy("time_s").size(), 8u);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, UnresolvedContactsStopTheRunWithTheCauseAndTheRemedy) {
+  // Eight times the automatic step (t_c / 5): the ledger breaks at the first hard impacts.
+  const fs::path dir = temp_dir("unresolved");
+  std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.002\n"
+                                       "frequency_hz = 40.0\ncycles = 4\nrecord_cycles = 4\n[particles]\ncount = 60\n"
+                                       "seed = 3\n[output]\nframes_per_cycle = 8\n";
+  const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() +
+                       " --quiet --set numerics.step_scale=8 --cache-dir " + (dir / "cache").string());
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("energy ledger"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("numerics.step_scale"), std::string::npos) << r.err;
+  std::ifstream in(dir / "run" / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_NE(j["error"].get<std::string>().find("energy ledger"), std::string::npos);
+  EXPECT_GT(j["max_running_residual"]["value"].get<double>(), 0.05);
+  const rheomap::RunReader recorded((dir / "run" / "run.h5").string());  // what it recorded stays readable
+  EXPECT_GT(recorded.energy("time_s").size(), 1u);
+  // The automatic step resolves the same scene.
+  EXPECT_EQ(run("run " + (dir / "scene.toml").string() + " --out " + (dir / "ok").string() + " --quiet --cache-dir " +
+                (dir / "cache").string()).code, 0);
+  fs::remove_all(dir);
 }
 
 TEST(CliRender, SnapshotAndMovieByDefault) {
