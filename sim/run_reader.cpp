@@ -1,20 +1,62 @@
 #include "run_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rheomap {
+
+namespace {
+// The rows of a 1-D series that read back: a run killed between two flushes may leave its tail unwritten.
+std::vector<double> readable_prefix(hid_t f, const std::string& path) {
+  try {
+    return h5::read_doubles(f, path);
+  } catch (const h5::Error&) {
+  }
+  hsize_t lo = 0, hi = h5::dims(f, path).at(0);
+  while (lo < hi) {
+    const hsize_t mid = (lo + hi + 1) / 2;
+    try {
+      h5::read_rows(f, path, 0, mid);
+      lo = mid;
+    } catch (const h5::Error&) {
+      hi = mid - 1;
+    }
+  }
+  return lo ? h5::read_rows(f, path, 0, lo) : std::vector<double>{};
+}
+}  // namespace
 
 RunReader::RunReader(const std::string& path) : path_(path) {
   file_ = h5::open_file_read(path);
   for (const char* need : {"/time", "/container/z", "/particles/radius", "/particles/position", "/particles/velocity"})
     if (!h5::exists(file_, need)) throw h5::Error(path + ": not a rheomap run file (no " + std::string(need) + ")");
-  times_ = h5::read_doubles(file_, "/time");
-  box_z_ = h5::read_doubles(file_, "/container/z");
+  times_ = readable_prefix(file_, "/time");
+  box_z_ = readable_prefix(file_, "/container/z");
   radius_ = h5::read_doubles(file_, "/particles/radius");
   rotation_ = h5::exists(file_, "/particles/angular_velocity");
   const auto d = h5::dims(file_, "/particles/position");
-  if (d.size() != 3 || d[1] != radius_.size() || d[2] != 3 || d[0] < times_.size())
-    throw h5::Error(path + ": /particles/position does not match /time and /particles/radius");
+  if (d.size() != 3 || d[1] != radius_.size() || d[2] != 3)
+    throw h5::Error(path + ": /particles/position does not match /particles/radius");
+  // The frames every dataset holds and whose data reads back: a run killed between two flushes
+  // can leave its last frame's rows unwritten (unreadable, or the fill value 0, which no sphere
+  // centre inside the box can be).
+  std::size_t n = std::min({times_.size(), box_z_.size(), static_cast<std::size_t>(d[0]),
+                            static_cast<std::size_t>(h5::dims(file_, "/particles/velocity").at(0))});
+  if (rotation_) n = std::min(n, static_cast<std::size_t>(h5::dims(file_, "/particles/angular_velocity").at(0)));
+  auto written = [&](std::size_t k) {
+    if (k > 0 && !(times_[k] > times_[k - 1])) return false;
+    try {
+      const auto x = h5::read_rows(file_, "/particles/position", k, 1);
+      h5::read_rows(file_, "/particles/velocity", k, 1);
+      if (rotation_) h5::read_rows(file_, "/particles/angular_velocity", k, 1);
+      return std::any_of(x.begin(), x.end(), [](double v) { return v != 0; });
+    } catch (const h5::Error&) {
+      return false;
+    }
+  };
+  while (n > 0 && !written(n - 1)) --n;
+  times_.resize(n);
+  box_z_.resize(n);
   try {
     scene_ = load_scene_text(h5::read_string_attribute(file_, "scene"), path + " (scene attribute)");
     frames_per_cycle_ = static_cast<int>(h5::read_double_attribute(file_, "frames_per_cycle"));

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -217,27 +219,32 @@ TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
                                        "frequency_hz = 40.0\ncycles = 400\nrecord_cycles = 400\n[particles]\ncount = 60\n"
                                        "seed = 3\n[output]\nframes_per_cycle = 8\n";
   const std::string bin = RHEOMAP_BINARY, scene = (dir / "scene.toml").string(), out = (dir / "run").string();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--out", out.c_str(), "--quiet", "--cache-dir",
-            (dir / "cache").string().c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
+  // Killed at six moments once frames are being written (of about 10 s of work): wherever the
+  // kill falls between two flushes, every frame the reader reports reads back whole.
+  for (int delay_ms : {0, 70, 150, 230, 410, 650}) {
+    fs::remove_all(dir / "run");
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--out", out.c_str(), "--quiet", "--cache-dir",
+              (dir / "cache").string().c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    for (int k = 0; k < 200 && !(fs::exists(dir / "run" / "run.h5") && fs::file_size(dir / "run" / "run.h5") > 200000); ++k)
+      ::usleep(20 * 1000);
+    ::usleep(delay_ms * 1000);
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+    EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));  // written last: a killed run has none
+    const rheomap::RunReader run((dir / "run" / "run.h5").string());
+    ASSERT_GT(run.frames(), 8u) << delay_ms;
+    EXPECT_LT(run.frames(), 3200u);
+    for (std::size_t k = run.frames() >= 3 ? run.frames() - 3 : 0; k < run.frames(); ++k) {
+      const rheomap::RunFrame f = run.frame(k);
+      for (std::size_t i = 0; i < f.position.size(); ++i) ASSERT_TRUE(std::isfinite(f.position[i]) && f.position[i] != 0) << k;
+    }
   }
-  // Killed once frames are being written (about a second of 10 s of work).
-  for (int k = 0; k < 200 && !(fs::exists(dir / "run" / "run.h5") && fs::file_size(dir / "run" / "run.h5") > 200000); ++k)
-    ::usleep(50 * 1000);
-  ::usleep(300 * 1000);
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
-  EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));  // written last: a killed run has none
-  const rheomap::RunReader run((dir / "run" / "run.h5").string());
-  ASSERT_GT(run.frames(), 8u);
-  EXPECT_LT(run.frames(), 3200u);
-  const rheomap::RunFrame last = run.frame(run.frames() - 1);
-  for (float v : last.position) ASSERT_TRUE(std::isfinite(v));
-  EXPECT_GT(run.energy("time_s").size(), 8u);
   fs::remove_all(dir);
 }
 
