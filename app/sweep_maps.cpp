@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <numeric>
 
 #include "drawing_errors.hpp"
 #include "sweep_pictures.hpp"
