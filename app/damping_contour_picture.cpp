@@ -13,11 +13,14 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   std::vector<int> cat(p.point.size(), -1);
   for (std::size_t c = 0; c < psi.size(); ++c)
     if (p.point[c] >= 0) psi[c] = t.points[p.point[c]].psi, cat[c] = phase_index(t.points[p.point[c]].phase);
+  // Levels from every point of the sweep: the planes of a parameter study share one colour scale.
   double lo = 1e300, hi = -1e300, mean = 0;
   int n = 0;
+  for (const auto& q : t.points)
+    if (q.has_psi()) lo = std::min(lo, q.psi), hi = std::max(hi, q.psi);
   for (double v : psi)
-    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v), mean += v, ++n;
-  if (!(hi > lo)) return {};
+    if (std::isfinite(v)) mean += v, ++n;
+  if (!(hi > lo) || n == 0) return {};
   // Levels in round steps, about 8 bands.
   const double raw = (hi - lo) / 8, p10 = std::pow(10.0, std::floor(std::log10(raw)));
   const double step = raw / p10 <= 1 ? p10 : raw / p10 <= 2 ? 2 * p10 : raw / p10 <= 5 ? 5 * p10 : 10 * p10;
