@@ -1,6 +1,8 @@
 // The accuracy study: the reference and the cheapest setting within a tolerance, on made-up
 // settings; and `rheomap accuracy` end to end on a small scene, its table, picture and bad input.
 #include <gtest/gtest.h>
+
+#include "shell.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -46,11 +48,6 @@ TEST(Accuracy, ReferenceIsStiffestAtTheSmallestStepAndCheapestWithinToleranceWin
   EXPECT_EQ(cheapest_within(s, 0.01), 3);  // only the reference itself
   // The centroid of phi: (0.5 * 0.5 + 0.5 * 1.5 + 0.2 * 2.5) / 1.2 mm.
   EXPECT_NEAR(s[3].mean_height_m, 0.001 * (0.25 + 0.75 + 0.5) / 1.2, 1e-15);
-}
-
-int shell(const std::string& cmd) {
-  const int s = std::system((cmd + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
 }
 
 TEST(Accuracy, CommandWritesTheTableAndThePicture) {

@@ -1,6 +1,8 @@
 // One run's analysis: damping measures on runs with known answers, the phase rules on synthetic
 // order parameters, and the command's bad input.
 #include <gtest/gtest.h>
+
+#include "shell.hpp"
 #include <sys/wait.h>
 
 #include <filesystem>
@@ -20,11 +22,6 @@ namespace fs = std::filesystem;
 
 namespace rheomap {
 namespace {
-
-int shell(const std::string& cmd) {
-  const int s = std::system((cmd + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-}
 
 nlohmann::json summary(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");

@@ -1,6 +1,8 @@
 // Sweeps: a 3 x 3 grid completes and maps one correctly coloured cell per point; a sweep killed
 // mid-way and restarted equals an uninterrupted one; bad sweep files stop before anything runs.
 #include <gtest/gtest.h>
+
+#include "shell.hpp"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,11 +19,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-int shell(const std::string& cmd) {
-  const int s = std::system((cmd + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-}
 
 // 60 spheres in a small box: each point runs in about a second.
 fs::path make_sweep(const std::string& name, const std::string& grid, const std::string& extra_set = "") {
