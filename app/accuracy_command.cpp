@@ -16,6 +16,7 @@
 #include "headless_context.hpp"
 #include "image.hpp"
 #include "sweep_run.hpp"
+#include "time_step.hpp"
 
 namespace rheomap {
 namespace fs = std::filesystem;
@@ -24,7 +25,7 @@ namespace {
 struct AccuracyArgs {
   std::string scene, out, cache_dir;
   std::vector<std::string> set;
-  std::vector<double> stiffness{1e-3, 3e-3, 1e-2};  // the knobs' ladders (defaults documented in --help)
+  std::vector<double> stiffness;  // empty: half, one and two times the scene's automatic scale (documented in --help)
   std::vector<double> step{2.0, 1.0, 0.5};
   double tol = 0.03;
   int jobs = 0;
@@ -36,14 +37,25 @@ AccuracySetting read_setting(const fs::path& dir, double stiffness, double step)
   AccuracySetting a;
   a.stiffness_scale = stiffness, a.step_scale = step, a.folder = dir.filename().string();
   std::ifstream in(dir / "summary.json");
-  if (!in) return a;
+  if (!in) {
+    a.failure = "no summary.json";
+    return a;
+  }
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const std::exception&) {
     return a;
   }
-  if (!j.contains("phase") || !j["specific_damping_capacity"].is_number()) return a;
+  if (j.value("status", "") == "failed") {
+    a.failure = j.value("error", "failed");
+    a.max_overlap_over_d = j.value("max_overlap_over_d", 0.0);
+    return a;
+  }
+  if (!j.contains("phase") || !j["specific_damping_capacity"].is_number()) {
+    a.failure = "not analysed (no phase or psi in summary.json)";
+    return a;
+  }
   a.psi = j["specific_damping_capacity"];
   const auto& de = j["damping"]["dissipated_per_cycle_J"];
   const double mean = de.value("mean", 0.0), spread = de.value("spread", 0.0), cycles = de.value("cycles", 1.0);
@@ -113,7 +125,23 @@ void draw_work_precision(const fs::path& file, const std::vector<AccuracySetting
   render::write_png(render::tile(panels, 2), file.string());
 }
 
-int accuracy_command(const AccuracyArgs& a) {
+// Half, one and two times the automatic stiffness scale, or a quarter, a half and one where twice is beyond the real moduli.
+std::vector<double> default_stiffness_ladder(const Scene& s) {
+  const double a = automatic_stiffness_scale(s, drive_impact_speed_m_s(s));
+  return 2 * a <= 1 ? std::vector<double>{a / 2, a, 2 * a} : std::vector<double>{a / 4, a / 2, a};
+}
+
+int accuracy_command(AccuracyArgs a) {
+  try {
+    if (a.stiffness.empty()) a.stiffness = default_stiffness_ladder(load_scene_file(a.scene, a.set));
+    for (double k : a.stiffness)
+      if (!(k > 0 && k <= 1)) throw SceneError("--stiffness: every scale must be in (0, 1], got " + std::to_string(k));
+    for (double k : a.step)
+      if (!(k > 0 && k <= 10)) throw SceneError("--step: every multiplier must be in (0, 10], got " + std::to_string(k));
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "rheomap accuracy: %s\n", e.what());
+    return 2;
+  }
   SweepSpec spec;
   spec.source = a.scene + " (accuracy ladder)";
   spec.base_path = fs::absolute(a.scene).lexically_normal().string();
@@ -145,7 +173,9 @@ int accuracy_command(const AccuracyArgs& a) {
     std::printf("%-10s %-6s %10s %8s %8s %8s %8s %8s  %s\n", "stiffness", "step", "wall [s]", "psi", "psi err", "h err",
                 "phi err", "overlap", "phase");
     for (const auto& x : s)
-      if (x.ok)
+      if (!x.ok)
+        std::printf("%-10g x%-5g failed: %s\n", x.stiffness_scale, x.step_scale, x.failure.c_str());
+      else
         std::printf("%-10g x%-5g %10.1f %8.3f %7.1f%% %7.1f%% %7.1f%% %7.1f%%  %s%s\n", x.stiffness_scale, x.step_scale, x.wall_s,
                     x.psi, 100 * x.psi_error, 100 * x.height_error, 100 * x.profile_error, 100 * x.max_overlap_over_d,
                     x.phase.c_str(), &x == &s[ref] ? "  (reference)" : "");
@@ -166,7 +196,8 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--out", a->out, "Study folder: pNNN/ per setting, accuracy.csv, work_precision.png")->required();
   cmd->add_option("--tol", a->tol, "Tolerance on the relative errors in psi, bed height and profile (default 0.03)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--stiffness", a->stiffness, "Stiffness scales of the ladder (default 1e-3,3e-3,1e-2)")->delimiter(',');
+  cmd->add_option("--stiffness", a->stiffness, "Stiffness scales of the ladder (default: 0.5, 1 and 2 x the scene's automatic scale; "
+                  "0.25, 0.5 and 1 x where 2 x would pass the real moduli)")->delimiter(',');
   cmd->add_option("--step", a->step, "Time-step multipliers of the ladder, numerics.step_scale (default 2,1,0.5)")->delimiter(',');
   cmd->add_option("--set", a->set, "Override a scene key for every setting: section.key=value");
   cmd->add_option("--jobs", a->jobs, "Settings run at once (default: one per core)");

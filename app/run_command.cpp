@@ -10,6 +10,7 @@
 #include <algorithm>
 #include "progress.hpp"
 #include "render_command.hpp"
+#include "checkpoint.hpp"
 #include "run.hpp"
 #include "summary_json.hpp"
 
@@ -18,16 +19,43 @@ namespace {
 int g_exit = 0;
 
 struct RunArgs {
-  std::string scene, out, cache_dir;
+  std::string scene, out, cache_dir, resume;
   std::vector<std::string> set;
   bool quiet = false, no_cache = false, render = false;
+  double checkpoint_every_s = 60;
   std::string gl = "egl";
 };
 
-int run_command(const RunArgs& a) {
+// The scene a checkpointed run was started with, as run.h5 holds it (overrides applied).
+Scene scene_of_run(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (fs::exists(fs::path(dir) / "summary.json"))
+    throw SceneError(dir + ": the run there has finished (summary.json): nothing to resume");
+  std::string text, source;
+  try {
+    const h5::Handle f = h5::open_file_read(dir + "/run.h5");
+    text = h5::read_string_attribute(f, "scene");
+    source = h5::read_string_attribute(f, "scene_source");
+  } catch (const h5::Error& e) {
+    throw SceneError(std::string(e.what()) + ": nothing to resume");
+  }
+  Scene s = load_scene_text(text, source);
+  s.text = text;  // as the run stored it: parsing and writing it again may order its tables otherwise
+  return s;
+}
+
+int run_command(RunArgs a) {
   Scene scene;
   try {
-    scene = load_scene_file(a.scene, a.set);
+    if (!a.resume.empty()) {
+      if (!a.scene.empty() || !a.set.empty() || !a.out.empty())
+        throw SceneError("--resume DIR continues the run in DIR with its own scene: give no scene, --set or --out");
+      a.out = a.resume;
+      scene = scene_of_run(a.out);
+    } else {
+      if (a.scene.empty() || a.out.empty()) throw SceneError("a scene and --out DIR are needed (or --resume DIR)");
+      scene = load_scene_file(a.scene, a.set);
+    }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "rheomap run: %s\n", e.what());
     return 2;
@@ -39,6 +67,8 @@ int run_command(const RunArgs& a) {
     }
   RunOptions opt;
   opt.out_dir = a.out;
+  opt.resume = !a.resume.empty();
+  opt.checkpoint_every_s = a.checkpoint_every_s;
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
   ProgressLine progress(a.quiet);
   opt.progress = [&](const RunProgress& p) { progress.update(p); };
@@ -46,6 +76,10 @@ int run_command(const RunArgs& a) {
   try {
     r = run_scene(scene, opt);
   } catch (const SceneError& e) {
+    progress.finish();
+    std::fprintf(stderr, "rheomap run: %s\n", e.what());
+    return 2;
+  } catch (const CheckpointError& e) {
     progress.finish();
     std::fprintf(stderr, "rheomap run: %s\n", e.what());
     return 2;
@@ -61,9 +95,10 @@ int run_command(const RunArgs& a) {
     std::printf("%s: %s, A = %.3g mm, f = %.3g Hz, Gamma = %.3g, S = %.3g\n", a.out.c_str(), r.status.c_str(),
                 scene.amplitude_m * 1e3, scene.frequency_hz, j["gamma"].get<double>(),
                 j["shaking_strength"].get<double>());
-    std::printf("  %zu spheres, dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, %.1f s wall\n",
-                r.particles, r.time_step.dt_s, r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s,
-                r.wall_s);
+    std::printf("  %zu spheres, stiffness scale %.3g (%s), dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, "
+                "%.1f s wall\n",
+                r.particles, scene.stiffness_scale, scene.stiffness_automatic ? "automatic" : "set",
+                r.time_step.dt_s, r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s, r.wall_s);
     std::printf("  dissipated per recorded cycle %.4g J; ledger residual %.2e; largest overlap %.3g %% of d "
                 "(Hertz predicts %.3g %%)\n",
                 r.dissipated_per_cycle_J, r.energy_balance_residual, 100 * r.max_overlap_over_d,
@@ -99,8 +134,13 @@ void set_exit_code(int code) { g_exit = code; }
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Simulate a scene and write DIR/run.h5, run.xdmf and summary.json");
-  cmd->add_option("scene", args->scene, "Scene file (TOML; see docs/scene.md)")->required();
-  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("scene", args->scene, "Scene file (TOML; see docs/scene.md)");
+  cmd->add_option("--out", args->out, "Output folder");
+  cmd->add_option("--resume", args->resume,
+                  "Continue the killed run in DIR from its last checkpoint (same result as never stopping)");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every_s,
+                  "Seconds of wall time between checkpoints (DIR/checkpoint.bin, removed when the run ends); 0: none")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args->set, "Override a scene key: section.key=value (repeatable)");
   cmd->add_option("--cache-dir", args->cache_dir,
                   "Where settled fills are cached (default $RHEOMAP_CACHE, else ~/.cache/rheomap)");

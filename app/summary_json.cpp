@@ -33,6 +33,11 @@ nlohmann::json summary_json(const Scene& s, const RunResult& r) {
                     {"hertz_contact_time_s", r.time_step.hertz_contact_s},
                     {"design_impact_speed_m_s", r.time_step.impact_speed_m_s},
                     {"limited_by", r.time_step.limited_by}};
+  j["stiffness"] = {{"scale", s.stiffness_scale},
+                    {"automatic", s.stiffness_automatic},
+                    {"fill_scale", s.fill_stiffness_scale},
+                    {"overlap_target_over_d", s.overlap_target_over_d},
+                    {"max_overlap_over_d", s.max_overlap_over_d}};
   j["steps"] = r.steps;
   j["frames"] = r.frames;
   j["neighbour_list_builds"] = r.neighbour_list_builds;

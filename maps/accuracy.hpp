@@ -15,7 +15,8 @@ struct AccuracySetting {
   std::vector<double> phi_profile;         // time-averaged phi(z)
   std::string phase;
   double wall_s = 0, dt_s = 0, max_overlap_over_d = 0, residual = 0;
-  bool ok = false;  // the run finished and was analysed
+  bool ok = false;      // the run finished and was analysed
+  std::string failure;  // else why not: the run's own error (an overlap, the ledger) or what is missing
   // Against the reference: relative errors, and the profile's rms difference over its peak.
   double psi_error = 0, height_error = 0, profile_error = 0;
   bool phase_changed = false;

@@ -255,7 +255,7 @@ std::string fill_cache_key(const Scene& s) {
   mat(s.material(s.wall_material));
   k << s.seed << ';' << s.settle_energy_ratio << ' ' << s.settle_max_s << ';';
   for (const ContactSpec* c : {&s.pair, &s.wall}) k << c->restitution << ' ' << c->friction << ' ' << c->rolling_friction << ';';
-  k << s.gravity_m_s2.x << ' ' << s.gravity_m_s2.y << ' ' << s.gravity_m_s2.z << ';' << s.stiffness_scale << ' '
+  k << s.gravity_m_s2.x << ' ' << s.gravity_m_s2.y << ' ' << s.gravity_m_s2.z << ';' << s.fill_stiffness_scale << ' '
     << s.rayleigh_fraction << ' ' << s.contact_time_fraction << ' ' << s.dt_s << ' ' << s.skin_over_d;
   if (s.step_scale != 1) k << ' ' << s.step_scale;  // absent at 1: the caches made before the knob stay valid
   char buf[32];
@@ -270,8 +270,10 @@ std::string default_cache_dir() {
   return "";
 }
 
-std::vector<SphereState> initial_spheres(const Scene& s, const FillOptions& opt, FillInfo& info) {
-  if (s.fill == "explicit") return explicit_spheres(s);
+std::vector<SphereState> initial_spheres(const Scene& driven, const FillOptions& opt, FillInfo& info) {
+  if (driven.fill == "explicit") return explicit_spheres(driven);
+  Scene s = driven;  // the bed settles at its own stiffness, whatever drive follows
+  s.stiffness_scale = driven.fill_stiffness_scale;
   std::string path;
   if (!opt.cache_dir.empty()) {
     path = opt.cache_dir + "/fill-" + fill_cache_key(s) + ".h5";

@@ -21,6 +21,14 @@ Handle open_file_read(const std::string& path) {
   return Handle(f, H5Fclose);
 }
 
+Handle open_file_write(const std::string& path) {
+  quiet();
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw Error(path + ": missing or not an HDF5 file");
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (f < 0) throw Error(path + ": cannot open the HDF5 file for writing");
+  return Handle(f, H5Fclose);
+}
+
 Handle create_group(hid_t parent, const std::string& name) {
   return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
 }
@@ -47,6 +55,23 @@ Series::Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file
   Handle access(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
   H5Pset_chunk_cache(access, 521, std::max<hsize_t>(2 * chunk_bytes, 1 << 20), 1.0);
   set_ = Handle(H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, props, access), H5Dclose);
+}
+
+Series Series::reopen(hid_t parent, const std::string& name, hid_t mem_type, std::vector<hsize_t> tail, hsize_t rows) {
+  Series s;
+  s.mem_type_ = mem_type;
+  s.tail_ = std::move(tail);
+  Handle access(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
+  H5Pset_chunk_cache(access, 521, 8 << 20, 1.0);  // two of run.h5's largest chunks (4 MiB)
+  s.set_ = Handle(H5Dopen2(parent, name.c_str(), access), H5Dclose);
+  Handle space(H5Dget_space(s.set_), H5Sclose);
+  std::vector<hsize_t> d(H5Sget_simple_extent_ndims(space));
+  H5Sget_simple_extent_dims(space, d.data(), nullptr);
+  if (d.empty() || d[0] < rows) throw Error(name + ": holds fewer rows than the checkpoint wrote");
+  d[0] = rows;
+  if (H5Dset_extent(s.set_, d.data()) < 0) throw Error(name + ": cannot cut back to the checkpoint");
+  s.rows_ = rows;
+  return s;
 }
 
 void Series::append(const void* row) {

@@ -47,6 +47,7 @@ void quiet();
 
 Handle create_file(const std::string& path);
 Handle open_file_read(const std::string& path);  // throws Error naming the path
+Handle open_file_write(const std::string& path);  // an existing file, to append to
 Handle create_group(hid_t parent, const std::string& name);
 
 // Extendible dataset of shape (0, tail...) that grows along its first axis.
@@ -55,6 +56,8 @@ class Series {
   Series() = default;
   Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type,
          std::vector<hsize_t> tail, hsize_t chunk_rows, bool compress);
+  // An existing series, cut back to its first `rows` rows (what a checkpoint had written).
+  static Series reopen(hid_t parent, const std::string& name, hid_t mem_type, std::vector<hsize_t> tail, hsize_t rows);
   void append(const void* row_data);  // one row of prod(tail) values of mem_type
   hsize_t rows() const { return rows_; }
 

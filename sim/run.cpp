@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <tuple>
 
+#include "checkpoint.hpp"
 #include "setup.hpp"
 
 namespace rheomap {
@@ -54,7 +54,7 @@ std::string broken_state(const System& sys) {
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(sys.p.vx[k]) ||
         !std::isfinite(sys.p.vy[k]) || !std::isfinite(sys.p.vz[k]))
       return "a sphere's state became NaN at t = " + std::to_string(sys.t_s) +
-             " s; use a smaller time step (numerics.rayleigh_fraction) or stiffer spheres";
+             " s; use a smaller time step (numerics.step_scale) or stiffer spheres (numerics.stiffness_scale)";
     const Vec3 L = sys.box.size_m;
     if (x < 0 || y < 0 || z < 0 || x > L.x || y > L.y || z > L.z)
       return "a sphere left the box at t = " + std::to_string(sys.t_s) +
@@ -73,16 +73,35 @@ double balance_residual(const StoredEnergy& a, const StoredEnergy& b, const Ener
 RunResult run_scene(const Scene& s, const RunOptions& opt) {
   RunResult r;
   const auto wall_t0 = Clock::now();
-  FillOptions fill_opt = opt.fill;
-  if (opt.progress && !fill_opt.progress)
-    fill_opt.progress = [&](double t, double) {
-      opt.progress({"settling", t, s.settle_max_s, seconds_since(wall_t0), seconds_since(wall_t0), 0});
-    };
-  const auto spheres = initial_spheres(s, fill_opt, r.fill);
-
   r.time_step = choose_time_step(s, drive_impact_speed_m_s(s));
   const double dt = r.time_step.dt_s;
-  System sys = make_system(s, spheres, dt);
+  const double period = 1.0 / s.frequency_hz;
+  const long n_steps = std::max(1L, std::lround(s.cycles * period / dt));
+  // The drive starts at top dead centre (z = A, velocity 0) with the bed lifted by A: switching
+  // it on is then a jump in acceleration, not a velocity shock into the resting bed.
+  const double t_start = s.driven() ? 0.25 * period : 0.0;
+  const double record_start = t_start + (s.cycles - s.record_cycles) * period;
+  auto step_at = [&](double t) { return std::lround((t - t_start) / dt); };
+  const std::string checkpoint = opt.out_dir.empty() ? "" : opt.out_dir + "/checkpoint.bin";
+
+  DriveLoop loop;
+  System sys;
+  if (opt.resume) {
+    sys = read_checkpoint(checkpoint, s, dt, loop, r);
+  } else {
+    FillOptions fill_opt = opt.fill;
+    if (opt.progress && !fill_opt.progress)
+      fill_opt.progress = [&](double t, double) {
+        opt.progress({"settling", t, s.settle_max_s, seconds_since(wall_t0), seconds_since(wall_t0), 0});
+      };
+    sys = make_system(s, initial_spheres(s, fill_opt, r.fill), dt);
+    sys.box.amplitude_m = s.amplitude_m;
+    sys.box.frequency_hz = s.frequency_hz;
+    sys.t_s = t_start;
+    for (std::size_t k = 0; k < sys.p.n; ++k) sys.p.z[k] += sys.box.z_m(t_start);
+    loop.next_frame = s.record_cycles > 0 ? step_at(record_start + period / s.frames_per_cycle) : -1;
+    loop.next_cycle = step_at(t_start + period);
+  }
   sys.box.amplitude_m = s.amplitude_m;
   sys.box.frequency_hz = s.frequency_hz;
   r.particles = sys.p.n;
@@ -90,44 +109,47 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   r.active = active_parts(s, sys.terms);
   const std::size_t n = sys.p.n;
 
-  const double period = 1.0 / s.frequency_hz;
-  const long n_steps = std::max(1L, std::lround(s.cycles * period / dt));
-  // The drive starts at top dead centre (z = A, velocity 0) with the bed lifted by A: switching
-  // it on is then a jump in acceleration, not a velocity shock into the resting bed.
-  const double t_start = s.driven() ? 0.25 * period : 0.0;
-  sys.t_s = t_start;
-  for (std::size_t k = 0; k < n; ++k) sys.p.z[k] += sys.box.z_m(t_start);
-  const double record_start = t_start + (s.cycles - s.record_cycles) * period;
-  auto step_at = [&](double t) { return std::lround((t - t_start) / dt); };
-
   std::unique_ptr<RunFileWriter> file;
-  std::vector<double> frame_times;
   if (!opt.out_dir.empty()) {
     // Created only now: bad input (the fill included) leaves no folder behind.
     std::filesystem::create_directories(opt.out_dir);
     std::filesystem::remove(opt.out_dir + "/summary.json");  // a run in progress has none
-    RunFileHeader h{s.text, kVersion, dt, s.amplitude_m, s.frequency_hz, s.frames_per_cycle, record_start,
-                    t_start, sys.terms.rotation(), {}};
-    h.radius_m.resize(n);
-    for (std::size_t k = 0; k < n; ++k) h.radius_m[sys.p.id[k]] = sys.p.radius[k];
-    file = std::make_unique<RunFileWriter>(opt.out_dir + "/run.h5", h);
+    if (opt.resume) {
+      file = std::make_unique<RunFileWriter>(opt.out_dir + "/run.h5", sys.terms.rotation(), loop.rows);
+    } else {
+      std::filesystem::remove(checkpoint);  // another run's
+      RunFileHeader h{s.text, s.source, kVersion, dt, s.amplitude_m, s.frequency_hz, s.frames_per_cycle, record_start,
+                      t_start, sys.terms.rotation(), {}};
+      h.radius_m.resize(n);
+      for (std::size_t k = 0; k < n; ++k) h.radius_m[sys.p.id[k]] = sys.p.radius[k];
+      file = std::make_unique<RunFileWriter>(opt.out_dir + "/run.h5", h);
+    }
   }
 
-  long next_sample = 0, sample_index = 0;
   // The ledger's scale is at least the work of lifting the bed by a diameter: a bed at rest or
   // riding the floor has little net wall work or kinetic energy to compare with.
   const double lift_one_diameter_J = r.total_mass_kg * norm(s.gravity_m_s2) * s.mean_diameter_m();
-  long frame_index = 1, next_frame = s.record_cycles > 0 ? step_at(record_start + period / s.frames_per_cycle) : -1;
   const long frames_total = static_cast<long>(s.record_cycles) * s.frames_per_cycle;
-  int cycle = 0;
-  long next_cycle = step_at(t_start + period);
-  EnergyLedger at_cycle_start;
+  auto& [first_step, next_sample, sample_index, frame_index, next_frame, cycle, next_cycle, at_cycle_start,
+         frame_times, rows, wall_before_s, drive_wall_before_s] = loop;
   std::vector<float> pos(3 * n), vel(3 * n), ang(sys.terms.rotation() ? 3 * n : 0);
   const auto t_drive = Clock::now();
-  auto last_report = t_drive;
+  auto last_report = t_drive, last_checkpoint = t_drive;
+  const long resumed_at = first_step;
 
-  for (long step = 0; step <= n_steps; ++step) {
+  for (long step = first_step; step <= n_steps; ++step) {
     sys.forces_and_kick();
+    if (sys.ledger.max_overlap_over_d > s.max_overlap_over_d) {
+      char b[400];
+      std::snprintf(b, sizeof b,
+                    "an overlap reached %.2f %% of d at t = %.6f s, beyond numerics.max_overlap_over_d = %g %%: the "
+                    "contacts are too soft for this drive; raise numerics.stiffness_scale (or leave it automatic, "
+                    "0) or use a smaller numerics.overlap_target_over_d",
+                    100 * sys.ledger.max_overlap_over_d, sys.t_s, 100 * s.max_overlap_over_d);
+      r.status = "failed";
+      r.error = b;
+      break;
+    }
     const bool sample = step == next_sample || step == n_steps;
     if (sample) {
       const StoredEnergy e = sys.stored_energy();
@@ -143,8 +165,8 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
         char b[320];
         std::snprintf(b, sizeof b,
                       "the energy ledger no longer closes at t = %.6f s: residual %.3g, above numerics.max_energy_residual = %g; "
-                      "the contacts are not resolved: use a smaller time step (numerics.step_scale) or stiffer spheres "
-                      "(numerics.stiffness_scale)",
+                      "the contacts are not resolved: use a smaller time step (numerics.step_scale, or numerics.dt_s "
+                      "where it is set)",
                       sys.t_s, running, s.max_energy_residual);
         broken = b;
       }
@@ -196,13 +218,24 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
     if (opt.progress && (step & 1023) == 0 && seconds_since(last_report) > 1.0) {
       last_report = Clock::now();
       const double w = seconds_since(t_drive);
-      opt.progress({"driving", sys.t_s, n_steps * dt, seconds_since(wall_t0), w, w > 0 ? n * double(step) / w : 0});
+      opt.progress({"driving", sys.t_s, n_steps * dt, wall_before_s + seconds_since(wall_t0), drive_wall_before_s + w,
+                    w > 0 ? n * double(step - resumed_at) / w : 0});
+    }
+    if (file && opt.checkpoint_every_s > 0 && (step & 255) == 0 && seconds_since(last_checkpoint) > opt.checkpoint_every_s) {
+      last_checkpoint = Clock::now();
+      DriveLoop at = loop;
+      at.step = step + 1;
+      at.rows = file->rows();
+      at.wall_s = wall_before_s + seconds_since(wall_t0);
+      at.drive_wall_s = drive_wall_before_s + seconds_since(t_drive);
+      file->flush();  // the checkpoint never counts rows the file may not hold
+      write_checkpoint(checkpoint, s, sys, at, r);
     }
   }
   r.steps = sys.steps;
   r.neighbour_list_builds = sys.nlist.builds;
-  r.drive_wall_s = seconds_since(t_drive);
-  r.wall_s = seconds_since(wall_t0);
+  r.drive_wall_s = drive_wall_before_s + seconds_since(t_drive);
+  r.wall_s = wall_before_s + seconds_since(wall_t0);
   r.particle_steps_per_s = r.drive_wall_s > 0 ? double(n) * r.steps / r.drive_wall_s : 0;
   r.totals = sys.ledger;
   r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);
@@ -226,32 +259,21 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   r.dissipated_per_cycle_J = nc ? w / nc : 0;
 
   // Hertz's largest overlap at the largest impact speeds seen, scaled and real moduli.
-  const Material& pm = s.material(s.particle_material);
-  const Material& wm = s.material(s.wall_material);
-  const double d = s.mean_diameter_m(), R = d / 2;
-  const double m = pm.density_kg_m3 * std::numbers::pi / 6 * d * d * d;
-  auto predicted = [&](double scale, double pair_m_s, double wall_m_s) {
-    const double pair = hertz_max_overlap_m(m / 2, R / 2, effective_youngs_pa(pm, pm, scale), pair_m_s);
-    const double wall = hertz_max_overlap_m(m, R, effective_youngs_pa(pm, wm, scale), wall_m_s);
-    return std::pair{pair / d, wall / d};
-  };
   // Each kind of contact at its own largest impact speed (a binary-impact check, strict) ...
-  std::tie(r.hertz_pair_overlap_over_d, r.hertz_wall_overlap_over_d) =
-      predicted(s.stiffness_scale, r.totals.max_pair_impact_m_s, r.totals.max_wall_impact_m_s);
+  const HertzOverlap own = hertz_overlap_over_d(s, s.stiffness_scale, r.totals.max_pair_impact_m_s, r.totals.max_wall_impact_m_s);
+  r.hertz_pair_overlap_over_d = own.pair_over_d;
+  r.hertz_wall_overlap_over_d = own.wall_over_d;
   // ... and the bound the summary states: the scene's materials (the softer pairing) at the
   // largest impact speed any contact saw. A landing bed presses its bottom layer into the floor
   // with the momentum of the column above, which no binary impact at the wall's own speed gives.
   const double fastest = std::max(r.totals.max_pair_impact_m_s, r.totals.max_wall_impact_m_s);
-  auto bound = [&](double scale) {
-    const auto [pair, wall] = predicted(scale, fastest, fastest);
-    return std::max(pair, wall);
-  };
-  r.hertz_overlap_over_d = bound(s.stiffness_scale);
-  r.hertz_overlap_real_over_d = bound(1.0);
+  r.hertz_overlap_over_d = hertz_overlap_over_d(s, s.stiffness_scale, fastest, fastest).largest();
+  r.hertz_overlap_real_over_d = hertz_overlap_over_d(s, 1.0, fastest, fastest).largest();
 
   if (file) {
     file->flush();
     file.reset();
+    std::filesystem::remove(checkpoint);  // the run is over: nothing to resume
     write_xdmf(opt.out_dir + "/run.xdmf", "run.h5", frame_times, n, sys.terms.rotation());
   }
   return r;

@@ -26,6 +26,8 @@ struct RunOptions {
   std::string out_dir;  // empty: nothing written (tests, benchmarks)
   FillOptions fill;
   std::function<void(const RunProgress&)> progress;
+  double checkpoint_every_s = 60;  // wall time between checkpoints (out_dir/checkpoint.bin); 0: none
+  bool resume = false;             // continue from out_dir/checkpoint.bin
 };
 
 struct RunResult {

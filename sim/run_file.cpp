@@ -14,6 +14,7 @@ const char* kCycleNames[] = {"index", "t_start_s", "wall_work_J", "normal_dampin
 RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& h) : rotation_(h.rotation) {
   file_ = h5::create_file(path);
   h5::write_string_attribute(file_, "scene", h.scene_text);
+  h5::write_string_attribute(file_, "scene_source", h.scene_source);
   h5::write_string_attribute(file_, "version", h.version);
   h5::write_double_attribute(file_, "dt_s", h.dt_s);
   h5::write_double_attribute(file_, "amplitude_m", h.amplitude_m);
@@ -44,6 +45,27 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& h) : 
   wall_impulse_ = h5::Series(energy, "wall_impulse_Ns", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {kWalls, 3}, 256, false);
   h5::Handle cycles = h5::create_group(file_, "cycles");
   for (const char* name : kCycleNames) cycles_.emplace_back(name, f64(cycles, name));
+}
+
+RunFileWriter::RunFileWriter(const std::string& path, bool rotation, const RunFileRows& rows) : rotation_(rotation) {
+  file_ = h5::open_file_write(path);
+  const hsize_t n = h5::dims(file_, "particles/radius").at(0);
+  auto f64 = [&](const std::string& name, std::vector<hsize_t> tail, hsize_t count) {
+    return h5::Series::reopen(file_, name, H5T_NATIVE_DOUBLE, std::move(tail), count);
+  };
+  time_ = f64("time", {}, rows.frames);
+  box_z_ = f64("container/z", {}, rows.frames);
+  box_vz_ = f64("container/vz", {}, rows.frames);
+  auto frames = [&](const std::string& name) {
+    return h5::Series::reopen(file_, "particles/" + name, H5T_NATIVE_FLOAT, {n, 3}, rows.frames);
+  };
+  position_ = frames("position");
+  velocity_ = frames("velocity");
+  if (rotation_) angular_ = frames("angular_velocity");
+  for (const char* name : kEnergyNames) energy_.emplace_back(name, f64(std::string("energy/") + name, {}, rows.energy));
+  wall_work_by_wall_ = f64("energy/wall_work_by_wall_J", {kWalls}, rows.energy);
+  wall_impulse_ = f64("energy/wall_impulse_Ns", {kWalls, 3}, rows.energy);
+  for (const char* name : kCycleNames) cycles_.emplace_back(name, f64(std::string("cycles/") + name, {}, rows.cycles));
 }
 
 void RunFileWriter::append_frame(double t, double z, double vz, const std::vector<float>& pos,

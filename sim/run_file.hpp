@@ -13,6 +13,7 @@ namespace rheomap {
 
 struct RunFileHeader {
   std::string scene_text;
+  std::string scene_source;  // the scene file it came from (what --resume reports)
   std::string version;
   double dt_s = 0;
   double amplitude_m = 0;
@@ -38,9 +39,16 @@ struct CycleRecord {
   double dissipated_J() const { return normal_damping_J + tangential_damping_J + sliding_J + rolling_J; }
 };
 
+// Rows of run.h5's three kinds of series: what a checkpoint records, to cut a resumed file back to.
+struct RunFileRows {
+  hsize_t frames = 0, energy = 0, cycles = 0;
+};
+
 class RunFileWriter {
  public:
   RunFileWriter(const std::string& path, const RunFileHeader& h);
+  // An existing run.h5, cut back to `rows` and appended to from there (rheomap run --resume).
+  RunFileWriter(const std::string& path, bool rotation, const RunFileRows& rows);
   // Positions, velocities (and angular velocities when rotation is on): N x 3, input order.
   void append_frame(double t_s, double box_z_m, double box_vz_m_s, const std::vector<float>& position,
                     const std::vector<float>& velocity, const std::vector<float>& angular_velocity);
@@ -48,6 +56,7 @@ class RunFileWriter {
   void append_cycle(const CycleRecord& c);
   void flush();
   hsize_t frames() const { return time_.rows(); }
+  RunFileRows rows() const { return {time_.rows(), energy_.front().second.rows(), cycles_.front().second.rows()}; }
 
  private:
   h5::Handle file_;

@@ -57,7 +57,13 @@ struct Scene {
   ContactSpec pair, wall;
   Vec3 gravity_m_s2{0, 0, -9.81};
 
-  double stiffness_scale = 1e-3;
+  // Multiplies every Young's modulus. The loader resolves 0 (automatic) to the scale at which
+  // Hertz's overlap at the drive's design impact speed is overlap_target_over_d.
+  double stiffness_scale = 0;
+  double fill_stiffness_scale = 0;  // the settling bed's: automatic at a fall from the lid (one fill serves a whole (A, f) map)
+  bool stiffness_automatic = true;
+  double overlap_target_over_d = 0.03;
+  double max_overlap_over_d = 0.05;  // beyond it the run stops
   double rayleigh_fraction = 0.2;
   double contact_time_fraction = 1.0 / 40.0;
   double step_scale = 1;      // multiplies the automatic step (the accuracy study's time-step knob)

@@ -8,6 +8,7 @@
 
 #include "scene.hpp"
 #include "scene_schema.hpp"
+#include "time_step.hpp"
 
 namespace rheomap {
 namespace {
@@ -299,6 +300,8 @@ Scene build_scene(const toml::value& root, const std::string& source) {
 
   s.gravity_m_s2 = L.vec3(at("gravity.g_m_s2"), "gravity.g_m_s2", "gravity.g_m_s2", s.gravity_m_s2);
   s.stiffness_scale = num("numerics.stiffness_scale", s.stiffness_scale);
+  s.overlap_target_over_d = num("numerics.overlap_target_over_d", s.overlap_target_over_d);
+  s.max_overlap_over_d = num("numerics.max_overlap_over_d", s.max_overlap_over_d);
   s.rayleigh_fraction = num("numerics.rayleigh_fraction", s.rayleigh_fraction);
   s.contact_time_fraction = num("numerics.contact_time_fraction", s.contact_time_fraction);
   s.step_scale = num("numerics.step_scale", s.step_scale);
@@ -347,6 +350,17 @@ Scene build_scene(const toml::value& root, const std::string& source) {
     const Vec3 c = p.position_m;
     if (c.x < r || c.y < r || c.z < r || c.x > s.size_m.x - r || c.y > s.size_m.y - r || c.z > s.size_m.z - r)
       L.fail("particles.explicit[" + std::to_string(i) + "].position_m", "the sphere is not inside the box");
+  }
+  s.stiffness_automatic = s.stiffness_scale == 0;
+  if (s.stiffness_automatic && s.overlap_target_over_d >= s.max_overlap_over_d)
+    L.fail("numerics.overlap_target_over_d", "the automatic stiffness's overlap target must be below the overlap at "
+                                             "which a run stops (numerics.max_overlap_over_d = " +
+                                                 std::to_string(s.max_overlap_over_d) + ")");
+  if (s.stiffness_automatic) {
+    s.stiffness_scale = automatic_stiffness_scale(s, drive_impact_speed_m_s(s));
+    s.fill_stiffness_scale = automatic_stiffness_scale(s, settling_impact_speed_m_s(s));
+  } else {
+    s.fill_stiffness_scale = s.stiffness_scale;
   }
   std::ostringstream text;
   text << root;

@@ -74,9 +74,16 @@ const std::vector<KeySpec>& scene_keys() {
        false, false, "Rolling friction, particle-wall."},
       {"gravity.g_m_s2", K::Vector3, "m/s^2", "[0.0, 0.0, -9.81]", -inf, inf, false, false,
        "Gravitational acceleration."},
-      {"numerics.stiffness_scale", K::Number, "", "1e-3", 0, 1, true, false,
-       "Multiplies every Young's modulus (reduced-stiffness practice; overlaps grow as "
-       "scale^-2/5)."},
+      {"numerics.stiffness_scale", K::Number, "", "0 (automatic)", 0, 1, false, false,
+       "Multiplies every Young's modulus (reduced-stiffness practice; overlaps grow as scale^-2/5). "
+       "0 chooses it: the scale at which Hertz's overlap of the softer pairing at the drive's design impact "
+       "speed (2 A omega + sqrt(2 g L_z)) is overlap_target_over_d, at most 1; the bed settles at the scale "
+       "for a fall from the lid. The choice and its evidence: README, Accuracy."},
+      {"numerics.overlap_target_over_d", K::Number, "", "0.03", 0, 1, true, false,
+       "The automatic stiffness's target: Hertz's largest overlap, in diameters."},
+      {"numerics.max_overlap_over_d", K::Number, "", "0.05", 0, 1, true, false,
+       "The run stops (status failed, exit 3) when any overlap exceeds this many diameters: the "
+       "contacts are too soft for the drive."},
       {"numerics.rayleigh_fraction", K::Number, "", "0.2", 0, 1, true, false,
        "Time step as a fraction of the Rayleigh time of the smallest sphere."},
       {"numerics.contact_time_fraction", K::Number, "", "0.025", 0, 1, true, false,

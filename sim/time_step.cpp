@@ -22,6 +22,23 @@ double drive_impact_speed_m_s(const Scene& s) {
   return drive + std::sqrt(2 * g * s.size_m.z) + launched;
 }
 
+double settling_impact_speed_m_s(const Scene& s) { return std::sqrt(2 * norm(s.gravity_m_s2) * s.size_m.z); }
+
+HertzOverlap hertz_overlap_over_d(const Scene& s, double stiffness_scale, double pair_m_s, double wall_m_s) {
+  const Material& pm = s.material(s.particle_material);
+  const Material& wm = s.material(s.wall_material);
+  // Overlap over d is the same for every size at one speed (delta ~ R v^4/5): the mean sphere stands for all.
+  const double d = s.mean_diameter_m(), R = d / 2;
+  const double m = pm.density_kg_m3 * std::numbers::pi / 6 * d * d * d;
+  return {hertz_max_overlap_m(m / 2, R / 2, effective_youngs_pa(pm, pm, stiffness_scale), pair_m_s) / d,
+          hertz_max_overlap_m(m, R, effective_youngs_pa(pm, wm, stiffness_scale), wall_m_s) / d};
+}
+
+double automatic_stiffness_scale(const Scene& s, double v) {
+  const double real = hertz_overlap_over_d(s, 1.0, v, v).largest();
+  return std::min(1.0, std::pow(real / s.overlap_target_over_d, 2.5));
+}
+
 TimeStep choose_time_step(const Scene& s, double v) {
   TimeStep ts;
   const Material& pm = s.material(s.particle_material);

@@ -21,6 +21,20 @@ double hertz_contact_time_s(double m_star_kg, double R_star_m, double E_star_pa,
 double hertz_max_overlap_m(double m_star_kg, double R_star_m, double E_star_pa, double v_m_s);
 
 double drive_impact_speed_m_s(const Scene& s);
+
+// Hertz's largest overlap over d for the scene's pairings (sphere-sphere, sphere-wall) at a
+// stiffness scale, each at its own impact speed.
+struct HertzOverlap {
+  double pair_over_d = 0, wall_over_d = 0;
+  double largest() const { return pair_over_d > wall_over_d ? pair_over_d : wall_over_d; }
+};
+HertzOverlap hertz_overlap_over_d(const Scene& s, double stiffness_scale, double pair_m_s, double wall_m_s);
+
+// The stiffness scale at which Hertz's overlap of the softer pairing at impact speed v is
+// numerics.overlap_target_over_d of d (overlap goes as scale^-2/5), at most 1 (real moduli).
+double automatic_stiffness_scale(const Scene& s, double impact_speed_m_s);
+// The impact speed a settling bed can reach: a fall from the lid.
+double settling_impact_speed_m_s(const Scene& s);
 TimeStep choose_time_step(const Scene& s, double impact_speed_m_s);
 
 }  // namespace rheomap

@@ -59,7 +59,7 @@ TEST(Accuracy, CommandWritesTheTableAndThePicture) {
                                        "[output]\nframes_per_cycle = 8\n";
   const std::string bin = RHEOMAP_BINARY, base = bin + " accuracy " + (dir / "small.toml").string() + " --cache-dir " +
                                                    (dir / "cache").string() + " --quiet";
-  ASSERT_EQ(shell(base + " --out " + (dir / "study").string() + " --stiffness 1e-3,3e-3 --step 2,1"), 0);
+  ASSERT_EQ(shell(base + " --out " + (dir / "study").string() + " --stiffness 1e-2,3e-2 --step 2,1"), 0);
   std::ifstream csv(dir / "study" / "accuracy.csv");
   std::string line;
   std::getline(csv, line);
@@ -67,8 +67,8 @@ TEST(Accuracy, CommandWritesTheTableAndThePicture) {
   int rows = 0, references = 0;
   while (std::getline(csv, line)) {
     ++rows;
-    // The reference (3e-3, x1) has no error against itself.
-    if (line.rfind("0.003,1,", 0) == 0) {
+    // The reference (3e-2, x1) has no error against itself.
+    if (line.rfind("0.03,1,", 0) == 0) {
       std::stringstream in(line);
       std::vector<std::string> col;
       for (std::string c; std::getline(in, c, ',');) col.push_back(c);

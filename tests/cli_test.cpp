@@ -248,27 +248,96 @@ TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
   fs::remove_all(dir);
 }
 
+// Killed after a checkpoint, then resumed: the same run, bit for bit, as one never stopped.
+TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
+  const fs::path dir = temp_dir("resume");
+  std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.001\n"
+                                       "frequency_hz = 40.0\ncycles = 80\nrecord_cycles = 20\n[particles]\ncount = 60\n"
+                                       "seed = 3\n[output]\nframes_per_cycle = 8\n";
+  const std::string bin = RHEOMAP_BINARY, scene = (dir / "scene.toml").string(), cache = (dir / "cache").string();
+  const std::string whole = (dir / "whole").string(), killed = (dir / "killed").string();
+  ASSERT_EQ(run("run " + scene + " --out " + whole + " --quiet --cache-dir " + cache).code, 0);
+  EXPECT_FALSE(fs::exists(fs::path(whole) / "checkpoint.bin"));  // removed when the run ends
+
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--out", killed.c_str(), "--quiet", "--cache-dir",
+            cache.c_str(), "--checkpoint-every", "0.2", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const fs::path cp = fs::path(killed) / "checkpoint.bin";
+  for (int k = 0; k < 1000 && !fs::exists(cp); ++k) ::usleep(10 * 1000);
+  ::usleep(500 * 1000);  // a few checkpoints later, mid-way between two
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  ASSERT_TRUE(fs::exists(cp));
+  const Result r = run("run --resume " + killed + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(cp));
+
+  auto summary = [](const std::string& d) {
+    std::ifstream in(fs::path(d) / "summary.json");
+    return nlohmann::json::parse(in);
+  };
+  const auto a = summary(whole), b = summary(killed);
+  for (const char* key : {"steps", "frames", "dissipated_per_cycle_J", "energy_balance_residual", "max_overlap_over_d",
+                          "neighbour_list_builds"})
+    EXPECT_EQ(a[key], b[key]) << key;
+  EXPECT_EQ(a["scene"], b["scene"]);
+  const rheomap::RunReader ra(whole + "/run.h5"), rb(killed + "/run.h5");
+  ASSERT_EQ(ra.frames(), rb.frames());
+  for (std::size_t k : {std::size_t{0}, ra.frames() - 1}) {
+    EXPECT_EQ(ra.frame(k).position, rb.frame(k).position) << "frame " << k;
+    EXPECT_EQ(ra.frame(k).velocity, rb.frame(k).velocity) << "frame " << k;
+  }
+  for (const char* series : {"time_s", "kinetic_J", "wall_work_J", "normal_damping_J"})
+    EXPECT_EQ(ra.energy(series), rb.energy(series)) << series;
+
+  // Nothing to resume: a finished run, a folder without a run.
+  EXPECT_EQ(run("run --resume " + killed).code, 2);
+  const Result none = run("run --resume " + (dir / "nothing").string());
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("nothing to resume"), std::string::npos) << none.err;
+  EXPECT_EQ(run("run " + scene + " --resume " + killed).code, 2);
+  fs::remove_all(dir);
+}
+
 TEST(Cli, UnresolvedContactsStopTheRunWithTheCauseAndTheRemedy) {
-  // Eight times the automatic step (t_c / 5): the ledger breaks at the first hard impacts.
   const fs::path dir = temp_dir("unresolved");
   std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.002\n"
                                        "frequency_hz = 40.0\ncycles = 4\nrecord_cycles = 4\n[particles]\ncount = 60\n"
                                        "seed = 3\n[output]\nframes_per_cycle = 8\n";
-  const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() +
-                       " --quiet --set numerics.step_scale=8 --cache-dir " + (dir / "cache").string());
-  EXPECT_EQ(r.code, 3) << r.err;
-  EXPECT_NE(r.err.find("energy ledger"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("numerics.step_scale"), std::string::npos) << r.err;
-  std::ifstream in(dir / "run" / "summary.json");
-  const auto j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["status"], "failed");
-  EXPECT_NE(j["error"].get<std::string>().find("energy ledger"), std::string::npos);
-  EXPECT_GT(j["max_running_residual"]["value"].get<double>(), 0.05);
-  const rheomap::RunReader recorded((dir / "run" / "run.h5").string());  // what it recorded stays readable
-  EXPECT_GT(recorded.energy("time_s").size(), 1u);
-  // The automatic step resolves the same scene.
+  struct Case {
+    std::string set, cause, remedy;
+  };
+  // A fixed step of 0.4 x the Hertz contact time (2.4e-5 s here): the ledger breaks at the first hard impacts.
+  // A tenth of the automatic stiffness's scale and less: the walls let spheres sink beyond 5 % of d.
+  for (const Case& c : {Case{"numerics.dt_s=1e-5", "energy ledger", "numerics.dt_s"},
+                        Case{"numerics.stiffness_scale=1e-4", "overlap", "numerics.stiffness_scale"}}) {
+    fs::remove_all(dir / "run");
+    const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet --set " +
+                         c.set + " --cache-dir " + (dir / "cache").string());
+    EXPECT_EQ(r.code, 3) << c.set << ": " << r.err;
+    EXPECT_NE(r.err.find(c.cause), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.remedy), std::string::npos) << r.err;
+    std::ifstream in(dir / "run" / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["status"], "failed");
+    EXPECT_NE(j["error"].get<std::string>().find(c.cause), std::string::npos);
+    if (c.cause == "overlap") EXPECT_GT(j["max_overlap_over_d"].get<double>(), 0.05);
+    else EXPECT_GT(j["max_running_residual"]["value"].get<double>(), 0.05);
+    const rheomap::RunReader recorded((dir / "run" / "run.h5").string());  // what it recorded stays readable
+    EXPECT_GE(recorded.energy("time_s").size(), 1u);
+  }
+  // The automatic step and stiffness resolve the same scene, within the overlap bound.
   EXPECT_EQ(run("run " + (dir / "scene.toml").string() + " --out " + (dir / "ok").string() + " --quiet --cache-dir " +
                 (dir / "cache").string()).code, 0);
+  std::ifstream in(dir / "ok" / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_LT(j["max_overlap_over_d"].get<double>(), 0.05);
+  EXPECT_TRUE(j["stiffness"]["automatic"].get<bool>());
   fs::remove_all(dir);
 }
 

@@ -115,7 +115,8 @@ double column_wall_overlap(int k, double v) {
                   0.0011 + 0.002 * i, -v);
     t += b;
   }
-  t += "[contact]\nrestitution = 0.92\nfriction = 0.3\nrolling_friction = 0.01\n[gravity]\ng_m_s2 = [0, 0, 0]\n";
+  t += "[contact]\nrestitution = 0.92\nfriction = 0.3\nrolling_friction = 0.01\n[gravity]\ng_m_s2 = [0, 0, 0]\n"
+       "[numerics]\nstiffness_scale = 1e-3\n";
   System sys = system_for(scene_from(t), v);
   for (int i = 0; i < 100000; ++i) sys.step();
   return sys.ledger.max_wall_overlap_over_d;
@@ -139,6 +140,40 @@ TEST(Collision, SingleImpactOverlapIsHertzAndColumnsPressFurther) {
     previous = o;
   }
   EXPECT_GT(previous / hertz, 1.5);
+}
+
+// The automatic stiffness (numerics.stiffness_scale = 0, the default) puts Hertz's overlap of the
+// softer pairing at the design impact speed at the target; a real impact then overlaps as Hertz says.
+// One sphere launched at 1 m/s without gravity: the design speed is 2 m/s (two such spheres could meet).
+TEST(Collision, AutomaticStiffnessPutsTheOverlapAtItsTarget) {
+  auto automatic = [](double v) {
+    const std::string t = wall_scene(1.0, v);
+    return t.substr(0, t.find("[numerics]"));
+  };
+  const std::string text = automatic(1.0);
+  const Scene s = scene_from(text);
+  ASSERT_TRUE(s.stiffness_automatic);
+  const double v_design = 2.0, d = 0.002, R = 1e-3;
+  const double wall_E = 1 / ((1 - kSteelNu * kSteelNu) / kSteelE + (1 - kPerspexNu * kPerspexNu) / kPerspexE);
+  const double pair_E = kSteelE / (2 * (1 - kSteelNu * kSteelNu));
+  auto overlap = [&](double m, double r, double E, double v) { return std::pow(15 * m * v * v / (16 * E * std::sqrt(r)), 0.4) / d; };
+  const double real = std::max(overlap(kMass, R, wall_E, v_design), overlap(kMass / 2, R / 2, pair_E, v_design));
+  EXPECT_NEAR(s.stiffness_scale, std::pow(real / 0.03, 2.5), 1e-9 * s.stiffness_scale);
+  EXPECT_LT(s.stiffness_scale, 1.0);
+
+  System sys = system_for(s, v_design);
+  for (int i = 0; i < 200000 && sys.p.vz[0] <= 0; ++i) sys.step();
+  // At half the design speed the overlap is the target x (1/2)^(4/5).
+  EXPECT_NEAR(sys.ledger.max_wall_overlap_over_d / (0.03 * std::pow(0.5, 0.8)), 1.0, 0.02);
+
+  // Faster drives get stiffer contacts, up to the real moduli; a set scale is kept, for the fill too.
+  const Scene fast = scene_from(automatic(20.0));
+  EXPECT_DOUBLE_EQ(fast.stiffness_scale, 1.0);
+  const Scene set = scene_from(text, {"numerics.stiffness_scale=2e-3"});
+  EXPECT_FALSE(set.stiffness_automatic);
+  EXPECT_DOUBLE_EQ(set.stiffness_scale, 2e-3);
+  EXPECT_DOUBLE_EQ(set.fill_stiffness_scale, 2e-3);
+  EXPECT_THROW(scene_from(text, {"numerics.overlap_target_over_d=0.06"}), SceneError);
 }
 
 }  // namespace

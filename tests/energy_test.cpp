@@ -13,7 +13,8 @@ namespace {
 std::string gas_scene() {
   std::string t =
       "[container]\nsize_m = [0.02, 0.02, 0.02]\n[drive]\namplitude_m = 0.0\n[particles]\nfill = \"explicit\"\n"
-      "[contact]\nrestitution = 1.0\nfriction = 0.0\nrolling_friction = 0.0\n[gravity]\ng_m_s2 = [0, 0, 0]\n";
+      "[contact]\nrestitution = 1.0\nfriction = 0.0\nrolling_friction = 0.0\n[gravity]\ng_m_s2 = [0, 0, 0]\n"
+      "[numerics]\nstiffness_scale = 1e-3\n";  // fixed, so the step count and the collisions do not move with the rule
   std::uint64_t state = 12345;
   auto u = [&] {
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -88,14 +89,16 @@ double energy_ratio_of_oblique_impact(double theta_deg, double spin_rad_s, bool 
                   "[[particles.explicit]]\nposition_m = [0.015, 0.015, 0.015]\n"
                   "[[particles.explicit]]\nposition_m = [%g, 0.015, 0.019]\nvelocity_m_s = [0, 0, %g]\n"
                   "angular_velocity_rad_s = [0, %g, 0]\n"
-                  "[contact]\nrestitution = 0.92\nfriction = 0.3\nrolling_friction = 0.01\n[gravity]\ng_m_s2 = [0, 0, 0]\n",
+                  "[contact]\nrestitution = 0.92\nfriction = 0.3\nrolling_friction = 0.01\n[gravity]\ng_m_s2 = [0, 0, 0]\n"
+                  "[numerics]\nstiffness_scale = 1e-3\n",
                   0.015 + 0.002 * std::sin(th), -v, spin_rad_s);
   else
     std::snprintf(buf, sizeof buf,
                   "[container]\nsize_m = [0.05, 0.01, 0.01]\n[drive]\namplitude_m = 0.0\n[particles]\nfill = \"explicit\"\n"
                   "[[particles.explicit]]\nposition_m = [0.02, 0.005, 0.0015]\nvelocity_m_s = [%g, 0, %g]\n"
                   "angular_velocity_rad_s = [0, %g, 0]\n"
-                  "[contact]\nrestitution = 0.92\nfriction = 0.3\nrolling_friction = 0.01\n[gravity]\ng_m_s2 = [0, 0, 0]\n",
+                  "[contact]\nrestitution = 0.92\nfriction = 0.3\nrolling_friction = 0.01\n[gravity]\ng_m_s2 = [0, 0, 0]\n"
+                  "[numerics]\nstiffness_scale = 1e-3\n",
                   v * std::sin(th), -v * std::cos(th), spin_rad_s);
   const Scene s = scene_from(buf);
   System sys = system_for(s, drive_impact_speed_m_s(s));

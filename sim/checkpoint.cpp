@@ -1,0 +1,170 @@
+#include "checkpoint.hpp"
+
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <type_traits>
+
+#include "setup.hpp"
+
+namespace rheomap {
+namespace {
+
+constexpr char kMagic[8] = {'r', 'h', 'e', 'o', 'c', 'k', 'p', '1'};
+
+// Appends raw bytes: the checkpoint is read back by the same build, on the same machine kind.
+struct Writer {
+  std::string bytes;
+  template <class T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    pod(v.size());
+    if (!v.empty()) bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void str(const std::string& s) {
+    pod(s.size());
+    bytes.append(s);
+  }
+};
+
+struct Reader {
+  const std::string& bytes;
+  const std::string& path;
+  std::size_t at = 0;
+  void need(std::size_t n) {
+    if (bytes.size() - at < n) throw CheckpointError(path + ": the checkpoint is cut short");
+  }
+  template <class T>
+  void pod(T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    need(sizeof v);
+    std::memcpy(&v, bytes.data() + at, sizeof v);
+    at += sizeof v;
+  }
+  template <class T>
+  void vec(std::vector<T>& v) {
+    std::size_t n = 0;
+    pod(n);
+    need(n * sizeof(T));
+    v.resize(n);
+    if (n) std::memcpy(v.data(), bytes.data() + at, n * sizeof(T));
+    at += n * sizeof(T);
+  }
+  void str(std::string& s) {
+    std::size_t n = 0;
+    pod(n);
+    need(n);
+    s.assign(bytes, at, n);
+    at += n;
+  }
+};
+
+// One list of what a checkpoint holds, for writing (const) and reading alike.
+template <class Archive, class Sys, class Loop, class Result>
+void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
+  auto& p = sys.p;
+  a.pod(p.n);
+  for (auto* v : {&p.x,   &p.y,   &p.z,   &p.vx,  &p.vy,  &p.vz,  &p.ax,  &p.ay,  &p.az,  &p.ax2, &p.ay2,
+                  &p.az2, &p.wx,  &p.wy,  &p.wz,  &p.bx,  &p.by,  &p.bz,  &p.bx2, &p.by2, &p.bz2, &p.pvx,
+                  &p.pvy, &p.pvz, &p.pwx, &p.pwy, &p.pwz, &p.fx,  &p.fy,  &p.fz,  &p.tx,  &p.ty,  &p.tz,
+                  &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia})
+    a.vec(*v);
+  a.vec(p.id);
+  a.vec(p.wall_spring);
+  auto& nl = sys.nlist;
+  a.vec(nl.start);
+  a.vec(nl.j);
+  a.vec(nl.spring);
+  a.vec(nl.x0);
+  a.vec(nl.y0);
+  a.vec(nl.z0);
+  a.pod(nl.skin_m);
+  a.pod(nl.builds);
+  a.pod(sys.ledger);
+  a.pod(sys.t_s);
+  a.pod(sys.steps);
+
+  a.pod(loop.step);
+  a.pod(loop.next_sample);
+  a.pod(loop.sample_index);
+  a.pod(loop.frame_index);
+  a.pod(loop.next_frame);
+  a.pod(loop.cycle);
+  a.pod(loop.next_cycle);
+  a.pod(loop.at_cycle_start);
+  a.vec(loop.frame_times);
+  a.pod(loop.rows);
+  a.pod(loop.wall_s);
+  a.pod(loop.drive_wall_s);
+
+  a.pod(r.fill.from_cache);
+  a.str(r.fill.cache_file);
+  a.pod(r.fill.settle_time_s);
+  a.pod(r.fill.final_energy_ratio);
+  a.pod(r.fill.settled);
+  a.pod(r.fill.lattice_insertion);
+  a.pod(r.fill.steps);
+  a.pod(r.fill.dt_s);
+  a.pod(r.stored_start);
+  a.pod(r.stored_end);
+  a.pod(r.max_kinetic_J);
+  a.pod(r.max_running_residual);
+  a.pod(r.max_running_residual_t_s);
+  a.pod(r.max_overlap_over_d);
+  a.pod(r.max_wall_overlap_over_d);
+  a.pod(r.max_pair_overlap_over_d);
+  a.vec(r.cycles);
+}
+
+// What ties a checkpoint to its run: the version, the scene as loaded, and the step.
+std::string identity(const Scene& s, double dt_s) {
+  std::ostringstream k;
+  k.precision(17);
+  k << kVersion << '\n' << dt_s << '\n' << s.text;
+  return k.str();
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const Scene& s, const System& sys, const DriveLoop& loop,
+                      const RunResult& r) {
+  Writer w;
+  w.bytes.append(kMagic, sizeof kMagic);
+  w.str(identity(s, sys.dt_s));
+  visit(w, sys, loop, r);
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out.write(w.bytes.data(), static_cast<std::streamsize>(w.bytes.size()));
+    out.flush();
+    if (!out) throw CheckpointError(tmp + ": cannot write the checkpoint");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+System read_checkpoint(const std::string& path, const Scene& s, double dt_s, DriveLoop& loop, RunResult& r) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError(path + ": no checkpoint (a run writes one every --checkpoint-every seconds of wall time)");
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(path + ": not a rheomap checkpoint");
+  Reader rd{bytes, path, sizeof kMagic};
+  std::string id;
+  rd.str(id);
+  if (id != identity(s, dt_s))
+    throw CheckpointError(path + ": written by another version of rheomap or for another scene or time step");
+  System sys = make_system(s, {}, dt_s);
+  visit(rd, sys, loop, r);
+  if (rd.at != bytes.size()) throw CheckpointError(path + ": the checkpoint has trailing bytes");
+  return sys;
+}
+
+}  // namespace rheomap
