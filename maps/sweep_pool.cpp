@@ -35,9 +35,12 @@ std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& poin
 // This very program, by its real path, so `ps` shows what runs.
 pid_t start_point(const SweepSpec& spec, const SweepPoint& p, const PoolOptions& opts) {
   static const std::string self = fs::read_symlink("/proc/self/exe").string();
-  std::vector<std::string> args = {self, "run", spec.base_path, "--out", (opts.out / p.folder).string(), "--quiet",
+  const fs::path dir = opts.out / p.folder;
+  std::vector<std::string> args = {self, "run", spec.base_path, "--out", dir.string(), "--quiet",
                                    "--cache-dir", opts.cache_dir, "--set", "output.analyze=true"};
   for (const auto& o : p.overrides) args.insert(args.end(), {"--set", o});
+  // A point killed mid-run goes on from its checkpoint (the sweep's folder holds only this sweep).
+  if (fs::exists(dir / "checkpoint.bin")) args = {self, "run", "--resume", dir.string(), "--quiet"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

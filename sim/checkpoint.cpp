@@ -128,7 +128,11 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
 std::string identity(const Scene& s, double dt_s) {
   std::ostringstream k;
   k.precision(17);
-  k << kVersion << '\n' << dt_s << '\n' << s.text;
+  // The sizes of the records stored raw: a build whose layout differs refuses the file.
+  k << kVersion << ' ' << sizeof(TangentialSpring) << ' ' << sizeof(EnergyLedger) << ' ' << sizeof(CycleRecord) << ' '
+    << sizeof(StoredEnergy) << ' ' << sizeof(RunFileRows) << ' ' << sizeof(FillInfo) << '\n'
+    << dt_s << '\n'
+    << s.text;
   return k.str();
 }
 
@@ -160,7 +164,7 @@ System read_checkpoint(const std::string& path, const Scene& s, double dt_s, Dri
   std::string id;
   rd.str(id);
   if (id != identity(s, dt_s))
-    throw CheckpointError(path + ": written by another version of rheomap or for another scene or time step");
+    throw CheckpointError(path + ": written by another build of rheomap or for another scene or time step; delete it to run the scene afresh");
   System sys = make_system(s, {}, dt_s);
   visit(rd, sys, loop, r);
   if (rd.at != bytes.size()) throw CheckpointError(path + ": the checkpoint has trailing bytes");

@@ -13,20 +13,22 @@ Handle create_file(const std::string& path) {
   return Handle(f, H5Fclose);
 }
 
-Handle open_file_read(const std::string& path) {
+namespace {
+Handle open_existing(const std::string& path, unsigned flags, const char* failure) {
   quiet();
   if (H5Fis_hdf5(path.c_str()) <= 0) throw Error(path + ": missing or not an HDF5 file");
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw Error(path + ": cannot open the HDF5 file (truncated?)");
+  const hid_t f = H5Fopen(path.c_str(), flags, H5P_DEFAULT);
+  if (f < 0) throw Error(path + failure);
   return Handle(f, H5Fclose);
+}
+}  // namespace
+
+Handle open_file_read(const std::string& path) {
+  return open_existing(path, H5F_ACC_RDONLY, ": cannot open the HDF5 file (truncated?)");
 }
 
 Handle open_file_write(const std::string& path) {
-  quiet();
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw Error(path + ": missing or not an HDF5 file");
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (f < 0) throw Error(path + ": cannot open the HDF5 file for writing");
-  return Handle(f, H5Fclose);
+  return open_existing(path, H5F_ACC_RDWR, ": cannot open the HDF5 file for writing");
 }
 
 Handle create_group(hid_t parent, const std::string& name) {

@@ -213,29 +213,42 @@ TEST(Cli, OverlapWarningAgainstRealMaterialHertz) {
   }
 }
 
+// `rheomap run ARGS...` in a child process, killed with SIGKILL once `ready()` holds and `delay_ms` more
+// have passed; true when the kill, not the run's end, stopped it.
+template <class Ready>
+bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<std::string> a = {RHEOMAP_BINARY, "run"};
+    a.insert(a.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  for (int k = 0; k < 1000 && !ready(); ++k) ::usleep(10 * 1000);
+  ::usleep(delay_ms * 1000);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFSIGNALED(status);
+}
+
 TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
   const fs::path dir = temp_dir("killed");
   std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.001\n"
                                        "frequency_hz = 40.0\ncycles = 400\nrecord_cycles = 400\n[particles]\ncount = 60\n"
                                        "seed = 3\n[output]\nframes_per_cycle = 8\n";
-  const std::string bin = RHEOMAP_BINARY, scene = (dir / "scene.toml").string(), out = (dir / "run").string();
+  const std::string scene = (dir / "scene.toml").string(), out = (dir / "run").string();
   // Killed at six moments once frames are being written (of about 10 s of work): wherever the
   // kill falls between two flushes, every frame the reader reports reads back whole.
   for (int delay_ms : {0, 70, 150, 230, 410, 650}) {
     fs::remove_all(dir / "run");
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--out", out.c_str(), "--quiet", "--cache-dir",
-              (dir / "cache").string().c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    for (int k = 0; k < 200 && !(fs::exists(dir / "run" / "run.h5") && fs::file_size(dir / "run" / "run.h5") > 200000); ++k)
-      ::usleep(20 * 1000);
-    ::usleep(delay_ms * 1000);
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+    const fs::path h5 = dir / "run" / "run.h5";
+    ASSERT_TRUE(run_killed({scene, "--out", out, "--quiet", "--cache-dir", (dir / "cache").string()},
+                           [&] { return fs::exists(h5) && fs::file_size(h5) > 200000; }, delay_ms))
+        << "the run ended before it was killed";
     EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));  // written last: a killed run has none
     const rheomap::RunReader run((dir / "run" / "run.h5").string());
     ASSERT_GT(run.frames(), 8u) << delay_ms;
@@ -254,24 +267,16 @@ TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
   std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.001\n"
                                        "frequency_hz = 40.0\ncycles = 80\nrecord_cycles = 20\n[particles]\ncount = 60\n"
                                        "seed = 3\n[output]\nframes_per_cycle = 8\n";
-  const std::string bin = RHEOMAP_BINARY, scene = (dir / "scene.toml").string(), cache = (dir / "cache").string();
+  const std::string scene = (dir / "scene.toml").string(), cache = (dir / "cache").string();
   const std::string whole = (dir / "whole").string(), killed = (dir / "killed").string();
   ASSERT_EQ(run("run " + scene + " --out " + whole + " --quiet --cache-dir " + cache).code, 0);
   EXPECT_FALSE(fs::exists(fs::path(whole) / "checkpoint.bin"));  // removed when the run ends
 
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--out", killed.c_str(), "--quiet", "--cache-dir",
-            cache.c_str(), "--checkpoint-every", "0.2", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   const fs::path cp = fs::path(killed) / "checkpoint.bin";
-  for (int k = 0; k < 1000 && !fs::exists(cp); ++k) ::usleep(10 * 1000);
-  ::usleep(500 * 1000);  // a few checkpoints later, mid-way between two
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  // Killed a few checkpoints after the first, mid-way between two.
+  ASSERT_TRUE(run_killed({scene, "--out", killed, "--quiet", "--cache-dir", cache, "--checkpoint-every", "0.2"},
+                         [&] { return fs::exists(cp); }, 500))
+      << "the run ended before it was killed";
   ASSERT_TRUE(fs::exists(cp));
   const Result r = run("run --resume " + killed + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;

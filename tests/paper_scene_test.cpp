@@ -1,5 +1,6 @@
-// The paper scene vibrated a few cycles at reduced stiffness: the ledger closes, nothing leaves
-// the box, and overlaps stay within Hertz's prediction at the largest impact speed seen.
+// The paper scene vibrated a few cycles at the automatic (reduced) stiffness and at the real
+// moduli: the ledger closes, nothing leaves the box, and overlaps stay within Hertz's prediction
+// at the largest impact speed seen.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -36,6 +37,26 @@ TEST(PaperScene, VibratedBedKeepsItsBooks) {
   // The time step obeys both rules.
   EXPECT_LE(r.time_step.dt_s, s.rayleigh_fraction * r.time_step.rayleigh_s * (1 + 1e-12));
   EXPECT_LE(r.time_step.dt_s, s.contact_time_fraction * r.time_step.hertz_contact_s * (1 + 1e-12));
+}
+
+// Real steel on real Perspex (stiffness_scale = 1, dt ~ 1.3e-7 s): 200 of the paper's spheres in its
+// box, so that CI can afford the 760 000 steps of three cycles; the full 2000-sphere bed, measured
+// once, is in the README (Accuracy). The ledger closes to 1e-4 and the overlaps are Hertz's.
+TEST(PaperScene, RealStiffnessRunsStably) {
+  const auto cache = std::filesystem::temp_directory_path() / "rheomap_test_cache";
+  const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
+                                  {"particles.count=200", "numerics.stiffness_scale=1", "drive.cycles=3",
+                                   "drive.record_cycles=1"});
+  RunOptions opt;
+  opt.fill.cache_dir = cache.string();
+  const RunResult r = run_scene(s, opt);
+  ASSERT_EQ(r.status, "ok") << r.error;
+  EXPECT_LT(r.energy_balance_residual, 1e-4);
+  EXPECT_GT(r.totals.wall_work_J, 0);
+  EXPECT_LE(r.max_overlap_over_d, 1.25 * r.hertz_overlap_over_d);
+  EXPECT_GT(r.max_overlap_over_d, 0.5 * r.hertz_overlap_over_d);  // the spheres did hit something
+  std::printf("real stiffness: dt %.3g s, %ld steps, ledger %.2e, overlap/d %.4f vs Hertz %.4f\n", r.time_step.dt_s,
+              r.steps, r.energy_balance_residual, r.max_overlap_over_d, r.hertz_overlap_over_d);
 }
 
 }  // namespace
