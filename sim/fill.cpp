@@ -207,7 +207,7 @@ std::vector<SphereState> random_insertion(const Scene& s, bool* lattice) {
 std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
                                 const FillOptions& opt) {
   const double g = norm(s.gravity_m_s2);
-  const TimeStep ts = choose_time_step(s, std::sqrt(2 * g * s.size_m.z));
+  const TimeStep ts = choose_time_step(s, settling_impact_speed_m_s(s));
   System sys = make_system(s, spheres, ts.dt_s);
   info.dt_s = ts.dt_s;
   const double d = s.mean_diameter_m();

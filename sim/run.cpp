@@ -95,15 +95,15 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
         opt.progress({"settling", t, s.settle_max_s, seconds_since(wall_t0), seconds_since(wall_t0), 0});
       };
     sys = make_system(s, initial_spheres(s, fill_opt, r.fill), dt);
-    sys.box.amplitude_m = s.amplitude_m;
-    sys.box.frequency_hz = s.frequency_hz;
+  }
+  sys.box.amplitude_m = s.amplitude_m;
+  sys.box.frequency_hz = s.frequency_hz;
+  if (!opt.resume) {
     sys.t_s = t_start;
     for (std::size_t k = 0; k < sys.p.n; ++k) sys.p.z[k] += sys.box.z_m(t_start);
     loop.next_frame = s.record_cycles > 0 ? step_at(record_start + period / s.frames_per_cycle) : -1;
     loop.next_cycle = step_at(t_start + period);
   }
-  sys.box.amplitude_m = s.amplitude_m;
-  sys.box.frequency_hz = s.frequency_hz;
   r.particles = sys.p.n;
   r.total_mass_kg = sys.total_mass_kg();
   r.active = active_parts(s, sys.terms);

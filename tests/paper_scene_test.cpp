@@ -39,6 +39,28 @@ TEST(PaperScene, VibratedBedKeepsItsBooks) {
   EXPECT_LE(r.time_step.dt_s, s.contact_time_fraction * r.time_step.hertz_contact_s * (1 + 1e-12));
 }
 
+// The top corner of the paper's plane, A = 5 mm, f = 150 Hz (Gamma 453), with every numerical
+// setting at its default: the automatic stiffness goes to the real moduli there. No NaN, nobody
+// leaves the box (status ok), the ledger closes to 1e-3 and no overlap reaches 5 % of d.
+// (psi against the stiffest setting needs the 40-cycle study: gallery/accuracy/paper_a5f150.)
+TEST(PaperScene, ExtremeDriveWithDefaultsStaysResolved) {
+  const auto cache = std::filesystem::temp_directory_path() / "rheomap_test_cache";
+  const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
+                                  {"drive.amplitude_m=0.005", "drive.frequency_hz=150", "drive.cycles=6",
+                                   "drive.record_cycles=2"});
+  ASSERT_TRUE(s.stiffness_automatic);
+  RunOptions opt;
+  opt.fill.cache_dir = cache.string();
+  const RunResult r = run_scene(s, opt);
+  ASSERT_EQ(r.status, "ok") << r.error;
+  EXPECT_LT(r.energy_balance_residual, 1e-3);
+  EXPECT_LT(r.max_overlap_over_d, 0.05);
+  EXPECT_GT(r.totals.max_wall_impact_m_s, 2.0);  // the bed is thrown hard against the walls
+  std::printf("extreme: stiffness %.3g, dt %.3g s, ledger %.2e, overlap/d %.4f, fastest impacts %.2f (pair) %.2f (wall) m/s\n",
+              s.stiffness_scale, r.time_step.dt_s, r.energy_balance_residual, r.max_overlap_over_d,
+              r.totals.max_pair_impact_m_s, r.totals.max_wall_impact_m_s);
+}
+
 // Real steel on real Perspex (stiffness_scale = 1, dt ~ 1.3e-7 s): 200 of the paper's spheres in its
 // box, so that CI can afford the 760 000 steps of three cycles; the full 2000-sphere bed, measured
 // once, is in the README (Accuracy). The ledger closes to 1e-4 and the overlaps are Hertz's.
