@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "commands.hpp"
 #include "h5.hpp"
@@ -26,22 +27,24 @@ struct RunArgs {
   std::string gl = "egl";
 };
 
-// The scene a checkpointed run was started with, as run.h5 holds it (overrides applied).
+// The scene a checkpointed run was started with: its file's text and overrides, as run.h5 holds them.
 Scene scene_of_run(const std::string& dir) {
   namespace fs = std::filesystem;
   if (fs::exists(fs::path(dir) / "summary.json"))
     throw SceneError(dir + ": the run there has finished (summary.json): nothing to resume");
-  std::string text, source;
+  std::string text, source, overrides;
   try {
     const h5::Handle f = h5::open_file_read(dir + "/run.h5");
-    text = h5::read_string_attribute(f, "scene");
+    text = h5::read_string_attribute(f, "scene_file_text");
     source = h5::read_string_attribute(f, "scene_source");
+    overrides = h5::read_string_attribute(f, "scene_overrides");
   } catch (const h5::Error& e) {
     throw SceneError(std::string(e.what()) + ": nothing to resume");
   }
-  Scene s = load_scene_text(text, source);
-  s.text = text;  // as the run stored it: parsing and writing it again may order its tables otherwise
-  return s;
+  std::vector<std::string> set;
+  std::istringstream lines(overrides);
+  for (std::string o; std::getline(lines, o);) set.push_back(o);
+  return load_scene_text(text, source, set);
 }
 
 int run_command(RunArgs a) {

@@ -132,7 +132,8 @@ std::string identity(const Scene& s, double dt_s) {
   k << kVersion << ' ' << sizeof(TangentialSpring) << ' ' << sizeof(EnergyLedger) << ' ' << sizeof(CycleRecord) << ' '
     << sizeof(StoredEnergy) << ' ' << sizeof(RunFileRows) << ' ' << sizeof(FillInfo) << '\n'
     << dt_s << '\n'
-    << s.text;
+    << s.file_text;
+  for (const auto& o : s.overrides) k << '\n' << o;
   return k.str();
 }
 

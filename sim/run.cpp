@@ -118,7 +118,7 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
       file = std::make_unique<RunFileWriter>(opt.out_dir + "/run.h5", sys.terms.rotation(), loop.rows);
     } else {
       std::filesystem::remove(checkpoint);  // another run's
-      RunFileHeader h{s.text, s.source, kVersion, dt, s.amplitude_m, s.frequency_hz, s.frames_per_cycle, record_start,
+      RunFileHeader h{s.text, s.source, s.file_text, s.overrides, kVersion, dt, s.amplitude_m, s.frequency_hz, s.frames_per_cycle, record_start,
                       t_start, sys.terms.rotation(), {}};
       h.radius_m.resize(n);
       for (std::size_t k = 0; k < n; ++k) h.radius_m[sys.p.id[k]] = sys.p.radius[k];

@@ -15,6 +15,10 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& h) : 
   file_ = h5::create_file(path);
   h5::write_string_attribute(file_, "scene", h.scene_text);
   h5::write_string_attribute(file_, "scene_source", h.scene_source);
+  h5::write_string_attribute(file_, "scene_file_text", h.scene_file_text);
+  std::string overrides;  // one a line (a TOML value holds no newline)
+  for (const auto& o : h.scene_overrides) overrides += o + "\n";
+  h5::write_string_attribute(file_, "scene_overrides", overrides);
   h5::write_string_attribute(file_, "version", h.version);
   h5::write_double_attribute(file_, "dt_s", h.dt_s);
   h5::write_double_attribute(file_, "amplitude_m", h.amplitude_m);

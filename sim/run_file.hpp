@@ -14,6 +14,8 @@ namespace rheomap {
 struct RunFileHeader {
   std::string scene_text;
   std::string scene_source;  // the scene file it came from (what --resume reports)
+  std::string scene_file_text;              // that file's text, and the overrides: the scene to the last bit
+  std::vector<std::string> scene_overrides;
   std::string version;
   double dt_s = 0;
   double amplitude_m = 0;

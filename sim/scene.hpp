@@ -33,6 +33,10 @@ struct ContactSpec {
 struct Scene {
   std::string source = "<scene>";  // where it came from, for messages
   std::string text;                // the effective TOML (overrides applied)
+  // The file's own text and the overrides, as given: what reloads the scene to the last bit
+  // (the effective TOML is written with fewer digits than a double holds).
+  std::string file_text;
+  std::vector<std::string> overrides;
 
   Vec3 size_m{0.100, 0.006, 0.050};
   std::string wall_material = "perspex";

@@ -406,7 +406,10 @@ Scene load_scene_text(const std::string& toml_text, const std::string& source_na
   }
   Loader L(source_name);
   for (const auto& o : overrides) apply_override(root, o, L);
-  return build_scene(root, source_name);
+  Scene s = build_scene(root, source_name);
+  s.file_text = toml_text;
+  s.overrides = overrides;
+  return s;
 }
 
 Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {

@@ -269,12 +269,14 @@ TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
                                        "seed = 3\n[output]\nframes_per_cycle = 8\n";
   const std::string scene = (dir / "scene.toml").string(), cache = (dir / "cache").string();
   const std::string whole = (dir / "whole").string(), killed = (dir / "killed").string();
-  ASSERT_EQ(run("run " + scene + " --out " + whole + " --quiet --cache-dir " + cache).code, 0);
+  // An override with all of a double's digits: the resumed run must rebuild the scene to the last bit.
+  const std::string set = "numerics.stiffness_scale=0.023456789012345678";
+  ASSERT_EQ(run("run " + scene + " --out " + whole + " --quiet --set " + set + " --cache-dir " + cache).code, 0);
   EXPECT_FALSE(fs::exists(fs::path(whole) / "checkpoint.bin"));  // removed when the run ends
 
   const fs::path cp = fs::path(killed) / "checkpoint.bin";
   // Killed a few checkpoints after the first, mid-way between two.
-  ASSERT_TRUE(run_killed({scene, "--out", killed, "--quiet", "--cache-dir", cache, "--checkpoint-every", "0.2"},
+  ASSERT_TRUE(run_killed({scene, "--out", killed, "--quiet", "--set", set, "--cache-dir", cache, "--checkpoint-every", "0.2"},
                          [&] { return fs::exists(cp); }, 500))
       << "the run ended before it was killed";
   ASSERT_TRUE(fs::exists(cp));
