@@ -213,6 +213,13 @@ TEST(Cli, OverlapWarningAgainstRealMaterialHertz) {
   }
 }
 
+// The 60-sphere test scene of the run-control tests: a 20 x 6 x 20 mm box shaken at 40 Hz.
+std::string sixty_spheres(const char* amplitude_m, int cycles, int record_cycles) {
+  return std::string("[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = ") + amplitude_m +
+         "\nfrequency_hz = 40.0\ncycles = " + std::to_string(cycles) + "\nrecord_cycles = " + std::to_string(record_cycles) +
+         "\n[particles]\ncount = 60\nseed = 3\n[output]\nframes_per_cycle = 8\n";
+}
+
 // `rheomap run ARGS...` in a child process, killed with SIGKILL once `ready()` holds and `delay_ms` more
 // have passed; true when the kill, not the run's end, stopped it.
 template <class Ready>
@@ -237,9 +244,7 @@ bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms)
 
 TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
   const fs::path dir = temp_dir("killed");
-  std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.001\n"
-                                       "frequency_hz = 40.0\ncycles = 400\nrecord_cycles = 400\n[particles]\ncount = 60\n"
-                                       "seed = 3\n[output]\nframes_per_cycle = 8\n";
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 400, 400);
   const std::string scene = (dir / "scene.toml").string(), out = (dir / "run").string();
   // Killed at six moments once frames are being written (of about 10 s of work): wherever the
   // kill falls between two flushes, every frame the reader reports reads back whole.
@@ -264,9 +269,7 @@ TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
 // Killed after a checkpoint, then resumed: the same run, bit for bit, as one never stopped.
 TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
   const fs::path dir = temp_dir("resume");
-  std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.001\n"
-                                       "frequency_hz = 40.0\ncycles = 80\nrecord_cycles = 20\n[particles]\ncount = 60\n"
-                                       "seed = 3\n[output]\nframes_per_cycle = 8\n";
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 80, 20);
   const std::string scene = (dir / "scene.toml").string(), cache = (dir / "cache").string();
   const std::string whole = (dir / "whole").string(), killed = (dir / "killed").string();
   // An override with all of a double's digits: the resumed run must rebuild the scene to the last bit.
@@ -313,9 +316,7 @@ TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
 
 TEST(Cli, UnresolvedContactsStopTheRunWithTheCauseAndTheRemedy) {
   const fs::path dir = temp_dir("unresolved");
-  std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.002\n"
-                                       "frequency_hz = 40.0\ncycles = 4\nrecord_cycles = 4\n[particles]\ncount = 60\n"
-                                       "seed = 3\n[output]\nframes_per_cycle = 8\n";
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.002", 4, 4);
   struct Case {
     std::string set, cause, remedy;
   };
