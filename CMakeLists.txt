@@ -7,7 +7,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v2")
+# -fno-math-errno: sqrt need not set errno, so it stays one instruction and loops around it
+# can be optimised; the values are the same.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v2 -fno-math-errno")
 add_compile_options(-Wall -Wextra)
 
 option(RHEOMAP_TESTS "Build the test suite" ON)

@@ -72,13 +72,14 @@ template <class Archive, class Sys, class Loop, class Result>
 void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   auto& p = sys.p;
   a.pod(p.n);
-  for (auto* v : {&p.x,   &p.y,   &p.z,   &p.vx,  &p.vy,  &p.vz,  &p.ax,  &p.ay,  &p.az,  &p.ax2, &p.ay2,
-                  &p.az2, &p.wx,  &p.wy,  &p.wz,  &p.bx,  &p.by,  &p.bz,  &p.bx2, &p.by2, &p.bz2, &p.pvx,
-                  &p.pvy, &p.pvz, &p.pwx, &p.pwy, &p.pwz, &p.fx,  &p.fy,  &p.fz,  &p.tx,  &p.ty,  &p.tz,
-                  &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia})
+  // The force accumulators are 0 between steps and are not stored.
+  for (auto* v : {&p.x,   &p.y,   &p.z,   &p.vx,  &p.vy,  &p.vz,  &p.ax,     &p.ay,   &p.az,       &p.wx,
+                  &p.wy,  &p.wz,  &p.bx,  &p.by,  &p.bz,  &p.pvx, &p.pvy,    &p.pvz,  &p.pwx,      &p.pwy,
+                  &p.pwz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia})
     a.vec(*v);
   a.vec(p.id);
   a.vec(p.wall_spring);
+  a.vec(p.wall_touching);
   auto& nl = sys.nlist;
   a.vec(nl.start);
   a.vec(nl.j);
@@ -124,12 +125,15 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.vec(r.cycles);
 }
 
+// Raised whenever visit() changes what it stores.
+constexpr int kLayout = 2;
+
 // What ties a checkpoint to its run: the version, the scene as loaded, and the step.
 std::string identity(const Scene& s, double dt_s) {
   std::ostringstream k;
   k.precision(17);
   // The sizes of the records stored raw: a build whose layout differs refuses the file.
-  k << kVersion << ' ' << sizeof(TangentialSpring) << ' ' << sizeof(EnergyLedger) << ' ' << sizeof(CycleRecord) << ' '
+  k << kVersion << ' ' << kLayout << ' ' << sizeof(TangentialSpring) << ' ' << sizeof(EnergyLedger) << ' ' << sizeof(CycleRecord) << ' '
     << sizeof(StoredEnergy) << ' ' << sizeof(RunFileRows) << ' ' << sizeof(FillInfo) << '\n'
     << dt_s << '\n'
     << s.file_text;
@@ -169,6 +173,7 @@ System read_checkpoint(const std::string& path, const Scene& s, double dt_s, Dri
   System sys = make_system(s, {}, dt_s);
   visit(rd, sys, loop, r);
   if (rd.at != bytes.size()) throw CheckpointError(path + ": the checkpoint has trailing bytes");
+  for (auto* v : {&sys.p.fx, &sys.p.fy, &sys.p.fz, &sys.p.tx, &sys.p.ty, &sys.p.tz}) v->assign(sys.p.n, 0.0);
   return sys;
 }
 

@@ -63,7 +63,7 @@ struct ContactOutput {
 // leapfrog velocities of the last step; w_i, w_j: angular velocities at t (0 for a wall).
 // spring: the tangential history, updated in place.
 template <bool Tangential, bool Rolling>
-inline ContactOutput hertz_mindlin(const ContactLaw& law, const ContactGeometry& g, Vec3 v_rel, Vec3 v_half,
+[[gnu::always_inline]] inline ContactOutput hertz_mindlin(const ContactLaw& law, const ContactGeometry& g, Vec3 v_rel, Vec3 v_half,
                                    Vec3 w_i, Vec3 w_j, TangentialSpring& spring, double dt, ContactPower& p) {
   ContactOutput out{};
   const double delta = g.overlap_m;

@@ -97,13 +97,23 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
 }
 
 bool NeighbourList::stale(const Particles& p, double box_z) const {
-  if (start.size() != p.n + 1) return true;
+  return start.size() != p.n + 1 || moved_beyond_skin(p, box_z);
+}
+
+bool NeighbourList::moved_beyond_skin(const Particles& p, double box_z) const {
   const double limit2 = 0.25 * skin_m * skin_m;
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict z = p.z.data();
+  const double* __restrict ox = x0.data();
+  const double* __restrict oy = y0.data();
+  const double* __restrict oz = z0.data();
+  int moved = 0;  // an integer OR, so the loop vectorises and needs no early exit
   for (std::size_t i = 0; i < p.n; ++i) {
-    const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - box_z - z0[i];
-    if (dx * dx + dy * dy + dz * dz > limit2) return true;
+    const double dx = x[i] - ox[i], dy = y[i] - oy[i], dz = z[i] - box_z - oz[i];
+    moved |= dx * dx + dy * dy + dz * dz > limit2;
   }
-  return false;
+  return moved != 0;
 }
 
 }  // namespace rheomap

@@ -21,6 +21,8 @@ struct NeighbourList {
   void build(Particles& p, Vec3 box_size_m, double box_z_m, bool keep_history);
   // True when some particle moved more than half the skin relative to the container.
   bool stale(const Particles& p, double box_z_m) const;
+  // The displacement test alone (the list must match p in size).
+  bool moved_beyond_skin(const Particles& p, double box_z_m) const;
 };
 
 }  // namespace rheomap

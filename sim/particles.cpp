@@ -12,21 +12,24 @@ void apply(std::vector<T>& v, const std::vector<int>& order, std::vector<T>& scr
 
 void Particles::resize(std::size_t count) {
   n = count;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &ax2, &ay2, &az2, &wx, &wy, &wz, &bx, &by, &bz,
-                  &bx2, &by2, &bz2, &pvx, &pvy, &pvz, &pwx, &pwy, &pwz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
-                  &mass, &inv_mass, &inv_inertia})
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &wx, &wy, &wz, &bx, &by, &bz, &pvx, &pvy, &pvz,
+                  &pwx, &pwy, &pwz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass, &inv_mass, &inv_inertia})
     v->assign(count, 0.0);
   id.assign(count, 0);
+  wall_touching.assign(count, 0);
   wall_spring.assign(count * kWalls, TangentialSpring{});
 }
 
 void Particles::permute(const std::vector<int>& order) {
   std::vector<double> scratch;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &ax2, &ay2, &az2, &wx, &wy, &wz, &bx, &by, &bz,
-                  &bx2, &by2, &bz2, &radius, &mass, &inv_mass, &inv_inertia})
+  // The force accumulators are 0 here and need no permuting.
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &wx, &wy, &wz, &bx, &by, &bz, &pvx, &pvy, &pvz,
+                  &pwx, &pwy, &pwz, &radius, &mass, &inv_mass, &inv_inertia})
     apply(*v, order, scratch);
   std::vector<int> iscratch;
   apply(id, order, iscratch);
+  std::vector<std::uint8_t> mscratch;
+  apply(wall_touching, order, mscratch);
   std::vector<TangentialSpring> wscratch(wall_spring.size());
   for (std::size_t k = 0; k < order.size(); ++k)
     for (int w = 0; w < kWalls; ++w) wscratch[k * kWalls + w] = wall_spring[order[k] * kWalls + w];

@@ -2,6 +2,7 @@
 // Particle state as structure of arrays, kept sorted by neighbour cell; id[k] is the
 // input index of the sphere stored at k (outputs are written in input order).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "contact_law.hpp"
@@ -16,15 +17,17 @@ struct Particles {
   std::vector<double> x, y, z;     // lab frame, m
   std::vector<double> vx, vy, vz;  // at half steps (leapfrog)
   std::vector<double> ax, ay, az;  // acceleration of the last kick
-  std::vector<double> ax2, ay2, az2;  // and of the kick before
   std::vector<double> wx, wy, wz;  // angular velocity, half steps
   std::vector<double> bx, by, bz;  // angular acceleration of the last kick
-  std::vector<double> bx2, by2, bz2;
-  std::vector<double> pvx, pvy, pvz, pwx, pwy, pwz;  // predicted v(t), omega(t) for the forces
-  std::vector<double> fx, fy, fz, tx, ty, tz;  // force and torque accumulators
+  // v and omega predicted for the next force evaluation, set by the kick (it knows both
+  // accelerations the prediction needs).
+  std::vector<double> pvx, pvy, pvz, pwx, pwy, pwz;
+  std::vector<double> fx, fy, fz, tx, ty, tz;  // force and torque accumulators (0 between steps)
   std::vector<double> radius, mass, inv_mass, inv_inertia;
   std::vector<int> id;
   std::vector<TangentialSpring> wall_spring;  // per (particle, wall): [k * kWalls + w]
+  // Bit w set while wall w's spring is live, so the wall loop reads springs only in contact.
+  std::vector<std::uint8_t> wall_touching;
 
   void resize(std::size_t count);
   // Reorder every per-particle array: new slot k takes old slot order[k].

@@ -40,6 +40,13 @@ System make_system(const Scene& s, const std::vector<SphereState>& spheres, doub
     p.wx[k] = q.angular_velocity_rad_s.x;
     p.wy[k] = q.angular_velocity_rad_s.y;
     p.wz[k] = q.angular_velocity_rad_s.z;
+    // No kick yet (a = 0): the first force evaluation sees the given velocities.
+    p.pvx[k] = p.vx[k];
+    p.pvy[k] = p.vy[k];
+    p.pvz[k] = p.vz[k];
+    p.pwx[k] = p.wx[k];
+    p.pwy[k] = p.wy[k];
+    p.pwz[k] = p.wz[k];
     p.radius[k] = r;
     p.mass[k] = pm.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
     p.inv_mass[k] = 1.0 / p.mass[k];

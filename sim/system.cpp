@@ -1,39 +1,40 @@
 #include "system.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace rheomap {
+namespace {
+// One component of the kick: v(t+dt/2) = v(t-dt/2) + a(t) dt with a = F/m + g; F is cleared for
+// the next step, and v(t+dt) is predicted as v(t+dt/2) + (2 a(t) - a(t-dt)) dt/2 while both
+// accelerations are at hand.
+void kick_axis(std::size_t n, double dt, double g, const double* __restrict inv_m, double* __restrict f,
+               double* __restrict a, double* __restrict v, double* __restrict v_next) {
+  const double half = 0.5 * dt;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a_old = a[i];
+    a[i] = f[i] * inv_m[i] + g;
+    v[i] += a[i] * dt;
+    v_next[i] = v[i] + half * (2 * a[i] - a_old);
+    f[i] = 0;
+  }
+}
+
+void drift_axis(std::size_t n, double dt, const double* __restrict v, double* __restrict x) {
+  for (std::size_t i = 0; i < n; ++i) x[i] += v[i] * dt;
+}
+}  // namespace
 
 template <bool Tangential, bool Rolling>
 void System::compute_forces() {
   constexpr bool Rotation = Tangential || Rolling;
   const std::size_t n = p.n;
-  const double dt = dt_s, half = 0.5 * dt;
-  std::fill(p.fx.begin(), p.fx.end(), 0.0);
-  std::fill(p.fy.begin(), p.fy.end(), 0.0);
-  std::fill(p.fz.begin(), p.fz.end(), 0.0);
-  if constexpr (Rotation) {
-    std::fill(p.tx.begin(), p.tx.end(), 0.0);
-    std::fill(p.ty.begin(), p.ty.end(), 0.0);
-    std::fill(p.tz.begin(), p.tz.end(), 0.0);
-  }
+  const double dt = dt_s;
+  // The accumulators are 0 here (the kick clears them) and p.pv*, p.pw* hold v(t), omega(t).
   ContactPower power;
   double elastic = 0, max_ov = ledger.max_pair_overlap_over_d, max_wall_ov = ledger.max_wall_overlap_over_d;
   double max_pair_v = ledger.max_pair_impact_m_s, max_wall_v = ledger.max_wall_impact_m_s;
 
-  // v(t) = v(t - dt/2) + a(t) dt/2 with a(t) extrapolated from the last two kicks: the
-  // dissipative forces then see the velocity at t to second order.
-  for (std::size_t i = 0; i < n; ++i) {
-    p.pvx[i] = p.vx[i] + half * (2 * p.ax[i] - p.ax2[i]);
-    p.pvy[i] = p.vy[i] + half * (2 * p.ay[i] - p.ay2[i]);
-    p.pvz[i] = p.vz[i] + half * (2 * p.az[i] - p.az2[i]);
-  }
-  if constexpr (Rotation)
-    for (std::size_t i = 0; i < n; ++i) {
-      p.pwx[i] = p.wx[i] + half * (2 * p.bx[i] - p.bx2[i]);
-      p.pwy[i] = p.wy[i] + half * (2 * p.by[i] - p.by2[i]);
-      p.pwz[i] = p.wz[i] + half * (2 * p.bz[i] - p.bz2[i]);
-    }
   auto vel = [&](std::size_t i) { return Vec3{p.pvx[i], p.pvy[i], p.pvz[i]}; };
   // Leapfrog velocities of the last step, v(t - dt/2).
   auto half_vel = [&](std::size_t i) { return Vec3{p.vx[i], p.vy[i], p.vz[i]}; };
@@ -109,13 +110,22 @@ void System::compute_forces() {
     const double ri = p.radius[i];
     const double gap[kWalls] = {p.x[i], box.size_m.x - p.x[i], p.y[i], box.size_m.y - p.y[i],
                                 p.z[i] - zb, zb + box.size_m.z - p.z[i]};
+    // Most spheres touch no wall and hold no wall spring: one test for all six.
+    const double nearest = std::min({gap[0], gap[1], gap[2], gap[3], gap[4], gap[5]});
+    if (nearest >= ri && (!Tangential || p.wall_touching[i] == 0)) continue;
     for (int w = 0; w < kWalls; ++w) {
       const double delta = ri - gap[w];
-      TangentialSpring& spring = Tangential ? p.wall_spring[i * kWalls + w] : no_spring;
+      const std::uint8_t bit = 1u << w;
       if (delta <= 0) {
-        if constexpr (Tangential) release(spring);
+        if constexpr (Tangential)
+          if (p.wall_touching[i] & bit) {
+            release(p.wall_spring[i * kWalls + w]);
+            p.wall_touching[i] &= ~bit;
+          }
         continue;
       }
+      TangentialSpring& spring = Tangential ? p.wall_spring[i * kWalls + w] : no_spring;
+      if constexpr (Tangential) p.wall_touching[i] |= bit;
       const Vec3 nrm = normals[w];
       ContactGeometry g{nrm, delta, ri, p.mass[i], ri - delta, 0.0};
       const Vec3 wi = ang(i);
@@ -151,48 +161,35 @@ void System::compute_forces() {
 
 void System::forces_and_kick() {
   const double zb = box.z_m(t_s);
-  if (nlist.stale(p, zb)) nlist.build(p, box.size_m, zb, terms.tangential);
+  // drift() already knows whether any particle moved half a skin; stale() also checks the list's size.
+  if (check_list_ && nlist.stale(p, zb)) nlist.build(p, box.size_m, zb, terms.tangential);
+  check_list_ = true;
   if (terms.tangential)
     terms.rolling ? compute_forces<true, true>() : compute_forces<true, false>();
   else
     terms.rolling ? compute_forces<false, true>() : compute_forces<false, false>();
 
-  const double dt = dt_s;
-  p.ax2.swap(p.ax);
-  p.ay2.swap(p.ay);
-  p.az2.swap(p.az);
-  for (std::size_t i = 0; i < p.n; ++i) {
-    p.ax[i] = p.fx[i] * p.inv_mass[i] + gravity_m_s2.x;
-    p.ay[i] = p.fy[i] * p.inv_mass[i] + gravity_m_s2.y;
-    p.az[i] = p.fz[i] * p.inv_mass[i] + gravity_m_s2.z;
-    p.vx[i] += p.ax[i] * dt;
-    p.vy[i] += p.ay[i] * dt;
-    p.vz[i] += p.az[i] * dt;
-  }
+  const std::size_t n = p.n;
+  kick_axis(n, dt_s, gravity_m_s2.x, p.inv_mass.data(), p.fx.data(), p.ax.data(), p.vx.data(), p.pvx.data());
+  kick_axis(n, dt_s, gravity_m_s2.y, p.inv_mass.data(), p.fy.data(), p.ay.data(), p.vy.data(), p.pvy.data());
+  kick_axis(n, dt_s, gravity_m_s2.z, p.inv_mass.data(), p.fz.data(), p.az.data(), p.vz.data(), p.pvz.data());
   if (terms.rotation()) {
-    p.bx2.swap(p.bx);
-    p.by2.swap(p.by);
-    p.bz2.swap(p.bz);
-    for (std::size_t i = 0; i < p.n; ++i) {
-      p.bx[i] = p.tx[i] * p.inv_inertia[i];
-      p.by[i] = p.ty[i] * p.inv_inertia[i];
-      p.bz[i] = p.tz[i] * p.inv_inertia[i];
-      p.wx[i] += p.bx[i] * dt;
-      p.wy[i] += p.by[i] * dt;
-      p.wz[i] += p.bz[i] * dt;
-    }
+    kick_axis(n, dt_s, 0.0, p.inv_inertia.data(), p.tx.data(), p.bx.data(), p.wx.data(), p.pwx.data());
+    kick_axis(n, dt_s, 0.0, p.inv_inertia.data(), p.ty.data(), p.by.data(), p.wy.data(), p.pwy.data());
+    kick_axis(n, dt_s, 0.0, p.inv_inertia.data(), p.tz.data(), p.bz.data(), p.wz.data(), p.pwz.data());
   }
 }
 
+// x(t+dt) = x(t) + v(t+dt/2) dt, and, in the same pass, whether the neighbour list has gone stale.
 void System::drift() {
   const double dt = dt_s;
-  for (std::size_t i = 0; i < p.n; ++i) {
-    p.x[i] += p.vx[i] * dt;
-    p.y[i] += p.vy[i] * dt;
-    p.z[i] += p.vz[i] * dt;
-  }
+  const std::size_t n = p.n;
+  drift_axis(n, dt, p.vx.data(), p.x.data());
+  drift_axis(n, dt, p.vy.data(), p.y.data());
+  drift_axis(n, dt, p.vz.data(), p.z.data());
   t_s += dt;
   ++steps;
+  check_list_ = nlist.x0.size() != n || nlist.moved_beyond_skin(p, box.z_m(t_s));
 }
 
 Vec3 System::synced_velocity(std::size_t k) const {

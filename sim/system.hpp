@@ -49,6 +49,7 @@ class System {
   template <bool Tangential, bool Rolling>
   void compute_forces();
   double elastic_J_ = 0;  // stored contact energy at t, summed in compute_forces
+  bool check_list_ = true;  // false when the last drift moved no particle half a skin
 };
 
 }  // namespace rheomap
