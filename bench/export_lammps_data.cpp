@@ -1,5 +1,6 @@
 // Writes the settled bed of a scene as a LAMMPS data file (atom_style sphere), so that
-// bench/vs_lammps.sh starts both codes from the same particles. Prints rheomap's dt.
+// bench/vs_lammps.sh starts both codes from the same particles. Prints rheomap's dt and the
+// stiffness scale of the drive (both automatic for the paper scene), for LAMMPS to use the same.
 #include <cstdio>
 #include <numbers>
 
@@ -28,6 +29,6 @@ int main(int argc, char** argv) {
     std::fprintf(f, "%zu 1 %.9g %.9g %.12g %.12g %.12g\n", k + 1, sp[k].diameter_m, rho, sp[k].position_m.x,
                  sp[k].position_m.y, sp[k].position_m.z);
   std::fclose(f);
-  std::printf("%.9g\n", choose_time_step(s, drive_impact_speed_m_s(s)).dt_s);
+  std::printf("%.9g %.9g\n", choose_time_step(s, drive_impact_speed_m_s(s)).dt_s, s.stiffness_scale);
   return 0;
 }

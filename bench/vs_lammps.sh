@@ -11,14 +11,18 @@ cycles=${CYCLES:-2}        # measured cycles, after two warm-up cycles
 work=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
 
-dt=$(build/bench/export_lammps_data gallery/scenes/paper.toml "$work/bed.data")
+read -r dt scale < <(build/bench/export_lammps_data gallery/scenes/paper.toml "$work/bed.data")
+# The moduli at rheomap's stiffness scale: steel E; the walls' steel-Perspex E* / 1.3 and k_t = 8 G*.
+E_steel=$(python3 -c "print(f'{2.0e11 * $scale:.6g}')")
+E_wall=$(python3 -c "print(f'{2.85e9 * $scale:.6g}')")
+kt_wall=$(python3 -c "print(f'{4.9e9 * $scale:.6g}')")
 steps_per_cycle=$(python3 -c "print(round(1/30/$dt))")
 warm=$((2 * steps_per_cycle))
 measured=$((cycles * steps_per_cycle))
 
-# Scaled moduli (stiffness_scale 1e-3): steel E = 2e8. LAMMPS 2022's `damping tsuji` gives 0.943
-# for 0.92; 0.8888 gives 0.920. Walls: hertz/material walls are 1.3x too stiff, so E/1.3, and the
-# wall's tangential stiffness is passed explicitly, k_t = 8 G* with the steel-Perspex G*.
+# LAMMPS 2022's `damping tsuji` gives 0.943 for 0.92; 0.8888 gives 0.920. Walls: hertz/material
+# walls are 1.3x too stiff, so E/1.3, and the wall's tangential stiffness is passed explicitly,
+# k_t = 8 G* with the steel-Perspex G*.
 cat > "$work/in.paper" <<LMP
 units si
 atom_style sphere
@@ -27,10 +31,10 @@ newton off
 comm_modify vel yes
 read_data $work/bed.data
 pair_style granular
-pair_coeff * * hertz/material 2.0e8 0.8888 0.3 tangential mindlin NULL 1.0 0.3 damping tsuji rolling sds 0.0 0.0 0.01
+pair_coeff * * hertz/material $E_steel 0.8888 0.3 tangential mindlin NULL 1.0 0.3 damping tsuji rolling sds 0.0 0.0 0.01
 variable zb equal 0.002*sin(2*PI*30.0*time)
 region box block 0 0.100 0 0.006 0 0.050 side in units box move NULL NULL v_zb
-fix walls all wall/gran/region granular hertz/material 2.85e6 0.8888 0.3 tangential mindlin 4.9e6 1.0 0.3 damping tsuji rolling sds 0.0 0.0 0.01 region box
+fix walls all wall/gran/region granular hertz/material $E_wall 0.8888 0.3 tangential mindlin $kt_wall 1.0 0.3 damping tsuji rolling sds 0.0 0.0 0.01 region box
 fix g all gravity 9.81 vector 0 0 -1
 fix move all nve/sphere
 neighbor 0.0002 bin
@@ -53,10 +57,10 @@ build/rheomap run gallery/scenes/paper.toml --out "$work/rheomap" --quiet \
   --set drive.cycles=$((cycles + 2)) --set drive.record_cycles=1
 rheomap_rate=$(python3 -c "import json; print(json.load(open('$work/rheomap/summary.json'))['particle_steps_per_s'])")
 
-python3 - "$lammps_rate" "$rheomap_rate" "$dt" <<'PY'
+python3 - "$lammps_rate" "$rheomap_rate" "$dt" "$scale" <<'PY'
 import sys
-l, r, dt = map(float, sys.argv[1:])
-print(f"paper scene, 2000 spheres, A = 2 mm, f = 30 Hz, dt = {dt:.4g} s, one core each")
+l, r, dt, scale = map(float, sys.argv[1:])
+print(f"paper scene, 2000 spheres, A = 2 mm, f = 30 Hz, dt = {dt:.4g} s, stiffness scale {scale:.4g}, one core each")
 print(f"LAMMPS  : {l:.3e} particle-steps/s")
 print(f"rheomap : {r:.3e} particle-steps/s")
 print(f"ratio   : {r / l:.2f} x LAMMPS")

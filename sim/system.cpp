@@ -5,23 +5,29 @@
 
 namespace rheomap {
 namespace {
-// One component of the kick: v(t+dt/2) = v(t-dt/2) + a(t) dt with a = F/m + g; F is cleared for
-// the next step, and v(t+dt) is predicted as v(t+dt/2) + (2 a(t) - a(t-dt)) dt/2 while both
-// accelerations are at hand.
-void kick_axis(std::size_t n, double dt, double g, const double* __restrict inv_m, double* __restrict f,
-               double* __restrict a, double* __restrict v, double* __restrict v_next) {
-  const double half = 0.5 * dt;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a_old = a[i];
-    a[i] = f[i] * inv_m[i] + g;
-    v[i] += a[i] * dt;
-    v_next[i] = v[i] + half * (2 * a[i] - a_old);
-    f[i] = 0;
-  }
-}
+struct Xyz {
+  double *x, *y, *z;
+};
+Xyz xyz(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) { return {x.data(), y.data(), z.data()}; }
 
-void drift_axis(std::size_t n, double dt, const double* __restrict v, double* __restrict x) {
-  for (std::size_t i = 0; i < n; ++i) x[i] += v[i] * dt;
+// The kick, all three components in one pass: v(t+dt/2) = v(t-dt/2) + a(t) dt with a = F/m + g;
+// F is cleared for the next step, and v(t+dt) is predicted as v(t+dt/2) + (2 a(t) - a(t-dt)) dt/2
+// while both accelerations are at hand. The arrays never overlap (ivdep lets the loop vectorise).
+void kick(std::size_t n, double dt, Vec3 g, const double* inv_m, Xyz f, Xyz a, Xyz v, Xyz v_next) {
+  const double half = 0.5 * dt;
+  auto one = [&](double* fc, double gc, double* ac, double* vc, double* nc, std::size_t i) {
+    const double a_old = ac[i];
+    ac[i] = fc[i] * inv_m[i] + gc;
+    vc[i] += ac[i] * dt;
+    nc[i] = vc[i] + half * (2 * ac[i] - a_old);
+    fc[i] = 0;
+  };
+#pragma GCC ivdep
+  for (std::size_t i = 0; i < n; ++i) {
+    one(f.x, g.x, a.x, v.x, v_next.x, i);
+    one(f.y, g.y, a.y, v.y, v_next.y, i);
+    one(f.z, g.z, a.z, v.z, v_next.z, i);
+  }
 }
 }  // namespace
 
@@ -169,27 +175,37 @@ void System::forces_and_kick() {
   else
     terms.rolling ? compute_forces<false, true>() : compute_forces<false, false>();
 
-  const std::size_t n = p.n;
-  kick_axis(n, dt_s, gravity_m_s2.x, p.inv_mass.data(), p.fx.data(), p.ax.data(), p.vx.data(), p.pvx.data());
-  kick_axis(n, dt_s, gravity_m_s2.y, p.inv_mass.data(), p.fy.data(), p.ay.data(), p.vy.data(), p.pvy.data());
-  kick_axis(n, dt_s, gravity_m_s2.z, p.inv_mass.data(), p.fz.data(), p.az.data(), p.vz.data(), p.pvz.data());
-  if (terms.rotation()) {
-    kick_axis(n, dt_s, 0.0, p.inv_inertia.data(), p.tx.data(), p.bx.data(), p.wx.data(), p.pwx.data());
-    kick_axis(n, dt_s, 0.0, p.inv_inertia.data(), p.ty.data(), p.by.data(), p.wy.data(), p.pwy.data());
-    kick_axis(n, dt_s, 0.0, p.inv_inertia.data(), p.tz.data(), p.bz.data(), p.wz.data(), p.pwz.data());
-  }
+  kick(p.n, dt_s, gravity_m_s2, p.inv_mass.data(), xyz(p.fx, p.fy, p.fz), xyz(p.ax, p.ay, p.az), xyz(p.vx, p.vy, p.vz),
+       xyz(p.pvx, p.pvy, p.pvz));
+  if (terms.rotation())
+    kick(p.n, dt_s, Vec3{}, p.inv_inertia.data(), xyz(p.tx, p.ty, p.tz), xyz(p.bx, p.by, p.bz), xyz(p.wx, p.wy, p.wz),
+         xyz(p.pwx, p.pwy, p.pwz));
 }
 
 // x(t+dt) = x(t) + v(t+dt/2) dt, and, in the same pass, whether the neighbour list has gone stale.
 void System::drift() {
   const double dt = dt_s;
   const std::size_t n = p.n;
-  drift_axis(n, dt, p.vx.data(), p.x.data());
-  drift_axis(n, dt, p.vy.data(), p.y.data());
-  drift_axis(n, dt, p.vz.data(), p.z.data());
   t_s += dt;
   ++steps;
-  check_list_ = nlist.x0.size() != n || nlist.moved_beyond_skin(p, box.z_m(t_s));
+  if (nlist.x0.size() != n) {  // no list yet
+    for (std::size_t i = 0; i < n; ++i) p.x[i] += p.vx[i] * dt, p.y[i] += p.vy[i] * dt, p.z[i] += p.vz[i] * dt;
+    check_list_ = true;
+    return;
+  }
+  // The list's own test (NeighbourList::moved_beyond_skin), fused with the drift to read x once.
+  const double zb = box.z_m(t_s), limit2 = 0.25 * nlist.skin_m * nlist.skin_m;
+  const Xyz x = xyz(p.x, p.y, p.z), v = xyz(p.vx, p.vy, p.vz), x0 = xyz(nlist.x0, nlist.y0, nlist.z0);
+  int moved = 0;
+#pragma GCC ivdep
+  for (std::size_t i = 0; i < n; ++i) {
+    x.x[i] += v.x[i] * dt;
+    x.y[i] += v.y[i] * dt;
+    x.z[i] += v.z[i] * dt;
+    const double dx = x.x[i] - x0.x[i], dy = x.y[i] - x0.y[i], dz = x.z[i] - zb - x0.z[i];
+    moved |= dx * dx + dy * dy + dz * dz > limit2;
+  }
+  check_list_ = moved != 0;
 }
 
 Vec3 System::synced_velocity(std::size_t k) const {
