@@ -22,6 +22,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(toml11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# Threads within one big run: the force loop, kick and drift.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 # Sweeps over MPI ranks: mpirun -n N rheomap sweep ...
 find_package(MPI REQUIRED COMPONENTS C)
 

@@ -24,6 +24,7 @@ struct RunArgs {
   std::vector<std::string> set;
   bool quiet = false, no_cache = false, render = false;
   double checkpoint_every_s = 60;
+  int threads = 0;
   std::string gl = "egl";
 };
 
@@ -72,6 +73,7 @@ int run_command(RunArgs a) {
   opt.out_dir = a.out;
   opt.resume = !a.resume.empty();
   opt.checkpoint_every_s = a.checkpoint_every_s;
+  opt.threads = a.threads > 0 ? a.threads : available_cores();
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
   ProgressLine progress(a.quiet);
   opt.progress = [&](const RunProgress& p) { progress.update(p); };
@@ -143,6 +145,10 @@ void add_run_command(CLI::App& app) {
                   "Continue the killed run in DIR from its last checkpoint (same result as never stopping)");
   cmd->add_option("--checkpoint-every", args->checkpoint_every_s,
                   "Seconds of wall time between checkpoints (DIR/checkpoint.bin, removed when the run ends); 0: none")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads,
+                  "Threads for the force loop (default 0: every core this process may use; a sweep runs each "
+                  "point on one). The count changes results only by round-off; --resume keeps the run's own")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args->set, "Override a scene key: section.key=value (repeatable)");
   cmd->add_option("--cache-dir", args->cache_dir,

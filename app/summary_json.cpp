@@ -27,6 +27,7 @@ nlohmann::json summary_json(const Scene& s, const RunResult& r) {
   j["gamma"] = g > 0 ? s.amplitude_m * omega * omega / g : 0.0;
   j["shaking_strength"] = g > 0 ? std::pow(s.amplitude_m * omega, 2) / (g * d) : 0.0;
   j["particles"] = r.particles;
+  j["threads"] = r.threads;
   j["total_mass_kg"] = r.total_mass_kg;
   j["dt_s"] = r.time_step.dt_s;
   j["time_step"] = {{"rayleigh_time_s", r.time_step.rayleigh_s},

@@ -37,7 +37,8 @@ pid_t start_point(const SweepSpec& spec, const SweepPoint& p, const PoolOptions&
   static const std::string self = fs::read_symlink("/proc/self/exe").string();
   const fs::path dir = opts.out / p.folder;
   std::vector<std::string> args = {self, "run", spec.base_path, "--out", dir.string(), "--quiet",
-                                   "--cache-dir", opts.cache_dir, "--set", "output.analyze=true"};
+                                   "--cache-dir", opts.cache_dir, "--set", "output.analyze=true",
+                                   "--threads", "1"};  // the points share the cores: one thread each
   for (const auto& o : p.overrides) args.insert(args.end(), {"--set", o});
   // A point killed mid-run goes on from its checkpoint (the sweep's folder holds only this sweep).
   if (fs::exists(dir / "checkpoint.bin")) args = {self, "run", "--resume", dir.string(), "--quiet"};

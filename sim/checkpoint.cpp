@@ -92,6 +92,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.pod(sys.ledger);
   a.pod(sys.t_s);
   a.pod(sys.steps);
+  a.pod(sys.threads);  // the same count again, so the resumed run equals an uninterrupted one
 
   a.pod(loop.step);
   a.pod(loop.next_sample);

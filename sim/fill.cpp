@@ -209,6 +209,7 @@ std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres
   const double g = norm(s.gravity_m_s2);
   const TimeStep ts = choose_time_step(s, settling_impact_speed_m_s(s));
   System sys = make_system(s, spheres, ts.dt_s);
+  sys.threads = opt.threads;
   info.dt_s = ts.dt_s;
   const double d = s.mean_diameter_m();
   const double m = sys.total_mass_kg() / sys.p.n;

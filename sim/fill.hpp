@@ -25,6 +25,7 @@ struct FillInfo {
 struct FillOptions {
   std::string cache_dir;  // empty: no cache
   std::function<void(double t_s, double energy_ratio)> progress;
+  int threads = 1;  // OpenMP threads while settling
 };
 
 std::vector<double> sphere_diameters(const Scene& s);

@@ -94,8 +94,11 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
       fill_opt.progress = [&](double t, double) {
         opt.progress({"settling", t, s.settle_max_s, seconds_since(wall_t0), seconds_since(wall_t0), 0});
       };
+    fill_opt.threads = opt.threads;
     sys = make_system(s, initial_spheres(s, fill_opt, r.fill), dt);
+    sys.threads = opt.threads;
   }
+  r.threads = sys.threads;
   sys.box.amplitude_m = s.amplitude_m;
   sys.box.frequency_hz = s.frequency_hz;
   if (!opt.resume) {

@@ -28,6 +28,7 @@ struct RunOptions {
   std::function<void(const RunProgress&)> progress;
   double checkpoint_every_s = 60;  // wall time between checkpoints (out_dir/checkpoint.bin); 0: none
   bool resume = false;             // continue from out_dir/checkpoint.bin
+  int threads = 1;                 // OpenMP threads (a resumed run keeps the count it started with)
 };
 
 struct RunResult {
@@ -58,6 +59,7 @@ struct RunResult {
   double total_mass_kg = 0;
   long frames = 0;
   long neighbour_list_builds = 0;
+  int threads = 1;
 };
 
 RunResult run_scene(const Scene& s, const RunOptions& opt);

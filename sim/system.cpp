@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace rheomap {
 namespace {
@@ -12,8 +15,8 @@ Xyz xyz(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) 
 
 // The kick, all three components in one pass: v(t+dt/2) = v(t-dt/2) + a(t) dt with a = F/m + g;
 // F is cleared for the next step, and v(t+dt) is predicted as v(t+dt/2) + (2 a(t) - a(t-dt)) dt/2
-// while both accelerations are at hand. The arrays never overlap (ivdep lets the loop vectorise).
-void kick(std::size_t n, double dt, Vec3 g, const double* inv_m, Xyz f, Xyz a, Xyz v, Xyz v_next) {
+// while both accelerations are at hand. The arrays never overlap (simd lets the loop vectorise).
+void kick(int threads, std::size_t n, double dt, Vec3 g, const double* inv_m, Xyz f, Xyz a, Xyz v, Xyz v_next) {
   const double half = 0.5 * dt;
   auto one = [&](double* fc, double gc, double* ac, double* vc, double* nc, std::size_t i) {
     const double a_old = ac[i];
@@ -22,7 +25,7 @@ void kick(std::size_t n, double dt, Vec3 g, const double* inv_m, Xyz f, Xyz a, X
     nc[i] = vc[i] + half * (2 * ac[i] - a_old);
     fc[i] = 0;
   };
-#pragma GCC ivdep
+#pragma omp parallel for simd num_threads(threads) if (threads > 1) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     one(f.x, g.x, a.x, v.x, v_next.x, i);
     one(f.y, g.y, a.y, v.y, v_next.y, i);
@@ -31,13 +34,14 @@ void kick(std::size_t n, double dt, Vec3 g, const double* inv_m, Xyz f, Xyz a, X
 }
 }  // namespace
 
+// The contacts of the particles in slots [lo, hi): pairs (i, j > i) and walls. Forces on i < hi go
+// to the accumulators (this range's own); on j >= hi, to the range's overflow, summed in later.
 template <bool Tangential, bool Rolling>
-void System::compute_forces() {
+void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part) {
   constexpr bool Rotation = Tangential || Rolling;
-  const std::size_t n = p.n;
   const double dt = dt_s;
   // The accumulators are 0 here (the kick clears them) and p.pv*, p.pw* hold v(t), omega(t).
-  ContactPower power;
+  ContactPower& power = part.power;
   double elastic = 0, max_ov = ledger.max_pair_overlap_over_d, max_wall_ov = ledger.max_wall_overlap_over_d;
   double max_pair_v = ledger.max_pair_impact_m_s, max_wall_v = ledger.max_wall_impact_m_s;
 
@@ -57,6 +61,17 @@ void System::compute_forces() {
     ay[i] += v.y;
     az[i] += v.z;
   };
+  const bool own_all = hi == p.n;  // the last range: every partner j > i is its own
+  auto add_partner = [&](std::size_t j, Vec3 f, Vec3 t) {
+    if (own_all || j < hi) {
+      add(p.fx, p.fy, p.fz, j, f);
+      if constexpr (Rotation) add(p.tx, p.ty, p.tz, j, t);
+    } else {
+      add(part.fx, part.fy, part.fz, j, f);
+      if constexpr (Rotation) add(part.tx, part.ty, part.tz, j, t);
+      part.overflow_end = std::max(part.overflow_end, j + 1);
+    }
+  };
 
   // A contact that ends takes its spring's energy with it (S_t drops to 0); that is booked too.
   auto release = [&](TangentialSpring& sp) {
@@ -68,7 +83,7 @@ void System::compute_forces() {
 
   // Particle-particle.
   TangentialSpring no_spring{};
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = lo; i < hi; ++i) {
     const double xi_ = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
     for (int k = nlist.start[i]; k < nlist.start[i + 1]; ++k) {
       const int jj = nlist.j[k];
@@ -98,11 +113,8 @@ void System::compute_forces() {
       const ContactOutput c = hertz_mindlin<Tangential, Rolling>(pair_law, g, v_rel, v_half, wi, wj, spring, dt, power);
       elastic += c.elastic_J;
       add(p.fx, p.fy, p.fz, i, c.force_i);
-      add(p.fx, p.fy, p.fz, jj, -c.force_i);
-      if constexpr (Rotation) {
-        add(p.tx, p.ty, p.tz, i, c.torque_i);
-        add(p.tx, p.ty, p.tz, jj, c.torque_j);
-      }
+      if constexpr (Rotation) add(p.tx, p.ty, p.tz, i, c.torque_i);
+      add_partner(static_cast<std::size_t>(jj), -c.force_i, c.torque_j);
     }
   }
 
@@ -111,8 +123,7 @@ void System::compute_forces() {
   const double v_wall_half = (zb - box.z_m(t_s - dt)) / dt;  // the wall's v(t - dt/2)
   const Vec3 v_wall{0, 0, vzb};
   const Vec3 normals[kWalls] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  EnergyLedger& L = ledger;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = lo; i < hi; ++i) {
     const double ri = p.radius[i];
     const double gap[kWalls] = {p.x[i], box.size_m.x - p.x[i], p.y[i], box.size_m.y - p.y[i],
                                 p.z[i] - zb, zb + box.size_m.z - p.z[i]};
@@ -147,21 +158,80 @@ void System::compute_forces() {
       add(p.fx, p.fy, p.fz, i, c.force_i);
       if constexpr (Rotation) add(p.tx, p.ty, p.tz, i, c.torque_i);
       const double work = dot(c.force_i, v_wall) * dt;
-      L.wall_work_J += work;
-      L.wall_work_by_wall_J[w] += work;
-      L.wall_impulse_Ns[w] += dt * c.force_i;
+      part.wall_work_J += work;
+      part.wall_work_by_wall_J[w] += work;
+      part.wall_impulse_Ns[w] += dt * c.force_i;
     }
   }
-  L.normal_damping_J += power.normal_damping;
-  L.tangential_damping_J += power.tangential_damping;
-  L.sliding_J += power.sliding;
-  L.rolling_J += power.rolling;
-  L.tangential_stiffening_J += power.stiffening;
-  L.max_wall_overlap_over_d = max_wall_ov;
-  L.max_pair_overlap_over_d = max_ov;
-  L.max_overlap_over_d = std::max(max_ov, max_wall_ov);
-  L.max_pair_impact_m_s = max_pair_v;
-  L.max_wall_impact_m_s = max_wall_v;
+  part.elastic_J = elastic;
+  part.max_pair_overlap_over_d = max_ov;
+  part.max_wall_overlap_over_d = max_wall_ov;
+  part.max_pair_impact_m_s = max_pair_v;
+  part.max_wall_impact_m_s = max_wall_v;
+}
+
+// Particles split into one contiguous range per thread, of about equal work (a particle and its
+// list entries); ranges depend only on the list and the count, so a run is repeatable.
+void System::split_ranges() {
+  const std::size_t n = p.n, T = static_cast<std::size_t>(std::max(1, threads));
+  bounds_.assign(T + 1, n);
+  bounds_[0] = 0;
+  const double total = 2.0 * n + nlist.j.size();
+  std::size_t t = 1;
+  for (std::size_t i = 0; i < n && t < T; ++i)
+    while (t < T && 2.0 * (i + 1) + nlist.start[i + 1] >= total * t / T) bounds_[t++] = i + 1;
+  parts_.resize(T);
+  for (std::size_t k = 0; k < T; ++k) {
+    ForcePartial& part = parts_[k];
+    for (auto* v : {&part.fx, &part.fy, &part.fz, &part.tx, &part.ty, &part.tz}) v->assign(n, 0.0);
+    part.overflow_end = 0;
+  }
+  ranges_for_build_ = nlist.builds;
+}
+
+template <bool Tangential, bool Rolling>
+void System::compute_forces() {
+  if (ranges_for_build_ != nlist.builds || bounds_.size() != static_cast<std::size_t>(std::max(1, threads)) + 1)
+    split_ranges();
+  const int T = static_cast<int>(parts_.size());
+  for (ForcePartial& part : parts_) part.clear_sums();
+#pragma omp parallel num_threads(T) if (T > 1)
+  {
+#ifdef _OPENMP
+    const int t = omp_get_thread_num();
+#else
+    const int t = 0;
+#endif
+    forces_on_range<Tangential, Rolling>(bounds_[t], bounds_[t + 1], parts_[t]);
+  }
+  // In range order, so the sums are repeatable: overflow forces, then the energy channels.
+  EnergyLedger& L = ledger;
+  double elastic = 0;
+  for (int t = 0; t < T; ++t) {
+    ForcePartial& part = parts_[t];
+    for (std::size_t j = bounds_[t + 1]; j < part.overflow_end; ++j) {
+      p.fx[j] += part.fx[j], p.fy[j] += part.fy[j], p.fz[j] += part.fz[j];
+      p.tx[j] += part.tx[j], p.ty[j] += part.ty[j], p.tz[j] += part.tz[j];
+      part.fx[j] = part.fy[j] = part.fz[j] = part.tx[j] = part.ty[j] = part.tz[j] = 0;
+    }
+    part.overflow_end = 0;
+    L.normal_damping_J += part.power.normal_damping;
+    L.tangential_damping_J += part.power.tangential_damping;
+    L.sliding_J += part.power.sliding;
+    L.rolling_J += part.power.rolling;
+    L.tangential_stiffening_J += part.power.stiffening;
+    L.wall_work_J += part.wall_work_J;
+    for (int w = 0; w < kWalls; ++w) {
+      L.wall_work_by_wall_J[w] += part.wall_work_by_wall_J[w];
+      L.wall_impulse_Ns[w] += part.wall_impulse_Ns[w];
+    }
+    elastic += part.elastic_J;
+    L.max_wall_overlap_over_d = std::max(L.max_wall_overlap_over_d, part.max_wall_overlap_over_d);
+    L.max_pair_overlap_over_d = std::max(L.max_pair_overlap_over_d, part.max_pair_overlap_over_d);
+    L.max_pair_impact_m_s = std::max(L.max_pair_impact_m_s, part.max_pair_impact_m_s);
+    L.max_wall_impact_m_s = std::max(L.max_wall_impact_m_s, part.max_wall_impact_m_s);
+  }
+  L.max_overlap_over_d = std::max(L.max_pair_overlap_over_d, L.max_wall_overlap_over_d);
   elastic_J_ = elastic;
 }
 
@@ -175,10 +245,10 @@ void System::forces_and_kick() {
   else
     terms.rolling ? compute_forces<false, true>() : compute_forces<false, false>();
 
-  kick(p.n, dt_s, gravity_m_s2, p.inv_mass.data(), xyz(p.fx, p.fy, p.fz), xyz(p.ax, p.ay, p.az), xyz(p.vx, p.vy, p.vz),
+  kick(threads, p.n, dt_s, gravity_m_s2, p.inv_mass.data(), xyz(p.fx, p.fy, p.fz), xyz(p.ax, p.ay, p.az), xyz(p.vx, p.vy, p.vz),
        xyz(p.pvx, p.pvy, p.pvz));
   if (terms.rotation())
-    kick(p.n, dt_s, Vec3{}, p.inv_inertia.data(), xyz(p.tx, p.ty, p.tz), xyz(p.bx, p.by, p.bz), xyz(p.wx, p.wy, p.wz),
+    kick(threads, p.n, dt_s, Vec3{}, p.inv_inertia.data(), xyz(p.tx, p.ty, p.tz), xyz(p.bx, p.by, p.bz), xyz(p.wx, p.wy, p.wz),
          xyz(p.pwx, p.pwy, p.pwz));
 }
 
@@ -197,7 +267,7 @@ void System::drift() {
   const double zb = box.z_m(t_s), limit2 = 0.25 * nlist.skin_m * nlist.skin_m;
   const Xyz x = xyz(p.x, p.y, p.z), v = xyz(p.vx, p.vy, p.vz), x0 = xyz(nlist.x0, nlist.y0, nlist.z0);
   int moved = 0;
-#pragma GCC ivdep
+#pragma omp parallel for simd num_threads(threads) if (threads > 1) schedule(static) reduction(| : moved)
   for (std::size_t i = 0; i < n; ++i) {
     x.x[i] += v.x[i] * dt;
     x.y[i] += v.y[i] * dt;
@@ -206,6 +276,14 @@ void System::drift() {
     moved |= dx * dx + dy * dy + dz * dz > limit2;
   }
   check_list_ = moved != 0;
+}
+
+int available_cores() {
+#ifdef _OPENMP
+  return omp_get_num_procs();
+#else
+  return 1;
+#endif
 }
 
 Vec3 System::synced_velocity(std::size_t k) const {

@@ -17,6 +17,9 @@ struct ActiveTerms {
   bool rotation() const { return tangential || rolling; }
 };
 
+// The cores this process may run on (OpenMP's count; 1 without OpenMP).
+int available_cores();
+
 class System {
  public:
   Particles p;
@@ -29,6 +32,9 @@ class System {
   NeighbourList nlist;
   EnergyLedger ledger;
   long steps = 0;
+  // OpenMP threads for the forces, kick and drift. The result depends on the count only through
+  // the order of a few sums (round-off); for one count it is repeatable.
+  int threads = 1;
 
   // Forces at t, then the kick to v(t+dt/2). Between this and drift() the state
   // is synchronised at t (see synced_*).
@@ -46,8 +52,29 @@ class System {
   double total_mass_kg() const;
 
  private:
+  // One thread's share of a force evaluation: forces on particles past its range, and sums.
+  struct ForcePartial {
+    std::vector<double> fx, fy, fz, tx, ty, tz;
+    std::size_t overflow_end = 0;  // one past the last slot written above
+    ContactPower power;
+    double elastic_J = 0, wall_work_J = 0;
+    double wall_work_by_wall_J[kWalls] = {};
+    Vec3 wall_impulse_Ns[kWalls] = {};
+    double max_pair_overlap_over_d = 0, max_wall_overlap_over_d = 0, max_pair_impact_m_s = 0, max_wall_impact_m_s = 0;
+    void clear_sums() {
+      power = ContactPower{};
+      elastic_J = wall_work_J = 0;
+      for (int w = 0; w < kWalls; ++w) wall_work_by_wall_J[w] = 0, wall_impulse_Ns[w] = Vec3{};
+    }
+  };
   template <bool Tangential, bool Rolling>
   void compute_forces();
+  template <bool Tangential, bool Rolling>
+  void forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part);
+  void split_ranges();
+  std::vector<std::size_t> bounds_;  // thread t owns slots [bounds_[t], bounds_[t+1])
+  std::vector<ForcePartial> parts_;
+  long ranges_for_build_ = -1;  // the list build the ranges were split for
   double elastic_J_ = 0;  // stored contact energy at t, summed in compute_forces
   bool check_list_ = true;  // false when the last drift moved no particle half a skin
 };
