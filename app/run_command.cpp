@@ -73,7 +73,9 @@ int run_command(RunArgs a) {
   opt.out_dir = a.out;
   opt.resume = !a.resume.empty();
   opt.checkpoint_every_s = a.checkpoint_every_s;
-  opt.threads = a.threads > 0 ? a.threads : available_cores();
+  opt.threads = a.threads > 0 ? a.threads
+                              : automatic_threads(scene.explicit_particles.empty() ? static_cast<std::size_t>(scene.count)
+                                                                                   : scene.explicit_particles.size());
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
   ProgressLine progress(a.quiet);
   opt.progress = [&](const RunProgress& p) { progress.update(p); };
@@ -147,8 +149,9 @@ void add_run_command(CLI::App& app) {
                   "Seconds of wall time between checkpoints (DIR/checkpoint.bin, removed when the run ends); 0: none")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", args->threads,
-                  "Threads for the force loop (default 0: every core this process may use; a sweep runs each "
-                  "point on one). The count changes results only by round-off; --resume keeps the run's own")
+                  "Threads for the force loop (default 0: every core this process may use from 10 000 spheres on, "
+                  "else one; a sweep runs each point on one). The count changes results only by round-off; "
+                  "--resume keeps the run's own")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args->set, "Override a scene key: section.key=value (repeatable)");
   cmd->add_option("--cache-dir", args->cache_dir,

@@ -1,16 +1,23 @@
 // Instructions per particle-step of the core, counted by callgrind (repeatable on a noisy
 // machine): the warm-up runs uninstrumented, then N steps are counted.
-//   valgrind --tool=callgrind --instr-atstart=no build/bench/core_instructions [N]
+//   valgrind --tool=callgrind --instr-atstart=no build/bench/core_instructions [N [WARM_UP_CYCLES [KEY=VALUE ...]]]
+// Defaults: 2000 steps after 2 cycles of the paper drive (A = 2 mm, f = 30 Hz: a bed in flight
+// most of the cycle). A dense bed, every sphere in contact: 2000 0 drive.amplitude_m=0.0005 drive.frequency_hz=15
 #include <valgrind/callgrind.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "paper_bed.hpp"
 
 int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 2000;
-  rheomap::System sys = rheomap::vibrating_paper_bed({});
+  const double warm_up = argc > 2 ? std::atof(argv[2]) : 2;
+  const std::vector<std::string> sets(argv + std::min(argc, 3), argv + argc);
+  rheomap::System sys = rheomap::vibrating_paper_bed(sets, warm_up);
   CALLGRIND_START_INSTRUMENTATION;
   CALLGRIND_ZERO_STATS;
   for (long k = 0; k < steps; ++k) sys.step();

@@ -10,7 +10,7 @@
 
 namespace rheomap {
 
-System vibrating_paper_bed(const std::vector<std::string>& sets) {
+System vibrating_paper_bed(const std::vector<std::string>& sets, double warm_up_cycles) {
   const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml", sets);
   FillOptions fo;
   fo.cache_dir = default_cache_dir();
@@ -19,7 +19,7 @@ System vibrating_paper_bed(const std::vector<std::string>& sets) {
   System sys = make_system(s, spheres, choose_time_step(s, drive_impact_speed_m_s(s)).dt_s);
   sys.box.amplitude_m = s.amplitude_m;
   sys.box.frequency_hz = s.frequency_hz;
-  while (sys.t_s < 2.0 / s.frequency_hz) sys.step();
+  while (sys.t_s < warm_up_cycles / s.frequency_hz) sys.step();
   return sys;
 }
 

@@ -84,8 +84,9 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   // Particle-particle.
   TangentialSpring no_spring{};
   for (std::size_t i = lo; i < hi; ++i) {
-    const double xi_ = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
-    for (int k = nlist.start[i]; k < nlist.start[i + 1]; ++k) {
+    const double xi_ = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i], inv_mi = p.inv_mass[i];
+    const Vec3 vi = vel(i), wi = ang(i), vi_half = half_vel(i), wi_half = half_ang(i);
+    for (int k = nlist.start[i], k_end = nlist.start[i + 1]; k < k_end; ++k) {
       const int jj = nlist.j[k];
       const Vec3 d{xi_ - p.x[jj], yi - p.y[jj], zi - p.z[jj]};
       const double rs = ri + p.radius[jj];
@@ -98,15 +99,13 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
       const Vec3 nrm = (1.0 / dist) * d;
       const double delta = rs - dist;
       const double rj = p.radius[jj];
-      ContactGeometry g{nrm, delta, ri * rj / rs, 1.0 / (p.inv_mass[i] + p.inv_mass[jj]),
-                        ri - 0.5 * delta, rj - 0.5 * delta};
-      const Vec3 wi = ang(i), wj = ang(jj);
-      Vec3 v_rel = vel(i) - vel(jj);
+      ContactGeometry g{nrm, delta, ri * rj / rs, 1.0 / (inv_mi + p.inv_mass[jj]), ri - 0.5 * delta, rj - 0.5 * delta};
+      const Vec3 wj = ang(jj);
+      Vec3 v_rel = vi - vel(jj);
       Vec3 v_half{};
       if constexpr (Rotation) v_rel += cross(wi, (-g.lever_i_m) * nrm) - cross(wj, g.lever_j_m * nrm);
       if constexpr (Tangential)
-        v_half = half_vel(i) - half_vel(jj) + cross(half_ang(i), (-g.lever_i_m) * nrm) -
-               cross(half_ang(jj), g.lever_j_m * nrm);
+        v_half = vi_half - half_vel(jj) + cross(wi_half, (-g.lever_i_m) * nrm) - cross(half_ang(jj), g.lever_j_m * nrm);
       max_pair_v = std::max(max_pair_v, -dot(v_rel, nrm));
       max_ov = std::max(max_ov, delta / (2 * std::min(ri, rj)));
       TangentialSpring& spring = Tangential ? nlist.spring[k] : no_spring;
@@ -285,6 +284,8 @@ int available_cores() {
   return 1;
 #endif
 }
+
+int automatic_threads(std::size_t particles) { return particles >= kThreadedParticles ? available_cores() : 1; }
 
 Vec3 System::synced_velocity(std::size_t k) const {
   const double h = 0.5 * dt_s;

@@ -19,6 +19,10 @@ struct ActiveTerms {
 
 // The cores this process may run on (OpenMP's count; 1 without OpenMP).
 int available_cores();
+// Threads for a run of this many spheres when none are asked for: every core from
+// kThreadedParticles on, else one (below it the threads' overhead eats their gain; bench/RESULTS.md).
+constexpr std::size_t kThreadedParticles = 10000;
+int automatic_threads(std::size_t particles);
 
 class System {
  public:
