@@ -53,7 +53,7 @@ print(int(steps) * int(atoms) / float(t))
 PY
 )
 
-build/rheomap run gallery/scenes/paper.toml --out "$work/rheomap" --quiet \
+build/rheomap run gallery/scenes/paper.toml --out "$work/rheomap" --quiet --threads 1 \
   --set drive.cycles=$((cycles + 2)) --set drive.record_cycles=1
 rheomap_rate=$(python3 -c "import json; print(json.load(open('$work/rheomap/summary.json'))['particle_steps_per_s'])")
 

@@ -1,6 +1,7 @@
 #include "system.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #ifdef _OPENMP
 #include <omp.h>
@@ -13,10 +14,26 @@ struct Xyz {
 };
 Xyz xyz(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) { return {x.data(), y.data(), z.data()}; }
 
+// f(lo, hi) over [0, n) cut into one contiguous range per thread (the whole of it on one thread):
+// each range's loop stays the plain loop the compiler vectorises.
+template <class F>
+void for_ranges(int threads, std::size_t n, F&& f) {
+  if (threads <= 1) return f(std::size_t{0}, n);
+#pragma omp parallel num_threads(threads)
+  {
+#ifdef _OPENMP
+    const std::size_t t = omp_get_thread_num(), T = omp_get_num_threads();
+#else
+    const std::size_t t = 0, T = 1;
+#endif
+    f(n * t / T, n * (t + 1) / T);
+  }
+}
+
 // The kick, all three components in one pass: v(t+dt/2) = v(t-dt/2) + a(t) dt with a = F/m + g;
 // F is cleared for the next step, and v(t+dt) is predicted as v(t+dt/2) + (2 a(t) - a(t-dt)) dt/2
-// while both accelerations are at hand. The arrays never overlap (simd lets the loop vectorise).
-void kick(int threads, std::size_t n, double dt, Vec3 g, const double* inv_m, Xyz f, Xyz a, Xyz v, Xyz v_next) {
+// while both accelerations are at hand. The arrays never overlap (ivdep lets the loop vectorise).
+void kick(std::size_t lo, std::size_t hi, double dt, Vec3 g, const double* inv_m, Xyz f, Xyz a, Xyz v, Xyz v_next) {
   const double half = 0.5 * dt;
   auto one = [&](double* fc, double gc, double* ac, double* vc, double* nc, std::size_t i) {
     const double a_old = ac[i];
@@ -25,8 +42,8 @@ void kick(int threads, std::size_t n, double dt, Vec3 g, const double* inv_m, Xy
     nc[i] = vc[i] + half * (2 * ac[i] - a_old);
     fc[i] = 0;
   };
-#pragma omp parallel for simd num_threads(threads) if (threads > 1) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma GCC ivdep
+  for (std::size_t i = lo; i < hi; ++i) {
     one(f.x, g.x, a.x, v.x, v_next.x, i);
     one(f.y, g.y, a.y, v.y, v_next.y, i);
     one(f.z, g.z, a.z, v.z, v_next.z, i);
@@ -41,7 +58,10 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   constexpr bool Rotation = Tangential || Rolling;
   const double dt = dt_s;
   // The accumulators are 0 here (the kick clears them) and p.pv*, p.pw* hold v(t), omega(t).
-  ContactPower& power = part.power;
+  ContactPower power;  // sums kept local (in registers), handed to part at the end
+  double wall_work = 0, wall_work_by_wall[kWalls] = {};
+  Vec3 wall_impulse[kWalls] = {};
+  std::size_t overflow_end = 0;
   double elastic = 0, max_ov = ledger.max_pair_overlap_over_d, max_wall_ov = ledger.max_wall_overlap_over_d;
   double max_pair_v = ledger.max_pair_impact_m_s, max_wall_v = ledger.max_wall_impact_m_s;
 
@@ -69,7 +89,7 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
     } else {
       add(part.fx, part.fy, part.fz, j, f);
       if constexpr (Rotation) add(part.tx, part.ty, part.tz, j, t);
-      part.overflow_end = std::max(part.overflow_end, j + 1);
+      overflow_end = std::max(overflow_end, j + 1);
     }
   };
 
@@ -84,9 +104,8 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   // Particle-particle.
   TangentialSpring no_spring{};
   for (std::size_t i = lo; i < hi; ++i) {
-    const double xi_ = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i], inv_mi = p.inv_mass[i];
-    const Vec3 vi = vel(i), wi = ang(i), vi_half = half_vel(i), wi_half = half_ang(i);
-    for (int k = nlist.start[i], k_end = nlist.start[i + 1]; k < k_end; ++k) {
+    const double xi_ = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
+    for (int k = nlist.start[i]; k < nlist.start[i + 1]; ++k) {
       const int jj = nlist.j[k];
       const Vec3 d{xi_ - p.x[jj], yi - p.y[jj], zi - p.z[jj]};
       const double rs = ri + p.radius[jj];
@@ -99,13 +118,15 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
       const Vec3 nrm = (1.0 / dist) * d;
       const double delta = rs - dist;
       const double rj = p.radius[jj];
-      ContactGeometry g{nrm, delta, ri * rj / rs, 1.0 / (inv_mi + p.inv_mass[jj]), ri - 0.5 * delta, rj - 0.5 * delta};
-      const Vec3 wj = ang(jj);
-      Vec3 v_rel = vi - vel(jj);
+      ContactGeometry g{nrm, delta, ri * rj / rs, 1.0 / (p.inv_mass[i] + p.inv_mass[jj]), ri - 0.5 * delta,
+                        rj - 0.5 * delta};
+      const Vec3 wi = ang(i), wj = ang(jj);
+      Vec3 v_rel = vel(i) - vel(jj);
       Vec3 v_half{};
       if constexpr (Rotation) v_rel += cross(wi, (-g.lever_i_m) * nrm) - cross(wj, g.lever_j_m * nrm);
       if constexpr (Tangential)
-        v_half = vi_half - half_vel(jj) + cross(wi_half, (-g.lever_i_m) * nrm) - cross(half_ang(jj), g.lever_j_m * nrm);
+        v_half = half_vel(i) - half_vel(jj) + cross(half_ang(i), (-g.lever_i_m) * nrm) -
+                 cross(half_ang(jj), g.lever_j_m * nrm);
       max_pair_v = std::max(max_pair_v, -dot(v_rel, nrm));
       max_ov = std::max(max_ov, delta / (2 * std::min(ri, rj)));
       TangentialSpring& spring = Tangential ? nlist.spring[k] : no_spring;
@@ -157,11 +178,15 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
       add(p.fx, p.fy, p.fz, i, c.force_i);
       if constexpr (Rotation) add(p.tx, p.ty, p.tz, i, c.torque_i);
       const double work = dot(c.force_i, v_wall) * dt;
-      part.wall_work_J += work;
-      part.wall_work_by_wall_J[w] += work;
-      part.wall_impulse_Ns[w] += dt * c.force_i;
+      wall_work += work;
+      wall_work_by_wall[w] += work;
+      wall_impulse[w] += dt * c.force_i;
     }
   }
+  part.power = power;
+  part.wall_work_J = wall_work;
+  for (int w = 0; w < kWalls; ++w) part.wall_work_by_wall_J[w] = wall_work_by_wall[w], part.wall_impulse_Ns[w] = wall_impulse[w];
+  part.overflow_end = overflow_end;
   part.elastic_J = elastic;
   part.max_pair_overlap_over_d = max_ov;
   part.max_wall_overlap_over_d = max_wall_ov;
@@ -193,7 +218,6 @@ void System::compute_forces() {
   if (ranges_for_build_ != nlist.builds || bounds_.size() != static_cast<std::size_t>(std::max(1, threads)) + 1)
     split_ranges();
   const int T = static_cast<int>(parts_.size());
-  for (ForcePartial& part : parts_) part.clear_sums();
 #pragma omp parallel num_threads(T) if (T > 1)
   {
 #ifdef _OPENMP
@@ -244,11 +268,14 @@ void System::forces_and_kick() {
   else
     terms.rolling ? compute_forces<false, true>() : compute_forces<false, false>();
 
-  kick(threads, p.n, dt_s, gravity_m_s2, p.inv_mass.data(), xyz(p.fx, p.fy, p.fz), xyz(p.ax, p.ay, p.az), xyz(p.vx, p.vy, p.vz),
-       xyz(p.pvx, p.pvy, p.pvz));
-  if (terms.rotation())
-    kick(threads, p.n, dt_s, Vec3{}, p.inv_inertia.data(), xyz(p.tx, p.ty, p.tz), xyz(p.bx, p.by, p.bz), xyz(p.wx, p.wy, p.wz),
-         xyz(p.pwx, p.pwy, p.pwz));
+  const bool rotation = terms.rotation();
+  for_ranges(threads, p.n, [&](std::size_t lo, std::size_t hi) {
+    kick(lo, hi, dt_s, gravity_m_s2, p.inv_mass.data(), xyz(p.fx, p.fy, p.fz), xyz(p.ax, p.ay, p.az),
+         xyz(p.vx, p.vy, p.vz), xyz(p.pvx, p.pvy, p.pvz));
+    if (rotation)
+      kick(lo, hi, dt_s, Vec3{}, p.inv_inertia.data(), xyz(p.tx, p.ty, p.tz), xyz(p.bx, p.by, p.bz),
+           xyz(p.wx, p.wy, p.wz), xyz(p.pwx, p.pwy, p.pwz));
+  });
 }
 
 // x(t+dt) = x(t) + v(t+dt/2) dt, and, in the same pass, whether the neighbour list has gone stale.
@@ -265,16 +292,24 @@ void System::drift() {
   // The list's own test (NeighbourList::moved_beyond_skin), fused with the drift to read x once.
   const double zb = box.z_m(t_s), limit2 = 0.25 * nlist.skin_m * nlist.skin_m;
   const Xyz x = xyz(p.x, p.y, p.z), v = xyz(p.vx, p.vy, p.vz), x0 = xyz(nlist.x0, nlist.y0, nlist.z0);
-  int moved = 0;
-#pragma omp parallel for simd num_threads(threads) if (threads > 1) schedule(static) reduction(| : moved)
-  for (std::size_t i = 0; i < n; ++i) {
-    x.x[i] += v.x[i] * dt;
-    x.y[i] += v.y[i] * dt;
-    x.z[i] += v.z[i] * dt;
-    const double dx = x.x[i] - x0.x[i], dy = x.y[i] - x0.y[i], dz = x.z[i] - zb - x0.z[i];
-    moved |= dx * dx + dy * dy + dz * dz > limit2;
-  }
-  check_list_ = moved != 0;
+  std::atomic<int> any_moved{0};
+  for_ranges(threads, n, [&](std::size_t lo, std::size_t hi) {
+    // Locals: the closure escapes to the threads, so stores into the arrays could alias it.
+    double *px = x.x, *py = x.y, *pz = x.z;
+    const double *vx = v.x, *vy = v.y, *vz = v.z, *ox = x0.x, *oy = x0.y, *oz = x0.z;
+    const double h = dt, z_box = zb, lim2 = limit2;
+    int moved = 0;  // an integer OR, so the loop vectorises and needs no early exit
+#pragma GCC ivdep
+    for (std::size_t i = lo; i < hi; ++i) {
+      px[i] += vx[i] * h;
+      py[i] += vy[i] * h;
+      pz[i] += vz[i] * h;
+      const double dx = px[i] - ox[i], dy = py[i] - oy[i], dz = pz[i] - z_box - oz[i];
+      moved |= dx * dx + dy * dy + dz * dz > lim2;
+    }
+    any_moved |= moved;
+  });
+  check_list_ = any_moved != 0;
 }
 
 int available_cores() {

@@ -65,11 +65,6 @@ class System {
     double wall_work_by_wall_J[kWalls] = {};
     Vec3 wall_impulse_Ns[kWalls] = {};
     double max_pair_overlap_over_d = 0, max_wall_overlap_over_d = 0, max_pair_impact_m_s = 0, max_wall_impact_m_s = 0;
-    void clear_sums() {
-      power = ContactPower{};
-      elastic_J = wall_work_J = 0;
-      for (int w = 0; w < kWalls; ++w) wall_work_by_wall_J[w] = 0, wall_impulse_Ns[w] = Vec3{};
-    }
   };
   template <bool Tangential, bool Rolling>
   void compute_forces();
