@@ -8,8 +8,19 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # -fno-math-errno: sqrt need not set errno, so it stays one instruction and loops around it
-# can be optimised; the values are the same.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v2 -fno-math-errno")
+# can be optimised; the values are the same. -ffp-contract=off: no fused multiply-adds, so every
+# instruction set gives the same numbers.
+# The instruction set: x86-64-v3 (AVX2) where the building machine has it, for 2-4 doubles per
+# vector instruction; else x86-64-v2, which runs on any x86-64 of the last 15 years.
+include(CheckCXXSourceRuns)
+check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") && __builtin_cpu_supports(\"bmi2\") ? 0 : 1; }" RHEOMAP_HAS_AVX2)
+if(RHEOMAP_HAS_AVX2)
+  set(RHEOMAP_ARCH "x86-64-v3" CACHE STRING "Instruction set (-march)")
+else()
+  set(RHEOMAP_ARCH "x86-64-v2" CACHE STRING "Instruction set (-march)")
+endif()
+message(STATUS "rheomap: -march=${RHEOMAP_ARCH}")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=${RHEOMAP_ARCH} -ffp-contract=off -fno-math-errno")
 add_compile_options(-Wall -Wextra)
 
 option(RHEOMAP_TESTS "Build the test suite" ON)
