@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cstdint>
 #ifdef _OPENMP
 #include <omp.h>
@@ -194,20 +195,34 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   part.max_wall_impact_m_s = max_wall_v;
 }
 
-// Particles split into one contiguous range per thread, of about equal work (a particle and its
-// list entries); ranges depend only on the list and the count, so a run is repeatable.
+// Particles split into one contiguous range per thread, of about equal work, at each list build.
+// A sphere costs about as much as 4 list entries that do not touch, a contact 12 (callgrind): a
+// dense floor layer and a dilute top weigh very differently. The ranges depend only on the state
+// and the count, so a run is repeatable.
 void System::split_ranges() {
   const std::size_t n = p.n, T = static_cast<std::size_t>(std::max(1, threads));
   bounds_.assign(T + 1, n);
   bounds_[0] = 0;
-  const double total = 2.0 * n + nlist.j.size();
-  std::size_t t = 1;
-  for (std::size_t i = 0; i < n && t < T; ++i)
-    while (t < T && 2.0 * (i + 1) + nlist.start[i + 1] >= total * t / T) bounds_[t++] = i + 1;
+  if (T > 1) {
+    std::vector<double> upto(n + 1, 0.0);  // work of slots [0, i)
+    for (std::size_t i = 0; i < n; ++i) {
+      double w = 4 + (nlist.start[i + 1] - nlist.start[i]) + 12 * std::popcount(p.wall_touching[i]);
+      for (int k = nlist.start[i]; k < nlist.start[i + 1]; ++k) {
+        const std::size_t j = nlist.j[k];
+        const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j], rs = p.radius[i] + p.radius[j];
+        if (dx * dx + dy * dy + dz * dz < rs * rs) w += 12;
+      }
+      upto[i + 1] = upto[i] + w;
+    }
+    std::size_t t = 1;
+    for (std::size_t i = 0; i < n && t < T; ++i)
+      while (t < T && upto[i + 1] >= upto[n] * t / T) bounds_[t++] = i + 1;
+  }
   parts_.resize(T);
   for (std::size_t k = 0; k < T; ++k) {
     ForcePartial& part = parts_[k];
-    for (auto* v : {&part.fx, &part.fy, &part.fz, &part.tx, &part.ty, &part.tz}) v->assign(n, 0.0);
+    const std::size_t size = k + 1 < T ? n : 0;  // the last range has no slots past it
+    for (auto* v : {&part.fx, &part.fy, &part.fz, &part.tx, &part.ty, &part.tz}) v->assign(size, 0.0);
     part.overflow_end = 0;
   }
   ranges_for_build_ = nlist.builds;
