@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # rheomap against LAMMPS (Debian package `lammps`) on the paper scene in vibration: same settled
 # particles, box, drive (A = 2 mm, f = 30 Hz), contact model and time step; one core each.
-# Prints both rates in particle-steps per second and their ratio. How the models are matched:
+# Prints both rates in particle-steps per second (best of REPEAT=3 interleaved runs), their ratio,
+# and both codes' callgrind instructions per particle-step. How the models are matched:
 # bench/RESULTS.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,7 +24,9 @@ measured=$((cycles * steps_per_cycle))
 # LAMMPS 2022's `damping tsuji` gives 0.943 for 0.92; 0.8888 gives 0.920. Walls: hertz/material
 # walls are 1.3x too stiff, so E/1.3, and the wall's tangential stiffness is passed explicitly,
 # k_t = 8 G* with the steel-Perspex G*.
-cat > "$work/in.paper" <<LMP
+# One input, two uses: the timed run ($warm steps, then $measured) and the counted one (0, then 2000).
+lammps_input() {
+cat <<LMP
 units si
 atom_style sphere
 boundary f f f
@@ -41,27 +44,54 @@ neighbor 0.0002 bin
 neigh_modify delay 0 every 1 check yes
 timestep $dt
 thermo 10000
-run $warm
-run $measured
+run $1
+run $2
 LMP
-lmp -in "$work/in.paper" -log "$work/log.lammps" -screen none
-lammps_rate=$(python3 - "$work/log.lammps" <<'PY'
+}
+lammps_input "$warm" "$measured" > "$work/in.paper"
+
+# The machine is noisy (the same run varies by a third): REPEAT interleaved runs of each code,
+# the best rate of each compared.
+repeat=${REPEAT:-3}
+lammps_rates=() rheomap_rates=()
+for ((k = 0; k < repeat; ++k)); do
+  lmp -in "$work/in.paper" -log "$work/log.lammps" -screen none
+  lammps_rates+=("$(python3 - "$work/log.lammps" <<'PY'
 import re, sys
 loops = re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for ([0-9]+) steps with ([0-9]+) atoms", open(sys.argv[1]).read())
 t, steps, atoms = loops[-1]
 print(int(steps) * int(atoms) / float(t))
 PY
-)
+)")
+  build/rheomap run gallery/scenes/paper.toml --out "$work/rheomap" --quiet --threads 1 \
+    --set drive.cycles=$((cycles + 2)) --set drive.record_cycles=1
+  rheomap_rates+=("$(python3 -c "import json; print(json.load(open('$work/rheomap/summary.json'))['particle_steps_per_s'])")")
+done
 
-build/rheomap run gallery/scenes/paper.toml --out "$work/rheomap" --quiet --threads 1 \
-  --set drive.cycles=$((cycles + 2)) --set drive.record_cycles=1
-rheomap_rate=$(python3 -c "import json; print(json.load(open('$work/rheomap/summary.json'))['particle_steps_per_s'])")
+# Instructions (callgrind: the same count on a busy machine) for the first 2000 steps of the drive
+# from the settled bed, in both codes: LAMMPS counted inside Verlet::run, rheomap between its
+# markers (bench/core_instructions.cpp).
+counted=2000
+lammps_input 0 "$counted" > "$work/in.count"
+valgrind --tool=callgrind --callgrind-out-file="$work/cg.lammps" --toggle-collect='LAMMPS_NS::Verlet::run(int)' \
+  lmp -in "$work/in.count" -log "$work/log.count" -screen none 2> "$work/cg.lammps.log"
+valgrind --tool=callgrind --callgrind-out-file="$work/cg.rheomap" --instr-atstart=no \
+  build/bench/core_instructions "$counted" 0 > /dev/null 2> "$work/cg.rheomap.log"
+lammps_instr=$(grep -o "Collected : [0-9]*" "$work/cg.lammps.log" | grep -o "[0-9]*$")
+rheomap_instr=$(grep -o "Collected : [0-9]*" "$work/cg.rheomap.log" | grep -o "[0-9]*$")
 
-python3 - "$lammps_rate" "$rheomap_rate" "$dt" "$scale" <<'PY'
+python3 - "$dt" "$scale" "${lammps_rates[*]}" "${rheomap_rates[*]}" "$lammps_instr" "$rheomap_instr" "$counted" <<'PY'
 import sys
-l, r, dt, scale = map(float, sys.argv[1:])
+dt, scale = float(sys.argv[1]), float(sys.argv[2])
+l = [float(x) for x in sys.argv[3].split()]
+r = [float(x) for x in sys.argv[4].split()]
+li, ri, steps = int(sys.argv[5]), int(sys.argv[6]), int(sys.argv[7])
+fmt = lambda v: " ".join(f"{x:.3e}" for x in v)
 print(f"paper scene, 2000 spheres, A = 2 mm, f = 30 Hz, dt = {dt:.4g} s, stiffness scale {scale:.4g}, one core each")
-print(f"LAMMPS  : {l:.3e} particle-steps/s")
-print(f"rheomap : {r:.3e} particle-steps/s")
-print(f"ratio   : {r / l:.2f} x LAMMPS")
+print(f"LAMMPS  : {max(l):.3e} particle-steps/s (best of {fmt(l)})")
+print(f"rheomap : {max(r):.3e} particle-steps/s (best of {fmt(r)})")
+print(f"ratio   : {max(r) / max(l):.2f} x LAMMPS (best against best; run by run: {' '.join(f'{b / a:.2f}' for a, b in zip(l, r))})")
+pl, pr = li / (steps * 2000), ri / (steps * 2000)
+print(f"instructions per particle-step, first {steps} driven steps from the settled bed (callgrind): "
+      f"LAMMPS {pl:.0f}, rheomap {pr:.0f}, ratio {pl / pr:.2f}")
 PY

@@ -84,6 +84,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.vec(nl.start);
   a.vec(nl.j);
   a.vec(nl.spring);
+  a.vec(nl.live);
   a.vec(nl.x0);
   a.vec(nl.y0);
   a.vec(nl.z0);

@@ -13,6 +13,8 @@ struct NeighbourList {
   std::vector<int> start;  // pairs of i: [start[i], start[i+1])
   std::vector<int> j;
   std::vector<TangentialSpring> spring;  // of each pair (zero when not touching)
+  // 1 while the pair's spring is live: the force loop reads springs only of pairs in contact.
+  std::vector<std::uint8_t> live;
   std::vector<double> x0, y0, z0;  // container-frame positions at the last build
   double skin_m = 0;
   long builds = 0;  // how often the list was rebuilt (in summary.json)

@@ -112,7 +112,11 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
       const double rs = ri + p.radius[jj];
       const double dist2 = norm2(d);
       if (dist2 >= rs * rs) {
-        if constexpr (Tangential) release(nlist.spring[k]);
+        if constexpr (Tangential)
+          if (nlist.live[k]) [[unlikely]] {
+            release(nlist.spring[k]);
+            nlist.live[k] = 0;
+          }
         continue;
       }
       const double dist = std::sqrt(dist2);
@@ -131,6 +135,7 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
       max_pair_v = std::max(max_pair_v, -dot(v_rel, nrm));
       max_ov = std::max(max_ov, delta / (2 * std::min(ri, rj)));
       TangentialSpring& spring = Tangential ? nlist.spring[k] : no_spring;
+      if constexpr (Tangential) nlist.live[k] = 1;
       const ContactOutput c = hertz_mindlin<Tangential, Rolling>(pair_law, g, v_rel, v_half, wi, wj, spring, dt, power);
       elastic += c.elastic_J;
       add(p.fx, p.fy, p.fz, i, c.force_i);
