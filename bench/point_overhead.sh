@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # What a sweep point costs besides its simulation: its analysis (coarse-grained fields, damping,
 # phase: `rheomap analyze`, as the sweep runs it in each point) and its share of the sweep's
-# pictures (`rheomap sweep map`: phase map, damping contour, montage), against the simulation's
+# pictures (`rheomap map`: phase map, damping contour, montage), against the simulation's
 # wall time, at the map's cheapest points (bench/point_overhead.toml). Issue 7 asks for <= 10 %.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 cp build/rheomap "$work/rheomap"
 "$work/rheomap" sweep bench/point_overhead.toml --out "$work/s" --jobs 1 --quiet
 seconds() { local t0 t1; t0=$(date +%s.%N); "$@" > /dev/null; t1=$(date +%s.%N); python3 -c "print($t1 - $t0)"; }
-maps=$(seconds "$work/rheomap" sweep map "$work/s" --quiet)
+maps=$(seconds "$work/rheomap" map "$work/s" --quiet)
 points=$(ls -d "$work"/s/p[0-9]* | wc -l)
 for d in "$work"/s/p[0-9]*; do
   a=$(seconds "$work/rheomap" analyze "$d" --quiet)
