@@ -269,17 +269,21 @@ TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
 // Killed after a checkpoint, then resumed: the same run, bit for bit, as one never stopped.
 TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
   const fs::path dir = temp_dir("resume");
-  std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 80, 20);
+  // 8 cycles: two threads on 60 spheres are ~20 x slower than one (each step wakes the second
+  // thread three times for microseconds of work), so the run still outlasts the kill below.
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 8, 4);
   const std::string scene = (dir / "scene.toml").string(), cache = (dir / "cache").string();
   const std::string whole = (dir / "whole").string(), killed = (dir / "killed").string();
   // An override with all of a double's digits: the resumed run must rebuild the scene to the last bit.
   const std::string set = "numerics.stiffness_scale=0.023456789012345678";
-  ASSERT_EQ(run("run " + scene + " --out " + whole + " --quiet --set " + set + " --cache-dir " + cache).code, 0);
+  // Two threads, so the resumed run must also take its thread count from the checkpoint.
+  ASSERT_EQ(run("run " + scene + " --out " + whole + " --quiet --threads 2 --set " + set + " --cache-dir " + cache).code, 0);
   EXPECT_FALSE(fs::exists(fs::path(whole) / "checkpoint.bin"));  // removed when the run ends
 
   const fs::path cp = fs::path(killed) / "checkpoint.bin";
   // Killed a few checkpoints after the first, mid-way between two.
-  ASSERT_TRUE(run_killed({scene, "--out", killed, "--quiet", "--set", set, "--cache-dir", cache, "--checkpoint-every", "0.2"},
+  ASSERT_TRUE(run_killed({scene, "--out", killed, "--quiet", "--threads", "2", "--set", set, "--cache-dir", cache,
+                          "--checkpoint-every", "0.2"},
                          [&] { return fs::exists(cp); }, 500))
       << "the run ended before it was killed";
   ASSERT_TRUE(fs::exists(cp));
@@ -296,6 +300,8 @@ TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
                           "neighbour_list_builds"})
     EXPECT_EQ(a[key], b[key]) << key;
   EXPECT_EQ(a["scene"], b["scene"]);
+  EXPECT_EQ(a["threads"], 2);
+  EXPECT_EQ(b["threads"], 2);
   const rheomap::RunReader ra(whole + "/run.h5"), rb(killed + "/run.h5");
   ASSERT_EQ(ra.frames(), rb.frames());
   for (std::size_t k : {std::size_t{0}, ra.frames() - 1}) {
@@ -311,6 +317,10 @@ TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("nothing to resume"), std::string::npos) << none.err;
   EXPECT_EQ(run("run " + scene + " --resume " + killed).code, 2);
+  // Below 10 000 spheres a run asks for one thread unless told otherwise.
+  const std::string single = (dir / "single").string();
+  ASSERT_EQ(run("run " + scene + " --out " + single + " --quiet --cache-dir " + cache + " --checkpoint-every 0").code, 0);
+  EXPECT_EQ(summary(single)["threads"], 1);
   fs::remove_all(dir);
 }
 
