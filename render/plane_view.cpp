@@ -236,7 +236,8 @@ void PlaneView::add_legend(const std::vector<std::string>& labels, const std::ve
   const int box = std::max(10, height_ / 40), gap = box / 2;
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const double top = y - static_cast<double>(k) * (box + gap);
-    const double corners[4][3] = {{x, top - box, 0}, {x + box, top - box, 0}, {x + box, top, 0}, {x, top, 0}};
+    const double x0 = x, x1 = x + box;
+    const double corners[4][3] = {{x0, top - box, 0}, {x1, top - box, 0}, {x1, top, 0}, {x0, top, 0}};
     vtkNew<vtkPolyDataMapper2D> m;
     m->SetInputData(quad(corners));
     vtkNew<vtkActor2D> a;

@@ -50,7 +50,9 @@ TEST(CoarseGraining, LatticeHasItsPackingFractionInTheBulk) {
   const double expected = std::numbers::pi / 6;  // spheres of diameter d on a cubic lattice of spacing d
   for (int k = 0; k < kCells.nz; ++k)
     for (int i = 0; i < kCells.nx; ++i)
-      if (bulk(i, k)) EXPECT_NEAR(f.packing_fraction[k * kCells.nx + i] / expected, 1.0, 0.01) << i << "," << k;
+      if (bulk(i, k)) {
+        EXPECT_NEAR(f.packing_fraction[k * kCells.nx + i] / expected, 1.0, 0.01) << i << "," << k;
+      }
 }
 
 TEST(CoarseGraining, DensityIntegratesToTheTotalMassWallsIncluded) {
@@ -71,7 +73,9 @@ TEST(CoarseGraining, UniformTranslationHasThatVelocityAndNoTemperature) {
     if (!(f.density_kg_m3[c] > 1.0)) continue;
     EXPECT_NEAR(f.vx_m_s[c], 0.3, 1e-6);
     EXPECT_NEAR(f.vz_m_s[c], -0.2, 1e-6);
-    if (!std::isnan(f.temperature_m2_s2[c])) EXPECT_NEAR(f.temperature_m2_s2[c], 0.0, 1e-9);
+    if (!std::isnan(f.temperature_m2_s2[c])) {
+      EXPECT_NEAR(f.temperature_m2_s2[c], 0.0, 1e-9);
+    }
   }
 }
 
@@ -107,7 +111,9 @@ TEST(CoarseGraining, AnotherKernelServesTheSameFields) {
   EXPECT_NEAR(mass / (L.radius.size() * kRho * std::numbers::pi / 6 * kD * kD * kD), 1.0, 1e-3);
   for (int k = 0; k < kCells.nz; ++k)
     for (int i = 0; i < kCells.nx; ++i)
-      if (bulk(i, k)) EXPECT_NEAR(f.packing_fraction[k * kCells.nx + i] / (std::numbers::pi / 6), 1.0, 0.01) << i << "," << k;
+      if (bulk(i, k)) {
+        EXPECT_NEAR(f.packing_fraction[k * kCells.nx + i] / (std::numbers::pi / 6), 1.0, 0.01) << i << "," << k;
+      }
 }
 
 }  // namespace
