@@ -93,7 +93,9 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.pod(sys.ledger);
   a.pod(sys.t_s);
   a.pod(sys.steps);
-  a.pod(sys.threads);  // the same count again, so the resumed run equals an uninterrupted one
+  a.pod(sys.threads);  // the same count and ranges again, so the resumed run equals an uninterrupted one
+  a.vec(sys.thread_bounds);
+  a.pod(sys.thread_bounds_build);
 
   a.pod(loop.step);
   a.pod(loop.next_sample);
@@ -128,7 +130,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
 }
 
 // Raised whenever visit() changes what it stores.
-constexpr int kLayout = 2;
+constexpr int kLayout = 3;
 
 // What ties a checkpoint to its run: the version, the scene as loaded, and the step.
 std::string identity(const Scene& s, double dt_s) {

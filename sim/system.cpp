@@ -206,8 +206,8 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
 // and the count, so a run is repeatable.
 void System::split_ranges() {
   const std::size_t n = p.n, T = static_cast<std::size_t>(std::max(1, threads));
-  bounds_.assign(T + 1, n);
-  bounds_[0] = 0;
+  thread_bounds.assign(T + 1, n);
+  thread_bounds[0] = 0;
   if (T > 1) {
     std::vector<double> upto(n + 1, 0.0);  // work of slots [0, i)
     for (std::size_t i = 0; i < n; ++i) {
@@ -221,8 +221,14 @@ void System::split_ranges() {
     }
     std::size_t t = 1;
     for (std::size_t i = 0; i < n && t < T; ++i)
-      while (t < T && upto[i + 1] >= upto[n] * t / T) bounds_[t++] = i + 1;
+      while (t < T && upto[i + 1] >= upto[n] * t / T) thread_bounds[t++] = i + 1;
   }
+  thread_bounds_build = nlist.builds;
+  size_parts();
+}
+
+void System::size_parts() {
+  const std::size_t n = p.n, T = thread_bounds.size() - 1;
   parts_.resize(T);
   for (std::size_t k = 0; k < T; ++k) {
     ForcePartial& part = parts_[k];
@@ -230,13 +236,14 @@ void System::split_ranges() {
     for (auto* v : {&part.fx, &part.fy, &part.fz, &part.tx, &part.ty, &part.tz}) v->assign(size, 0.0);
     part.overflow_end = 0;
   }
-  ranges_for_build_ = nlist.builds;
 }
 
 template <bool Tangential, bool Rolling>
 void System::compute_forces() {
-  if (ranges_for_build_ != nlist.builds || bounds_.size() != static_cast<std::size_t>(std::max(1, threads)) + 1)
+  if (thread_bounds_build != nlist.builds || thread_bounds.size() != static_cast<std::size_t>(std::max(1, threads)) + 1)
     split_ranges();
+  else if (parts_.size() + 1 != thread_bounds.size())
+    size_parts();  // ranges restored from a checkpoint
   const int T = static_cast<int>(parts_.size());
 #pragma omp parallel num_threads(T) if (T > 1)
   {
@@ -245,14 +252,14 @@ void System::compute_forces() {
 #else
     const int t = 0;
 #endif
-    forces_on_range<Tangential, Rolling>(bounds_[t], bounds_[t + 1], parts_[t]);
+    forces_on_range<Tangential, Rolling>(thread_bounds[t], thread_bounds[t + 1], parts_[t]);
   }
   // In range order, so the sums are repeatable: overflow forces, then the energy channels.
   EnergyLedger& L = ledger;
   double elastic = 0;
   for (int t = 0; t < T; ++t) {
     ForcePartial& part = parts_[t];
-    for (std::size_t j = bounds_[t + 1]; j < part.overflow_end; ++j) {
+    for (std::size_t j = thread_bounds[t + 1]; j < part.overflow_end; ++j) {
       p.fx[j] += part.fx[j], p.fy[j] += part.fy[j], p.fz[j] += part.fz[j];
       p.tx[j] += part.tx[j], p.ty[j] += part.ty[j], p.tz[j] += part.tz[j];
       part.fx[j] = part.fy[j] = part.fz[j] = part.tx[j] = part.ty[j] = part.tz[j] = 0;

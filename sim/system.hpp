@@ -1,7 +1,7 @@
 #pragma once
 // The DEM system: particles, walls and contact laws advanced by leapfrog
 // (the paper's eqs. 2-3): v(t+dt/2) = v(t-dt/2) + F(t)/m dt, x(t+dt) = x(t) + v(t+dt/2) dt.
-// Velocity-dependent forces use v(t) estimated as v(t-dt/2) + a(t-dt) dt/2.
+// Velocity-dependent forces use v(t) estimated as v(t-dt/2) + (2 a(t-dt) - a(t-2dt)) dt/2.
 #include "contact_law.hpp"
 #include "container.hpp"
 #include "energy_ledger.hpp"
@@ -39,6 +39,11 @@ class System {
   // OpenMP threads for the forces, kick and drift. The result depends on the count only through
   // the order of a few sums (round-off); for one count it is repeatable.
   int threads = 1;
+  // Thread t owns slots [thread_bounds[t], thread_bounds[t+1]), split at list build
+  // thread_bounds_build from the state then; a checkpoint keeps both, so a resumed run sums in
+  // the same order as one never stopped.
+  std::vector<std::size_t> thread_bounds;
+  long thread_bounds_build = -1;
 
   // Forces at t, then the kick to v(t+dt/2). Between this and drift() the state
   // is synchronised at t (see synced_*).
@@ -71,9 +76,8 @@ class System {
   template <bool Tangential, bool Rolling>
   void forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part);
   void split_ranges();
-  std::vector<std::size_t> bounds_;  // thread t owns slots [bounds_[t], bounds_[t+1])
+  void size_parts();
   std::vector<ForcePartial> parts_;
-  long ranges_for_build_ = -1;  // the list build the ranges were split for
   double elastic_J_ = 0;  // stored contact energy at t, summed in compute_forces
   bool check_list_ = true;  // false when the last drift moved no particle half a skin
 };
