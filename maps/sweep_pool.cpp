@@ -3,6 +3,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -29,6 +30,8 @@ std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& poin
   std::vector<const SweepPoint*> todo;
   for (const auto& p : points)
     if (!point_done(out / p.folder)) todo.push_back(&p);
+  std::stable_sort(todo.begin(), todo.end(),
+                   [](const SweepPoint* a, const SweepPoint* b) { return a->driven_steps > b->driven_steps; });
   return todo;
 }
 

@@ -29,7 +29,8 @@ struct PoolOptions {
 // A point counts as done when its summary carries the analysis (written last) or a failure.
 bool point_done(const std::filesystem::path& point_dir);
 
-// The points still to run, in sweep order.
+// The points still to run, the longest (most driven steps) first, so that the last to finish is a
+// short one and no core waits long at the end; equal ones in sweep order.
 std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& points, const std::filesystem::path& out);
 
 // One point as a child `rheomap run ... output.analyze=true`: its pid, or -1 when it cannot start.

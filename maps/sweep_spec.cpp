@@ -12,6 +12,7 @@
 
 #include "fill.hpp"
 #include "scene_schema.hpp"
+#include "time_step.hpp"
 
 namespace rheomap {
 namespace {
@@ -148,10 +149,11 @@ void expand_sweep(SweepSpec& s) {
   // insertion takes milliseconds; settling is left to the runs): a point that could not start
   // stops the sweep before anything runs.
   std::set<std::string> fills;
-  for (const auto& p : s.points) {
+  for (auto& p : s.points) {
     try {
       const Scene sc = load_scene_file(s.base_path, p.overrides);
       if (sc.fill == "random" && fills.insert(fill_cache_key(sc)).second) random_insertion(sc);
+      if (sc.driven()) p.driven_steps = sc.cycles / sc.frequency_hz / choose_time_step(sc, drive_impact_speed_m_s(sc)).dt_s;
     } catch (const SceneError& e) {
       throw SceneError(s.source + ": point " + p.folder + ": " + e.what());
     }

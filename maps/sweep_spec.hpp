@@ -23,6 +23,7 @@ struct SweepPoint {
   std::string folder;                  // "p000" ...
   std::vector<double> values;          // one per axis
   std::vector<std::string> overrides;  // the [set] ones, then the axes' ones (gamma / S as A and f)
+  double driven_steps = 0;             // time steps of its drive (cycles / f / dt): what it costs, roughly
 };
 
 struct SweepSpec {

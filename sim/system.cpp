@@ -59,24 +59,42 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   constexpr bool Rotation = Tangential || Rolling;
   const double dt = dt_s;
   // The accumulators are 0 here (the kick clears them) and p.pv*, p.pw* hold v(t), omega(t).
-  ContactPower power;  // sums kept local (in registers), handed to part at the end
+  ContactPower<double> power;  // sums kept local (in registers), handed to part at the end
   double wall_work = 0, wall_work_by_wall[kWalls] = {};
   Vec3 wall_impulse[kWalls] = {};
   std::size_t overflow_end = 0;
   double elastic = 0, max_ov = ledger.max_pair_overlap_over_d, max_wall_ov = ledger.max_wall_overlap_over_d;
   double max_pair_v = ledger.max_pair_impact_m_s, max_wall_v = ledger.max_wall_impact_m_s;
 
-  auto vel = [&](std::size_t i) { return Vec3{p.pvx[i], p.pvy[i], p.pvz[i]}; };
+  // Plain pointers, none aliasing another: a store to a live byte (a char type may alias anything)
+  // would otherwise make the compiler reload every vector's base after it (~50 instructions a contact).
+  using In = const double* __restrict;
+  using Out = double* __restrict;
+  In x = p.x.data(), y = p.y.data(), z = p.z.data(), radius = p.radius.data();
+  In mass = p.mass.data(), inv_mass = p.inv_mass.data();
+  In pvx = p.pvx.data(), pvy = p.pvy.data(), pvz = p.pvz.data(), pwx = p.pwx.data(), pwy = p.pwy.data(), pwz = p.pwz.data();
+  In vx = p.vx.data(), vy = p.vy.data(), vz = p.vz.data(), wx = p.wx.data(), wy = p.wy.data(), wz = p.wz.data();
+  Out fx = p.fx.data(), fy = p.fy.data(), fz = p.fz.data(), tx = p.tx.data(), ty = p.ty.data(), tz = p.tz.data();
+  Out ofx = part.fx.data(), ofy = part.fy.data(), ofz = part.fz.data();
+  Out otx = part.tx.data(), oty = part.ty.data(), otz = part.tz.data();
+  const int* __restrict list_start = nlist.start.data();
+  const int* __restrict list_j = nlist.j.data();
+  std::uint8_t* __restrict live = nlist.live.data();
+  std::uint8_t* __restrict wall_touching = p.wall_touching.data();
+  TangentialSpring* __restrict pair_spring = nlist.spring.data();
+  TangentialSpring* __restrict wall_spring = p.wall_spring.data();
+
+  auto vel = [&](std::size_t i) { return Vec3{pvx[i], pvy[i], pvz[i]}; };
   // Leapfrog velocities of the last step, v(t - dt/2).
-  auto half_vel = [&](std::size_t i) { return Vec3{p.vx[i], p.vy[i], p.vz[i]}; };
-  auto half_ang = [&](std::size_t i) { return Vec3{p.wx[i], p.wy[i], p.wz[i]}; };
+  auto half_vel = [&](std::size_t i) { return Vec3{vx[i], vy[i], vz[i]}; };
+  auto half_ang = [&](std::size_t i) { return Vec3{wx[i], wy[i], wz[i]}; };
   auto ang = [&](std::size_t i) {
     if constexpr (Rotation)
-      return Vec3{p.pwx[i], p.pwy[i], p.pwz[i]};
+      return Vec3{pwx[i], pwy[i], pwz[i]};
     else
       return Vec3{};
   };
-  auto add = [](std::vector<double>& ax, std::vector<double>& ay, std::vector<double>& az,
+  auto add = [](Out ax, Out ay, Out az,
                 std::size_t i, Vec3 v) {
     ax[i] += v.x;
     ay[i] += v.y;
@@ -85,11 +103,11 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   const bool own_all = hi == p.n;  // the last range: every partner j > i is its own
   auto add_partner = [&](std::size_t j, Vec3 f, Vec3 t) {
     if (own_all || j < hi) {
-      add(p.fx, p.fy, p.fz, j, f);
-      if constexpr (Rotation) add(p.tx, p.ty, p.tz, j, t);
+      add(fx, fy, fz, j, f);
+      if constexpr (Rotation) add(tx, ty, tz, j, t);
     } else {
-      add(part.fx, part.fy, part.fz, j, f);
-      if constexpr (Rotation) add(part.tx, part.ty, part.tz, j, t);
+      add(ofx, ofy, ofz, j, f);
+      if constexpr (Rotation) add(otx, oty, otz, j, t);
       overflow_end = std::max(overflow_end, j + 1);
     }
   };
@@ -102,29 +120,47 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
     }
   };
 
+  // Contacts go through the law a batch at a time; what comes back is applied in the order found.
+  ContactBatch& batch = part.batch;
+  auto apply = [&](int c, Vec3& f) {
+    const std::size_t i = batch.who_i[c];
+    elastic += batch.out[ContactBatch::kElastic][c];
+    f = batch.out3(ContactBatch::kForceX, c);
+    add(fx, fy, fz, i, f);
+    if constexpr (Rotation) add(tx, ty, tz, i, batch.out3(ContactBatch::kTorqueIx, c));
+    batch.add_power<Tangential, Rolling>(c, power);
+    if constexpr (Tangential) batch.spring_back(c);
+  };
+  auto apply_pair = [&](int c) {
+    Vec3 f;
+    apply(c, f);
+    add_partner(batch.who_j[c], -f, batch.out3(ContactBatch::kTorqueJx, c));
+  };
+  auto flush_pairs = [&] { batch.flush<Tangential, Rolling>(pair_law, dt, apply_pair, release); };
+
   // Particle-particle.
-  TangentialSpring no_spring{};
   for (std::size_t i = lo; i < hi; ++i) {
-    const double xi_ = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
-    for (int k = nlist.start[i]; k < nlist.start[i + 1]; ++k) {
-      const int jj = nlist.j[k];
-      const Vec3 d{xi_ - p.x[jj], yi - p.y[jj], zi - p.z[jj]};
-      const double rs = ri + p.radius[jj];
+    const double xi_ = x[i], yi = y[i], zi = z[i], ri = radius[i];
+    for (int k = list_start[i]; k < list_start[i + 1]; ++k) {
+      const int jj = list_j[k];
+      const Vec3 d{xi_ - x[jj], yi - y[jj], zi - z[jj]};
+      const double rs = ri + radius[jj];
       const double dist2 = norm2(d);
       if (dist2 >= rs * rs) {
         if constexpr (Tangential)
-          if (nlist.live[k]) [[unlikely]] {
-            release(nlist.spring[k]);
-            nlist.live[k] = 0;
+          if (live[k]) [[unlikely]] {
+            batch.release_next(&pair_spring[k]);
+            live[k] = 0;
+            if (batch.full()) flush_pairs();
           }
         continue;
       }
       const double dist = std::sqrt(dist2);
       const Vec3 nrm = (1.0 / dist) * d;
       const double delta = rs - dist;
-      const double rj = p.radius[jj];
-      ContactGeometry g{nrm, delta, ri * rj / rs, 1.0 / (p.inv_mass[i] + p.inv_mass[jj]), ri - 0.5 * delta,
-                        rj - 0.5 * delta};
+      const double rj = radius[jj];
+      const ContactGeometry<double> g{nrm, delta, ri * rj / rs, 1.0 / (inv_mass[i] + inv_mass[jj]), ri - 0.5 * delta,
+                                      rj - 0.5 * delta};
       const Vec3 wi = ang(i), wj = ang(jj);
       Vec3 v_rel = vel(i) - vel(jj);
       Vec3 v_half{};
@@ -134,43 +170,50 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
                  cross(half_ang(jj), g.lever_j_m * nrm);
       max_pair_v = std::max(max_pair_v, -dot(v_rel, nrm));
       max_ov = std::max(max_ov, delta / (2 * std::min(ri, rj)));
-      TangentialSpring& spring = Tangential ? nlist.spring[k] : no_spring;
-      if constexpr (Tangential) nlist.live[k] = 1;
-      const ContactOutput c = hertz_mindlin<Tangential, Rolling>(pair_law, g, v_rel, v_half, wi, wj, spring, dt, power);
-      elastic += c.elastic_J;
-      add(p.fx, p.fy, p.fz, i, c.force_i);
-      if constexpr (Rotation) add(p.tx, p.ty, p.tz, i, c.torque_i);
-      add_partner(static_cast<std::size_t>(jj), -c.force_i, c.torque_j);
+      if constexpr (Tangential) live[k] = 1;
+      batch.put(i, static_cast<std::size_t>(jj), g, v_rel, v_half, wi, wj, Tangential ? &pair_spring[k] : nullptr);
+      if (batch.full()) flush_pairs();
     }
   }
+  flush_pairs();
 
   // Particle-wall: the same law, partner of infinite radius and mass moving with the box.
   const double zb = box.z_m(t_s), vzb = box.vz_m_s(t_s);
   const double v_wall_half = (zb - box.z_m(t_s - dt)) / dt;  // the wall's v(t - dt/2)
   const Vec3 v_wall{0, 0, vzb};
   const Vec3 normals[kWalls] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  auto apply_wall = [&](int c) {
+    Vec3 f;
+    apply(c, f);
+    const std::size_t w = batch.who_j[c];
+    const double work = dot(f, v_wall) * dt;
+    wall_work += work;
+    wall_work_by_wall[w] += work;
+    wall_impulse[w] += dt * f;
+  };
+  auto flush_walls = [&] { batch.flush<Tangential, Rolling>(wall_law, dt, apply_wall, release); };
   for (std::size_t i = lo; i < hi; ++i) {
-    const double ri = p.radius[i];
-    const double gap[kWalls] = {p.x[i], box.size_m.x - p.x[i], p.y[i], box.size_m.y - p.y[i],
-                                p.z[i] - zb, zb + box.size_m.z - p.z[i]};
+    const double ri = radius[i];
+    const double gap[kWalls] = {x[i], box.size_m.x - x[i], y[i], box.size_m.y - y[i],
+                                z[i] - zb, zb + box.size_m.z - z[i]};
     // Most spheres touch no wall and hold no wall spring: one test for all six.
     const double nearest = std::min({gap[0], gap[1], gap[2], gap[3], gap[4], gap[5]});
-    if (nearest >= ri && (!Tangential || p.wall_touching[i] == 0)) continue;
+    if (nearest >= ri && (!Tangential || wall_touching[i] == 0)) continue;
     for (int w = 0; w < kWalls; ++w) {
       const double delta = ri - gap[w];
       const std::uint8_t bit = 1u << w;
       if (delta <= 0) {
         if constexpr (Tangential)
-          if (p.wall_touching[i] & bit) {
-            release(p.wall_spring[i * kWalls + w]);
-            p.wall_touching[i] &= ~bit;
+          if (wall_touching[i] & bit) {
+            batch.release_next(&wall_spring[i * kWalls + w]);
+            wall_touching[i] &= ~bit;
+            if (batch.full()) flush_walls();
           }
         continue;
       }
-      TangentialSpring& spring = Tangential ? p.wall_spring[i * kWalls + w] : no_spring;
-      if constexpr (Tangential) p.wall_touching[i] |= bit;
+      if constexpr (Tangential) wall_touching[i] |= bit;
       const Vec3 nrm = normals[w];
-      ContactGeometry g{nrm, delta, ri, p.mass[i], ri - delta, 0.0};
+      const ContactGeometry<double> g{nrm, delta, ri, mass[i], ri - delta, 0.0};
       const Vec3 wi = ang(i);
       Vec3 v_rel = vel(i) - v_wall;
       Vec3 v_half{};
@@ -179,16 +222,11 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
         v_half = half_vel(i) - Vec3{0, 0, v_wall_half} + cross(half_ang(i), (-g.lever_i_m) * nrm);
       max_wall_v = std::max(max_wall_v, -dot(v_rel, nrm));
       max_wall_ov = std::max(max_wall_ov, delta / (2 * ri));
-      const ContactOutput c = hertz_mindlin<Tangential, Rolling>(wall_law, g, v_rel, v_half, wi, Vec3{}, spring, dt, power);
-      elastic += c.elastic_J;
-      add(p.fx, p.fy, p.fz, i, c.force_i);
-      if constexpr (Rotation) add(p.tx, p.ty, p.tz, i, c.torque_i);
-      const double work = dot(c.force_i, v_wall) * dt;
-      wall_work += work;
-      wall_work_by_wall[w] += work;
-      wall_impulse[w] += dt * c.force_i;
+      batch.put(i, static_cast<std::size_t>(w), g, v_rel, v_half, wi, Vec3{}, Tangential ? &wall_spring[i * kWalls + w] : nullptr);
+      if (batch.full()) flush_walls();
     }
   }
+  flush_walls();
   part.power = power;
   part.wall_work_J = wall_work;
   for (int w = 0; w < kWalls; ++w) part.wall_work_by_wall_J[w] = wall_work_by_wall[w], part.wall_impulse_Ns[w] = wall_impulse[w];

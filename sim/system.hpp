@@ -2,6 +2,7 @@
 // The DEM system: particles, walls and contact laws advanced by leapfrog
 // (the paper's eqs. 2-3): v(t+dt/2) = v(t-dt/2) + F(t)/m dt, x(t+dt) = x(t) + v(t+dt/2) dt.
 // Velocity-dependent forces use v(t) estimated as v(t-dt/2) + (2 a(t-dt) - a(t-2dt)) dt/2.
+#include "contact_batch.hpp"
 #include "contact_law.hpp"
 #include "container.hpp"
 #include "energy_ledger.hpp"
@@ -65,7 +66,8 @@ class System {
   struct ForcePartial {
     std::vector<double> fx, fy, fz, tx, ty, tz;
     std::size_t overflow_end = 0;  // one past the last slot written above
-    ContactPower power;
+    ContactPower<double> power;
+    ContactBatch batch;  // the contacts on their way through the law
     double elastic_J = 0, wall_work_J = 0;
     double wall_work_by_wall_J[kWalls] = {};
     Vec3 wall_impulse_Ns[kWalls] = {};

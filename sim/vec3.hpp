@@ -1,24 +1,27 @@
 #pragma once
 // A plain 3-vector for contact math: small, inlined, no aliasing surprises in the force loop.
+// Its component type is a double, or Lanes (several contacts at once, see lanes.hpp).
 #include <cmath>
 
 namespace rheomap {
 
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
+template <class T>
+struct Vec3T {
+  T x{}, y{}, z{};
 };
+using Vec3 = Vec3T<double>;
 
-inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
-inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-inline Vec3& operator+=(Vec3& a, Vec3 b) { a.x += b.x; a.y += b.y; a.z += b.z; return a; }
-inline Vec3& operator-=(Vec3& a, Vec3 b) { a.x -= b.x; a.y -= b.y; a.z -= b.z; return a; }
-inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Vec3 cross(Vec3 a, Vec3 b) {
+template <class T> inline Vec3T<T> operator+(Vec3T<T> a, Vec3T<T> b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> inline Vec3T<T> operator-(Vec3T<T> a, Vec3T<T> b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> inline Vec3T<T> operator-(Vec3T<T> a) { return {-a.x, -a.y, -a.z}; }
+template <class S, class T> inline Vec3T<T> operator*(S s, Vec3T<T> a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class T> inline Vec3T<T>& operator+=(Vec3T<T>& a, Vec3T<T> b) { a.x += b.x; a.y += b.y; a.z += b.z; return a; }
+template <class T> inline Vec3T<T>& operator-=(Vec3T<T>& a, Vec3T<T> b) { a.x -= b.x; a.y -= b.y; a.z -= b.z; return a; }
+template <class T> inline T dot(Vec3T<T> a, Vec3T<T> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T> inline Vec3T<T> cross(Vec3T<T> a, Vec3T<T> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double norm2(Vec3 a) { return dot(a, a); }
+template <class T> inline T norm2(Vec3T<T> a) { return dot(a, a); }
 inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
 
 }  // namespace rheomap

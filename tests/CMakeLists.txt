@@ -9,6 +9,7 @@ function(rheomap_test name)
 endfunction()
 
 rheomap_test(collision_test)
+rheomap_test(contact_batch_test)
 rheomap_test(energy_test)
 rheomap_test(friction_test)
 rheomap_test(cli_test)

@@ -15,6 +15,8 @@
 #include <sstream>
 
 #include "image.hpp"
+#include "sweep_pool.hpp"
+#include "sweep_spec.hpp"
 
 namespace fs = std::filesystem;
 
@@ -170,6 +172,25 @@ TEST(Sweep, AFolderResumesOnlyTheSweepItHolds) {
   std::ofstream(dir / "other.toml") << "base = \"small.toml\"\n[grid]\n\"drive.amplitude_m\" = [0.002]\n[set]\n\"output.frames_per_cycle\" = 8\n";
   EXPECT_EQ(shell(bin + " sweep " + (dir / "other.toml").string() + out), 2);  // p000 would be the other A's
   EXPECT_EQ(fs::last_write_time(dir / "out" / "p000" / "summary.json"), first);
+  fs::remove_all(dir);
+}
+
+// The pool starts the longest points first (most driven steps), so a core is not left alone with a
+// long point at the end. With the automatic stiffness the steps of a cycle grow with A and with 1/f.
+TEST(Sweep, TheLongestPointsStartFirst) {
+  const fs::path dir = make_sweep("order", kGrid);
+  const rheomap::SweepSpec spec = rheomap::load_sweep((dir / "sweep.toml").string());
+  const auto todo = rheomap::points_to_run(spec.points, dir / "out");
+  ASSERT_EQ(todo.size(), 9u);
+  for (std::size_t k = 1; k < todo.size(); ++k) EXPECT_GE(todo[k - 1]->driven_steps, todo[k]->driven_steps) << k;
+  auto has = [](const rheomap::SweepPoint* p, const std::string& a, const std::string& f) {
+    return p->values.size() == 2 && std::to_string(p->values[0]).substr(0, a.size()) == a &&
+           std::to_string(p->values[1]).substr(0, f.size()) == f;
+  };
+  EXPECT_TRUE(has(todo.front(), "0.002", "20")) << todo.front()->folder;
+  EXPECT_TRUE(has(todo.back(), "0.0003", "60")) << todo.back()->folder;
+  // Four cycles at 20 Hz: 0.2 s over a step of at most a few microseconds.
+  EXPECT_GT(todo.front()->driven_steps, 2e4);
   fs::remove_all(dir);
 }
 
