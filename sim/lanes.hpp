@@ -13,6 +13,9 @@ constexpr int kLanes = 4;
 using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
 using LaneMask = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
 
+static_assert(kLanes == 4);
+inline Lanes lane_splat(double v) { return Lanes{v, v, v, v}; }  // keeps -0 (0 + -0 would not)
+
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
 

@@ -84,18 +84,15 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   TangentialSpring* __restrict pair_spring = nlist.spring.data();
   TangentialSpring* __restrict wall_spring = p.wall_spring.data();
 
-  auto vel = [&](std::size_t i) { return Vec3{pvx[i], pvy[i], pvz[i]}; };
-  // Leapfrog velocities of the last step, v(t - dt/2).
-  auto half_vel = [&](std::size_t i) { return Vec3{vx[i], vy[i], vz[i]}; };
-  auto half_ang = [&](std::size_t i) { return Vec3{wx[i], wy[i], wz[i]}; };
-  auto ang = [&](std::size_t i) {
-    if constexpr (Rotation)
-      return Vec3{pwx[i], pwy[i], pwz[i]};
-    else
-      return Vec3{};
+  // The motion of sphere i: v, omega at t (predicted), and the leapfrog ones at t - dt/2.
+  auto motion = [&](std::size_t i) {
+    BodyMotion<double> m;
+    m.v = {pvx[i], pvy[i], pvz[i]};
+    if constexpr (Rotation) m.w = {pwx[i], pwy[i], pwz[i]};
+    if constexpr (Tangential) m.v_half = {vx[i], vy[i], vz[i]}, m.w_half = {wx[i], wy[i], wz[i]};
+    return m;
   };
-  auto add = [](Out ax, Out ay, Out az,
-                std::size_t i, Vec3 v) {
+  auto add = [](Out ax, Out ay, Out az, std::size_t i, Vec3 v) {
     ax[i] += v.x;
     ay[i] += v.y;
     az[i] += v.z;
@@ -122,31 +119,35 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
 
   // Contacts go through the law a batch at a time; what comes back is applied in the order found.
   ContactBatch& batch = part.batch;
+  using B = ContactBatch;
   auto apply = [&](int c, Vec3& f) {
     const std::size_t i = batch.who_i[c];
-    elastic += batch.out[ContactBatch::kElastic][c];
-    f = batch.out3(ContactBatch::kForceX, c);
+    elastic += batch.out[B::kElastic][c];
+    f = batch.out3(B::kForce, c);
     add(fx, fy, fz, i, f);
-    if constexpr (Rotation) add(tx, ty, tz, i, batch.out3(ContactBatch::kTorqueIx, c));
+    if constexpr (Rotation) add(tx, ty, tz, i, batch.out3(B::kTorqueI, c));
     batch.add_power<Tangential, Rolling>(c, power);
     if constexpr (Tangential) batch.spring_back(c);
   };
   auto apply_pair = [&](int c) {
     Vec3 f;
     apply(c, f);
-    add_partner(batch.who_j[c], -f, batch.out3(ContactBatch::kTorqueJx, c));
+    add_partner(batch.who_j[c], -f, batch.out3(B::kTorqueJ, c));
+    max_pair_v = std::max(max_pair_v, batch.out[B::kImpact][c]);
+    max_ov = std::max(max_ov, batch.out[B::kOverlapOverD][c]);
   };
-  auto flush_pairs = [&] { batch.flush<Tangential, Rolling>(pair_law, dt, apply_pair, release); };
+  auto flush_pairs = [&] { batch.flush<Tangential, Rolling, Partner::sphere>(pair_law, dt, apply_pair, release); };
 
   // Particle-particle.
   for (std::size_t i = lo; i < hi; ++i) {
     const double xi_ = x[i], yi = y[i], zi = z[i], ri = radius[i];
+    BodyMotion<double> motion_i;  // read at i's first contact, once (the batch's stores might alias it, to GCC)
+    bool have_motion_i = false;
     for (int k = list_start[i]; k < list_start[i + 1]; ++k) {
       const int jj = list_j[k];
       const Vec3 d{xi_ - x[jj], yi - y[jj], zi - z[jj]};
       const double rs = ri + radius[jj];
-      const double dist2 = norm2(d);
-      if (dist2 >= rs * rs) {
+      if (norm2(d) >= rs * rs) {
         if constexpr (Tangential)
           if (live[k]) [[unlikely]] {
             batch.release_next(&pair_spring[k]);
@@ -155,23 +156,10 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
           }
         continue;
       }
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = (1.0 / dist) * d;
-      const double delta = rs - dist;
-      const double rj = radius[jj];
-      const ContactGeometry<double> g{nrm, delta, ri * rj / rs, 1.0 / (inv_mass[i] + inv_mass[jj]), ri - 0.5 * delta,
-                                      rj - 0.5 * delta};
-      const Vec3 wi = ang(i), wj = ang(jj);
-      Vec3 v_rel = vel(i) - vel(jj);
-      Vec3 v_half{};
-      if constexpr (Rotation) v_rel += cross(wi, (-g.lever_i_m) * nrm) - cross(wj, g.lever_j_m * nrm);
-      if constexpr (Tangential)
-        v_half = half_vel(i) - half_vel(jj) + cross(half_ang(i), (-g.lever_i_m) * nrm) -
-                 cross(half_ang(jj), g.lever_j_m * nrm);
-      max_pair_v = std::max(max_pair_v, -dot(v_rel, nrm));
-      max_ov = std::max(max_ov, delta / (2 * std::min(ri, rj)));
       if constexpr (Tangential) live[k] = 1;
-      batch.put(i, static_cast<std::size_t>(jj), g, v_rel, v_half, wi, wj, Tangential ? &pair_spring[k] : nullptr);
+      if (!have_motion_i) motion_i = motion(i), have_motion_i = true;
+      batch.put_sphere<Tangential, Rolling>(i, jj, d, ri, radius[jj], inv_mass[i], inv_mass[jj], motion_i, motion(jj),
+                                            Tangential ? &pair_spring[k] : nullptr);
       if (batch.full()) flush_pairs();
     }
   }
@@ -179,8 +167,7 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
 
   // Particle-wall: the same law, partner of infinite radius and mass moving with the box.
   const double zb = box.z_m(t_s), vzb = box.vz_m_s(t_s);
-  const double v_wall_half = (zb - box.z_m(t_s - dt)) / dt;  // the wall's v(t - dt/2)
-  const Vec3 v_wall{0, 0, vzb};
+  const Vec3 v_wall{0, 0, vzb}, v_wall_half{0, 0, (zb - box.z_m(t_s - dt)) / dt};  // at t, and t - dt/2
   const Vec3 normals[kWalls] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   auto apply_wall = [&](int c) {
     Vec3 f;
@@ -190,8 +177,12 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
     wall_work += work;
     wall_work_by_wall[w] += work;
     wall_impulse[w] += dt * f;
+    max_wall_v = std::max(max_wall_v, batch.out[B::kImpact][c]);
+    max_wall_ov = std::max(max_wall_ov, batch.out[B::kOverlapOverD][c]);
   };
-  auto flush_walls = [&] { batch.flush<Tangential, Rolling>(wall_law, dt, apply_wall, release); };
+  auto flush_walls = [&] {
+    batch.flush<Tangential, Rolling, Partner::wall>(wall_law, dt, apply_wall, release, v_wall, v_wall_half);
+  };
   for (std::size_t i = lo; i < hi; ++i) {
     const double ri = radius[i];
     const double gap[kWalls] = {x[i], box.size_m.x - x[i], y[i], box.size_m.y - y[i],
@@ -212,17 +203,8 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
         continue;
       }
       if constexpr (Tangential) wall_touching[i] |= bit;
-      const Vec3 nrm = normals[w];
-      const ContactGeometry<double> g{nrm, delta, ri, mass[i], ri - delta, 0.0};
-      const Vec3 wi = ang(i);
-      Vec3 v_rel = vel(i) - v_wall;
-      Vec3 v_half{};
-      if constexpr (Rotation) v_rel += cross(wi, (-g.lever_i_m) * nrm);
-      if constexpr (Tangential)
-        v_half = half_vel(i) - Vec3{0, 0, v_wall_half} + cross(half_ang(i), (-g.lever_i_m) * nrm);
-      max_wall_v = std::max(max_wall_v, -dot(v_rel, nrm));
-      max_wall_ov = std::max(max_wall_ov, delta / (2 * ri));
-      batch.put(i, static_cast<std::size_t>(w), g, v_rel, v_half, wi, Vec3{}, Tangential ? &wall_spring[i * kWalls + w] : nullptr);
+      batch.put_wall<Tangential, Rolling>(i, w, normals[w], delta, ri, mass[i], motion(i),
+                                          Tangential ? &wall_spring[i * kWalls + w] : nullptr);
       if (batch.full()) flush_walls();
     }
   }
