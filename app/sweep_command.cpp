@@ -107,7 +107,7 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
   std::size_t earlier = 0;
   opts.progress = [&](const SweepProgress& p) {
     if (a.quiet) return;
-    const double eta = p.done ? p.elapsed_s / p.done * (p.running + p.left) : 0;  // at the pace so far
+    const double eta = p.eta_s();
     std::fprintf(stderr, "sweep: %zu done (%zu earlier), %zu running, %zu left, %s elapsed, ETA %s%s\n", p.done,
                  p.earlier + earlier, p.running, p.left, format_duration(p.elapsed_s).c_str(),
                  p.done ? format_duration(eta).c_str() : "?", p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "");

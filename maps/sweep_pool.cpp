@@ -59,6 +59,7 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
   std::map<pid_t, const SweepPoint*> running;
   std::size_t next = 0;
   SweepProgress pr;
+  for (const SweepPoint* p : todo) pr.steps_total += p->driven_steps;
   const auto t0 = std::chrono::steady_clock::now();
   auto fill_slots = [&] {
     while (running.size() < static_cast<std::size_t>(opts.jobs) && next < todo.size()) {
@@ -74,6 +75,7 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
     const pid_t pid = ::waitpid(-1, &status, 0);
     if (pid < 0) break;
     if (!running.count(pid)) continue;
+    pr.steps_done += running[pid]->driven_steps;
     running.erase(pid);
     ++pr.done;
     if (!exited_ok(status)) ++pr.failed;

@@ -17,6 +17,14 @@ namespace rheomap {
 struct SweepProgress {
   std::size_t done = 0, earlier = 0, running = 0, left = 0, failed = 0;
   double elapsed_s = 0;
+  double steps_done = 0, steps_total = 0;  // driven steps of the points finished / to run here
+
+  // Seconds still to go at the pace so far: by steps (points differ 30-fold), else by points.
+  double eta_s() const {
+    if (done == 0) return 0;
+    if (steps_done > 0 && steps_total > steps_done) return elapsed_s * (steps_total - steps_done) / steps_done;
+    return elapsed_s / done * (running + left);
+  }
 };
 
 struct PoolOptions {

@@ -194,6 +194,18 @@ TEST(Sweep, TheLongestPointsStartFirst) {
   fs::remove_all(dir);
 }
 
+// The ETA goes by driven steps: a sweep that ran its longest quarter first has three quarters of
+// its steps, not of its points, still to go.
+TEST(Sweep, EtaFollowsTheStepsLeftNotThePointsLeft) {
+  rheomap::SweepProgress p;
+  p.done = 1, p.running = 2, p.left = 7, p.elapsed_s = 10;
+  EXPECT_DOUBLE_EQ(p.eta_s(), 90);  // no step counts: by points
+  p.steps_done = 400, p.steps_total = 1600;
+  EXPECT_DOUBLE_EQ(p.eta_s(), 30);
+  p.done = 0;
+  EXPECT_DOUBLE_EQ(p.eta_s(), 0);  // nothing finished yet: unknown
+}
+
 TEST(Sweep, BadSweepFilesFailBeforeRunningAnything) {
   const std::string bin = RHEOMAP_BINARY;
   for (const std::string& grid : {std::string("\"drive.amplitud_m\" = [0.001, 0.002]\n"), std::string(""),
