@@ -97,7 +97,7 @@ void draw_work_precision(const fs::path& file, const std::vector<AccuracySetting
   for (int panel = 0; panel < 2; ++panel) {
     auto error = [&](const AccuracySetting& x) { return panel == 0 ? x.psi_error : x.profile_error; };
     char a[64], b[64];
-    std::snprintf(a, sizeof a, "step (stiffness %g)", stiff);
+    std::snprintf(a, sizeof a, "step (stiffness %.3g)", stiff);
     std::snprintf(b, sizeof b, "stiffness (step x%g)", fine);
     render::PointSeries steps{a, {}, {}, {}, {31, 119, 180}};
     render::PointSeries stiffs{b, {}, {}, {}, {214, 39, 40}};
@@ -109,7 +109,7 @@ void draw_work_precision(const fs::path& file, const std::vector<AccuracySetting
         std::snprintf(label, sizeof label, "x%g", x.step_scale);
         steps.x.push_back(x.wall_s), steps.y.push_back(error(x)), steps.labels.push_back(label);
       } else if (x.step_scale == fine) {
-        std::snprintf(label, sizeof label, "%g", x.stiffness_scale);
+        std::snprintf(label, sizeof label, "%.3g", x.stiffness_scale);  // automatic scales have many digits
         stiffs.x.push_back(x.wall_s), stiffs.y.push_back(error(x)), stiffs.labels.push_back(label);
       } else {
         rest.x.push_back(x.wall_s), rest.y.push_back(error(x));

@@ -35,6 +35,7 @@ Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double 
   // An x range of whole quarters (a drive cycle in degrees) is labelled as it is.
   const double quarter = (x_hi - x_lo) / 4;
   if (x_labels > 0 && !(quarter == std::round(quarter) && x_lo == std::round(x_lo))) nice_range(x_lo, x_hi, x_labels);
+  x_lo += 0.0, x_hi += 0.0, y_lo += 0.0, y_hi += 0.0;  // ceil(-1e-9) is -0, which the axis would label "-0"
   Frame f{std::make_unique<PlaneView>(ctx, WorldRect{0, 0, kWidth, kHeight}, plot), x_lo, x_hi, y_lo, y_hi};
   f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, x_title, y_title, x_labels, y_labels);
   f.view->add_text(title, plot.left, H - std::max(30, H / 16), std::max(12, H / 36), {20, 20, 20});
