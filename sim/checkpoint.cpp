@@ -177,7 +177,8 @@ System read_checkpoint(const std::string& path, const Scene& s, double dt_s, Dri
   System sys = make_system(s, {}, dt_s);
   visit(rd, sys, loop, r);
   if (rd.at != bytes.size()) throw CheckpointError(path + ": the checkpoint has trailing bytes");
-  for (auto* v : {&sys.p.fx, &sys.p.fy, &sys.p.fz, &sys.p.tx, &sys.p.ty, &sys.p.tz}) v->assign(sys.p.n, 0.0);
+  for (auto* v : {&sys.p.fx, &sys.p.fy, &sys.p.fz, &sys.p.tx, &sys.p.ty, &sys.p.tz, &sys.p.rtx, &sys.p.rty, &sys.p.rtz})
+    v->assign(sys.p.n, 0.0);
   return sys;
 }
 

@@ -22,8 +22,9 @@ struct ContactBatch {
             kVj = kHwi + 3, kWj = kVj + 3, kHvj = kWj + 3, kHwj = kHvj + 3, kXi = kHwj + 3, kStiff = kXi + 3,
             kF, kPending = kF + 3, kSliding, kInputs };
   enum Out { kForce, kTorqueI = kForce + 3, kTorqueJ = kTorqueI + 3, kElastic = kTorqueJ + 3, kNormalDamping,
-             kLateSliding, kLateTangential, kStiffening, kSlidingJ, kTangentialDamping, kRollingJ, kImpact,
-             kOverlapOverD, kOutXi, kOutStiff = kOutXi + 3, kOutF, kOutPending = kOutF + 3, kOutSliding,
+             kLateSliding, kLateTangential, kStiffening, kSlidingJ, kTangentialDamping, kRollingI,
+             kRollingJ = kRollingI + 3, kImpact = kRollingJ + 3, kOverlapOverD, kOutXi,
+             kOutStiff = kOutXi + 3, kOutF, kOutPending = kOutF + 3, kOutSliding,
              kOutputs };
 
   alignas(32) double in[kInputs][kCapacity] = {};
@@ -94,7 +95,7 @@ struct ContactBatch {
         store3(kOutXi, c, s.xi), store(kOutStiff, c, s.stiffness), store3(kOutF, c, s.force);
         store(kOutPending, c, s.pending_J), store(kOutSliding, c, s.sliding);
       }
-      if constexpr (Rolling) store(kRollingJ, c, p.rolling);
+      if constexpr (Rolling) store3(kRollingI, c, o.rolling_i), store3(kRollingJ, c, o.rolling_j);
     }
   }
 
@@ -115,7 +116,6 @@ struct ContactBatch {
       sum.sliding += out[kSlidingJ][c];
       sum.tangential_damping += out[kTangentialDamping][c];
     }
-    if constexpr (Rolling) sum.rolling -= out[kRollingJ][c];
   }
 
   // Runs the batch, then apply(c) for each contact with the queued releases between, and empties it.

@@ -57,14 +57,14 @@ struct SpringState {
 };
 
 // Energy channels of one contact in one step (J), all >= 0 for a passive contact. The late work
-// of the last step's spring goes to the channel of the last step's state (sliding or not).
+// of the last step's spring goes to the channel of the last step's state (sliding or not). Rolling
+// friction is booked per sphere, at the kick, from the torques below (System::forces_and_kick).
 template <class T>
 struct ContactPower {
   T normal_damping{};
   T late_sliding{}, late_tangential{};
   T stiffening{};  // 1/2 dS_t |xi|^2: energy the tangential spring gains as it stiffens
   T sliding{}, tangential_damping{};
-  T rolling{};
 };
 
 // What the contact does to i (j receives -force and torque_j).
@@ -73,6 +73,10 @@ struct ContactOutput {
   Vec3T<T> force_i;
   Vec3T<T> torque_i;
   Vec3T<T> torque_j;
+  // The rolling-friction parts of torque_i and torque_j. Their work needs omega averaged over the
+  // step, known only after the kick: booked at the prediction omega(t) instead, a sphere whose
+  // spin chatters about 0 (a bed at rest) books several times the energy it loses.
+  Vec3T<T> rolling_i, rolling_j;
   T elastic_J;  // stored normal + tangential elastic energy
 };
 
@@ -158,9 +162,10 @@ template <bool Tangential, bool Rolling, class T>
     const T torque = law.rolling_friction * lane_abs(F_n);
     const Vec3T<T> t_i = -(torque * g.lever_i_m) * w_hat;
     const Vec3T<T> t_j = (torque * g.lever_j_m) * w_hat;
-    out.torque_i += select(turning, t_i, Vec3T<T>{});
-    out.torque_j += select(turning, t_j, Vec3T<T>{});
-    p.rolling = select(turning, (dot(t_i, w_i) + dot(t_j, w_j)) * dt, zero);
+    out.rolling_i = select(turning, t_i, Vec3T<T>{});
+    out.rolling_j = select(turning, t_j, Vec3T<T>{});
+    out.torque_i += out.rolling_i;
+    out.torque_j += out.rolling_j;
   }
   out.force_i = force;
   return out;

@@ -13,7 +13,7 @@ void apply(std::vector<T>& v, const std::vector<int>& order, std::vector<T>& scr
 void Particles::resize(std::size_t count) {
   n = count;
   for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &wx, &wy, &wz, &bx, &by, &bz, &pvx, &pvy, &pvz,
-                  &pwx, &pwy, &pwz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass, &inv_mass, &inv_inertia})
+                  &pwx, &pwy, &pwz, &fx, &fy, &fz, &tx, &ty, &tz, &rtx, &rty, &rtz, &radius, &mass, &inv_mass, &inv_inertia})
     v->assign(count, 0.0);
   id.assign(count, 0);
   wall_touching.assign(count, 0);

@@ -15,11 +15,11 @@ struct Xyz {
 };
 Xyz xyz(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) { return {x.data(), y.data(), z.data()}; }
 
-// f(lo, hi) over [0, n) cut into one contiguous range per thread (the whole of it on one thread):
-// each range's loop stays the plain loop the compiler vectorises.
+// f(t, lo, hi) over [0, n) cut into one contiguous range t per thread (the whole of it on one
+// thread): each range's loop stays the plain loop the compiler vectorises.
 template <class F>
 void for_ranges(int threads, std::size_t n, F&& f) {
-  if (threads <= 1) return f(std::size_t{0}, n);
+  if (threads <= 1) return f(std::size_t{0}, std::size_t{0}, n);
 #pragma omp parallel num_threads(threads)
   {
 #ifdef _OPENMP
@@ -27,7 +27,7 @@ void for_ranges(int threads, std::size_t n, F&& f) {
 #else
     const std::size_t t = 0, T = 1;
 #endif
-    f(n * t / T, n * (t + 1) / T);
+    f(t, n * t / T, n * (t + 1) / T);
   }
 }
 
@@ -49,6 +49,20 @@ void kick(std::size_t lo, std::size_t hi, double dt, Vec3 g, const double* inv_m
     one(f.y, g.y, a.y, v.y, v_next.y, i);
     one(f.z, g.z, a.z, v.z, v_next.z, i);
   }
+}
+
+// The work of the rolling torques r over the step just kicked, r . (omega(t-dt/2) + omega(t+dt/2))/2 dt:
+// exactly their share of the change of rotational energy. r is cleared for the next step. The sum
+// runs in vector lanes: its order is fixed by the build, so a run is still repeatable.
+double rolling_work(std::size_t lo, std::size_t hi, double dt, Xyz r, Xyz w, Xyz b) {
+  const double half = 0.5 * dt;
+  double work = 0;
+#pragma omp simd reduction(+ : work)
+  for (std::size_t i = lo; i < hi; ++i) {
+    work += r.x[i] * (w.x[i] - half * b.x[i]) + r.y[i] * (w.y[i] - half * b.y[i]) + r.z[i] * (w.z[i] - half * b.z[i]);
+    r.x[i] = r.y[i] = r.z[i] = 0;
+  }
+  return work * dt;
 }
 }  // namespace
 
@@ -75,8 +89,10 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   In pvx = p.pvx.data(), pvy = p.pvy.data(), pvz = p.pvz.data(), pwx = p.pwx.data(), pwy = p.pwy.data(), pwz = p.pwz.data();
   In vx = p.vx.data(), vy = p.vy.data(), vz = p.vz.data(), wx = p.wx.data(), wy = p.wy.data(), wz = p.wz.data();
   Out fx = p.fx.data(), fy = p.fy.data(), fz = p.fz.data(), tx = p.tx.data(), ty = p.ty.data(), tz = p.tz.data();
+  Out rtx = p.rtx.data(), rty = p.rty.data(), rtz = p.rtz.data();
   Out ofx = part.fx.data(), ofy = part.fy.data(), ofz = part.fz.data();
   Out otx = part.tx.data(), oty = part.ty.data(), otz = part.tz.data();
+  Out ortx = part.rtx.data(), orty = part.rty.data(), ortz = part.rtz.data();
   const int* __restrict list_start = nlist.start.data();
   const int* __restrict list_j = nlist.j.data();
   std::uint8_t* __restrict live = nlist.live.data();
@@ -98,13 +114,15 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
     az[i] += v.z;
   };
   const bool own_all = hi == p.n;  // the last range: every partner j > i is its own
-  auto add_partner = [&](std::size_t j, Vec3 f, Vec3 t) {
+  auto add_partner = [&](std::size_t j, Vec3 f, Vec3 t, Vec3 r) {
     if (own_all || j < hi) {
       add(fx, fy, fz, j, f);
       if constexpr (Rotation) add(tx, ty, tz, j, t);
+      if constexpr (Rolling) add(rtx, rty, rtz, j, r);
     } else {
       add(ofx, ofy, ofz, j, f);
       if constexpr (Rotation) add(otx, oty, otz, j, t);
+      if constexpr (Rolling) add(ortx, orty, ortz, j, r);
       overflow_end = std::max(overflow_end, j + 1);
     }
   };
@@ -126,13 +144,14 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
     f = batch.out3(B::kForce, c);
     add(fx, fy, fz, i, f);
     if constexpr (Rotation) add(tx, ty, tz, i, batch.out3(B::kTorqueI, c));
+    if constexpr (Rolling) add(rtx, rty, rtz, i, batch.out3(B::kRollingI, c));
     batch.add_power<Tangential, Rolling>(c, power);
     if constexpr (Tangential) batch.spring_back(c);
   };
   auto apply_pair = [&](int c) {
     Vec3 f;
     apply(c, f);
-    add_partner(batch.who_j[c], -f, batch.out3(B::kTorqueJ, c));
+    add_partner(batch.who_j[c], -f, batch.out3(B::kTorqueJ, c), Rolling ? batch.out3(B::kRollingJ, c) : Vec3{});
     max_pair_v = std::max(max_pair_v, batch.out[B::kImpact][c]);
     max_ov = std::max(max_ov, batch.out[B::kOverlapOverD][c]);
   };
@@ -253,7 +272,8 @@ void System::size_parts() {
   for (std::size_t k = 0; k < T; ++k) {
     ForcePartial& part = parts_[k];
     const std::size_t size = k + 1 < T ? n : 0;  // the last range has no slots past it
-    for (auto* v : {&part.fx, &part.fy, &part.fz, &part.tx, &part.ty, &part.tz}) v->assign(size, 0.0);
+    for (auto* v : {&part.fx, &part.fy, &part.fz, &part.tx, &part.ty, &part.tz, &part.rtx, &part.rty, &part.rtz})
+      v->assign(size, 0.0);
     part.overflow_end = 0;
   }
 }
@@ -283,12 +303,15 @@ void System::compute_forces() {
       p.fx[j] += part.fx[j], p.fy[j] += part.fy[j], p.fz[j] += part.fz[j];
       p.tx[j] += part.tx[j], p.ty[j] += part.ty[j], p.tz[j] += part.tz[j];
       part.fx[j] = part.fy[j] = part.fz[j] = part.tx[j] = part.ty[j] = part.tz[j] = 0;
+      if constexpr (Rolling) {
+        p.rtx[j] += part.rtx[j], p.rty[j] += part.rty[j], p.rtz[j] += part.rtz[j];
+        part.rtx[j] = part.rty[j] = part.rtz[j] = 0;
+      }
     }
     part.overflow_end = 0;
     L.normal_damping_J += part.power.normal_damping;
     L.tangential_damping_J += part.power.tangential_damping;
     L.sliding_J += part.power.sliding;
-    L.rolling_J += part.power.rolling;
     L.tangential_stiffening_J += part.power.stiffening;
     L.wall_work_J += part.wall_work_J;
     for (int w = 0; w < kWalls; ++w) {
@@ -315,14 +338,18 @@ void System::forces_and_kick() {
   else
     terms.rolling ? compute_forces<false, true>() : compute_forces<false, false>();
 
-  const bool rotation = terms.rotation();
-  for_ranges(threads, p.n, [&](std::size_t lo, std::size_t hi) {
+  const bool rotation = terms.rotation(), rolling = terms.rolling;
+  std::vector<double>& work = range_rolling_work_;
+  work.assign(std::max(1, threads), 0.0);  // allocates at the first step only
+  for_ranges(threads, p.n, [&](std::size_t t, std::size_t lo, std::size_t hi) {
     kick(lo, hi, dt_s, gravity_m_s2, p.inv_mass.data(), xyz(p.fx, p.fy, p.fz), xyz(p.ax, p.ay, p.az),
          xyz(p.vx, p.vy, p.vz), xyz(p.pvx, p.pvy, p.pvz));
     if (rotation)
       kick(lo, hi, dt_s, Vec3{}, p.inv_inertia.data(), xyz(p.tx, p.ty, p.tz), xyz(p.bx, p.by, p.bz),
            xyz(p.wx, p.wy, p.wz), xyz(p.pwx, p.pwy, p.pwz));
+    if (rolling) work[t] = rolling_work(lo, hi, dt_s, xyz(p.rtx, p.rty, p.rtz), xyz(p.wx, p.wy, p.wz), xyz(p.bx, p.by, p.bz));
   });
+  for (double w : work) ledger.rolling_J -= w;  // in range order: repeatable
 }
 
 // x(t+dt) = x(t) + v(t+dt/2) dt, and, in the same pass, whether the neighbour list has gone stale.
@@ -340,7 +367,7 @@ void System::drift() {
   const double zb = box.z_m(t_s), limit2 = 0.25 * nlist.skin_m * nlist.skin_m;
   const Xyz x = xyz(p.x, p.y, p.z), v = xyz(p.vx, p.vy, p.vz), x0 = xyz(nlist.x0, nlist.y0, nlist.z0);
   std::atomic<int> any_moved{0};
-  for_ranges(threads, n, [&](std::size_t lo, std::size_t hi) {
+  for_ranges(threads, n, [&](std::size_t, std::size_t lo, std::size_t hi) {
     // Locals: the closure escapes to the threads, so stores into the arrays could alias it.
     double *px = x.x, *py = x.y, *pz = x.z;
     const double *vx = v.x, *vy = v.y, *vz = v.z, *ox = x0.x, *oy = x0.y, *oz = x0.z;

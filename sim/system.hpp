@@ -64,7 +64,7 @@ class System {
  private:
   // One thread's share of a force evaluation: forces on particles past its range, and sums.
   struct ForcePartial {
-    std::vector<double> fx, fy, fz, tx, ty, tz;
+    std::vector<double> fx, fy, fz, tx, ty, tz, rtx, rty, rtz;
     std::size_t overflow_end = 0;  // one past the last slot written above
     ContactPower<double> power;
     ContactBatch batch;  // the contacts on their way through the law
@@ -81,6 +81,7 @@ class System {
   void size_parts();
   std::vector<ForcePartial> parts_;
   double elastic_J_ = 0;  // stored contact energy at t, summed in compute_forces
+  std::vector<double> range_rolling_work_;  // of each thread's range, in forces_and_kick
   bool check_list_ = true;  // false when the last drift moved no particle half a skin
 };
 

@@ -102,19 +102,23 @@ TEST(ContactBatch, LanesGiveTheScalarCodesBitsForEveryContact) {
                            batch.out3(B::kTorqueJ, c).x, batch.out3(B::kTorqueJ, c).y, batch.out3(B::kTorqueJ, c).z,
                            batch.out[B::kElastic][c], batch.out[B::kNormalDamping][c], batch.out[B::kLateSliding][c],
                            batch.out[B::kLateTangential][c], batch.out[B::kStiffening][c], batch.out[B::kSlidingJ][c],
-                           batch.out[B::kTangentialDamping][c], batch.out[B::kRollingJ][c], batch.out[B::kImpact][c],
+                           batch.out[B::kTangentialDamping][c], batch.out3(B::kRollingI, c).x,
+                           batch.out3(B::kRollingI, c).y, batch.out3(B::kRollingI, c).z,
+                           batch.out3(B::kRollingJ, c).x, batch.out3(B::kRollingJ, c).y,
+                           batch.out3(B::kRollingJ, c).z, batch.out[B::kImpact][c],
                            batch.out[B::kOverlapOverD][c], b.xi.x, b.xi.y, b.xi.z, b.stiffness, b.force.x, b.force.y,
                            b.force.z, b.pending_J, b.sliding ? 1.0 : 0.0};
     const double one[] = {o.force_i.x, o.force_i.y, o.force_i.z, o.torque_i.x, o.torque_i.y, o.torque_i.z,
                           o.torque_j.x, o.torque_j.y, o.torque_j.z, o.elastic_J, p.normal_damping,
                           p.late_sliding, p.late_tangential, p.stiffening, p.sliding, p.tangential_damping,
-                          p.rolling, m.impact_m_s, m.overlap_over_d, s.xi.x, s.xi.y, s.xi.z, s.stiffness,
+                          o.rolling_i.x, o.rolling_i.y, o.rolling_i.z, o.rolling_j.x, o.rolling_j.y,
+                          o.rolling_j.z, m.impact_m_s, m.overlap_over_d, s.xi.x, s.xi.y, s.xi.z, s.stiffness,
                           s.force.x, s.force.y, s.force.z, s.pending_J, s.sliding};
     for (std::size_t f = 0; f < std::size(one); ++f)
       EXPECT_TRUE(same_bits(lane[f], one[f])) << "contact " << which << " field " << f << ": " << lane[f] << " vs " << one[f];
     ++applied;
     (s.sliding != 0 ? slid : stuck)++;
-    if (p.rolling != 0) ++spinning;
+    if (norm2(o.rolling_i) != 0) ++spinning;
     if (k.wall) ++walls;
   };
   // Walls and sphere pairs go through separate batches, as in the force loop.

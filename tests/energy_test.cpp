@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "test_support.hpp"
@@ -131,6 +132,25 @@ TEST(Energy, ObliqueAndGrazingImpactsWithFrictionNeverGainEnergy) {
         const double worst = energy_ratio_of_oblique_impact(theta, spin, pair);
         EXPECT_LE(worst, 1.0 + 1e-9) << (pair ? "pair" : "wall") << ", theta = " << theta << ", spin = " << spin;
       }
+}
+
+// A bed at rest on a floor shaken below g (Gamma 0.45): 200 of the paper's spheres, ~10 layers
+// deep in a 10 x 6 mm box. Rolling friction makes resting spheres' spin chatter about 0; its work
+// booked at the predicted omega(t) came to 2-3 x what it takes (the ledger missed by 4e-4 of the
+// work of lifting the bed a diameter); booked over the step's actual motion it closes to round-off.
+TEST(Energy, ABedAtRestBooksItsRollingFrictionExactly) {
+  const auto cache = std::filesystem::temp_directory_path() / "rheomap_test_cache";
+  const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
+                                  {"particles.count=200", "container.size_m=[0.01, 0.006, 0.05]",
+                                   "drive.amplitude_m=0.0005", "drive.frequency_hz=15", "drive.cycles=1",
+                                   "drive.record_cycles=1"});
+  RunOptions opt;
+  opt.fill.cache_dir = cache.string();
+  const RunResult r = run_scene(s, opt);
+  ASSERT_EQ(r.status, "ok") << r.error;
+  EXPECT_GT(r.totals.rolling_J, 0);
+  EXPECT_GT(r.totals.rolling_J, 0.1 * r.totals.dissipated_J());  // the term is there to be booked
+  EXPECT_LT(r.energy_balance_residual, 1e-6);
 }
 
 }  // namespace
