@@ -58,7 +58,9 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
                   {"reference_energy_J", d.reference_energy_J},
                   {"equivalent_viscous_damping_N_s_m", d.equivalent_viscous_damping_N_s_m},
                   {"steady_state", d.steady},
-                  {"steady_state_test", d.steady_test}};
+                  {"steady_state_test", d.steady_test},
+                  {"period_doubled", d.period_two},
+                  {"period_doubling_test", d.period_two_test}};
   if (d.psi) {
     j["specific_damping_capacity"] = *d.psi;
     j["loss_factor"] = *d.loss_factor;

@@ -18,6 +18,19 @@ MeanSpread mean_spread(const std::vector<double>& v) {
   return m;
 }
 
+// Two sets of cycles and whether their means differ by more than 3 standard errors of the difference.
+struct Comparison {
+  MeanSpread a, b;
+  double diff = 0, three_se = 0;
+  bool differ() const { return diff > three_se; }
+};
+Comparison compare(const std::vector<double>& a, const std::vector<double>& b) {
+  Comparison c{mean_spread(a), mean_spread(b)};
+  c.diff = std::fabs(c.a.mean - c.b.mean);
+  c.three_se = 3 * std::sqrt(c.a.spread * c.a.spread / c.a.cycles + c.b.spread * c.b.spread / c.b.cycles);
+  return c;
+}
+
 double wrap(double a) {
   while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
   while (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
@@ -76,19 +89,26 @@ DampingMeasures damping_measures(const RunReader& run) {
   // Steady state: the two halves of the cycles used dissipate alike.
   if (used >= 4) {
     const int h = used / 2;
-    const MeanSpread a = mean_spread(std::vector<double>(w.begin(), w.begin() + h));
-    const MeanSpread b = mean_spread(std::vector<double>(w.begin() + h, w.end()));
-    const double se = std::sqrt(a.spread * a.spread / a.cycles + b.spread * b.spread / b.cycles);
-    const double diff = std::fabs(a.mean - b.mean);
-    d.steady = diff <= 3 * se || diff <= 0.05 * std::fabs(d.dissipated_per_cycle_J.mean) || std::fabs(d.dissipated_per_cycle_J.mean) < 1e-12;
+    const Comparison c = compare({w.begin(), w.begin() + h}, {w.begin() + h, w.end()});
+    d.steady = !c.differ() || c.diff <= 0.05 * std::fabs(d.dissipated_per_cycle_J.mean) ||
+               std::fabs(d.dissipated_per_cycle_J.mean) < 1e-12;
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "wall work per cycle, first vs second half of cycles %d-%d: %.4g vs %.4g J (difference %.3g J; "
                   "3 standard errors %.3g J, 5 %% of the mean %.3g J)",
-                  d.first_cycle, d.last_cycle, a.mean, b.mean, diff, 3 * se, 0.05 * std::fabs(d.dissipated_per_cycle_J.mean));
+                  d.first_cycle, d.last_cycle, c.a.mean, c.b.mean, c.diff, c.three_se, 0.05 * std::fabs(d.dissipated_per_cycle_J.mean));
     d.steady_test = buf;
+    // Period doubling: alternate cycles take different work (a bed that lands every second cycle).
+    std::vector<double> even, odd;
+    for (int k = 0; k < used; ++k) (k % 2 ? odd : even).push_back(w[k]);
+    const Comparison p = compare(even, odd);
+    d.period_two = p.differ();
+    std::snprintf(buf, sizeof buf, "wall work per cycle, alternate cycles of %d-%d: %.4g vs %.4g J (difference %.3g J; 3 standard errors %.3g J)",
+                  d.first_cycle, d.last_cycle, p.a.mean, p.b.mean, p.diff, p.three_se);
+    d.period_two_test = buf;
   } else {
     d.steady_test = "fewer than 4 recorded cycles: steady state not tested";
+    d.period_two_test = "fewer than 4 recorded cycles: period doubling not tested";
   }
   if (!d.steady) d.warnings.push_back("steady state not reached: " + d.steady_test + "; simulate more cycles");
   if (d.channels_vs_work > 0.01 && std::fabs(W) > 1e-12)

@@ -23,6 +23,8 @@ struct DampingMeasures {
   MeanSpread apparent_mass_kg, phase_lag_rad;  // first harmonic of the total wall force, per cycle
   bool steady = false;
   std::string steady_test;  // what was compared, with the numbers
+  bool period_two = false;  // alternate cycles dissipate differently: the motion repeats every 2 cycles
+  std::string period_two_test;
   int first_cycle = 0, last_cycle = 0;
   std::vector<std::string> warnings;
 };

@@ -61,6 +61,12 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   // The same bins for each quarter of the recording: independent estimates of the mean flow.
   constexpr int kParts = 4;
   std::vector<std::vector<cg::FieldSums>> part_bins(kParts, bins);
+  // And bins over the motion's period, for where the bed comes to the floor and lid: a bed that
+  // lands every second cycle is over a dilute floor in every bin of one cycle's phase. Two cycles
+  // only where the wall work says so: the bins' noise doubles, and a floating cluster's floor
+  // layer sits near the threshold.
+  const int period_cycles = a.damping.period_two ? 2 : 1;
+  std::vector<cg::FieldSums> period_bins(static_cast<std::size_t>(period_cycles) * opt.phase_bins, bins[0]);
   const double omega = 2 * std::numbers::pi * s.frequency_hz;
   const double rho = s.material(s.particle_material).density_kg_m3;
   // Surface height along x (bins of 2 d): the height under which 90 % of a bin's spheres lie.
@@ -76,6 +82,8 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
     const int b = phase_bin(std::fmod(omega * f.t_s, 2 * std::numbers::pi), opt.phase_bins, run.frames_per_cycle());
     bins[b].add(one);
     part_bins[std::min<std::size_t>(kParts - 1, kParts * k / run.frames())][b].add(one);
+    const double period_phase = std::fmod(omega * f.t_s, 2 * std::numbers::pi * period_cycles) / period_cycles;
+    period_bins[phase_bin(period_phase, period_cycles * opt.phase_bins, period_cycles * run.frames_per_cycle())].add(one);
     std::vector<std::vector<double>> heights(hx);
     for (std::size_t p = 0; p < run.particles(); ++p) {
       const int i = std::clamp(static_cast<int>(f.position[3 * p] / s.size_m.x * hx), 0, hx - 1);
@@ -105,8 +113,9 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   o.box_height_over_d = s.size_m.z / d;
   o.undulation_over_d = wave_amplitude(std::move(surface)) / d;
   // The packing-fraction profile phi(z): its peak from the time average; how close the cluster comes
-  // to the floor (and the lid) from the drive-phase bins, because a bouncing bed's time average also
-  // floats while the bed itself touches down once a cycle. A Leidenfrost cluster floats at every phase.
+  // to the floor (and the lid) from the bins over the period, because a bouncing bed's time
+  // average also floats while the bed itself touches down once a cycle (or once in two).
+  // A Leidenfrost cluster floats at every phase.
   const auto profile = cg::profile_over_x(cells, a.time_averaged.packing_fraction);
   int kmax = 0;
   for (int k = 0; k < cells.nz; ++k)
@@ -121,8 +130,9 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   };
   o.z_at_max_over_d = cells.z_m(kmax) / d;
   o.phi_floor = o.phi_lid = 0;
-  for (const auto& b : a.phase_binned) {
-    const auto prof = cg::profile_over_x(cells, b.packing_fraction);
+  for (const auto& sums : period_bins) {
+    if (sums.frames == 0) continue;  // a bin the recording did not reach
+    const auto prof = cg::profile_over_x(cells, cg::fields_from(cells, sums).packing_fraction);
     if (std::isnan(prof[0]) && std::isnan(prof[cells.nz - 1])) continue;  // an empty bin
     int kb = 0;
     for (int k = 0; k < cells.nz; ++k)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <random>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "surface_waves.hpp"
 #include "run.hpp"
 #include "run_analysis.hpp"
+#include "run_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -157,6 +159,93 @@ namespace {
 
 // Frames sit exactly on unshifted bins' edges (at 8 or 16 per cycle into 8 bins); rounding either
 // way must not put two frames of a cycle in one bin and none in the next.
+// A synthetic run.h5: a slab of 90 spheres (3 simple-cubic layers, phi 0.52) that hangs at 8 d
+// and, in the cycles `lands` picks, sits on the floor for 3 of the 4 frames of one drive-phase
+// bin; the walls take `work(c)` in cycle c. No floor force at all, so the bed counts as in flight.
+fs::path synthetic_bed(const std::string& name, const std::function<bool(int)>& lands, const std::function<double(int)>& work) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const double f_hz = 30, A = 0.002, r = 0.001, omega = 2 * std::numbers::pi * f_hz;
+  const int cycles = 16, fpc = 32, samples = 64;
+  RunFileHeader h;
+  h.scene_text =
+      "[container]\nsize_m = [0.02, 0.006, 0.03]\n[drive]\namplitude_m = 0.002\nfrequency_hz = 30.0\ncycles = 16\n"
+      "record_cycles = 16\n[particles]\ncount = 90\ndiameter_m = 0.002\n[output]\nframes_per_cycle = 32\n";
+  h.amplitude_m = A, h.frequency_hz = f_hz, h.frames_per_cycle = fpc, h.dt_s = 1e-6;
+  h.radius_m.assign(90, r);
+  {
+    RunFileWriter w((dir / "run.h5").string(), h);
+    for (int c = 0; c < cycles; ++c) {
+      int landed = 0;
+      for (int j = 0; j < fpc; ++j) {
+        const double t = (c + (j + 1.0) / fpc) / f_hz, zb = A * std::sin(omega * t);
+        const bool down = lands(c) && phase_bin(std::fmod(omega * t, 2 * std::numbers::pi), 8, fpc) == 2 && landed++ < 3;
+        std::vector<float> pos, vel(90 * 3, 0.0f);
+        for (int k = 0; k < 90; ++k) {
+          const int ix = k % 10, iy = (k / 10) % 3, iz = k / 30;
+          pos.push_back(static_cast<float>(r + 2 * r * ix));
+          pos.push_back(static_cast<float>(r + 2 * r * iy));
+          pos.push_back(static_cast<float>(zb + (down ? 0 : 16 * r) + r + 2 * r * iz));
+        }
+        w.append_frame(t, zb, A * omega * std::cos(omega * t), pos, vel, {});
+      }
+      for (int k = 0; k < samples; ++k) {
+        EnergySample e{};
+        e.t_s = (c + k / double(samples)) / f_hz;
+        w.append_energy(e);
+      }
+      CycleRecord rec;
+      rec.index = c, rec.t_start_s = c / f_hz, rec.wall_work_J = work(c);
+      w.append_cycle(rec);
+    }
+  }
+  return dir;
+}
+
+// Period doubling: a bed that lands only every second cycle is over a dilute floor in every bin
+// of one cycle's phase (at its landings the floor is half full on average), which the Leidenfrost
+// rule reads as a floating cluster. The wall work, alternating hard and soft, says the motion
+// repeats every two cycles; the floor is then judged by bins over two cycles, and the bed is a
+// bouncing bed. The same slab landing every cycle, or never, keeps its label.
+TEST(Analysis, APeriodDoubledBouncingBedIsNotLeidenfrost) {
+  auto jitter = [](int c) { return 1 + 0.01 * std::sin(12.9898 * c); };  // ~1 % scatter, no alternation
+  struct Case {
+    std::string name;
+    std::function<bool(int)> lands;
+    std::function<double(int)> work;
+    bool period_two;
+    std::string phase;
+  };
+  const Case cases[] = {
+      {"every_second", [](int c) { return c % 2 == 0; }, [&](int c) { return (c % 2 ? 1e-5 : 1e-3) * jitter(c); }, true, "bouncing_bed"},
+      {"every", [](int) { return true; }, [&](int c) { return 1e-3 * jitter(c); }, false, "bouncing_bed"},
+      {"never", [](int) { return false; }, [&](int c) { return 1e-4 * jitter(c); }, false, "leidenfrost"}};
+  for (const Case& k : cases) {
+    const fs::path dir = synthetic_bed(k.name, k.lands, k.work);
+    const RunAnalysis a = analyse_run(RunReader((dir / "run.h5").string()), AnalysisOptions{});
+    EXPECT_EQ(a.damping.period_two, k.period_two) << k.name << ": " << a.damping.period_two_test;
+    EXPECT_EQ(a.phase, k.phase) << k.name << ": phi_floor " << a.order.phi_floor << ", phi_max " << a.order.phi_max
+                                << ", peak at " << a.order.z_at_max_over_d << " d";
+    EXPECT_GT(a.order.flight_fraction, 0.5);
+    EXPECT_GT(a.order.phi_max, 0.4);
+    if (k.period_two) {  // the trap: judged by one cycle's phase bins, the floor looks dilute
+      double floor_one_cycle = 0;
+      const cg::PlaneCells cells = cg::cells_for_box(0.02, 0.006, 0.03, 0.5 * 0.002);
+      for (const auto& b : a.phase_binned) {
+        const auto prof = cg::profile_over_x(cells, b.packing_fraction);
+        double sum = 0;
+        int n = 0;
+        for (int z = 0; z < cells.nz; ++z)
+          if (cells.z_m(z) < 0.002 && std::isfinite(prof[z])) sum += prof[z], ++n;
+        if (n) floor_one_cycle = std::max(floor_one_cycle, sum / n);
+      }
+      EXPECT_LE(floor_one_cycle, 0.5 * a.order.phi_max);
+      EXPECT_GT(a.order.phi_floor, 0.5 * a.order.phi_max);
+    }
+    fs::remove_all(dir);
+  }
+}
+
 TEST(Analysis, FramesOnBinEdgesFillEveryBinEvenly) {
   for (int fpc : {8, 16})
     for (double wobble : {-1e-9, 0.0, 1e-9}) {
