@@ -1,4 +1,5 @@
 // The damping contour: filled bands of psi over the plane, labelled iso-lines, phase boundaries.
+#include <algorithm>
 #include <cmath>
 
 #include "headless_context.hpp"
@@ -37,16 +38,19 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   const std::vector<double> inner(levels.begin() + 1, levels.end() - 1);
   const int font = std::max(10, static_cast<int>(std::min(view.px_per_m() / 6, 16.0)));
   view.add_iso_lines(nodes, psi, inner, {20, 20, 20}, font);
-  // Phase boundaries: the edges between cells of different phases (cells [i, i+1] x [k, k+1]).
+  // Phase boundaries: the edges between cells of different phases (cells [i, i+1] x [k, k+1]), cut
+  // to the nodes' extent [0.5, n - 0.5], where the bands end: beyond it the paper is bare.
+  const double x0 = 0.5, x1 = nx - 0.5, z0 = 0.5, z1 = nz - 0.5;
+  auto cut = [](double v, double lo, double hi) { return std::clamp(v, lo, hi); };
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i) {
       const int c = cat[static_cast<std::size_t>(k) * nx + i];
       if (i + 1 < nx && cat[static_cast<std::size_t>(k) * nx + i + 1] != c)
-        view.add_polyline({i + 1.0, i + 1.0}, {double(k), k + 1.0}, {255, 255, 255}, 5);
+        view.add_polyline({i + 1.0, i + 1.0}, {cut(k, z0, z1), cut(k + 1.0, z0, z1)}, {255, 255, 255}, 5);
       if (k + 1 < nz && cat[static_cast<std::size_t>(k + 1) * nx + i] != c)
-        view.add_polyline({double(i), i + 1.0}, {k + 1.0, k + 1.0}, {255, 255, 255}, 5);
+        view.add_polyline({cut(i, x0, x1), cut(i + 1.0, x0, x1)}, {k + 1.0, k + 1.0}, {255, 255, 255}, 5);
     }
-  view.add_rectangle({0, 0, double(nx), double(nz)}, {40, 40, 40}, 1.5);
+  view.add_rectangle({x0, z0, x1, z1}, {40, 40, 40}, 1.5);
   label_plane(view, t, p, 1.0, 1.0, font);
   view.add_colour_bar(render::ColourMap::Sequential, levels.front(), levels.back(), "psi [-]", {W - 300, 160, W - 220, H - 140});
   view.add_text(title, 150, H - 50, 20, {20, 20, 20});
