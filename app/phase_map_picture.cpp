@@ -1,4 +1,5 @@
 // The phase map: a cell per point coloured by its phase, with lines of constant Gamma.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -66,11 +67,15 @@ void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPl
       view.add_polyline(xs, zs, ink, 2);
       char b[32];
       std::snprintf(b, sizeof b, "Gamma=%g", G);
-      // Where the line crosses the plane's diagonal, so that the labels spread out along it.
+      // Near where the line crosses the plane's diagonal, so that the labels spread out along it, on
+      // the nearest edge between rows of cells: the cells' own text sits at their middles.
       std::size_t at = 0;
       for (std::size_t s = 1; s < xs.size(); ++s)
         if (std::abs(xs[s] / p.nx - zs[s] / p.nz) < std::abs(xs[at] / p.nx - zs[at] / p.nz)) at = s;
-      view.add_text(b, static_cast<int>(view.px_x(xs[at])) + 5, static_cast<int>(view.px_y(zs[at])) + 3, font, ink, 0);
+      const double edge = std::clamp(std::round(zs[at]), 1.0, p.nz - 1.0);
+      for (std::size_t s = 0; s < xs.size(); ++s)
+        if (std::abs(zs[s] - edge) < std::abs(zs[at] - edge)) at = s;
+      view.add_text(b, static_cast<int>(view.px_x(xs[at])) + 5, static_cast<int>(view.px_y(edge)) - font / 2, font, ink, 0);
     }
 }
 }  // namespace
