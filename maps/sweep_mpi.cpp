@@ -18,9 +18,8 @@ constexpr int kTagGive = 2;   // 0 -> worker: a point index, or -1 for "no more"
 
 int serve_as_rank0(const SweepSpec& spec, const std::vector<SweepPoint>& points, const PoolOptions& opts, int ranks) {
   const auto todo = points_to_run(points, opts.out);
-  SweepProgress pr;
+  SweepProgress pr = SweepProgress::of(todo);
   pr.earlier = points.size() - todo.size();
-  for (const SweepPoint* p : todo) pr.steps_total += p->driven_steps;
   std::size_t next = 0;
   int workers_left = ranks - 1;
   std::map<pid_t, const SweepPoint*> mine;

@@ -58,8 +58,7 @@ bool exited_ok(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 
 int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint*>& todo, const PoolOptions& opts) {
   std::map<pid_t, const SweepPoint*> running;
   std::size_t next = 0;
-  SweepProgress pr;
-  for (const SweepPoint* p : todo) pr.steps_total += p->driven_steps;
+  SweepProgress pr = SweepProgress::of(todo);
   const auto t0 = std::chrono::steady_clock::now();
   auto fill_slots = [&] {
     while (running.size() < static_cast<std::size_t>(opts.jobs) && next < todo.size()) {

@@ -19,6 +19,13 @@ struct SweepProgress {
   double elapsed_s = 0;
   double steps_done = 0, steps_total = 0;  // driven steps of the points finished / to run here
 
+  // Progress at the start of running `todo`.
+  static SweepProgress of(const std::vector<const SweepPoint*>& todo) {
+    SweepProgress pr;
+    for (const SweepPoint* p : todo) pr.steps_total += p->driven_steps;
+    return pr;
+  }
+
   // Seconds still to go at the pace so far: by steps (points differ 30-fold), else by points.
   double eta_s() const {
     if (done == 0) return 0;
