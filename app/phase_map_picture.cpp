@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 
 #include "headless_context.hpp"
@@ -52,6 +53,11 @@ void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPl
   auto gamma = [&](double amp, double hz) { return amp * std::pow(2 * std::numbers::pi * hz, 2) / g; };
   const double lo = gamma(a.front(), f.front()), hi = gamma(a.back(), f.back());  // the lines the points span
   const render::Rgb ink{20, 20, 20};
+  struct Placed {
+    double edge;
+    int left, right;
+  };
+  std::vector<Placed> placed;  // labels drawn so far, so that none is written over another
   for (double decade = 0.1; decade < 1e5; decade *= 10)
     for (double m : {1.0, 3.0}) {
       const double G = m * decade;
@@ -67,15 +73,31 @@ void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPl
       view.add_polyline(xs, zs, ink, 2);
       char b[32];
       std::snprintf(b, sizeof b, "Gamma=%g", G);
+      const int width = static_cast<int>(0.6 * font * std::strlen(b)) + 10;
       // Near where the line crosses the plane's diagonal, so that the labels spread out along it, on
-      // the nearest edge between rows of cells: the cells' own text sits at their middles.
-      std::size_t at = 0;
+      // an edge between rows of cells (the cells' own text sits at their middles): the nearest edge
+      // the line reaches where no other label is.
+      std::size_t mid = 0;
       for (std::size_t s = 1; s < xs.size(); ++s)
-        if (std::abs(xs[s] / p.nx - zs[s] / p.nz) < std::abs(xs[at] / p.nx - zs[at] / p.nz)) at = s;
-      const double edge = std::clamp(std::round(zs[at]), 1.0, p.nz - 1.0);
-      for (std::size_t s = 0; s < xs.size(); ++s)
-        if (std::abs(zs[s] - edge) < std::abs(zs[at] - edge)) at = s;
-      view.add_text(b, static_cast<int>(view.px_x(xs[at])) + 5, static_cast<int>(view.px_y(edge)) - font / 2, font, ink, 0);
+        if (std::abs(xs[s] / p.nx - zs[s] / p.nz) < std::abs(xs[mid] / p.nx - zs[mid] / p.nz)) mid = s;
+      std::vector<double> edges;
+      for (int e = 1; e < p.nz; ++e)
+        if (e >= zs.front() && e <= zs.back()) edges.push_back(e);
+      std::stable_sort(edges.begin(), edges.end(),
+                       [&](double u, double v) { return std::abs(u - zs[mid]) < std::abs(v - zs[mid]); });
+      for (double edge : edges) {
+        std::size_t at = 0;
+        for (std::size_t s = 1; s < xs.size(); ++s)
+          if (std::abs(zs[s] - edge) < std::abs(zs[at] - edge)) at = s;
+        const int left = static_cast<int>(view.px_x(xs[at])) + 5;
+        const bool free = std::none_of(placed.begin(), placed.end(), [&](const Placed& q) {
+          return q.edge == edge && left < q.right && q.left < left + width;
+        });
+        if (!free) continue;
+        view.add_text(b, left, static_cast<int>(view.px_y(edge)) - font / 2, font, ink, 0);
+        placed.push_back({edge, left, left + width});
+        break;
+      }
     }
 }
 }  // namespace
