@@ -51,7 +51,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
         view.add_polyline({cut(i, x0, x1), cut(i + 1.0, x0, x1)}, {k + 1.0, k + 1.0}, {255, 255, 255}, 5);
     }
   view.add_rectangle({x0, z0, x1, z1}, {40, 40, 40}, 1.5);
-  label_plane(view, t, p, 1.0, 1.0, font);
+  label_plane(view, t, p, 1.0, 1.0, font, 0.5);
   view.add_colour_bar(render::ColourMap::Sequential, levels.front(), levels.back(), "psi [-]", {W - 300, 160, W - 220, H - 140});
   view.add_text(title, 150, H - 50, 20, {20, 20, 20});
   return view.render();

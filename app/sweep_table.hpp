@@ -55,6 +55,9 @@ double axis_scale(const std::string& key);       // metres shown in mm
 
 // Under each column and beside each row of the plane's cells (cell (i, k) spans [i cw, (i+1) cw) x
 // [k ch, (k+1) ch) in the view): the axis values, and the axes' titles.
-void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, double cw, double ch, int font);
+// inset: the frame's margin inside the cells' extent, in cells (the damping contour's frame ends at
+// the cells' middles); the axes are labelled along the frame.
+void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, double cw, double ch, int font,
+                 double inset = 0);
 
 }  // namespace rheomap
