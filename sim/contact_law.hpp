@@ -80,9 +80,6 @@ struct ContactOutput {
   T elastic_J;  // stored normal + tangential elastic energy
 };
 
-template <class T>
-inline Vec3T<T> select(auto m, Vec3T<T> a, Vec3T<T> b) { return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)}; }
-
 // v_rel: velocity at t (predicted) of i's contact point minus j's; v_half: the same from the
 // leapfrog velocities of the last step; w_i, w_j: angular velocities at t (0 for a wall).
 // spring: the tangential history, updated in place; p: this contact's energy channels.
