@@ -103,7 +103,7 @@ struct ContactBatch {
   void spring_back(int c) const {
     TangentialSpring& s = *spring[c];
     s.xi = out3(kOutXi, c), s.stiffness = out[kOutStiff][c], s.force = out3(kOutF, c);
-    s.pending_J = out[kOutPending][c], s.sliding = out[kOutSliding][c] != 0;
+    s.pending_J = out[kOutPending][c], s.sliding = out[kOutSliding][c];
   }
   // The energy channels of contact c, added in the order the one-by-one law added them.
   template <bool Tangential, bool Rolling>
@@ -147,7 +147,7 @@ struct ContactBatch {
   }
   void put_spring(int c, const TangentialSpring& s) {
     put3(kXi, c, s.xi), in[kStiff][c] = s.stiffness, put3(kF, c, s.force);
-    in[kPending][c] = s.pending_J, in[kSliding][c] = s.sliding ? 1.0 : 0.0;
+    in[kPending][c] = s.pending_J, in[kSliding][c] = s.sliding;
   }
   static Vec3T<Lanes> splat(Vec3 v) { return {lane_splat(v.x), lane_splat(v.y), lane_splat(v.z)}; }
   Lanes load(int f, int c) const {

@@ -23,15 +23,6 @@ double damping_ratio_for_restitution(double restitution);
 ContactLaw make_contact_law(double E_star_pa, double G_star_pa, double restitution, double friction,
                             double rolling_friction);
 
-// The tangential history of one contact: the spring (at half steps) and the stiffness it had.
-struct TangentialSpring {
-  Vec3 xi;
-  double stiffness = 0;  // S_t of the last step, to book the energy of stiffening exactly
-  Vec3 force;            // F_t of the last step
-  double pending_J = 0;  // its work not yet booked, less the part that needs v(t+dt/2)
-  bool sliding = false;
-};
-
 // The law below takes T = double (one contact) or T = Lanes (kLanes contacts, lanes.hpp): it has
 // no branches, only selects, and each lane does the scalar operations in the scalar order.
 
@@ -46,15 +37,17 @@ struct ContactGeometry {
   T lever_j_m;  // of j (0 for a wall)
 };
 
-// A spring as the law reads and rewrites it; sliding is 0 or 1.
+// The tangential history of one contact: the spring (at half steps) and the stiffness it had. Stored
+// as SpringState<double> (TangentialSpring) and read and rewritten by the law as it is stored.
 template <class T>
 struct SpringState {
   Vec3T<T> xi;
-  T stiffness{};
-  Vec3T<T> force;
-  T pending_J{};
-  T sliding{};
+  T stiffness{};  // S_t of the last step, to book the energy of stiffening exactly
+  Vec3T<T> force;  // F_t of the last step
+  T pending_J{};   // its work not yet booked, less the part that needs v(t+dt/2)
+  T sliding{};     // 0 or 1
 };
+using TangentialSpring = SpringState<double>;
 
 // Energy channels of one contact in one step (J), all >= 0 for a passive contact. The late work
 // of the last step's spring goes to the channel of the last step's state (sliding or not). Rolling

@@ -58,15 +58,11 @@ std::vector<Case> random_cases(int n, unsigned seed) {
       k.spring.stiffness = 1e4 * pos(rng);
       k.spring.force = vec(1e-3);
       k.spring.pending_J = 1e-12 * u(rng);
-      k.spring.sliding = c % 7 == 0;
+      k.spring.sliding = c % 7 == 0 ? 1.0 : 0.0;
     }
     cases.push_back(k);
   }
   return cases;
-}
-
-SpringState<double> state(const TangentialSpring& s) {
-  return {s.xi, s.stiffness, s.force, s.pending_J, s.sliding ? 1.0 : 0.0};
 }
 
 const Vec3 kWallV{0, 0, 0.3}, kWallVHalf{0, 0, 0.29};
@@ -88,7 +84,7 @@ TEST(ContactBatch, LanesGiveTheScalarCodesBitsForEveryContact) {
   int applied = 0, slid = 0, stuck = 0, spinning = 0, walls = 0;
   auto check = [&](ContactBatch& batch, int which, int c) {  // case `which` in slot c
     const Case& k = cases[which];
-    SpringState<double> s = state(k.spring);
+    TangentialSpring s = k.spring;
     ContactPower<double> p{};
     const ContactKinematics<double> m =
         k.wall ? sphere_wall<true, true>(k.d, k.wall_overlap, k.r_i, 1 / k.inv_m_i, k.a, kWallV, kWallVHalf)
@@ -107,7 +103,7 @@ TEST(ContactBatch, LanesGiveTheScalarCodesBitsForEveryContact) {
                            batch.out3(B::kRollingJ, c).x, batch.out3(B::kRollingJ, c).y,
                            batch.out3(B::kRollingJ, c).z, batch.out[B::kImpact][c],
                            batch.out[B::kOverlapOverD][c], b.xi.x, b.xi.y, b.xi.z, b.stiffness, b.force.x, b.force.y,
-                           b.force.z, b.pending_J, b.sliding ? 1.0 : 0.0};
+                           b.force.z, b.pending_J, b.sliding};
     const double one[] = {o.force_i.x, o.force_i.y, o.force_i.z, o.torque_i.x, o.torque_i.y, o.torque_i.z,
                           o.torque_j.x, o.torque_j.y, o.torque_j.z, o.elastic_J, p.normal_damping,
                           p.late_sliding, p.late_tangential, p.stiffening, p.sliding, p.tangential_damping,
