@@ -85,7 +85,8 @@ struct ContactBatch {
       if constexpr (Tangential) s = {load3(kXi, c), load(kStiff, c), load3(kF, c), load(kPending, c), load(kSliding, c)};
       ContactPower<Lanes> p{};
       const ContactOutput<Lanes> o = hertz_mindlin<Tangential, Rolling>(law, k.g, k.v_rel, k.v_half, k.w_i, k.w_j, s, dt, p);
-      store3(kForce, c, o.force_i), store3(kTorqueI, c, o.torque_i), store3(kTorqueJ, c, o.torque_j);
+      store3(kForce, c, o.force_i), store3(kTorqueI, c, o.torque_i);
+      if constexpr (P == Partner::sphere) store3(kTorqueJ, c, o.torque_j);  // a wall takes no torque
       store(kElastic, c, o.elastic_J), store(kNormalDamping, c, p.normal_damping);
       store(kImpact, c, k.impact_m_s), store(kOverlapOverD, c, k.overlap_over_d);
       if constexpr (Tangential) {
@@ -95,7 +96,8 @@ struct ContactBatch {
         store3(kOutXi, c, s.xi), store(kOutStiff, c, s.stiffness), store3(kOutF, c, s.force);
         store(kOutPending, c, s.pending_J), store(kOutSliding, c, s.sliding);
       }
-      if constexpr (Rolling) store3(kRollingI, c, o.rolling_i), store3(kRollingJ, c, o.rolling_j);
+      if constexpr (Rolling) store3(kRollingI, c, o.rolling_i);
+      if constexpr (Rolling && P == Partner::sphere) store3(kRollingJ, c, o.rolling_j);
     }
   }
 

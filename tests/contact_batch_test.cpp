@@ -110,8 +110,15 @@ TEST(ContactBatch, LanesGiveTheScalarCodesBitsForEveryContact) {
                           o.rolling_i.x, o.rolling_i.y, o.rolling_i.z, o.rolling_j.x, o.rolling_j.y,
                           o.rolling_j.z, m.impact_m_s, m.overlap_over_d, s.xi.x, s.xi.y, s.xi.z, s.stiffness,
                           s.force.x, s.force.y, s.force.z, s.pending_J, s.sliding};
-    for (std::size_t f = 0; f < std::size(one); ++f)
+    // A wall batch does not store the partner's torques (a wall takes none): the law gives it none.
+    auto partner_field = [](std::size_t f) { return (f >= 6 && f < 9) || (f >= 19 && f < 22); };
+    for (std::size_t f = 0; f < std::size(one); ++f) {
+      if (k.wall && partner_field(f)) {
+        EXPECT_EQ(one[f], 0.0) << "contact " << which << " field " << f;
+        continue;
+      }
       EXPECT_TRUE(same_bits(lane[f], one[f])) << "contact " << which << " field " << f << ": " << lane[f] << " vs " << one[f];
+    }
     ++applied;
     (s.sliding != 0 ? slid : stuck)++;
     if (norm2(o.rolling_i) != 0) ++spinning;
