@@ -4,6 +4,8 @@ target_compile_definitions(paper_bed PRIVATE RHEOMAP_SOURCE_DIR="${CMAKE_SOURCE_
 target_include_directories(paper_bed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE paper_bed benchmark::benchmark)
+add_executable(big_bed big_bed.cpp)
+target_link_libraries(big_bed PRIVATE paper_bed OpenMP::OpenMP_CXX)
 add_executable(core_instructions core_instructions.cpp)
 target_link_libraries(core_instructions PRIVATE paper_bed)
 add_executable(export_lammps_data export_lammps_data.cpp)

@@ -5,6 +5,9 @@
 
 namespace rheomap {
 namespace {
+// Two layers of this many cells, a sphere each, fit a core's L2 cache (~200 B of state a sphere).
+constexpr int kCellsPerLayerInCache = 2048;
+
 std::uint64_t pair_key(int a, int b) {
   const auto lo = static_cast<std::uint32_t>(std::min(a, b));
   const auto hi = static_cast<std::uint32_t>(std::max(a, b));
@@ -36,13 +39,19 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
     cz = std::clamp(static_cast<int>((p.z[i] - box_z) * sz), 0, nz - 1);
   };
 
-  // Counting sort by cell, so neighbours sit close in memory.
+  // Counting sort by cell, so neighbours sit close in memory. Cells go layer by layer (z slowest)
+  // while a layer is short; in a long box the spheres of the layer above would sit a whole layer
+  // away, out of the cache (the 100k paper scene: 4540 cells), so there the long axis goes slowest.
+  const bool by_layer = nx * ny <= kCellsPerLayerInCache;
+  const int stride_x = by_layer ? 1 : (nx >= ny ? ny * nz : 1);
+  const int stride_y = by_layer ? nx : (nx >= ny ? 1 : nx * nz);
+  const int stride_z = by_layer ? nx * ny : (nx >= ny ? ny : nx);
   const int ncell = nx * ny * nz;
   std::vector<int> cell_start(ncell + 1, 0), cell_index(n);
   for (std::size_t i = 0; i < n; ++i) {
     int cx, cy, cz;
     cell_of(i, cx, cy, cz);
-    cell_index[i] = (cz * ny + cy) * nx + cx;
+    cell_index[i] = cz * stride_z + cy * stride_y + cx * stride_x;
     ++cell_start[cell_index[i] + 1];
   }
   for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
@@ -64,7 +73,7 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
         for (int dx = -1; dx <= 1; ++dx) {
           const int kx = cx + dx;
           if (kx < 0 || kx >= nx) continue;
-          const int c = (kz * ny + ky) * nx + kx;
+          const int c = kz * stride_z + ky * stride_y + kx * stride_x;
           for (int m = cell_start[c]; m < cell_start[c + 1]; ++m) {
             if (m <= static_cast<int>(i)) continue;
             const double ddx = p.x[i] - p.x[m], ddy = p.y[i] - p.y[m], ddz = p.z[i] - p.z[m];
