@@ -24,10 +24,14 @@ void ProgressLine::update(const RunProgress& p) {
   if (quiet_ || p.wall_s < 3.0) return;
   if (!tty_ && p.wall_s - last_print_wall_s_ < 10.0) return;
   last_print_wall_s_ = p.wall_s;
-  char line[200];
+  char line[300];
   if (p.stage == "settling") {
-    std::snprintf(line, sizeof line, "settling: t = %.3f s simulated (at most %.1f s), %s elapsed", p.t_s,
-                  p.t_end_s, format_duration(p.wall_s).c_str());
+    // Rest needs both: t past two fall times from the lid, and the kinetic energy below its bound.
+    std::snprintf(line, sizeof line,
+                  "settling: t = %.3f s simulated (at rest from %.3f s, at most %.1f s), kinetic energy %.1e of m g d "
+                  "a sphere (rest: %.0e), %s elapsed",
+                  p.t_s, p.rest_from_t_s, p.t_end_s, p.energy_ratio, p.energy_ratio_at_rest,
+                  format_duration(p.wall_s).c_str());
   } else {
     const double frac = p.t_end_s > 0 ? p.t_s / p.t_end_s : 0;
     const double eta = frac > 0 ? (1 - frac) / frac * p.stage_wall_s : 0;

@@ -204,6 +204,11 @@ std::vector<SphereState> random_insertion(const Scene& s, bool* lattice) {
   return out;
 }
 
+double settle_min_time_s(const Scene& s) {
+  const double g = norm(s.gravity_m_s2);
+  return g > 0 ? 2 * std::sqrt(2 * s.size_m.z / g) : 0.0;
+}
+
 std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
                                 const FillOptions& opt) {
   const double g = norm(s.gravity_m_s2);
@@ -214,8 +219,7 @@ std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres
   const double d = s.mean_diameter_m();
   const double m = sys.total_mass_kg() / sys.p.n;
   const double scale = m * std::max(g, 1e-12) * d;
-  // At least two fall times from the lid, so "at rest" is not the insertion's own rest.
-  const double t_min = g > 0 ? 2 * std::sqrt(2 * s.size_m.z / g) : 0.0;
+  const double t_min = settle_min_time_s(s);
   const long check_every = std::max(1L, static_cast<long>(1e-3 / ts.dt_s));
   double ratio = 1;
   while (true) {

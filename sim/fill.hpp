@@ -34,6 +34,9 @@ std::vector<double> sphere_diameters(const Scene& s);
 std::vector<SphereState> random_insertion(const Scene& s, bool* lattice = nullptr);
 std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
                                 const FillOptions& opt);
+// The bed counts as settled from this time on, once its mean kinetic energy a sphere is below
+// particles.settle_energy_ratio x m g d: two fall times from the lid, so rest is not the insertion's.
+double settle_min_time_s(const Scene& s);
 // The spheres a run starts from: explicit, or random + settled (cached).
 std::vector<SphereState> initial_spheres(const Scene& s, const FillOptions& opt, FillInfo& info);
 

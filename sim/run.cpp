@@ -91,8 +91,9 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   } else {
     FillOptions fill_opt = opt.fill;
     if (opt.progress && !fill_opt.progress)
-      fill_opt.progress = [&](double t, double) {
-        opt.progress({"settling", t, s.settle_max_s, seconds_since(wall_t0), seconds_since(wall_t0), 0});
+      fill_opt.progress = [&](double t, double ratio) {
+        opt.progress({"settling", t, s.settle_max_s, seconds_since(wall_t0), seconds_since(wall_t0), 0, ratio,
+                      s.settle_energy_ratio, settle_min_time_s(s)});
       };
     fill_opt.threads = opt.threads;
     sys = make_system(s, initial_spheres(s, fill_opt, r.fill), dt);

@@ -20,6 +20,9 @@ struct RunProgress {
   double wall_s = 0;        // since the run started
   double stage_wall_s = 0;  // since this stage started
   double particle_steps_per_s = 0;
+  // Settling: the bed's mean kinetic energy a sphere over m g d, the ratio that counts as rest, and
+  // the time before which it does not count.
+  double energy_ratio = 0, energy_ratio_at_rest = 0, rest_from_t_s = 0;
 };
 
 struct RunOptions {
