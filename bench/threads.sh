@@ -3,6 +3,8 @@
 # spheres (gallery/scenes/paper_20k.toml, paper_100k.toml), the same settled bed (cached fill) and
 # the same driven cycles; prints particle-steps per second and the parallel efficiency.
 #   bash bench/threads.sh [20k|100k ...]      (CYCLES=2 by default)
+# 100k settles its own bed first (random insertion, then 0.2 s of falling: over an hour on two
+# cores); build/bench/big_bed 50 measures the same box from the 2000-sphere bed laid 50 times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/rheomap ] || { echo "build first: bash scripts/setup.sh"; exit 2; }
