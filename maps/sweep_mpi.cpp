@@ -24,9 +24,9 @@ int serve_as_rank0(const SweepSpec& spec, const std::vector<SweepPoint>& points,
   int workers_left = ranks - 1;
   std::map<pid_t, const SweepPoint*> mine;
   const auto t0 = std::chrono::steady_clock::now();
-  auto finished = [&](bool ok, double steps) {
+  auto finished = [&](bool ok, double cost) {
     ++pr.done;
-    pr.steps_done += steps;
+    pr.cost_done += cost;
     if (!ok) ++pr.failed;
     pr.left = todo.size() - next;
     pr.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -37,7 +37,7 @@ int serve_as_rank0(const SweepSpec& spec, const std::vector<SweepPoint>& points,
     while (mine.size() < static_cast<std::size_t>(opts.jobs) && next < todo.size()) {
       const pid_t pid = start_point(spec, *todo[next++], opts);
       if (pid < 0) {
-        finished(false, todo[next - 1]->driven_steps);  // counted as failed; the workers must still be told when to stop
+        finished(false, todo[next - 1]->cost);  // counted as failed; the workers must still be told when to stop
         continue;
       }
       mine[pid] = todo[next - 1];
@@ -50,7 +50,7 @@ int serve_as_rank0(const SweepSpec& spec, const std::vector<SweepPoint>& points,
       busy = true;
       int msg[2];
       MPI_Recv(msg, 2, MPI_INT, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (msg[0] >= 0) --pr.running, finished(msg[1] != 0, points[msg[0]].driven_steps);
+      if (msg[0] >= 0) --pr.running, finished(msg[1] != 0, points[msg[0]].cost);
       int give = -1;
       if (next < todo.size()) give = todo[next++]->index, ++pr.running;
       else --workers_left;
@@ -60,8 +60,8 @@ int serve_as_rank0(const SweepSpec& spec, const std::vector<SweepPoint>& points,
     if (!mine.empty()) {
       const pid_t pid = ::waitpid(-1, &status, WNOHANG);
       if (pid > 0 && mine.count(pid)) {
-        const double steps = mine[pid]->driven_steps;
-        mine.erase(pid), --pr.running, finished(exited_ok(status), steps), busy = true;
+        const double cost = mine[pid]->cost;
+        mine.erase(pid), --pr.running, finished(exited_ok(status), cost), busy = true;
       }
     }
     if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(20));

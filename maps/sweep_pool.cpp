@@ -31,7 +31,7 @@ std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& poin
   for (const auto& p : points)
     if (!point_done(out / p.folder)) todo.push_back(&p);
   std::stable_sort(todo.begin(), todo.end(),
-                   [](const SweepPoint* a, const SweepPoint* b) { return a->driven_steps > b->driven_steps; });
+                   [](const SweepPoint* a, const SweepPoint* b) { return a->cost > b->cost; });
   return todo;
 }
 
@@ -74,7 +74,7 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
     const pid_t pid = ::waitpid(-1, &status, 0);
     if (pid < 0) break;
     if (!running.count(pid)) continue;
-    pr.steps_done += running[pid]->driven_steps;
+    pr.cost_done += running[pid]->cost;
     running.erase(pid);
     ++pr.done;
     if (!exited_ok(status)) ++pr.failed;

@@ -17,19 +17,19 @@ namespace rheomap {
 struct SweepProgress {
   std::size_t done = 0, earlier = 0, running = 0, left = 0, failed = 0;
   double elapsed_s = 0;
-  double steps_done = 0, steps_total = 0;  // driven steps of the points finished / to run here
+  double cost_done = 0, cost_total = 0;  // SweepPoint::cost of the points finished / to run here
 
   // Progress at the start of running `todo`.
   static SweepProgress of(const std::vector<const SweepPoint*>& todo) {
     SweepProgress pr;
-    for (const SweepPoint* p : todo) pr.steps_total += p->driven_steps;
+    for (const SweepPoint* p : todo) pr.cost_total += p->cost;
     return pr;
   }
 
-  // Seconds still to go at the pace so far: by steps (points differ 30-fold), else by points.
+  // Seconds still to go at the pace so far: by cost (points differ 30-fold), else by points.
   double eta_s() const {
     if (done == 0) return 0;
-    if (steps_done > 0 && steps_total > steps_done) return elapsed_s * (steps_total - steps_done) / steps_done;
+    if (cost_done > 0 && cost_total > cost_done) return elapsed_s * (cost_total - cost_done) / cost_done;
     return elapsed_s / done * (running + left);
   }
 };
@@ -44,7 +44,7 @@ struct PoolOptions {
 // A point counts as done when its summary carries the analysis (written last) or a failure.
 bool point_done(const std::filesystem::path& point_dir);
 
-// The points still to run, the longest (most driven steps) first, so that the last to finish is a
+// The points still to run, the dearest (SweepPoint::cost) first, so that the last to finish is a
 // short one and no core waits long at the end; equal ones in sweep order.
 std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& points, const std::filesystem::path& out);
 

@@ -153,12 +153,19 @@ void expand_sweep(SweepSpec& s) {
     try {
       const Scene sc = load_scene_file(s.base_path, p.overrides);
       if (sc.fill == "random" && fills.insert(fill_cache_key(sc)).second) random_insertion(sc);
-      if (sc.driven()) p.driven_steps = sc.cycles / sc.frequency_hz / choose_time_step(sc, drive_impact_speed_m_s(sc)).dt_s;
+      if (sc.driven()) {
+        p.driven_steps = sc.cycles / sc.frequency_hz / choose_time_step(sc, drive_impact_speed_m_s(sc)).dt_s;
+        const double g = norm(sc.gravity_m_s2), omega = 2 * std::numbers::pi * sc.frequency_hz;
+        // Without gravity no bed rests on the floor: every step costs a step in flight.
+        p.cost = p.driven_steps * (g > 0 ? dense_step_weight(sc.amplitude_m * omega * omega / g) : 1.0);
+      }
     } catch (const SceneError& e) {
       throw SceneError(s.source + ": point " + p.folder + ": " + e.what());
     }
   }
 }
+
+double dense_step_weight(double gamma) { return gamma > 0 ? std::min(6.5, 1 + 2.5 / gamma) : 6.5; }  // 0: at rest
 
 SweepSpec load_sweep(const std::string& path) {
   toml::value root;

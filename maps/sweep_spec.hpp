@@ -23,8 +23,15 @@ struct SweepPoint {
   std::string folder;                  // "p000" ...
   std::vector<double> values;          // one per axis
   std::vector<std::string> overrides;  // the [set] ones, then the axes' ones (gamma / S as A and f)
-  double driven_steps = 0;             // time steps of its drive (cycles / f / dt): what it costs, roughly
+  double driven_steps = 0;             // time steps of its drive (cycles / f / dt)
+  double cost = 0;                     // what it costs, roughly: driven_steps x dense_step_weight(Gamma)
 };
+
+// What a step of a bed driven at Gamma costs, in steps of a bed in flight: every sphere of a bed
+// resting on the floor is in contact (a step costs ~6.5 x), and the share of the cycle a bed rests
+// falls as 1/Gamma. Measured on bench/sweep_scaling.toml's nine points (us a step, against ~45 in
+// flight): Gamma 0.45, 283 (6.3 x); 1.8, 117 (2.6 x); 4.1-4.5, 67-71 (1.5 x); >= 16, 44-48 (1.0 x).
+double dense_step_weight(double gamma);
 
 struct SweepSpec {
   std::string source;

@@ -175,32 +175,43 @@ TEST(Sweep, AFolderResumesOnlyTheSweepItHolds) {
   fs::remove_all(dir);
 }
 
-// The pool starts the longest points first (most driven steps), so a core is not left alone with a
-// long point at the end. With the automatic stiffness the steps of a cycle grow with A and with 1/f.
-TEST(Sweep, TheLongestPointsStartFirst) {
+// The pool starts the dearest points first, so a core is not left alone with a long point at the
+// end. With the automatic stiffness the steps of a cycle grow with A and with 1/f, and a step of a
+// bed that rests on the floor (Gamma < 1) costs several of one in flight: the solid point goes
+// first though it has fewer steps than A = 2 mm at the same f.
+TEST(Sweep, TheDearestPointsStartFirst) {
   const fs::path dir = make_sweep("order", kGrid);
   const rheomap::SweepSpec spec = rheomap::load_sweep((dir / "sweep.toml").string());
   const auto todo = rheomap::points_to_run(spec.points, dir / "out");
   ASSERT_EQ(todo.size(), 9u);
-  for (std::size_t k = 1; k < todo.size(); ++k) EXPECT_GE(todo[k - 1]->driven_steps, todo[k]->driven_steps) << k;
+  for (std::size_t k = 1; k < todo.size(); ++k) EXPECT_GE(todo[k - 1]->cost, todo[k]->cost) << k;
   auto has = [](const rheomap::SweepPoint* p, const std::string& a, const std::string& f) {
     return p->values.size() == 2 && std::to_string(p->values[0]).substr(0, a.size()) == a &&
            std::to_string(p->values[1]).substr(0, f.size()) == f;
   };
-  EXPECT_TRUE(has(todo.front(), "0.002", "20")) << todo.front()->folder;
+  auto find = [&](const std::string& a, const std::string& f) {
+    for (const auto* p : todo)
+      if (has(p, a, f)) return p;
+    return todo.front();
+  };
+  EXPECT_TRUE(has(todo.front(), "0.0003", "20")) << todo.front()->folder;  // Gamma 0.48
+  EXPECT_LT(todo.front()->driven_steps, find("0.002", "20")->driven_steps);  // Gamma 3.2: more steps, in flight more
   EXPECT_TRUE(has(todo.back(), "0.0003", "60")) << todo.back()->folder;
   // Four cycles at 20 Hz: 0.2 s over a step of at most a few microseconds.
   EXPECT_GT(todo.front()->driven_steps, 2e4);
+  EXPECT_DOUBLE_EQ(rheomap::dense_step_weight(0.6), 1 + 2.5 / 0.6);
+  EXPECT_DOUBLE_EQ(rheomap::dense_step_weight(0.1), 6.5);  // a resting bed's step, at most
+  EXPECT_NEAR(rheomap::dense_step_weight(100), 1, 0.03);   // a bed in flight
   fs::remove_all(dir);
 }
 
-// The ETA goes by driven steps: a sweep that ran its longest quarter first has three quarters of
-// its steps, not of its points, still to go.
-TEST(Sweep, EtaFollowsTheStepsLeftNotThePointsLeft) {
+// The ETA goes by cost: a sweep that ran its dearest quarter first has three quarters of its cost,
+// not of its points, still to go.
+TEST(Sweep, EtaFollowsTheCostLeftNotThePointsLeft) {
   rheomap::SweepProgress p;
   p.done = 1, p.running = 2, p.left = 7, p.elapsed_s = 10;
-  EXPECT_DOUBLE_EQ(p.eta_s(), 90);  // no step counts: by points
-  p.steps_done = 400, p.steps_total = 1600;
+  EXPECT_DOUBLE_EQ(p.eta_s(), 90);  // no costs: by points
+  p.cost_done = 400, p.cost_total = 1600;
   EXPECT_DOUBLE_EQ(p.eta_s(), 30);
   p.done = 0;
   EXPECT_DOUBLE_EQ(p.eta_s(), 0);  // nothing finished yet: unknown
