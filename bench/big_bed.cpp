@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   const double warm_up = argc > 3 ? std::atof(argv[3]) : 1;
   const int repeats = argc > 4 ? std::atoi(argv[4]) : 3;
   const int cores = omp_get_num_procs();
-  rheomap::System start = rheomap::tiled_paper_bed(copies, {}, 0);
+  rheomap::System start = rheomap::tiled_paper_bed(copies, {});
   start.threads = cores;
   while (start.t_s < warm_up / start.box.frequency_hz) start.step();
   double best[2] = {0, 0};

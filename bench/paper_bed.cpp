@@ -36,7 +36,7 @@ System vibrating_paper_bed(const std::vector<std::string>& sets, double warm_up_
   return driven(s, settled_bed(s), warm_up_cycles);
 }
 
-System tiled_paper_bed(int copies, const std::vector<std::string>& sets, double warm_up_cycles) {
+System tiled_paper_bed(int copies, const std::vector<std::string>& sets) {
   Scene s = paper_scene(sets);
   const std::vector<SphereState> tile = settled_bed(s);
   std::vector<SphereState> spheres;
@@ -48,7 +48,7 @@ System tiled_paper_bed(int copies, const std::vector<std::string>& sets, double 
     }
   s.size_m.x *= copies;
   s.count = static_cast<int>(spheres.size());
-  return driven(s, spheres, warm_up_cycles);
+  return driven(s, spheres, 0);
 }
 
 }  // namespace rheomap

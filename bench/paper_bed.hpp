@@ -10,6 +10,6 @@ namespace rheomap {
 System vibrating_paper_bed(const std::vector<std::string>& sets, double warm_up_cycles = 2);
 // The settled bed laid `copies` times side by side in a box as many times longer in x (the paper
 // scene scaled up, as gallery/scenes/paper_20k.toml and paper_100k.toml, without settling 100 000
-// spheres: an hour and more on two cores), then driven like the bed above.
-System tiled_paper_bed(int copies, const std::vector<std::string>& sets, double warm_up_cycles = 0.25);
+// spheres: an hour and more on two cores), at rest with the drive set; the caller drives it on its threads.
+System tiled_paper_bed(int copies, const std::vector<std::string>& sets);
 }
