@@ -27,7 +27,10 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& h) : 
   h5::write_double_attribute(file_, "record_start_s", h.record_start_s);
   h5::write_double_attribute(file_, "drive_start_s", h.drive_start_s);
   const hsize_t n = h.radius_m.size();
-  const hsize_t chunk = std::max<hsize_t>(1, std::min<hsize_t>(16, (4u << 20) / (n * 12)));
+  // One frame a chunk: a compressed chunk that grew would be rewritten at a new address at each
+  // flush, and a kill mid-flush could leave the index pointing at reused space, losing every
+  // frame in it; a chunk written once is never moved.
+  const hsize_t chunk = 1;
   auto f64 = [&](hid_t parent, const char* name) {
     return h5::Series(parent, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {}, 256, false);
   };

@@ -246,9 +246,11 @@ TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
   const fs::path dir = temp_dir("killed");
   std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 400, 400);
   const std::string scene = (dir / "scene.toml").string(), out = (dir / "run").string();
-  // Killed at six moments once frames are being written (of about 10 s of work): wherever the
-  // kill falls between two flushes, every frame the reader reports reads back whole.
-  for (int delay_ms : {0, 70, 150, 230, 410, 650}) {
+  // Killed at twelve moments once frames are being written (of about 10 s of work): wherever the
+  // kill falls, every frame the reader reports reads back whole, and it loses at most the one
+  // being flushed (frames once kept 16 to a compressed chunk, rewritten at each flush: a kill
+  // mid-flush lost all 16 about one time in 25 on a loaded machine).
+  for (int delay_ms : {0, 10, 30, 70, 110, 150, 190, 230, 320, 410, 530, 650}) {
     fs::remove_all(dir / "run");
     const fs::path h5 = dir / "run" / "run.h5";
     ASSERT_TRUE(run_killed({scene, "--out", out, "--quiet", "--cache-dir", (dir / "cache").string()},
@@ -258,6 +260,8 @@ TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
     const rheomap::RunReader run((dir / "run" / "run.h5").string());
     ASSERT_GT(run.frames(), 8u) << delay_ms;
     EXPECT_LT(run.frames(), 3200u);
+    const rheomap::h5::Handle file = rheomap::h5::open_file_read(h5.string());
+    EXPECT_GE(run.frames() + 1, rheomap::h5::dims(file, "/time").at(0)) << "frames lost at delay " << delay_ms;
     for (std::size_t k = run.frames() >= 3 ? run.frames() - 3 : 0; k < run.frames(); ++k) {
       const rheomap::RunFrame f = run.frame(k);
       for (std::size_t i = 0; i < f.position.size(); ++i) ASSERT_TRUE(std::isfinite(f.position[i]) && f.position[i] != 0) << k;
