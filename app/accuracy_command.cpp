@@ -1,7 +1,8 @@
 // rheomap accuracy SCENE.toml --out DIR: the scene over a ladder of stiffness scales and time
 // steps (a sweep of their grid), each setting's psi, bed height and packing-fraction profile
-// against the stiffest setting at the smallest step; accuracy.csv, work_precision.png and the
-// cheapest setting within the tolerance.
+// against the stiffest setting at the smallest step, and the reference's twin for psi's
+// run-to-run spread; accuracy.csv, work_precision.png and the cheapest setting within the tolerance.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -30,6 +31,7 @@ struct AccuracyArgs {
   double tol = 0.03;
   int jobs = 0;
   bool quiet = false;
+  bool twin = true;  // run the reference's twin, for psi's run-to-run spread
 };
 
 // One setting's measurements from its summary and fields.
@@ -74,16 +76,17 @@ AccuracySetting read_setting(const fs::path& dir, double stiffness, double step)
   return a;
 }
 
-void write_csv(const fs::path& file, const std::vector<AccuracySetting>& s) {
+void write_csv(const fs::path& file, const std::vector<AccuracySetting>& s, int ref) {
   std::ofstream csv(file.string() + ".tmp");
   csv << "stiffness_scale,step_scale,dt_s,wall_s,psi,psi_standard_error,psi_error,mean_height_mm,height_error,"
-         "profile_error,phase,phase_changed,max_overlap_over_d,energy_balance_residual,folder\n";
+         "profile_error,phase,phase_changed,max_overlap_over_d,energy_balance_residual,folder,role\n";
   for (const auto& x : s) {
+    const char* role = x.twin ? "twin" : &x == &s[ref] ? "reference" : "ladder";
     char b[512];
-    std::snprintf(b, sizeof b, "%g,%g,%.6g,%.4g,%.6g,%.3g,%.4g,%.5g,%.4g,%.4g,%s,%s,%.4g,%.3g,%s\n", x.stiffness_scale,
+    std::snprintf(b, sizeof b, "%g,%g,%.6g,%.4g,%.6g,%.3g,%.4g,%.5g,%.4g,%.4g,%s,%s,%.4g,%.3g,%s,%s\n", x.stiffness_scale,
                   x.step_scale, x.dt_s, x.wall_s, x.psi, x.psi_standard_error, x.psi_error, 1e3 * x.mean_height_m,
                   x.height_error, x.profile_error, x.ok ? x.phase.c_str() : "failed", x.phase_changed ? "yes" : "no",
-                  x.max_overlap_over_d, x.residual, x.folder.c_str());
+                  x.max_overlap_over_d, x.residual, x.folder.c_str(), role);
     csv << b;
   }
   csv.close();
@@ -102,10 +105,14 @@ void draw_work_precision(const fs::path& file, const std::vector<AccuracySetting
     render::PointSeries steps{a, {}, {}, {}, {31, 119, 180}};
     render::PointSeries stiffs{b, {}, {}, {}, {214, 39, 40}};
     render::PointSeries rest{"other settings", {}, {}, {}, {150, 150, 150}, false};
+    render::PointSeries twin{"twin: run-to-run spread", {}, {}, {}, {44, 160, 44}, false};
     for (const auto& x : s) {
       if (!x.ok) continue;
       char label[32];
-      if (x.stiffness_scale == stiff) {
+      if (x.twin) {
+        std::snprintf(label, sizeof label, "twin x%g", x.step_scale);
+        twin.x.push_back(x.wall_s), twin.y.push_back(error(x)), twin.labels.push_back(label);
+      } else if (x.stiffness_scale == stiff) {
         std::snprintf(label, sizeof label, "x%g", x.step_scale);
         steps.x.push_back(x.wall_s), steps.y.push_back(error(x)), steps.labels.push_back(label);
       } else if (x.step_scale == fine) {
@@ -120,7 +127,7 @@ void draw_work_precision(const fs::path& file, const std::vector<AccuracySetting
         ctx, panel == 0 ? "Relative error in psi against run time (the reference, error 0, not drawn)"
                         : "Error in the packing-fraction profile phi(z) (rms / peak)",
         "log10 wall time [s]", panel == 0 ? "log10 psi error" : "log10 phi error",
-        {steps, stiffs, rest}));
+        {steps, stiffs, rest, twin}));
   }
   render::write_png(render::tile(panels, 2), file.string());
 }
@@ -155,18 +162,44 @@ int accuracy_command(AccuracyArgs a) {
     std::fprintf(stderr, "rheomap accuracy: %s\n", e.what());
     return 2;
   }
+  const std::size_t ladder = spec.points.size();
+  if (a.twin) {
+    // The ladder's reference (stiffest, then finest) once more at kTwinStepFactor x its step.
+    const double stiff = *std::max_element(a.stiffness.begin(), a.stiffness.end());
+    const double fine = *std::min_element(a.step.begin(), a.step.end());
+    SweepSpec t;
+    t.source = spec.source + " (the reference's twin)";
+    t.base_path = spec.base_path;
+    t.axes = {{"numerics.step_scale", {fine * kTwinStepFactor}, {}}, {"numerics.stiffness_scale", {stiff}, {}}};
+    t.set = spec.set;
+    try {
+      expand_sweep(t);
+    } catch (const SceneError& e) {
+      std::fprintf(stderr, "rheomap accuracy: %s\n", e.what());
+      return 2;
+    }
+    SweepPoint p = t.points.front();
+    p.index = static_cast<int>(ladder);
+    char folder[32];
+    std::snprintf(folder, sizeof folder, "p%03zu", ladder);
+    p.folder = folder;
+    spec.points.push_back(p);
+  }
   bool report = true;
   const int code = run_sweep(spec, a.out, {a.cache_dir, a.jobs, a.quiet}, report);
   if (!report || code == 2) return code;
   std::vector<AccuracySetting> s;
-  for (const auto& p : spec.points) s.push_back(read_setting(fs::path(a.out) / p.folder, p.values[1], p.values[0]));
+  for (const auto& p : spec.points) {
+    s.push_back(read_setting(fs::path(a.out) / p.folder, p.values[1], p.values[0]));
+    s.back().twin = s.size() > ladder;
+  }
   const int ref = accuracy_reference(s);
   if (ref < 0) {
     std::fprintf(stderr, "rheomap accuracy: no setting ran to the end (see %s/pNNN)\n", a.out.c_str());
     return 3;
   }
   compare_to_reference(s, ref);
-  write_csv(fs::path(a.out) / "accuracy.csv", s);
+  write_csv(fs::path(a.out) / "accuracy.csv", s, ref);
   const int drawn = exit_code_of_drawing([&] { draw_work_precision(fs::path(a.out) / "work_precision.png", s, ref); });
   const int best = cheapest_within(s, a.tol);
   if (!a.quiet) {
@@ -178,9 +211,17 @@ int accuracy_command(AccuracyArgs a) {
       else
         std::printf("%-10g x%-5g %10.1f %8.3f %7.1f%% %7.1f%% %7.1f%% %7.1f%%  %s%s\n", x.stiffness_scale, x.step_scale, x.wall_s,
                     x.psi, 100 * x.psi_error, 100 * x.height_error, 100 * x.profile_error, 100 * x.max_overlap_over_d,
-                    x.phase.c_str(), &x == &s[ref] ? "  (reference)" : "");
-    std::printf("psi's own standard error over the recorded cycles at the reference: %.1f %% (errors below it are noise)\n",
+                    x.phase.c_str(), &x == &s[ref] ? "  (reference)" : x.twin ? "  (the reference's twin)" : "");
+    std::printf("psi's own standard error over the recorded cycles at the reference: %.1f %%\n",
                 100 * s[ref].psi_standard_error / std::fabs(s[ref].psi));
+    const double spread = run_to_run_spread(s);
+    if (spread >= 0) {
+      std::printf("psi's run-to-run spread (the reference against its twin at %g x its step): %.1f %% (errors below it are "
+                  "the bed's chaos, not the numerics)\n", kTwinStepFactor, 100 * spread);
+      if (spread > a.tol)
+        std::printf("the spread exceeds the tolerance (%g %%): no single run can show a setting within it; record more "
+                    "cycles (drive.record_cycles) or compare the settings' psi over several seeds\n", 100 * a.tol);
+    }
     std::printf("cheapest within %g %% (psi, height, profile; same phase): stiffness_scale = %g, step_scale = %g (%.1f s)\n",
                 100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].wall_s);
     std::printf("%s/accuracy.csv, %s/work_precision.png\n", a.out.c_str(), a.out.c_str());
@@ -203,6 +244,8 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "Settings run at once (default: one per core)");
   cmd->add_option("--cache-dir", a->cache_dir, "Where settled fills are cached");
   cmd->add_flag("--quiet", a->quiet, "Print nothing but errors");
+  cmd->add_flag("!--no-twin", a->twin, "Skip the reference's twin (the reference again at 1.02 x its step, whose distance "
+                "from the reference is psi's run-to-run spread)");
   cmd->callback([a] { set_exit_code(accuracy_command(*a)); });
 }
 

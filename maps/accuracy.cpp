@@ -8,7 +8,7 @@ namespace rheomap {
 int accuracy_reference(const std::vector<AccuracySetting>& s) {
   int best = -1;
   for (int k = 0; k < static_cast<int>(s.size()); ++k) {
-    if (!s[k].ok) continue;
+    if (!s[k].ok || s[k].twin) continue;
     if (best < 0 || s[k].stiffness_scale > s[best].stiffness_scale ||
         (s[k].stiffness_scale == s[best].stiffness_scale && s[k].step_scale < s[best].step_scale))
       best = k;
@@ -36,10 +36,16 @@ int cheapest_within(const std::vector<AccuracySetting>& s, double tol) {
   int best = -1;
   for (int k = 0; k < static_cast<int>(s.size()); ++k) {
     const auto& x = s[k];
-    if (!x.ok || x.phase_changed || x.psi_error > tol || x.height_error > tol || x.profile_error > tol) continue;
+    if (!x.ok || x.twin || x.phase_changed || x.psi_error > tol || x.height_error > tol || x.profile_error > tol) continue;
     if (best < 0 || x.wall_s < s[best].wall_s) best = k;
   }
   return best;
+}
+
+double run_to_run_spread(const std::vector<AccuracySetting>& s) {
+  for (const auto& x : s)
+    if (x.twin && x.ok) return x.psi_error;
+  return -1;
 }
 
 double profile_centroid_m(const std::vector<double>& phi, double dz_m) {
