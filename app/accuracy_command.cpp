@@ -244,8 +244,10 @@ void add_accuracy_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "Settings run at once (default: one per core)");
   cmd->add_option("--cache-dir", a->cache_dir, "Where settled fills are cached");
   cmd->add_flag("--quiet", a->quiet, "Print nothing but errors");
-  cmd->add_flag("!--no-twin", a->twin, "Skip the reference's twin (the reference again at 1.02 x its step, whose distance "
-                "from the reference is psi's run-to-run spread)");
+  char twin_help[200];
+  std::snprintf(twin_help, sizeof twin_help, "Skip the reference's twin (the reference again at %g x its step, whose "
+                "distance from the reference is psi's run-to-run spread)", kTwinStepFactor);
+  cmd->add_flag("!--no-twin", a->twin, twin_help);
   cmd->callback([a] { set_exit_code(accuracy_command(*a)); });
 }
 
