@@ -180,9 +180,7 @@ int accuracy_command(AccuracyArgs a) {
     }
     SweepPoint p = t.points.front();
     p.index = static_cast<int>(ladder);
-    char folder[32];
-    std::snprintf(folder, sizeof folder, "p%03zu", ladder);
-    p.folder = folder;
+    p.folder = point_folder(ladder);
     spec.points.push_back(p);
   }
   bool report = true;

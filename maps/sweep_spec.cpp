@@ -94,9 +94,7 @@ std::vector<SweepPoint> grid_points(const SweepSpec& s, const std::string& path)
   for (std::size_t n = 0; n < total; ++n) {
     SweepPoint p;
     p.index = static_cast<int>(n);
-    char name[32];
-    std::snprintf(name, sizeof name, "p%03zu", n);
-    p.folder = name;
+    p.folder = point_folder(n);
     p.overrides = s.set;
     std::size_t rest = n;
     std::vector<std::size_t> idx(s.axes.size());
@@ -163,6 +161,12 @@ void expand_sweep(SweepSpec& s) {
       throw SceneError(s.source + ": point " + p.folder + ": " + e.what());
     }
   }
+}
+
+std::string point_folder(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "p%03zu", index);
+  return name;
 }
 
 double dense_step_weight(double gamma) { return gamma > 0 ? std::min(6.5, 1 + 2.5 / gamma) : 6.5; }  // 0: at rest

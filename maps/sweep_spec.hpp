@@ -33,6 +33,9 @@ struct SweepPoint {
 // flight): Gamma 0.45, 283 (6.3 x); 1.8, 117 (2.6 x); 4.1-4.5, 67-71 (1.5 x); >= 16, 44-48 (1.0 x).
 double dense_step_weight(double gamma);
 
+// A point's folder in the sweep's: "p000", "p001", ...
+std::string point_folder(std::size_t index);
+
 struct SweepSpec {
   std::string source;
   std::string base_path;  // resolved against the sweep file's folder
