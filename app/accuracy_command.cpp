@@ -105,9 +105,9 @@ void draw_work_precision(const fs::path& file, const std::vector<AccuracySetting
     render::PointSeries steps{a, {}, {}, {}, {31, 119, 180}};
     render::PointSeries stiffs{b, {}, {}, {}, {214, 39, 40}};
     render::PointSeries rest{"other settings", {}, {}, {}, {150, 150, 150}, false};
-    render::PointSeries twin{"twin: run-to-run spread", {}, {}, {}, {44, 160, 44}, false};
+    render::PointSeries twin{"reference's twin", {}, {}, {}, {44, 160, 44}, false};
     for (const auto& x : s) {
-      if (!x.ok) continue;
+      if (!x.ok || !(error(x) > 0)) continue;  // a log axis has no 0 (the reference, against itself)
       char label[32];
       if (x.twin) {
         std::snprintf(label, sizeof label, "twin x%g", x.step_scale);
@@ -122,12 +122,16 @@ void draw_work_precision(const fs::path& file, const std::vector<AccuracySetting
         rest.x.push_back(x.wall_s), rest.y.push_back(error(x));
       }
     }
+    // A series with no point would stand in the legend for nothing drawn.
+    std::vector<render::PointSeries> drawn;
+    for (auto* series : {&steps, &stiffs, &rest, &twin})
+      if (!series->x.empty()) drawn.push_back(std::move(*series));
     render::HeadlessContext ctx(render::GlBackend::Egl, 1000, 640);
     panels.push_back(render::draw_log_log(
         ctx, panel == 0 ? "Relative error in psi against run time (the reference, error 0, not drawn)"
                         : "Error in the packing-fraction profile phi(z) (rms / peak)",
         "log10 wall time [s]", panel == 0 ? "log10 psi error" : "log10 phi error",
-        {steps, stiffs, rest, twin}));
+        drawn));
   }
   render::write_png(render::tile(panels, 2), file.string());
 }
