@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "commands.hpp"
+#include "app/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"rheomap: granular-damper simulation, fields and phase maps"};

@@ -2,7 +2,7 @@
 // The progress line on stderr: redrawn in place on a terminal, a line every 10 s otherwise.
 #include <string>
 
-#include "run.hpp"
+#include "sim/run.hpp"
 
 namespace rheomap {
 

@@ -1,19 +1,19 @@
 // rheomap run SCENE.toml --out DIR [--set k=v ...]
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
-#include "commands.hpp"
-#include "h5.hpp"
-#include "analyze_command.hpp"
-#include "run_analysis.hpp"
-#include <algorithm>
-#include "progress.hpp"
-#include "render_command.hpp"
-#include "checkpoint.hpp"
-#include "run.hpp"
-#include "summary_json.hpp"
+#include "app/analyze_command.hpp"
+#include "app/commands.hpp"
+#include "app/progress.hpp"
+#include "maps/analysis/analysis_request.hpp"
+#include "maps/analysis/run_summary.hpp"
+#include "maps/figures/run_pictures.hpp"
+#include "sim/checkpoint.hpp"
+#include "sim/h5.hpp"
+#include "sim/run_file.hpp"
+#include "sim/run.hpp"
 
 namespace rheomap {
 namespace {
@@ -31,21 +31,15 @@ struct RunArgs {
 // The scene a checkpointed run was started with: its file's text and overrides, as run.h5 holds them.
 Scene scene_of_run(const std::string& dir) {
   namespace fs = std::filesystem;
-  if (fs::exists(fs::path(dir) / "summary.json"))
+  if (fs::exists(RunSummary::in(dir)))
     throw SceneError(dir + ": the run there has finished (summary.json): nothing to resume");
-  std::string text, source, overrides;
+  RunFileScene given;
   try {
-    const h5::Handle f = h5::open_file_read(dir + "/run.h5");
-    text = h5::read_string_attribute(f, "scene_file_text");
-    source = h5::read_string_attribute(f, "scene_source");
-    overrides = h5::read_string_attribute(f, "scene_overrides");
+    given = read_run_file_scene(run_file_path(dir).string());
   } catch (const h5::Error& e) {
     throw SceneError(std::string(e.what()) + ": nothing to resume");
   }
-  std::vector<std::string> set;
-  std::istringstream lines(overrides);
-  for (std::string o; std::getline(lines, o);) set.push_back(o);
-  return load_scene_text(text, source, set);
+  return load_scene_text(given.file_text, given.source, given.overrides);
 }
 
 int run_command(RunArgs a) {
@@ -64,18 +58,22 @@ int run_command(RunArgs a) {
     std::fprintf(stderr, "rheomap run: %s\n", e.what());
     return 2;
   }
-  for (const auto& f : scene.fields)
-    if (std::find(kFieldNames.begin(), kFieldNames.end(), f) == kFieldNames.end()) {
-      std::fprintf(stderr, "rheomap run: %s: output.fields: unknown field \"%s\"\n", a.scene.c_str(), f.c_str());
-      return 2;
-    }
+  AnalysisRequest analysis;
+  try {
+    analysis = analysis_request(scene);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "rheomap run: %s\n", e.what());
+    return 2;
+  }
+  const PictureRequest pictures = picture_request(scene);
   RunOptions opt;
   opt.out_dir = a.out;
+  opt.stale_files = {RunSummary::in(a.out).string()};
   opt.resume = !a.resume.empty();
   opt.checkpoint_every_s = a.checkpoint_every_s;
   opt.threads = a.threads > 0 ? a.threads
-                              : automatic_threads(scene.explicit_particles.empty() ? static_cast<std::size_t>(scene.count)
-                                                                                   : scene.explicit_particles.size());
+                              : automatic_threads(scene.particles.explicit_particles.empty() ? static_cast<std::size_t>(scene.particles.count)
+                                                                                   : scene.particles.explicit_particles.size());
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
   ProgressLine progress(a.quiet);
   opt.progress = [&](const RunProgress& p) { progress.update(p); };
@@ -96,37 +94,37 @@ int run_command(RunArgs a) {
     return 3;
   }
   progress.finish();
-  const auto j = summary_json(scene, r);
-  write_json_atomically(a.out + "/summary.json", j);
+  const RunSummary summary = RunSummary::of_run(scene, r);
+  summary.write(RunSummary::in(a.out));
   if (!a.quiet) {
     std::printf("%s: %s, A = %.3g mm, f = %.3g Hz, Gamma = %.3g, S = %.3g\n", a.out.c_str(), r.status.c_str(),
-                scene.amplitude_m * 1e3, scene.frequency_hz, j["gamma"].get<double>(),
-                j["shaking_strength"].get<double>());
+                scene.drive.amplitude_m * 1e3, scene.drive.frequency_hz, summary.gamma().value_or(0.0),
+                summary.shaking_strength().value_or(0.0));
     std::printf("  %zu spheres, stiffness scale %.3g (%s), dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, "
                 "%.1f s wall\n",
-                r.particles, scene.stiffness_scale, scene.stiffness_automatic ? "automatic" : "set",
+                r.particles, scene.numerics.stiffness_scale, scene.numerics.stiffness_automatic ? "automatic" : "set",
                 r.time_step.dt_s, r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s, r.wall_s);
     std::printf("  dissipated per recorded cycle %.4g J; ledger residual %.2e; largest overlap %.3g %% of d "
                 "(Hertz predicts %.3g %%)\n",
                 r.dissipated_per_cycle_J, r.energy_balance_residual, 100 * r.max_overlap_over_d,
                 100 * r.hertz_overlap_over_d);
-    for (const auto& w : j["warnings"]) std::printf("  warning: %s\n", w.get<std::string>().c_str());
+    for (const auto& w : summary.warnings()) std::printf("  warning: %s\n", w.c_str());
   }
   if (r.status != "ok") {
     std::fprintf(stderr, "rheomap run: failed: %s\n", r.error.c_str());
     return 3;
   }
-  if (scene.analyze) {
-    const int code = analyze_run_dir(a.out, scene.fields, a.quiet);
+  if (analysis.analyze) {
+    const int code = analyze_run_dir(a.out, analysis.fields, a.quiet);
     if (code != 0) return code;
   }
   // Pictures only when asked for, and only what the scene's [output] names.
-  if (a.render && (scene.snapshot || scene.movie)) {
+  if (a.render && (pictures.snapshot || pictures.movie)) {
     RenderRequest req;
     req.dir = a.out;
-    req.snapshot = scene.snapshot;
-    req.movie = scene.movie;
-    req.colour_by = scene.color_by;
+    req.snapshot = pictures.snapshot;
+    req.movie = pictures.movie;
+    req.colour_by = pictures.colour_by;
     req.gl = a.gl;
     req.quiet = a.quiet;
     return render_run(req);

@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "paper_bed.hpp"
+#include "bench/paper_bed.hpp"
 
 int main(int argc, char** argv) {
   const int copies = argc > 1 ? std::atoi(argv[1]) : 50;

@@ -2,7 +2,7 @@
 // one thread, from the settled bed (settled once and cached).
 #include <benchmark/benchmark.h>
 
-#include "paper_bed.hpp"
+#include "bench/paper_bed.hpp"
 
 namespace {
 using namespace rheomap;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "paper_bed.hpp"
+#include "bench/paper_bed.hpp"
 
 int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 2000;

@@ -1,8 +1,8 @@
-#include "paper_bed.hpp"
+#include "bench/paper_bed.hpp"
 
-#include "fill.hpp"
-#include "setup.hpp"
-#include "time_step.hpp"
+#include "sim/fill.hpp"
+#include "sim/setup.hpp"
+#include "sim/time_step.hpp"
 
 #ifndef RHEOMAP_SOURCE_DIR
 #define RHEOMAP_SOURCE_DIR "."
@@ -24,9 +24,9 @@ std::vector<SphereState> settled_bed(const Scene& s) {
 
 System driven(const Scene& s, const std::vector<SphereState>& spheres, double warm_up_cycles) {
   System sys = make_system(s, spheres, choose_time_step(s, drive_impact_speed_m_s(s)).dt_s);
-  sys.box.amplitude_m = s.amplitude_m;
-  sys.box.frequency_hz = s.frequency_hz;
-  while (sys.t_s < warm_up_cycles / s.frequency_hz) sys.step();
+  sys.box.amplitude_m = s.drive.amplitude_m;
+  sys.box.frequency_hz = s.drive.frequency_hz;
+  while (sys.t_s < warm_up_cycles / s.drive.frequency_hz) sys.step();
   return sys;
 }
 }  // namespace
@@ -43,11 +43,11 @@ System tiled_paper_bed(int copies, const std::vector<std::string>& sets) {
   spheres.reserve(tile.size() * copies);
   for (int k = 0; k < copies; ++k)
     for (SphereState b : tile) {
-      b.position_m.x += k * s.size_m.x;  // a tile's spheres touching its end wall meet the next tile's
+      b.position_m.x += k * s.container.size_m.x;  // a tile's spheres touching its end wall meet the next tile's
       spheres.push_back(b);
     }
-  s.size_m.x *= copies;
-  s.count = static_cast<int>(spheres.size());
+  s.container.size_m.x *= copies;
+  s.particles.count = static_cast<int>(spheres.size());
   return driven(s, spheres, 0);
 }
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "system.hpp"
+#include "sim/system.hpp"
 
 namespace rheomap {
 System vibrating_paper_bed(const std::vector<std::string>& sets, double warm_up_cycles = 2);

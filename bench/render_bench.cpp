@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "movie.hpp"
-#include "snapshot.hpp"
+#include "render/movie.hpp"
+#include "render/snapshot.hpp"
 
 namespace {
 using namespace rheomap::render;

@@ -3,7 +3,7 @@
 # particles, box, drive (A = 2 mm, f = 30 Hz), contact model and time step; one core each.
 # Prints both rates in particle-steps per second (best of REPEAT=3 interleaved runs), their ratio,
 # and both codes' callgrind instructions per particle-step. How the models are matched:
-# bench/RESULTS.md.
+# docs/performance.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v lmp > /dev/null || { echo "needs LAMMPS: apt-get install lammps"; exit 2; }

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "plane_view.hpp"
+#include "render/plane_view.hpp"
 
 namespace rheomap::render {
 

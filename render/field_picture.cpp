@@ -1,4 +1,4 @@
-#include "field_picture.hpp"
+#include "render/field_picture.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "headless_context.hpp"
+#include "render/headless_context.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>

@@ -1,4 +1,4 @@
-#include "image.hpp"
+#include "render/image.hpp"
 
 #include <unistd.h>
 #include <vtkImageData.h>
@@ -11,7 +11,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "headless_context.hpp"
+#include "render/headless_context.hpp"
 
 namespace rheomap::render {
 

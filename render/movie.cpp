@@ -1,11 +1,11 @@
-#include "movie.hpp"
+#include "render/movie.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 
-#include "headless_context.hpp"
+#include "render/headless_context.hpp"
 
 namespace rheomap::render {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "image.hpp"
+#include "render/image.hpp"
 
 namespace rheomap::render {
 

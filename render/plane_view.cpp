@@ -1,4 +1,4 @@
-#include "plane_view.hpp"
+#include "render/plane_view.hpp"
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "colour_map.hpp"
-#include "headless_context.hpp"
-#include "image.hpp"
+#include "render/colour_map.hpp"
+#include "render/headless_context.hpp"
+#include "render/image.hpp"
 
 class vtkRenderer;
 class vtkPolyData;

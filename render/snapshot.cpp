@@ -1,4 +1,4 @@
-#include "snapshot.hpp"
+#include "render/snapshot.hpp"
 
 #include <cmath>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "plane_view.hpp"
+#include "render/plane_view.hpp"
 
 namespace rheomap::render {
 

@@ -1,4 +1,4 @@
-#include "checkpoint.hpp"
+#include "sim/checkpoint.hpp"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <type_traits>
 
-#include "setup.hpp"
+#include "sim/setup.hpp"
 
 namespace rheomap {
 namespace {

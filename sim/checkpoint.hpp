@@ -1,28 +1,20 @@
 #pragma once
 // A run's whole state between two steps, written now and then while it drives, so that
 // `rheomap run --resume DIR` continues bit for bit where a killed run stopped.
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "run.hpp"
-#include "run_file.hpp"
-#include "scene.hpp"
-#include "system.hpp"
+#include "sim/drive_loop.hpp"
+#include "sim/run.hpp"
+#include "sim/run_file.hpp"
+#include "sim/scene.hpp"
+#include "sim/system.hpp"
 
 namespace rheomap {
 
-// Where the drive loop stands: its counters and what it has recorded so far.
-struct DriveLoop {
-  long step = 0;  // the next step to take
-  long next_sample = 0, sample_index = 0;
-  long frame_index = 1, next_frame = -1;
-  int cycle = 0;
-  long next_cycle = 0;
-  EnergyLedger at_cycle_start;
-  std::vector<double> frame_times;
-  RunFileRows rows;                     // run.h5's rows at this point
-  double wall_s = 0, drive_wall_s = 0;  // spent up to this point
-};
+// A run folder's checkpoint: DIR/checkpoint.bin.
+inline std::filesystem::path checkpoint_path(const std::filesystem::path& run_dir) { return run_dir / "checkpoint.bin"; }
 
 // Written aside and renamed into place: a kill while writing leaves the previous checkpoint.
 void write_checkpoint(const std::string& path, const Scene& s, const System& sys, const DriveLoop& loop,

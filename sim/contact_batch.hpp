@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstring>
 
-#include "contact_kinematics.hpp"
+#include "sim/contact_kinematics.hpp"
 
 namespace rheomap {
 

@@ -3,7 +3,7 @@
 // relative velocity of the contact points at t and at t - dt/2. A sphere's partner is another sphere
 // or a wall (a plane of infinite radius and mass that moves with the box and does not turn). Written
 // for T = double or Lanes, like the law, with the scalar code's operations in its order.
-#include "contact_law.hpp"
+#include "sim/contact_law.hpp"
 
 namespace rheomap {
 

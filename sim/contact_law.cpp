@@ -1,4 +1,4 @@
-#include "contact_law.hpp"
+#include "sim/contact_law.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,9 +1,9 @@
 #pragma once
 // The closed box and its drive: all six walls move together, z_box(t) = A sin(2 pi f t).
 #include <cmath>
-#include <numbers>
 
-#include "vec3.hpp"
+#include "sim/drive.hpp"
+#include "sim/vec3.hpp"
 
 namespace rheomap {
 
@@ -12,7 +12,7 @@ struct Container {
   double amplitude_m = 0;
   double frequency_hz = 0;
 
-  double omega() const { return 2 * std::numbers::pi * frequency_hz; }
+  double omega() const { return drive::omega_rad_s(frequency_hz); }
   double z_m(double t_s) const { return amplitude_m * std::sin(omega() * t_s); }
   double vz_m_s(double t_s) const { return amplitude_m * omega() * std::cos(omega() * t_s); }
 };

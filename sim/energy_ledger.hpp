@@ -3,7 +3,7 @@
 // every step, and the stored energies evaluated at synchronised times.
 #include <array>
 
-#include "particles.hpp"
+#include "sim/particles.hpp"
 
 namespace rheomap {
 

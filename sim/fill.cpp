@@ -1,4 +1,4 @@
-#include "fill.hpp"
+#include "sim/fill.hpp"
 
 #include <unistd.h>
 
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "h5.hpp"
-#include "time_step.hpp"
+#include "sim/h5.hpp"
+#include "sim/time_step.hpp"
 
 namespace rheomap {
 namespace {
@@ -91,13 +91,13 @@ bool load_cache(const std::string& path, std::size_t n, std::vector<SphereState>
 }  // namespace
 
 std::vector<double> sphere_diameters(const Scene& s) {
-  std::vector<double> d(s.count, s.diameter_m);
-  Rng rng{s.seed * 0x2545F4914F6CDD1DULL + 7};
-  for (int k = 0; k < s.count; ++k) {
-    if (!s.diameter_list_m.empty())
-      d[k] = s.diameter_list_m[k % s.diameter_list_m.size()];
-    else if (s.diameter_hi_m > 0)
-      d[k] = s.diameter_lo_m + (s.diameter_hi_m - s.diameter_lo_m) * rng.uniform();
+  std::vector<double> d(s.particles.count, s.particles.diameter_m);
+  Rng rng{s.particles.seed * 0x2545F4914F6CDD1DULL + 7};
+  for (int k = 0; k < s.particles.count; ++k) {
+    if (!s.particles.diameter_list_m.empty())
+      d[k] = s.particles.diameter_list_m[k % s.particles.diameter_list_m.size()];
+    else if (s.particles.diameter_hi_m > 0)
+      d[k] = s.particles.diameter_lo_m + (s.particles.diameter_hi_m - s.particles.diameter_lo_m) * rng.uniform();
   }
   return d;
 }
@@ -111,14 +111,14 @@ std::vector<SphereState> sequential_insertion(const Scene& s) {
   std::vector<int> order(diam.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return diam[a] > diam[b]; });
-  const double dmax = s.max_diameter_m();
-  const Vec3 L = s.size_m;
+  const double dmax = s.particles.max_diameter_m();
+  const Vec3 L = s.container.size_m;
   const int nx = std::max(1, static_cast<int>(L.x / dmax)), ny = std::max(1, static_cast<int>(L.y / dmax)),
             nz = std::max(1, static_cast<int>(L.z / dmax));
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(nx) * ny * nz);
   auto cell = [&](double v, double len, int n) { return std::clamp(static_cast<int>(v / len * n), 0, n - 1); };
   std::vector<SphereState> out(diam.size());
-  Rng rng{s.seed};
+  Rng rng{s.particles.seed};
   const long max_tries = 20000;
   for (int k : order) {
     const double r = 0.5 * diam[k];
@@ -157,15 +157,15 @@ std::vector<SphereState> sequential_insertion(const Scene& s) {
 // the top layer's sites and each sphere's place jittered at random. Empty when the sites are too few.
 std::vector<SphereState> lattice_insertion(const Scene& s) {
   const auto diam = sphere_diameters(s);
-  const double dmax = s.max_diameter_m(), r = dmax / 2, a = 1.02 * dmax, jitter = 0.004 * dmax;
-  const Vec3 L = s.size_m;
+  const double dmax = s.particles.max_diameter_m(), r = dmax / 2, a = 1.02 * dmax, jitter = 0.004 * dmax;
+  const Vec3 L = s.container.size_m;
   if (L.x < dmax || L.y < dmax || L.z < dmax) return {};
   const int ny = 1 + static_cast<int>((L.y - dmax) / a);
   const double dy = ny > 1 ? (L.y - dmax) / (ny - 1) : 0;
   const double dz = a * std::sqrt(3.0) / 2;
   const int nz = 1 + static_cast<int>((L.z - dmax - 2 * jitter) / dz);
   std::vector<Vec3> sites;
-  Rng rng{s.seed * 0x9E3779B97F4A7C15ULL + 11};
+  Rng rng{s.particles.seed * 0x9E3779B97F4A7C15ULL + 11};
   for (int k = 0; k < nz && sites.size() < diam.size(); ++k) {
     std::vector<Vec3> layer;
     const double x0 = r + jitter + (k % 2 ? a / 2 : 0);
@@ -198,7 +198,7 @@ std::vector<SphereState> random_insertion(const Scene& s, bool* lattice) {
   out = lattice_insertion(s);
   if (lattice) *lattice = true;
   if (out.empty())
-    throw SceneError(s.source + ": particles.count: could not place " + std::to_string(s.count) +
+    throw SceneError(s.source + ": particles.count: could not place " + std::to_string(s.particles.count) +
                      " non-overlapping spheres in the box, neither at random nor on a loose lattice; use "
                      "fewer or smaller spheres or a larger box");
   return out;
@@ -206,7 +206,7 @@ std::vector<SphereState> random_insertion(const Scene& s, bool* lattice) {
 
 double settle_min_time_s(const Scene& s) {
   const double g = norm(s.gravity_m_s2);
-  return g > 0 ? 2 * std::sqrt(2 * s.size_m.z / g) : 0.0;
+  return g > 0 ? 2 * std::sqrt(2 * s.container.size_m.z / g) : 0.0;
 }
 
 std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
@@ -216,7 +216,7 @@ std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres
   System sys = make_system(s, spheres, ts.dt_s);
   sys.threads = opt.threads;
   info.dt_s = ts.dt_s;
-  const double d = s.mean_diameter_m();
+  const double d = s.particles.mean_diameter_m();
   const double m = sys.total_mass_kg() / sys.p.n;
   const double scale = m * std::max(g, 1e-12) * d;
   const double t_min = settle_min_time_s(s);
@@ -227,8 +227,8 @@ std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres
     if (sys.steps % check_every == 0) {
       ratio = sys.stored_energy().kinetic_J / sys.p.n / scale;
       if (opt.progress) opt.progress(sys.t_s, ratio);
-      if (sys.t_s >= t_min && ratio < s.settle_energy_ratio) break;
-      if (sys.t_s >= s.settle_max_s) {
+      if (sys.t_s >= t_min && ratio < s.particles.settle_energy_ratio) break;
+      if (sys.t_s >= s.particles.settle_max_s) {
         info.settled = false;
         break;
       }
@@ -253,16 +253,16 @@ std::string fill_cache_key(const Scene& s) {
   k.precision(17);
   auto mat = [&](const Material& m) { k << m.name << ' ' << m.density_kg_m3 << ' ' << m.youngs_modulus_pa << ' ' << m.poisson << ';'; };
   k << "v2;"  // bump when the physics of settling changes, so stale caches are not reused
-    << s.size_m.x << ' ' << s.size_m.y << ' ' << s.size_m.z << ';' << s.count << ' ' << s.diameter_m << ' '
-    << s.diameter_lo_m << ' ' << s.diameter_hi_m << ';';
-  for (double x : s.diameter_list_m) k << x << ',';
-  mat(s.material(s.particle_material));
-  mat(s.material(s.wall_material));
-  k << s.seed << ';' << s.settle_energy_ratio << ' ' << s.settle_max_s << ';';
-  for (const ContactSpec* c : {&s.pair, &s.wall}) k << c->restitution << ' ' << c->friction << ' ' << c->rolling_friction << ';';
-  k << s.gravity_m_s2.x << ' ' << s.gravity_m_s2.y << ' ' << s.gravity_m_s2.z << ';' << s.fill_stiffness_scale << ' '
-    << s.rayleigh_fraction << ' ' << s.contact_time_fraction << ' ' << s.dt_s << ' ' << s.skin_over_d;
-  if (s.step_scale != 1) k << ' ' << s.step_scale;  // absent at 1: the caches made before the knob stay valid
+    << s.container.size_m.x << ' ' << s.container.size_m.y << ' ' << s.container.size_m.z << ';' << s.particles.count << ' ' << s.particles.diameter_m << ' '
+    << s.particles.diameter_lo_m << ' ' << s.particles.diameter_hi_m << ';';
+  for (double x : s.particles.diameter_list_m) k << x << ',';
+  mat(s.material(s.particles.material));
+  mat(s.material(s.container.wall_material));
+  k << s.particles.seed << ';' << s.particles.settle_energy_ratio << ' ' << s.particles.settle_max_s << ';';
+  for (const ContactSpec* c : {&s.contact.pair, &s.contact.wall}) k << c->restitution << ' ' << c->friction << ' ' << c->rolling_friction << ';';
+  k << s.gravity_m_s2.x << ' ' << s.gravity_m_s2.y << ' ' << s.gravity_m_s2.z << ';' << s.numerics.fill_stiffness_scale << ' '
+    << s.numerics.rayleigh_fraction << ' ' << s.numerics.contact_time_fraction << ' ' << s.numerics.dt_s << ' ' << s.numerics.skin_over_d;
+  if (s.numerics.step_scale != 1) k << ' ' << s.numerics.step_scale;  // absent at 1: the caches made before the knob stay valid
   char buf[32];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(k.str())));
   return buf;
@@ -276,15 +276,15 @@ std::string default_cache_dir() {
 }
 
 std::vector<SphereState> initial_spheres(const Scene& driven, const FillOptions& opt, FillInfo& info) {
-  if (driven.fill == "explicit") return explicit_spheres(driven);
+  if (driven.particles.fill == "explicit") return explicit_spheres(driven);
   Scene s = driven;  // the bed settles at its own stiffness, whatever drive follows
-  s.stiffness_scale = driven.fill_stiffness_scale;
+  s.numerics.stiffness_scale = driven.numerics.fill_stiffness_scale;
   std::string path;
   if (!opt.cache_dir.empty()) {
     path = opt.cache_dir + "/fill-" + fill_cache_key(s) + ".h5";
     info.cache_file = path;
     std::vector<SphereState> cached;
-    if (load_cache(path, s.count, cached, info)) {
+    if (load_cache(path, s.particles.count, cached, info)) {
       info.from_cache = true;
       return cached;
     }

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "scene.hpp"
-#include "setup.hpp"
+#include "sim/scene.hpp"
+#include "sim/setup.hpp"
 
 namespace rheomap {
 

@@ -1,4 +1,4 @@
-#include "h5.hpp"
+#include "sim/h5.hpp"
 
 #include <numeric>
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "vec3.hpp"
+#include "sim/vec3.hpp"
 
 namespace rheomap {
 

@@ -1,4 +1,4 @@
-#include "material.hpp"
+#include "sim/material.hpp"
 
 namespace rheomap {
 

@@ -14,7 +14,7 @@ struct Material {
   double shear_modulus_pa() const { return youngs_modulus_pa / (2.0 * (1.0 + poisson)); }
 };
 
-// 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j  (DESIGN.md section 2).
+// 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j  (docs/design.md section 2).
 inline double effective_youngs_pa(const Material& a, const Material& b, double stiffness_scale) {
   const double inv = (1 - a.poisson * a.poisson) / a.youngs_modulus_pa +
                      (1 - b.poisson * b.poisson) / b.youngs_modulus_pa;

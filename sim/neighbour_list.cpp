@@ -1,4 +1,4 @@
-#include "neighbour_list.hpp"
+#include "sim/neighbour_list.hpp"
 
 #include <algorithm>
 #include <cmath>

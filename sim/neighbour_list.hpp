@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "particles.hpp"
+#include "sim/particles.hpp"
 
 namespace rheomap {
 

@@ -1,4 +1,4 @@
-#include "particles.hpp"
+#include "sim/particles.hpp"
 
 namespace rheomap {
 namespace {

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "contact_law.hpp"
-#include "vec3.hpp"
+#include "sim/contact_law.hpp"
+#include "sim/vec3.hpp"
 
 namespace rheomap {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "fill.hpp"
-#include "run_file.hpp"
-#include "scene.hpp"
-#include "time_step.hpp"
+#include "sim/fill.hpp"
+#include "sim/run_file.hpp"
+#include "sim/scene.hpp"
+#include "sim/time_step.hpp"
 
 namespace rheomap {
 
@@ -32,6 +32,9 @@ struct RunOptions {
   double checkpoint_every_s = 60;  // wall time between checkpoints (out_dir/checkpoint.bin); 0: none
   bool resume = false;             // continue from out_dir/checkpoint.bin
   int threads = 1;                 // OpenMP threads (a resumed run keeps the count it started with)
+  // Files of the folder's earlier run that a run in progress must not leave beside its own (the
+  // app's summary.json): removed when the run starts writing.
+  std::vector<std::string> stale_files;
 };
 
 struct RunResult {
@@ -67,8 +70,5 @@ struct RunResult {
 
 RunResult run_scene(const Scene& s, const RunOptions& opt);
 
-// |dE_stored - W_walls + D - W_stiffening| / max(|W_walls|, max kinetic energy).
-// |dE_stored - W_walls + D - W_stiffening| over the larger of |W_walls| and scale_J.
-double balance_residual(const StoredEnergy& start, const StoredEnergy& end, const EnergyLedger& L, double scale_J);
 
 }  // namespace rheomap

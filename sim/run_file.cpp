@@ -1,4 +1,6 @@
-#include "run_file.hpp"
+#include "sim/run_file.hpp"
+
+#include <sstream>
 
 #include <fstream>
 
@@ -141,6 +143,16 @@ void write_xdmf(const std::string& path, const std::string& h5, const std::vecto
       << ":/particles/radius</DataItem>\n  </Attribute>\n </Grid>\n";
   }
   x << "</Grid>\n</Domain>\n</Xdmf>\n";
+}
+
+RunFileScene read_run_file_scene(const std::string& path) {
+  const h5::Handle f = h5::open_file_read(path);
+  RunFileScene s;
+  s.file_text = h5::read_string_attribute(f, "scene_file_text");
+  s.source = h5::read_string_attribute(f, "scene_source");
+  std::istringstream lines(h5::read_string_attribute(f, "scene_overrides"));
+  for (std::string o; std::getline(lines, o);) s.overrides.push_back(o);
+  return s;
 }
 
 }  // namespace rheomap

@@ -1,15 +1,20 @@
 #pragma once
-// run.h5 (DESIGN.md section 5): particle frames, the container, the energy
+// run.h5 (docs/design.md section 5): particle frames, the container, the energy
 // ledger per sample and per drive cycle; flushed after every frame so a killed
 // run leaves a readable file.
 #include <array>
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "energy_ledger.hpp"
-#include "h5.hpp"
+#include "sim/energy_ledger.hpp"
+#include "sim/h5.hpp"
 
 namespace rheomap {
+
+// A run folder's files: DIR/run.h5 and its ParaView sidecar DIR/run.xdmf.
+inline std::filesystem::path run_file_path(const std::filesystem::path& run_dir) { return run_dir / "run.h5"; }
+inline std::filesystem::path xdmf_path(const std::filesystem::path& run_dir) { return run_dir / "run.xdmf"; }
 
 struct RunFileHeader {
   std::string scene_text;
@@ -71,5 +76,13 @@ class RunFileWriter {
 
 void write_xdmf(const std::string& path, const std::string& h5_name, const std::vector<double>& times,
                 std::size_t n_particles, bool rotation);
+
+// The scene a run file was written for, as given (its file's text, source and overrides): what
+// `run --resume` reloads to the last bit. Throws h5::Error when the file lacks them.
+struct RunFileScene {
+  std::string source, file_text;
+  std::vector<std::string> overrides;
+};
+RunFileScene read_run_file_scene(const std::string& path);
 
 }  // namespace rheomap

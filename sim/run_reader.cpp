@@ -1,4 +1,4 @@
-#include "run_reader.hpp"
+#include "sim/run_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -64,7 +64,7 @@ RunReader::RunReader(const std::string& path) : path_(path) {
     drive_start_s_ = H5Aexists(file_, "drive_start_s") > 0
                          ? h5::read_double_attribute(file_, "drive_start_s")
                          : h5::read_double_attribute(file_, "record_start_s") -
-                               (scene_.cycles - scene_.record_cycles) / scene_.frequency_hz;
+                               (scene_.drive.cycles - scene_.drive.record_cycles) / scene_.drive.frequency_hz;
   } catch (const std::exception& e) {
     throw h5::Error(path + ": the run's scene cannot be read: " + e.what());
   }
@@ -96,14 +96,14 @@ std::vector<double> RunReader::cycles(const std::string& name) const {
 }
 
 double RunReader::total_mass_kg() const {
-  const double rho = scene_.material(scene_.particle_material).density_kg_m3;
+  const double rho = scene_.material(scene_.particles.material).density_kg_m3;
   double m = 0;
   for (double r : radius_) m += rho * 4.0 / 3.0 * M_PI * r * r * r;
   return m;
 }
 
 int RunReader::cycle_of_frame(std::size_t k) const {
-  const double cycles = (times_.at(k) - drive_start_s_) * scene_.frequency_hz;
+  const double cycles = (times_.at(k) - drive_start_s_) * scene_.drive.frequency_hz;
   // Half a frame spacing of slack: frame times are rounded to whole steps.
   return static_cast<int>(std::ceil(cycles - 0.5 / std::max(1, frames_per_cycle_))) - 1;
 }

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "h5.hpp"
-#include "scene.hpp"
+#include "sim/h5.hpp"
+#include "sim/scene.hpp"
 
 namespace rheomap {
 

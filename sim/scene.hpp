@@ -1,20 +1,37 @@
 #pragma once
-// A scene: everything one run needs, in SI units, validated. Loaded from TOML
-// (scene_loader.cpp) with the keys of scene_schema.cpp.
+// A scene: everything one run needs, in SI units, validated, in the parts each layer reads.
+// Loaded from TOML (scene_loader.cpp) with the keys of scene_schema.cpp, which also gives every
+// key's default (the initial values below are those defaults).
 #include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "material.hpp"
-#include "vec3.hpp"
+#include "sim/material.hpp"
+#include "sim/vec3.hpp"
 
 namespace rheomap {
 
 // Bad input: the message names the file, the key and the problem.
 struct SceneError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+struct ContainerSpec {
+  Vec3 size_m{0.100, 0.006, 0.050};
+  std::string wall_material = "perspex";
+};
+
+// z_box(t) = A sin(2 pi f t) once the bed has settled.
+struct DriveSpec {
+  double amplitude_m = 0.002;
+  double frequency_hz = 30.0;
+  int cycles = 60;
+  int record_cycles = 40;
+
+  bool driven() const { return amplitude_m > 0 && frequency_hz > 0; }
 };
 
 struct ExplicitParticle {
@@ -24,43 +41,34 @@ struct ExplicitParticle {
   double diameter_m = 0;
 };
 
-struct ContactSpec {
-  double restitution = 0.92;
-  double friction = 0.3;
-  double rolling_friction = 0.01;
-};
-
-struct Scene {
-  std::string source = "<scene>";  // where it came from, for messages
-  std::string text;                // the effective TOML (overrides applied)
-  // The file's own text and the overrides, as given: what reloads the scene to the last bit
-  // (the effective TOML is written with fewer digits than a double holds).
-  std::string file_text;
-  std::vector<std::string> overrides;
-
-  Vec3 size_m{0.100, 0.006, 0.050};
-  std::string wall_material = "perspex";
-
-  double amplitude_m = 0.002;
-  double frequency_hz = 30.0;
-  int cycles = 60;
-  int record_cycles = 40;
-
+struct ParticleSpec {
   int count = 2000;
   double diameter_m = 0.002;
   double diameter_lo_m = 0, diameter_hi_m = 0;  // uniform range when hi > 0
   std::vector<double> diameter_list_m;          // particle k gets entry k mod size
-  std::string particle_material = "steel";
+  std::string material = "steel";
   std::string fill = "random";
   std::uint64_t seed = 1;
   std::vector<ExplicitParticle> explicit_particles;
   double settle_energy_ratio = 1e-4;  // settled when E_kin per particle < ratio * m g d
   double settle_max_s = 5.0;
 
-  std::map<std::string, Material> materials;
-  ContactSpec pair, wall;
-  Vec3 gravity_m_s2{0, 0, -9.81};
+  double max_diameter_m() const;
+  double mean_diameter_m() const;
+  double min_diameter_m() const;
+};
 
+struct ContactSpec {
+  double restitution = 0.92;
+  double friction = 0.3;
+  double rolling_friction = 0.01;
+};
+
+struct ContactSpecs {
+  ContactSpec pair, wall;
+};
+
+struct NumericsSpec {
   // Multiplies every Young's modulus. The loader resolves 0 (automatic) to the scale at which
   // Hertz's overlap at the drive's design impact speed is overlap_target_over_d.
   double stiffness_scale = 0;
@@ -70,24 +78,44 @@ struct Scene {
   double max_overlap_over_d = 0.05;  // beyond it the run stops
   double rayleigh_fraction = 0.2;
   double contact_time_fraction = 1.0 / 40.0;
-  double step_scale = 1;      // multiplies the automatic step (the accuracy study's time-step knob)
-  double dt_s = 0;            // 0: automatic
-  double skin_over_d = 0.1;   // Verlet skin, in mean diameters
+  double step_scale = 1;              // multiplies the automatic step (the accuracy study's time-step knob)
+  double dt_s = 0;                    // 0: automatic
+  double skin_over_d = 0.1;           // Verlet skin, in mean diameters
   double max_energy_residual = 0.05;  // the ledger's bound, checked at every energy sample: beyond it the run stops
+};
 
+struct RecordingSpec {
   int frames_per_cycle = 8;
   int energy_samples_per_cycle = 64;
-  bool analyze = false;             // analyse when the run ends
-  std::vector<std::string> fields;  // fields asked for
-  bool snapshot = false;  // what `run --render` draws
-  bool movie = false;
-  std::string color_by = "speed";
+};
+
+// What a scene asks of the layers above the simulation (the analysis, the pictures), by key, as the
+// schema types it; each layer reads its own (maps/analysis/analysis_request.hpp, ...).
+using RequestValue = std::variant<bool, std::string, std::vector<std::string>>;
+
+struct Scene {
+  std::string source = "<scene>";  // where it came from, for messages
+  std::string text;                // the effective TOML (overrides applied)
+  // The file's own text and the overrides, as given: what reloads the scene to the last bit
+  // (the effective TOML is written with fewer digits than a double holds).
+  std::string file_text;
+  std::vector<std::string> overrides;
+
+  ContainerSpec container;
+  DriveSpec drive;
+  ParticleSpec particles;
+  std::map<std::string, Material> materials;
+  ContactSpecs contact;
+  Vec3 gravity_m_s2{0, 0, -9.81};
+  NumericsSpec numerics;
+  RecordingSpec recording;
+  std::map<std::string, RequestValue> requests;
 
   const Material& material(const std::string& name) const { return materials.at(name); }
-  double max_diameter_m() const;
-  double mean_diameter_m() const;
-  double min_diameter_m() const;
-  bool driven() const { return amplitude_m > 0 && frequency_hz > 0; }
+  template <class T>
+  const T& request(const std::string& key) const {
+    return std::get<T>(requests.at(key));
+  }
 };
 
 // Parse, apply "--set section.key=value" overrides, validate. Throws SceneError.

@@ -2,13 +2,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <sstream>
 #include <toml.hpp>
 
-#include "scene.hpp"
-#include "scene_schema.hpp"
-#include "time_step.hpp"
+#include "sim/scene.hpp"
+#include "sim/scene_schema.hpp"
+#include "sim/time_step.hpp"
 
 namespace rheomap {
 namespace {
@@ -145,9 +146,9 @@ void set_element(toml::table& table, const std::string& part, std::size_t bracke
   const std::string array_path = path.substr(0, path.size() - (part.size() - bracket));
   if (!table.count(name)) {
     const KeySpec* spec = find_key_spec(array_path);
-    if (!spec || spec->default_text.empty() || spec->default_text.front() != '[')
-      L.fail("--set " + path, "no such array key (see docs/scene.md)");
-    std::istringstream in("v = " + spec->default_text);
+    const std::string dflt = spec ? default_text(*spec) : "";
+    if (dflt.empty() || dflt.front() != '[') L.fail("--set " + path, "no such array key (see docs/scene.md)");
+    std::istringstream in("v = " + dflt);
     table[name] = toml::parse(in, "default").as_table().at("v");
   }
   auto& target = table[name];
@@ -194,46 +195,78 @@ void apply_override(toml::value& root, const std::string& assignment, const Load
   }
 }
 
-Scene build_scene(const toml::value& root, const std::string& source) {
-  Loader L(source);
-  L.check_known(root, "", "");
-  auto at = [&](const std::string& p) { return Loader::lookup(root, p); };
-  auto num = [&](const std::string& p, double d) { return L.number(at(p), p, p, d); };
-  auto integer = [&](const std::string& p, long long d) { return L.integer(at(p), p, p, d); };
-  Scene s;
-  s.source = source;
-  s.size_m = L.vec3(at("container.size_m"), "container.size_m", "container.size_m", s.size_m);
-  s.wall_material = L.string(at("container.wall_material"), "container.wall_material", s.wall_material);
-  s.amplitude_m = num("drive.amplitude_m", s.amplitude_m);
-  s.frequency_hz = num("drive.frequency_hz", s.frequency_hz);
-  s.cycles = static_cast<int>(integer("drive.cycles", s.cycles));
-  s.record_cycles = static_cast<int>(integer("drive.record_cycles", s.record_cycles));
-  if (s.record_cycles > s.cycles)
-    L.fail("drive.record_cycles", "more recorded cycles (" + std::to_string(s.record_cycles) +
-                                      ") than simulated ones (drive.cycles = " + std::to_string(s.cycles) + ")");
+// The bound keys (scene_schema.hpp), in the schema's order: each read with its checks into its member.
+void read_bound_keys(const toml::value& root, const Loader& L, Scene& s) {
+  for (const KeySpec& k : scene_keys()) {
+    const toml::value* v = Loader::lookup(root, k.path);
+    const std::string& key = k.path;
+    auto word = [&](const std::string& w) {
+      if (k.choices.empty() || std::find(k.choices.begin(), k.choices.end(), w) != k.choices.end()) return w;
+      std::string list;
+      for (const auto& c : k.choices) list += (list.empty() ? "" : ", ") + c;
+      L.fail(key, "expected one of " + list + ", got \"" + w + "\"");
+    };
+    struct Read {
+      const toml::value* v;
+      const KeySpec& k;
+      const Loader& L;
+      Scene& s;
+      const std::function<std::string(const std::string&)>& word;
+      void operator()(std::monostate) const {}
+      void operator()(double& (*f)(Scene&)) const { f(s) = L.number(v, k.path, k.path, f(s)); }
+      void operator()(int& (*f)(Scene&)) const { f(s) = static_cast<int>(L.integer(v, k.path, k.path, f(s))); }
+      void operator()(std::uint64_t& (*f)(Scene&)) const {
+        f(s) = static_cast<std::uint64_t>(L.integer(v, k.path, k.path, static_cast<long long>(f(s))));
+      }
+      void operator()(std::string& (*f)(Scene&)) const { f(s) = word(L.string(v, k.path, f(s))); }
+      void operator()(Vec3& (*f)(Scene&)) const { f(s) = L.vec3(v, k.path, k.path, f(s)); }
+      // A request keeps its value, typed, for the layer that reads it; absent, the documented default.
+      void operator()(Request) const {
+        toml::value given;
+        if (v) {
+          given = *v;
+        } else {
+          std::istringstream in("v = " + k.default_text);
+          given = toml::parse(in, "default").as_table().at("v");
+        }
+        switch (k.kind) {
+          case KeyKind::Boolean: s.requests[k.path] = L.boolean(&given, k.path, false); break;
+          case KeyKind::String: s.requests[k.path] = word(L.string(&given, k.path, "")); break;
+          case KeyKind::StringList: {
+            if (!given.is_array()) L.fail(k.path, "expected a list of strings");
+            std::vector<std::string> list;
+            for (const auto& e : given.as_array()) {
+              if (!e.is_string()) L.fail(k.path, "expected a list of strings");
+              list.push_back(e.as_string().str);
+            }
+            s.requests[k.path] = list;
+            break;
+          }
+          default: L.fail(k.path, "a request must be a boolean, a string or a list of strings");
+        }
+      }
+    };
+    const std::function<std::string(const std::string&)> check_word = word;
+    std::visit(Read{v, k, L, s, check_word}, k.bind);
+  }
+}
 
-  s.fill = L.string(at("particles.fill"), "particles.fill", s.fill);
-  if (s.fill != "random" && s.fill != "explicit")
-    L.fail("particles.fill", "expected \"random\" or \"explicit\", got \"" + s.fill + "\"");
-  s.count = static_cast<int>(integer("particles.count", s.count));
-  s.diameter_m = num("particles.diameter_m", s.diameter_m);
+// The particle keys the schema does not bind: diameter ranges and lists, the explicit spheres.
+void read_particles(const toml::value& root, const Loader& L, Scene& s) {
+  auto at = [&](const std::string& p) { return Loader::lookup(root, p); };
+  ParticleSpec& ps = s.particles;
   if (const auto* v = at("particles.diameter_range_m")) {
     const auto r = L.list(v, "particles.diameter_range_m", "particles.diameter_range_m", 2);
     if (r[0] > r[1]) L.fail("particles.diameter_range_m", "lo must not exceed hi");
-    s.diameter_lo_m = r[0];
-    s.diameter_hi_m = r[1];
+    ps.diameter_lo_m = r[0];
+    ps.diameter_hi_m = r[1];
   }
   if (const auto* v = at("particles.diameter_list_m")) {
-    if (s.diameter_hi_m > 0) L.fail("particles.diameter_list_m", "give diameter_range_m or diameter_list_m, not both");
-    s.diameter_list_m = L.list(v, "particles.diameter_list_m", "particles.diameter_list_m", 0);
+    if (ps.diameter_hi_m > 0) L.fail("particles.diameter_list_m", "give diameter_range_m or diameter_list_m, not both");
+    ps.diameter_list_m = L.list(v, "particles.diameter_list_m", "particles.diameter_list_m", 0);
   }
-  s.particle_material = L.string(at("particles.material"), "particles.material", s.particle_material);
-  s.seed = static_cast<std::uint64_t>(integer("particles.seed", static_cast<long long>(s.seed)));
-  s.settle_energy_ratio = num("particles.settle_energy_ratio", s.settle_energy_ratio);
-  s.settle_max_s = num("particles.settle_max_s", s.settle_max_s);
-
   if (const auto* ex = at("particles.explicit")) {
-    if (s.fill != "explicit") L.fail("particles.explicit", "given, but particles.fill is not \"explicit\"");
+    if (ps.fill != "explicit") L.fail("particles.explicit", "given, but particles.fill is not \"explicit\"");
     std::size_t i = 0;
     for (const auto& e : ex->as_array()) {
       const std::string key = "particles.explicit[" + std::to_string(i++) + "]";
@@ -245,19 +278,23 @@ Scene build_scene(const toml::value& root, const std::string& source) {
       p.velocity_m_s = L.vec3(field("velocity_m_s"), key + ".velocity_m_s", spec + ".velocity_m_s", {});
       p.angular_velocity_rad_s = L.vec3(field("angular_velocity_rad_s"), key + ".angular_velocity_rad_s",
                                         spec + ".angular_velocity_rad_s", {});
-      p.diameter_m = L.number(field("diameter_m"), key + ".diameter_m", spec + ".diameter_m", s.diameter_m);
-      s.explicit_particles.push_back(p);
+      p.diameter_m = L.number(field("diameter_m"), key + ".diameter_m", spec + ".diameter_m", ps.diameter_m);
+      ps.explicit_particles.push_back(p);
     }
   }
-  if (s.fill == "explicit") {
-    if (s.explicit_particles.empty()) L.fail("particles.explicit", "fill is \"explicit\" but no [[particles.explicit]] is given");
-    if (at("particles.count") && s.count != static_cast<int>(s.explicit_particles.size()))
-      L.fail("particles.count", "is " + std::to_string(s.count) + " but " +
-                                    std::to_string(s.explicit_particles.size()) + " explicit spheres are listed");
-    s.count = static_cast<int>(s.explicit_particles.size());
+  if (ps.fill == "explicit") {
+    if (ps.explicit_particles.empty()) L.fail("particles.explicit", "fill is \"explicit\" but no [[particles.explicit]] is given");
+    if (at("particles.count") && ps.count != static_cast<int>(ps.explicit_particles.size()))
+      L.fail("particles.count", "is " + std::to_string(ps.count) + " but " +
+                                    std::to_string(ps.explicit_particles.size()) + " explicit spheres are listed");
+    ps.count = static_cast<int>(ps.explicit_particles.size());
   }
 
-  // Materials: built-ins, then [materials.NAME] tables (completing or replacing them).
+}
+
+// Materials: built-ins, then [materials.NAME] tables (completing or replacing them); the named ones must exist.
+void read_materials(const toml::value& root, const Loader& L, Scene& s) {
+  auto at = [&](const std::string& p) { return Loader::lookup(root, p); };
   for (const char* name : {"steel", "perspex", "glass", "aluminium"}) {
     bool found = false;
     s.materials[name] = builtin_material(name, &found);
@@ -288,80 +325,78 @@ Scene build_scene(const toml::value& root, const std::string& source) {
       L.fail(key, "unknown material \"" + name + "\" (known: " + list + ")");
     }
   };
-  known("container.wall_material", s.wall_material);
-  known("particles.material", s.particle_material);
+  known("container.wall_material", s.container.wall_material);
+  known("particles.material", s.particles.material);
 
-  s.pair.restitution = num("contact.restitution", s.pair.restitution);
-  s.pair.friction = num("contact.friction", s.pair.friction);
-  s.pair.rolling_friction = num("contact.rolling_friction", s.pair.rolling_friction);
-  s.wall.restitution = num("contact.wall.restitution", s.pair.restitution);
-  s.wall.friction = num("contact.wall.friction", s.pair.friction);
-  s.wall.rolling_friction = num("contact.wall.rolling_friction", s.pair.rolling_friction);
+}
 
-  s.gravity_m_s2 = L.vec3(at("gravity.g_m_s2"), "gravity.g_m_s2", "gravity.g_m_s2", s.gravity_m_s2);
-  s.stiffness_scale = num("numerics.stiffness_scale", s.stiffness_scale);
-  s.overlap_target_over_d = num("numerics.overlap_target_over_d", s.overlap_target_over_d);
-  s.max_overlap_over_d = num("numerics.max_overlap_over_d", s.max_overlap_over_d);
-  s.rayleigh_fraction = num("numerics.rayleigh_fraction", s.rayleigh_fraction);
-  s.contact_time_fraction = num("numerics.contact_time_fraction", s.contact_time_fraction);
-  s.step_scale = num("numerics.step_scale", s.step_scale);
-  s.dt_s = num("numerics.dt_s", s.dt_s);
-  s.skin_over_d = num("numerics.skin_over_d", s.skin_over_d);
-  s.max_energy_residual = num("numerics.max_energy_residual", s.max_energy_residual);
-  s.frames_per_cycle = static_cast<int>(integer("output.frames_per_cycle", s.frames_per_cycle));
-  s.energy_samples_per_cycle = static_cast<int>(integer("output.energy_samples_per_cycle", s.energy_samples_per_cycle));
-  s.analyze = L.boolean(at("output.analyze"), "output.analyze", s.analyze);
-  if (const auto* v = at("output.fields")) {
-    if (!v->is_array()) L.fail("output.fields", "expected a list of field names");
-    for (const auto& e : v->as_array()) {
-      if (!e.is_string()) L.fail("output.fields", "expected a list of field names (strings)");
-      s.fields.push_back(e.as_string().str);
-    }
-  }
-  s.snapshot = L.boolean(at("output.snapshot"), "output.snapshot", s.snapshot);
-  s.movie = L.boolean(at("output.movie"), "output.movie", s.movie);
-  s.color_by = L.string(at("output.color_by"), "output.color_by", s.color_by);
-  if (s.color_by != "speed" && s.color_by != "vz" && s.color_by != "height" && s.color_by != "spin" && s.color_by != "none")
-    L.fail("output.color_by", "expected speed, vz, height, spin or none, got \"" + s.color_by + "\"");
-
-  // Geometry cross-checks.
-  const double dmax = s.max_diameter_m();
-  const double box_min = std::min({s.size_m.x, s.size_m.y, s.size_m.z});
+// The box holds the spheres: wider than the largest, room for their volume, explicit ones inside.
+void check_geometry(const Loader& L, const Scene& s) {
+  const double dmax = s.particles.max_diameter_m();
+  const double box_min = std::min({s.container.size_m.x, s.container.size_m.y, s.container.size_m.z});
   if (dmax >= box_min)
     L.fail("container.size_m", "the box (smallest side " + std::to_string(box_min) +
                                    " m) is not wider than the largest sphere (" + std::to_string(dmax) + " m)");
   double particle_volume = 0;
-  if (s.fill == "explicit") {
-    for (const auto& p : s.explicit_particles) particle_volume += std::numbers::pi / 6 * std::pow(p.diameter_m, 3);
+  if (s.particles.fill == "explicit") {
+    for (const auto& p : s.particles.explicit_particles) particle_volume += std::numbers::pi / 6 * std::pow(p.diameter_m, 3);
   } else {
-    const double dm = s.diameter_hi_m > 0 ? 0.5 * (s.diameter_lo_m + s.diameter_hi_m) : s.mean_diameter_m();
-    particle_volume = s.count * std::numbers::pi / 6 * dm * dm * dm;
+    const double dm = s.particles.diameter_hi_m > 0 ? 0.5 * (s.particles.diameter_lo_m + s.particles.diameter_hi_m) : s.particles.mean_diameter_m();
+    particle_volume = s.particles.count * std::numbers::pi / 6 * dm * dm * dm;
   }
-  const double box_volume = s.size_m.x * s.size_m.y * s.size_m.z;
+  const double box_volume = s.container.size_m.x * s.container.size_m.y * s.container.size_m.z;
   if (particle_volume > 0.6 * box_volume) {
     std::ostringstream m;
     m << "more particles than fit in the box: their volume is " << particle_volume / box_volume
       << " of the box's, above the 0.6 that a packing can reach";
     L.fail("particles.count", m.str());
   }
-  for (std::size_t i = 0; i < s.explicit_particles.size(); ++i) {
-    const auto& p = s.explicit_particles[i];
+  for (std::size_t i = 0; i < s.particles.explicit_particles.size(); ++i) {
+    const auto& p = s.particles.explicit_particles[i];
     const double r = p.diameter_m / 2;
     const Vec3 c = p.position_m;
-    if (c.x < r || c.y < r || c.z < r || c.x > s.size_m.x - r || c.y > s.size_m.y - r || c.z > s.size_m.z - r)
+    if (c.x < r || c.y < r || c.z < r || c.x > s.container.size_m.x - r || c.y > s.container.size_m.y - r || c.z > s.container.size_m.z - r)
       L.fail("particles.explicit[" + std::to_string(i) + "].position_m", "the sphere is not inside the box");
   }
-  s.stiffness_automatic = s.stiffness_scale == 0;
-  if (s.stiffness_automatic && s.overlap_target_over_d >= s.max_overlap_over_d)
+}
+
+// An automatic stiffness (0) resolved from the drive, and the settling bed's own.
+void resolve_stiffness(const Loader& L, Scene& s) {
+  s.numerics.stiffness_automatic = s.numerics.stiffness_scale == 0;
+  if (s.numerics.stiffness_automatic && s.numerics.overlap_target_over_d >= s.numerics.max_overlap_over_d)
     L.fail("numerics.overlap_target_over_d", "the automatic stiffness's overlap target must be below the overlap at "
                                              "which a run stops (numerics.max_overlap_over_d = " +
-                                                 std::to_string(s.max_overlap_over_d) + ")");
-  if (s.stiffness_automatic) {
-    s.stiffness_scale = automatic_stiffness_scale(s, drive_impact_speed_m_s(s));
-    s.fill_stiffness_scale = automatic_stiffness_scale(s, settling_impact_speed_m_s(s));
+                                                 std::to_string(s.numerics.max_overlap_over_d) + ")");
+  if (s.numerics.stiffness_automatic) {
+    s.numerics.stiffness_scale = automatic_stiffness_scale(s, drive_impact_speed_m_s(s));
+    s.numerics.fill_stiffness_scale = automatic_stiffness_scale(s, settling_impact_speed_m_s(s));
   } else {
-    s.fill_stiffness_scale = s.stiffness_scale;
+    s.numerics.fill_stiffness_scale = s.numerics.stiffness_scale;
   }
+}
+
+Scene build_scene(const toml::value& root, const std::string& source) {
+  Loader L(source);
+  L.check_known(root, "", "");
+  auto at = [&](const std::string& p) { return Loader::lookup(root, p); };
+  auto num = [&](const std::string& p, double d) { return L.number(at(p), p, p, d); };
+  Scene s;
+  s.source = source;
+  read_bound_keys(root, L, s);
+  DriveSpec& drive = s.drive;
+  if (drive.record_cycles > drive.cycles)
+    L.fail("drive.record_cycles", "more recorded cycles (" + std::to_string(drive.record_cycles) +
+                                      ") than simulated ones (drive.cycles = " + std::to_string(drive.cycles) + ")");
+
+  read_particles(root, L, s);
+  read_materials(root, L, s);
+  ContactSpecs& c = s.contact;
+  c.wall.restitution = num("contact.wall.restitution", c.pair.restitution);
+  c.wall.friction = num("contact.wall.friction", c.pair.friction);
+  c.wall.rolling_friction = num("contact.wall.rolling_friction", c.pair.rolling_friction);
+
+  check_geometry(L, s);
+  resolve_stiffness(L, s);
   std::ostringstream text;
   text << root;
   s.text = text.str();
@@ -375,7 +410,7 @@ struct DiameterRange {
   double lo, hi, mean;
 };
 // The spheres' diameters as the scene defines them: explicit list, uniform range, cycled list, or one.
-DiameterRange diameter_range(const Scene& s) {
+DiameterRange diameter_range(const ParticleSpec& s) {
   std::vector<double> d;
   if (!s.explicit_particles.empty())
     for (const auto& p : s.explicit_particles) d.push_back(p.diameter_m);
@@ -391,9 +426,9 @@ DiameterRange diameter_range(const Scene& s) {
 }
 }  // namespace
 
-double Scene::max_diameter_m() const { return diameter_range(*this).hi; }
-double Scene::min_diameter_m() const { return diameter_range(*this).lo; }
-double Scene::mean_diameter_m() const { return diameter_range(*this).mean; }
+double ParticleSpec::max_diameter_m() const { return diameter_range(*this).hi; }
+double ParticleSpec::min_diameter_m() const { return diameter_range(*this).lo; }
+double ParticleSpec::mean_diameter_m() const { return diameter_range(*this).mean; }
 
 Scene load_scene_text(const std::string& toml_text, const std::string& source_name,
                       const std::vector<std::string>& overrides) {

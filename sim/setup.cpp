@@ -1,4 +1,4 @@
-#include "setup.hpp"
+#include "sim/setup.hpp"
 
 #include <numbers>
 
@@ -6,26 +6,26 @@ namespace rheomap {
 
 ActiveTerms active_terms(const Scene& s) {
   ActiveTerms t;
-  t.tangential = s.pair.friction > 0 || s.wall.friction > 0;
-  t.rolling = s.pair.rolling_friction > 0 || s.wall.rolling_friction > 0;
+  t.tangential = s.contact.pair.friction > 0 || s.contact.wall.friction > 0;
+  t.rolling = s.contact.pair.rolling_friction > 0 || s.contact.wall.rolling_friction > 0;
   return t;
 }
 
 System make_system(const Scene& s, const std::vector<SphereState>& spheres, double dt_s) {
   System sys;
-  const Material& pm = s.material(s.particle_material);
-  const Material& wm = s.material(s.wall_material);
-  sys.pair_law = make_contact_law(effective_youngs_pa(pm, pm, s.stiffness_scale),
-                                  effective_shear_pa(pm, pm, s.stiffness_scale), s.pair.restitution,
-                                  s.pair.friction, s.pair.rolling_friction);
-  sys.wall_law = make_contact_law(effective_youngs_pa(pm, wm, s.stiffness_scale),
-                                  effective_shear_pa(pm, wm, s.stiffness_scale), s.wall.restitution,
-                                  s.wall.friction, s.wall.rolling_friction);
+  const Material& pm = s.material(s.particles.material);
+  const Material& wm = s.material(s.container.wall_material);
+  sys.pair_law = make_contact_law(effective_youngs_pa(pm, pm, s.numerics.stiffness_scale),
+                                  effective_shear_pa(pm, pm, s.numerics.stiffness_scale), s.contact.pair.restitution,
+                                  s.contact.pair.friction, s.contact.pair.rolling_friction);
+  sys.wall_law = make_contact_law(effective_youngs_pa(pm, wm, s.numerics.stiffness_scale),
+                                  effective_shear_pa(pm, wm, s.numerics.stiffness_scale), s.contact.wall.restitution,
+                                  s.contact.wall.friction, s.contact.wall.rolling_friction);
   sys.terms = active_terms(s);
   sys.gravity_m_s2 = s.gravity_m_s2;
-  sys.box.size_m = s.size_m;
+  sys.box.size_m = s.container.size_m;
   sys.dt_s = dt_s;
-  sys.nlist.skin_m = s.skin_over_d * s.mean_diameter_m();
+  sys.nlist.skin_m = s.numerics.skin_over_d * s.particles.mean_diameter_m();
   Particles& p = sys.p;
   p.resize(spheres.size());
   for (std::size_t k = 0; k < spheres.size(); ++k) {
@@ -58,7 +58,7 @@ System make_system(const Scene& s, const std::vector<SphereState>& spheres, doub
 
 std::vector<SphereState> explicit_spheres(const Scene& s) {
   std::vector<SphereState> out;
-  for (const auto& e : s.explicit_particles)
+  for (const auto& e : s.particles.explicit_particles)
     out.push_back({e.position_m, e.velocity_m_s, e.angular_velocity_rad_s, e.diameter_m});
   return out;
 }

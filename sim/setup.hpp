@@ -2,8 +2,8 @@
 // Turning a scene and a list of spheres into a ready System.
 #include <vector>
 
-#include "scene.hpp"
-#include "system.hpp"
+#include "sim/scene.hpp"
+#include "sim/system.hpp"
 
 namespace rheomap {
 

@@ -1,4 +1,4 @@
-#include "system.hpp"
+#include "sim/system.hpp"
 
 #include <algorithm>
 #include <atomic>

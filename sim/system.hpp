@@ -2,16 +2,16 @@
 // The DEM system: particles, walls and contact laws advanced by leapfrog
 // (the paper's eqs. 2-3): v(t+dt/2) = v(t-dt/2) + F(t)/m dt, x(t+dt) = x(t) + v(t+dt/2) dt.
 // Velocity-dependent forces use v(t) estimated as v(t-dt/2) + (2 a(t-dt) - a(t-2dt)) dt/2.
-#include "contact_batch.hpp"
-#include "contact_law.hpp"
-#include "container.hpp"
-#include "energy_ledger.hpp"
-#include "neighbour_list.hpp"
-#include "particles.hpp"
+#include "sim/contact_batch.hpp"
+#include "sim/contact_law.hpp"
+#include "sim/container.hpp"
+#include "sim/energy_ledger.hpp"
+#include "sim/neighbour_list.hpp"
+#include "sim/particles.hpp"
 
 namespace rheomap {
 
-// Which terms run (DESIGN.md section 3): nothing else is computed.
+// Which terms run (docs/design.md section 3): nothing else is computed.
 struct ActiveTerms {
   bool tangential = true;
   bool rolling = true;
@@ -21,7 +21,7 @@ struct ActiveTerms {
 // The cores this process may run on (OpenMP's count; 1 without OpenMP).
 int available_cores();
 // Threads for a run of this many spheres when none are asked for: every core from
-// kThreadedParticles on, else one (below it the threads' overhead eats their gain; bench/RESULTS.md).
+// kThreadedParticles on, else one (below it the threads' overhead eats their gain; docs/performance.md).
 constexpr std::size_t kThreadedParticles = 10000;
 int automatic_threads(std::size_t particles);
 

@@ -1,4 +1,4 @@
-#include "time_step.hpp"
+#include "sim/time_step.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,19 +16,19 @@ double hertz_max_overlap_m(double m_star, double R_star, double E_star, double v
 
 double drive_impact_speed_m_s(const Scene& s) {
   const double g = norm(s.gravity_m_s2);
-  const double drive = s.driven() ? 2 * s.amplitude_m * 2 * std::numbers::pi * s.frequency_hz : 0.0;
+  const double drive = s.drive.driven() ? 2 * s.drive.amplitude_m * 2 * std::numbers::pi * s.drive.frequency_hz : 0.0;
   double launched = 0;  // explicit spheres may be launched; two can meet head-on
-  for (const auto& p : s.explicit_particles) launched = std::max(launched, 2 * norm(p.velocity_m_s));
-  return drive + std::sqrt(2 * g * s.size_m.z) + launched;
+  for (const auto& p : s.particles.explicit_particles) launched = std::max(launched, 2 * norm(p.velocity_m_s));
+  return drive + std::sqrt(2 * g * s.container.size_m.z) + launched;
 }
 
-double settling_impact_speed_m_s(const Scene& s) { return std::sqrt(2 * norm(s.gravity_m_s2) * s.size_m.z); }
+double settling_impact_speed_m_s(const Scene& s) { return std::sqrt(2 * norm(s.gravity_m_s2) * s.container.size_m.z); }
 
 HertzOverlap hertz_overlap_over_d(const Scene& s, double stiffness_scale, double pair_m_s, double wall_m_s) {
-  const Material& pm = s.material(s.particle_material);
-  const Material& wm = s.material(s.wall_material);
+  const Material& pm = s.material(s.particles.material);
+  const Material& wm = s.material(s.container.wall_material);
   // Overlap over d is the same for every size at one speed (delta ~ R v^4/5): the mean sphere stands for all.
-  const double d = s.mean_diameter_m(), R = d / 2;
+  const double d = s.particles.mean_diameter_m(), R = d / 2;
   const double m = pm.density_kg_m3 * std::numbers::pi / 6 * d * d * d;
   return {hertz_max_overlap_m(m / 2, R / 2, effective_youngs_pa(pm, pm, stiffness_scale), pair_m_s) / d,
           hertz_max_overlap_m(m, R, effective_youngs_pa(pm, wm, stiffness_scale), wall_m_s) / d};
@@ -36,31 +36,31 @@ HertzOverlap hertz_overlap_over_d(const Scene& s, double stiffness_scale, double
 
 double automatic_stiffness_scale(const Scene& s, double v) {
   const double real = hertz_overlap_over_d(s, 1.0, v, v).largest();
-  return std::min(1.0, std::pow(real / s.overlap_target_over_d, 2.5));
+  return std::min(1.0, std::pow(real / s.numerics.overlap_target_over_d, 2.5));
 }
 
 TimeStep choose_time_step(const Scene& s, double v) {
   TimeStep ts;
-  const Material& pm = s.material(s.particle_material);
-  const Material& wm = s.material(s.wall_material);
-  const double R = 0.5 * s.min_diameter_m();
-  const double G = s.stiffness_scale * pm.shear_modulus_pa();
+  const Material& pm = s.material(s.particles.material);
+  const Material& wm = s.material(s.container.wall_material);
+  const double R = 0.5 * s.particles.min_diameter_m();
+  const double G = s.numerics.stiffness_scale * pm.shear_modulus_pa();
   ts.rayleigh_s = std::numbers::pi * R * std::sqrt(pm.density_kg_m3 / G) / (0.1631 * pm.poisson + 0.8766);
   // The smallest sphere has the shortest contacts (t_c scales with R at fixed density).
   const double m = pm.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
   ts.impact_speed_m_s = std::max(v, 1e-3);
-  const double tc_pair = hertz_contact_time_s(m / 2, R / 2, effective_youngs_pa(pm, pm, s.stiffness_scale),
+  const double tc_pair = hertz_contact_time_s(m / 2, R / 2, effective_youngs_pa(pm, pm, s.numerics.stiffness_scale),
                                               ts.impact_speed_m_s);
-  const double tc_wall = hertz_contact_time_s(m, R, effective_youngs_pa(pm, wm, s.stiffness_scale),
+  const double tc_wall = hertz_contact_time_s(m, R, effective_youngs_pa(pm, wm, s.numerics.stiffness_scale),
                                               ts.impact_speed_m_s);
   ts.hertz_contact_s = std::min(tc_pair, tc_wall);
-  const double by_rayleigh = s.step_scale * s.rayleigh_fraction * ts.rayleigh_s;
+  const double by_rayleigh = s.numerics.step_scale * s.numerics.rayleigh_fraction * ts.rayleigh_s;
   // Damped contacts end sooner and their damping force needs resolving: scale the limit by sqrt(e)
   // (measured: e = 0.2 at t_c/40 misses its restitution by 1.5 %, at t_c/89 by < 0.5 %).
-  const double e_min = std::min(s.pair.restitution, s.wall.restitution);
-  const double by_hertz = s.step_scale * s.contact_time_fraction * std::sqrt(e_min) * ts.hertz_contact_s;
-  if (s.dt_s > 0) {
-    ts.dt_s = s.dt_s;
+  const double e_min = std::min(s.contact.pair.restitution, s.contact.wall.restitution);
+  const double by_hertz = s.numerics.step_scale * s.numerics.contact_time_fraction * std::sqrt(e_min) * ts.hertz_contact_s;
+  if (s.numerics.dt_s > 0) {
+    ts.dt_s = s.numerics.dt_s;
     ts.limited_by = "fixed";
   } else if (by_rayleigh <= by_hertz) {
     ts.dt_s = by_rayleigh;

@@ -3,7 +3,7 @@
 // fraction (times sqrt(e)) of the Hertz contact time at the largest impact speed expected.
 #include <string>
 
-#include "scene.hpp"
+#include "sim/scene.hpp"
 
 namespace rheomap {
 

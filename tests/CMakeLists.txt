@@ -1,31 +1,43 @@
+# The tests mirror the libraries; each binary links only the layer it tests (and render/ where it
+# looks at the pictures a command drew).
 include(GoogleTest)
 
-function(rheomap_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE rheomap_app GTest::gtest_main)
+# rheomap_test(folder/name LIBRARIES...)
+function(rheomap_test path)
+  get_filename_component(name ${path} NAME)
+  add_executable(${name} ${path}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE RHEOMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              RHEOMAP_BINARY="$<TARGET_FILE:rheomap>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
 
-rheomap_test(collision_test)
-rheomap_test(contact_batch_test)
-rheomap_test(energy_test)
-rheomap_test(friction_test)
-rheomap_test(cli_test)
-rheomap_test(paper_scene_test)
-rheomap_test(threads_test)
-rheomap_test(neighbour_list_test)
-rheomap_test(fill_test)
-rheomap_test(render_test)
+rheomap_test(sim/collision_test rheomap_sim)
+rheomap_test(sim/contact_batch_test rheomap_sim)
+rheomap_test(sim/energy_test rheomap_sim)
+rheomap_test(sim/friction_test rheomap_sim)
+rheomap_test(sim/paper_scene_test rheomap_sim)
+rheomap_test(sim/threads_test rheomap_sim)
+rheomap_test(sim/neighbour_list_test rheomap_sim)
+rheomap_test(sim/fill_test rheomap_sim)
+
+rheomap_test(render/render_test rheomap_render)
 rheomap_renders(render_test)
-rheomap_renders(cli_test)
-rheomap_test(cg_test)
-target_link_libraries(cg_test PRIVATE rheomap_maps)
-rheomap_test(analysis_test)
-rheomap_test(sweep_test)
-rheomap_renders(sweep_test)
-rheomap_test(map_test)
-rheomap_test(accuracy_test)
+
+rheomap_test(maps/analysis/cg_test rheomap_analysis)
+rheomap_test(maps/analysis/analysis_test rheomap_analysis)
+rheomap_test(maps/analysis/accuracy_test rheomap_analysis rheomap_render)
 rheomap_renders(accuracy_test)
+
+rheomap_test(maps/sweep/sweep_test rheomap_sweep rheomap_render)
+rheomap_renders(sweep_test)
+
+rheomap_test(maps/figures/map_test rheomap_figures)
 rheomap_renders(map_test)
+
+rheomap_test(app/cli_test rheomap_sim rheomap_render nlohmann_json::nlohmann_json)
+rheomap_renders(cli_test)
+
+# The layer order and the records' ownership of their formats, on the sources themselves.
+add_test(NAME Layers.IncludesFollowTheLayerOrder COMMAND bash ${PROJECT_SOURCE_DIR}/tests/layers.sh)

@@ -1,0 +1,48 @@
+#include "app/point_process.hpp"
+
+#include <spawn.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/progress.hpp"
+
+extern char** environ;
+
+namespace rheomap {
+
+// This very program, by its real path, so `ps` shows what runs.
+pid_t start_point_process(const PointJob& job) {
+  static const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  std::vector<std::string> args = {self, "run", job.scene, "--out", job.dir.string(), "--quiet",
+                                   "--cache-dir", job.cache_dir, "--set", "output.analyze=true",
+                                   "--threads", "1"};  // the points share the cores: one thread each
+  for (const auto& o : job.overrides) args.insert(args.end(), {"--set", o});
+  if (job.resume) args = {self, "run", "--resume", job.dir.string(), "--quiet"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return pid;
+}
+
+void print_sweep_progress(const SweepProgress& p, std::size_t earlier) {
+  const double eta = p.eta_s();
+  std::fprintf(stderr, "sweep: %zu done (%zu earlier), %zu running, %zu left, %s elapsed, ETA %s%s\n", p.done,
+               p.earlier + earlier, p.running, p.left, format_duration(p.elapsed_s).c_str(),
+               p.done ? format_duration(eta).c_str() : "?", p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "");
+}
+
+SweepRunOptions sweep_run_options(const std::string& cache_dir, int jobs, bool quiet) {
+  SweepRunOptions o;
+  o.cache_dir = cache_dir;
+  o.jobs = jobs;
+  o.launch = start_point_process;
+  if (!quiet) o.progress = print_sweep_progress;
+  return o;
+}
+
+}  // namespace rheomap

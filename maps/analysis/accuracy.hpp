@@ -1,0 +1,54 @@
+#pragma once
+// The accuracy study: one scene run over a ladder of time steps and stiffness scales, each
+// setting's results compared with the most accurate one (stiffest, smallest step).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "maps/analysis/phase.hpp"
+
+namespace rheomap {
+
+// The reference's twin runs at this multiple of its step: as accurate to the tolerance's eye,
+// another trajectory. How far its psi lies from the reference's is psi's run-to-run spread,
+// which a granular bed's chaos sets and no within-run standard error shows.
+inline constexpr double kTwinStepFactor = 1.02;
+
+struct AccuracySetting {
+  double stiffness_scale = 0, step_scale = 0;
+  std::string folder;  // the point's folder in the study
+  bool twin = false;   // the reference's twin, not a setting of the ladder
+  // What the run measured.
+  double psi = 0, psi_standard_error = 0;  // specific damping capacity and its error over the cycles
+  double mean_height_m = 0;                // centre of mass of the time-averaged phi(z) above the floor
+  std::vector<double> phi_profile;         // time-averaged phi(z)
+  Phase phase = Phase::solid;
+  double wall_s = 0, dt_s = 0, max_overlap_over_d = 0, residual = 0;
+  bool ok = false;      // the run finished and was analysed
+  std::string failure;  // else why not: the run's own error (an overlap, the ledger) or what is missing
+  // Against the reference: relative errors, and the profile's rms difference over its peak.
+  double psi_error = 0, height_error = 0, profile_error = 0;
+  bool phase_changed = false;
+};
+
+// The reference: the largest stiffness scale, and at it the smallest step scale (-1: none ran).
+// The twin is never the reference, nor a candidate for the cheapest.
+int accuracy_reference(const std::vector<AccuracySetting>& s);
+void compare_to_reference(std::vector<AccuracySetting>& s, int reference);
+// The quickest setting whose psi, height and profile errors are all <= tol and whose phase is the
+// reference's (the reference itself qualifies); -1 when none ran.
+int cheapest_within(const std::vector<AccuracySetting>& s, double tol);
+// psi's run-to-run spread: the twin's relative distance from the reference (after
+// compare_to_reference); -1 when no twin ran.
+double run_to_run_spread(const std::vector<AccuracySetting>& s);
+// The height of the centroid of phi(z) sampled at z_k = (k + 0.5) dz.
+double profile_centroid_m(const std::vector<double>& phi, double dz_m);
+
+// One setting's measurements from its run folder (summary.json and fields.h5): ok false, with the
+// failure, when the run failed or was not analysed.
+AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double stiffness_scale, double step_scale);
+
+// accuracy.csv: a row per setting, `reference` its index; written aside and renamed.
+void write_accuracy_csv(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int reference);
+
+}  // namespace rheomap

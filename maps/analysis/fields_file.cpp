@@ -1,0 +1,55 @@
+#include "maps/analysis/fields_file.hpp"
+
+#include "maps/analysis/run_analysis.hpp"
+#include "sim/h5.hpp"
+
+namespace rheomap {
+
+FieldsFile FieldsFile::read(const std::filesystem::path& file) {
+  h5::Handle f = h5::open_file_read(file.string());
+  FieldsFile out;
+  out.nx = static_cast<int>(h5::read_double_attribute(f, "nx"));
+  out.nz = static_cast<int>(h5::read_double_attribute(f, "nz"));
+  out.phase_bins = static_cast<int>(h5::read_double_attribute(f, "phase_bins"));
+  out.dx_m = h5::read_double_attribute(f, "dx_m");
+  out.dz_m = h5::read_double_attribute(f, "dz_m");
+  out.depth_m = h5::read_double_attribute(f, "depth_m");
+  out.kernel_width_over_d = h5::read_double_attribute(f, "kernel_width_over_d");
+  for (const std::string& name : kFieldNames) {
+    out.time_averaged[name] = h5::read_doubles(f, "/time_averaged/" + name);
+    out.phase_binned[name] = h5::read_doubles(f, "/phase_binned/" + name);
+    out.profiles[name] = h5::read_doubles(f, "/profiles/" + name);
+  }
+  return out;
+}
+
+void FieldsFile::write(const std::filesystem::path& file, const RunAnalysis& a, const AnalysisOptions& opt) {
+  const std::string tmp = file.string() + ".tmp";
+  {
+    h5::Handle f = h5::create_file(tmp);
+    const cg::PlaneCells& c = a.time_averaged.cells;
+    for (auto [name, v] : {std::pair{"dx_m", c.dx}, {"dz_m", c.dz}, {"depth_m", c.depth_m}, {"nx", double(c.nx)},
+                           {"nz", double(c.nz)}, {"phase_bins", double(opt.phase_bins)},
+                           {"kernel_width_over_d", opt.kernel_width_over_d}})
+      h5::write_double_attribute(f, name, v);
+    const hsize_t nz = c.nz, nx = c.nx, nb = a.phase_binned.size();
+    h5::Handle avg = h5::create_group(f, "time_averaged");
+    h5::Handle bin = h5::create_group(f, "phase_binned");
+    h5::Handle prof = h5::create_group(f, "profiles");
+    for (const std::string& name : kFieldNames) {
+      const auto& field = field_by_name(a.time_averaged, name);
+      h5::write_array(avg, name, field, {nz, nx});
+      const bool per_mass = name != "packing_fraction" && name != "density";
+      h5::write_array(prof, name, cg::profile_over_x(c, field, per_mass ? &a.time_averaged.density_kg_m3 : nullptr), {nz});
+      std::vector<double> all;
+      for (const auto& b : a.phase_binned) {
+        const auto& v = field_by_name(b, name);
+        all.insert(all.end(), v.begin(), v.end());
+      }
+      h5::write_array(bin, name, all, {nb, nz, nx});
+    }
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace rheomap

@@ -1,0 +1,39 @@
+#pragma once
+// One run's analysis: coarse-grained fields (time-averaged and by drive phase), damping measures,
+// order parameters and the phase label.
+#include <string>
+#include <vector>
+
+#include "maps/analysis/cg_fields.hpp"
+#include "maps/analysis/damping.hpp"
+#include "maps/analysis/phase.hpp"
+#include "maps/analysis/phase_classifier.hpp"
+#include "sim/run_reader.hpp"
+
+namespace rheomap {
+
+struct AnalysisOptions {
+  double kernel_width_over_d = 0.5;
+  double cell_over_d = 0.5;
+  int phase_bins = 8;
+};
+
+struct RunAnalysis {
+  DampingMeasures damping;
+  cg::Fields time_averaged;
+  // Bin b covers drive phase [2 pi (b - s) / B, 2 pi (b + 1 - s) / B), s = half a frame spacing in
+  // bins (B / (2 fpc)), so that no recorded frame sits on an edge.
+  std::vector<cg::Fields> phase_binned;
+  OrderParameters order;
+  Phase phase = Phase::solid;
+};
+
+extern const std::vector<std::string> kFieldNames;
+
+// The drive-phase bin of a frame at this phase (see RunAnalysis::phase_binned).
+int phase_bin(double phase_rad, int bins, int frames_per_cycle);  // what fields.h5 holds and --fields may name
+
+RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt);
+const std::vector<double>& field_by_name(const cg::Fields& f, const std::string& name);  // speed is derived
+
+}  // namespace rheomap

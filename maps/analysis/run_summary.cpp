@@ -1,0 +1,200 @@
+#include "maps/analysis/run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "maps/analysis/json_file.hpp"
+#include "maps/analysis/run_analysis.hpp"
+#include "sim/drive.hpp"
+
+namespace rheomap {
+namespace {
+using nlohmann::json;
+json mean_spread(const MeanSpread& m) { return {{"mean", m.mean}, {"spread", m.spread}, {"cycles", m.cycles}}; }
+json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+}  // namespace
+
+RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
+  const double g = norm(s.gravity_m_s2);
+  RunSummary out;
+  json& j = out.j_;
+  j["scene"] = s.source;
+  j["version"] = kVersion;
+  j["status"] = r.status;
+  if (r.status != "ok") j["error"] = r.error;
+  j["amplitude_m"] = s.drive.amplitude_m;
+  j["frequency_hz"] = s.drive.frequency_hz;
+  j["gamma"] = drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, g);
+  j["shaking_strength"] = drive::shaking_strength(s.drive.amplitude_m, s.drive.frequency_hz, g, s.particles.mean_diameter_m());
+  j["particles"] = r.particles;
+  j["threads"] = r.threads;
+  j["total_mass_kg"] = r.total_mass_kg;
+  j["dt_s"] = r.time_step.dt_s;
+  j["time_step"] = {{"rayleigh_time_s", r.time_step.rayleigh_s},
+                    {"hertz_contact_time_s", r.time_step.hertz_contact_s},
+                    {"design_impact_speed_m_s", r.time_step.impact_speed_m_s},
+                    {"limited_by", r.time_step.limited_by}};
+  j["stiffness"] = {{"scale", s.numerics.stiffness_scale},
+                    {"automatic", s.numerics.stiffness_automatic},
+                    {"fill_scale", s.numerics.fill_stiffness_scale},
+                    {"overlap_target_over_d", s.numerics.overlap_target_over_d},
+                    {"max_overlap_over_d", s.numerics.max_overlap_over_d}};
+  j["steps"] = r.steps;
+  j["frames"] = r.frames;
+  j["neighbour_list_builds"] = r.neighbour_list_builds;
+  j["wall_s"] = r.wall_s;
+  j["drive_wall_s"] = r.drive_wall_s;
+  j["particle_steps_per_s"] = r.particle_steps_per_s;
+  j["energy_balance_residual"] = r.energy_balance_residual;
+  j["max_overlap_over_d"] = r.max_overlap_over_d;
+  j["max_running_residual"] = {{"value", r.max_running_residual}, {"t_s", r.max_running_residual_t_s}};
+  j["hertz_overlap_over_d"] = r.hertz_overlap_over_d;
+  j["hertz_overlap_real_over_d"] = r.hertz_overlap_real_over_d;
+  j["overlap_by_contact"] = {{"pair_max_over_d", r.max_pair_overlap_over_d},
+                             {"pair_hertz_over_d", r.hertz_pair_overlap_over_d},
+                             {"wall_max_over_d", r.max_wall_overlap_over_d},
+                             {"wall_hertz_over_d", r.hertz_wall_overlap_over_d}};
+  j["max_impact_speed_m_s"] = {{"pair", r.totals.max_pair_impact_m_s}, {"wall", r.totals.max_wall_impact_m_s}};
+  j["dissipated_per_cycle_J"] = r.dissipated_per_cycle_J;
+  j["energy_J"] = {{"wall_work", r.totals.wall_work_J},
+                   {"normal_damping", r.totals.normal_damping_J},
+                   {"tangential_damping", r.totals.tangential_damping_J},
+                   {"sliding", r.totals.sliding_J},
+                   {"rolling", r.totals.rolling_J},
+                   {"stiffening", r.totals.tangential_stiffening_J},
+                   {"dissipated", r.totals.dissipated_J()},
+                   {"stored_start", r.stored_start.total_J()},
+                   {"stored_end", r.stored_end.total_J()},
+                   {"kinetic_end", r.stored_end.kinetic_J},
+                   {"rotational_end", r.stored_end.rotational_J},
+                   {"gravitational_end", r.stored_end.gravitational_J},
+                   {"elastic_end", r.stored_end.elastic_J}};
+  j["fill"] = {{"kind", s.particles.fill},
+               {"from_cache", r.fill.from_cache},
+               {"cache_file", r.fill.cache_file},
+               {"settle_time_s", r.fill.settle_time_s},
+               {"settled", r.fill.settled},
+               {"insertion", r.fill.lattice_insertion ? "lattice" : "random"},
+               {"final_energy_ratio", r.fill.final_energy_ratio}};
+  j["active"] = r.active;
+  std::vector<std::string> warnings;
+  if (!r.fill.settled) warnings.push_back("the bed had not settled at particles.settle_max_s");
+  // Real spheres overlap as Hertz says for the real moduli: beyond that (and 1 % of d) the
+  // reduced stiffness shows in the results.
+  const double overlap_bound = std::max(0.01, 1.25 * r.hertz_overlap_real_over_d);
+  j["overlap_warning_over_d"] = overlap_bound;
+  if (r.max_overlap_over_d > overlap_bound) {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "largest overlap %.2f %% of d, above %.2f %% (the larger of 1 %% and 1.25 x Hertz for the real materials): "
+                  "results depend on the reduced stiffness (raise numerics.stiffness_scale)",
+                  100 * r.max_overlap_over_d, 100 * overlap_bound);
+    warnings.push_back(b);
+  }
+  j["warnings"] = warnings;
+  return out;
+}
+
+std::optional<RunSummary> RunSummary::read(const std::filesystem::path& file) {
+  auto j = read_json_file(file);
+  if (!j || !j->is_object()) return std::nullopt;
+  RunSummary s;
+  s.j_ = std::move(*j);
+  return s;
+}
+
+void RunSummary::write(const std::filesystem::path& file) const { write_json_atomically(file, j_); }
+
+void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::string>& fields) {
+  json& j = j_;
+  const DampingMeasures& d = a.damping;
+  j["dissipated_per_cycle_J"] = d.dissipated_per_cycle_J.mean;
+  j["damping"] = {{"cycles_used", {d.first_cycle, d.last_cycle}},
+                  {"dissipated_per_cycle_J", mean_spread(d.dissipated_per_cycle_J)},
+                  {"channels_per_cycle_J", mean_spread(d.channels_per_cycle_J)},
+                  {"channels_vs_wall_work", d.channels_vs_work},
+                  {"reference_energy_J", d.reference_energy_J},
+                  {"equivalent_viscous_damping_N_s_m", d.equivalent_viscous_damping_N_s_m},
+                  {"steady_state", d.steady},
+                  {"steady_state_test", d.steady_test},
+                  {"period_doubled", d.period_two},
+                  {"period_doubling_test", d.period_two_test}};
+  if (d.psi) {
+    j["specific_damping_capacity"] = *d.psi;
+    j["loss_factor"] = *d.loss_factor;
+  } else {
+    j["specific_damping_capacity"] = nullptr;
+    j["loss_factor"] = nullptr;
+    j["damping"]["specific_damping_capacity_undefined"] =
+        "no drive: E_ref = 1/2 M (A omega)^2 is 0, so psi = dE / E_ref is undefined";
+  }
+  j["apparent_mass_kg"] = finite_or_null(d.apparent_mass_kg.mean);
+  j["phase_lag_rad"] = finite_or_null(d.phase_lag_rad.mean);
+  j["damping"]["apparent_mass_kg"] = mean_spread(d.apparent_mass_kg);
+  j["damping"]["phase_lag_rad"] = mean_spread(d.phase_lag_rad);
+  const OrderParameters& o = a.order;
+  j["phase"] = phase_name(a.phase);
+  j["order_parameters"] = {{"gamma", o.gamma},
+                           {"shaking_strength", o.shaking_strength},
+                           {"flight_fraction", o.flight_fraction},
+                           {"lid_contact_fraction", o.lid_contact_fraction},
+                           {"phi_max", o.phi_max},
+                           {"z_at_max_over_d", o.z_at_max_over_d},
+                           {"phi_floor", o.phi_floor},
+                           {"phi_lid", o.phi_lid},
+                           {"convection", o.convection},
+                           {"convection_noise", o.convection_noise},
+                           {"undulation_over_d", o.undulation_over_d}};
+  if (!fields.empty()) j["fields"] = fields;
+  auto warnings = j.value("warnings", json::array());
+  for (const auto& w : d.warnings) warnings.push_back(w);
+  j["warnings"] = warnings;
+  if (!j.contains("active")) j["active"] = json::array();
+  if (std::find(j["active"].begin(), j["active"].end(), "analysis") == j["active"].end()) j["active"].push_back("analysis");
+}
+
+std::optional<double> RunSummary::number(const char* key) const {
+  const auto it = j_.find(key);
+  if (it == j_.end() || !it->is_number()) return std::nullopt;
+  return it->get<double>();
+}
+
+bool RunSummary::failed() const { return status() == "failed"; }
+std::string RunSummary::status() const { return j_.value("status", ""); }
+std::string RunSummary::error() const { return j_.value("error", "failed"); }
+bool RunSummary::analysed() const { return j_.contains("phase"); }
+std::optional<Phase> RunSummary::phase() const {
+  const auto it = j_.find("phase");
+  if (it == j_.end() || !it->is_string()) return std::nullopt;
+  return phase_from_name(it->get<std::string>());
+}
+std::optional<double> RunSummary::psi() const { return number("specific_damping_capacity"); }
+std::optional<double> RunSummary::loss_factor() const { return number("loss_factor"); }
+std::optional<double> RunSummary::dissipated_per_cycle_J() const { return number("dissipated_per_cycle_J"); }
+MeanSpread RunSummary::dissipated_over_cycles() const {
+  MeanSpread m;
+  if (!j_.contains("damping") || !j_["damping"].contains("dissipated_per_cycle_J")) return m;
+  const auto& de = j_["damping"]["dissipated_per_cycle_J"];
+  m.mean = de.value("mean", 0.0), m.spread = de.value("spread", 0.0), m.cycles = de.value("cycles", 1);
+  return m;
+}
+std::optional<double> RunSummary::gamma() const { return number("gamma"); }
+std::optional<double> RunSummary::shaking_strength() const { return number("shaking_strength"); }
+std::optional<double> RunSummary::amplitude_m() const { return number("amplitude_m"); }
+std::optional<double> RunSummary::frequency_hz() const { return number("frequency_hz"); }
+std::optional<double> RunSummary::energy_balance_residual() const { return number("energy_balance_residual"); }
+std::optional<double> RunSummary::max_overlap_over_d() const { return number("max_overlap_over_d"); }
+std::optional<double> RunSummary::wall_s() const { return number("wall_s"); }
+std::optional<double> RunSummary::drive_wall_s() const { return number("drive_wall_s"); }
+std::optional<double> RunSummary::dt_s() const { return number("dt_s"); }
+std::optional<double> RunSummary::total_mass_kg() const { return number("total_mass_kg"); }
+std::vector<std::string> RunSummary::warnings() const {
+  std::vector<std::string> w;
+  if (const auto it = j_.find("warnings"); it != j_.end() && it->is_array())
+    for (const auto& x : *it)
+      if (x.is_string()) w.push_back(x.get<std::string>());
+  return w;
+}
+
+}  // namespace rheomap

@@ -1,0 +1,54 @@
+#pragma once
+// summary.json (docs/design.md section 5): the run's results, written when the run ends, and its
+// analysis (damping, phase, order parameters), added by `rheomap analyze`. The one place that
+// names its keys: every reader and writer goes through RunSummary.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "maps/analysis/damping.hpp"
+#include "maps/analysis/phase.hpp"
+#include "sim/run.hpp"
+#include "sim/scene.hpp"
+
+namespace rheomap {
+
+struct RunAnalysis;
+
+class RunSummary {
+ public:
+  static constexpr const char* kFileName = "summary.json";
+  static std::filesystem::path in(const std::filesystem::path& run_dir) { return run_dir / kFileName; }
+
+  // The run's part, from the scene it ran and what it measured.
+  static RunSummary of_run(const Scene& s, const RunResult& r);
+  // nullopt when the file is missing or not valid JSON (a summary being written counts as none).
+  static std::optional<RunSummary> read(const std::filesystem::path& file);
+  void write(const std::filesystem::path& file) const;  // atomically
+
+  // Adds (or replaces) the analysis; `fields`: the fields asked for, listed as such.
+  void add_analysis(const RunAnalysis& a, const std::vector<std::string>& fields);
+
+  bool failed() const;     // the run stopped on an error
+  std::string error() const;
+  std::string status() const;  // "ok" or "failed"
+  bool analysed() const;   // the analysis is there (written last: the point is done)
+  std::optional<Phase> phase() const;
+  std::optional<double> psi() const;  // the specific damping capacity (none without a drive)
+  std::optional<double> loss_factor() const;
+  std::optional<double> dissipated_per_cycle_J() const;
+  MeanSpread dissipated_over_cycles() const;  // the analysis's mean, spread and cycles of the wall work
+  std::optional<double> gamma() const, shaking_strength() const;
+  std::optional<double> amplitude_m() const, frequency_hz() const;
+  std::optional<double> energy_balance_residual() const, max_overlap_over_d() const;
+  std::optional<double> wall_s() const, drive_wall_s() const, dt_s() const, total_mass_kg() const;
+  std::vector<std::string> warnings() const;
+
+ private:
+  std::optional<double> number(const char* key) const;
+  nlohmann::json j_ = nlohmann::json::object();
+};
+
+}  // namespace rheomap

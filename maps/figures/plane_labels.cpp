@@ -1,0 +1,69 @@
+#include "maps/figures/plane_labels.hpp"
+
+#include <algorithm>
+
+namespace rheomap {
+namespace {
+render::Rgb phase_colour(Phase p) {
+  switch (p) {
+    case Phase::solid: return {120, 120, 120};
+    case Phase::bouncing_bed: return {31, 119, 180};
+    case Phase::undulations: return {23, 190, 207};
+    case Phase::leidenfrost: return {214, 39, 40};
+    case Phase::buoyancy_convection: return {255, 127, 14};
+    case Phase::bidirectional_leidenfrost: return {148, 103, 189};
+    case Phase::gas: return {188, 189, 34};
+  }
+  return {0, 0, 0};
+}
+}  // namespace
+
+const std::vector<std::pair<std::string, render::Rgb>>& category_colours() {
+  static const auto c = [] {
+    std::vector<std::pair<std::string, render::Rgb>> v;
+    for (Phase p : kPhases) v.emplace_back(phase_name(p), phase_colour(p));
+    v.emplace_back("failed", render::Rgb{0, 0, 0});
+    return v;
+  }();
+  return c;
+}
+
+int map_category(const SweepTable::Point& p) {
+  if (p.failed) return static_cast<int>(kPhases.size());
+  if (!p.phase) return -1;
+  return static_cast<int>(std::find(kPhases.begin(), kPhases.end(), *p.phase) - kPhases.begin());
+}
+
+std::string axis_title(const std::string& key) {
+  if (key == "drive.amplitude_m") return "A [mm]";
+  if (key == "drive.frequency_hz") return "f [Hz]";
+  if (key == "gamma") return "Gamma = A w^2 / g";
+  if (key == "shaking_strength") return "S = A^2 w^2 / (g d)";
+  if (key == "container.size_m[0]") return "container length Lx [mm]";
+  if (key == "container.size_m[1]") return "gap Ly [mm]";
+  if (key == "container.size_m[2]") return "container height Lz [mm]";
+  if (key == "particles.diameter_m") return "d [mm]";
+  if (key == "particles.count") return "spheres";
+  if (key == "particles.material") return "material";
+  if (key == "container.wall_material") return "wall material";
+  const bool metres = key.size() > 2 && (key.ends_with("_m") || key.find("_m[") != std::string::npos);
+  return metres ? key + " [mm]" : key;
+}
+
+void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, double cw, double ch, int font,
+                 double inset) {
+  const render::Rgb ink{25, 25, 25};
+  const auto& ax = t.axes[p.ax];
+  const auto& az = t.axes[p.az];
+  const int left = static_cast<int>(view.px_x(inset * cw)), bottom = static_cast<int>(view.px_y(inset * ch));
+  for (int i = 0; i < p.nx; ++i)
+    view.add_text(ax.text(ax.values[i]), static_cast<int>(view.px_x((i + 0.5) * cw)), bottom - 28, font, ink, 1);
+  for (int k = 0; k < p.nz; ++k)
+    view.add_text(az.text(az.values[k]), left - 12, static_cast<int>(view.px_y((k + 0.5) * ch)) - font / 2, font, ink, 2);
+  view.add_text(axis_title(ax.key), static_cast<int>(view.px_x(p.nx * cw / 2)), bottom - 62, font + 2, ink, 1);
+  // Above the value column: a long title (S = ...) has no room beside the axis.
+  view.add_text(axis_title(az.key), std::max(10, left - 120), static_cast<int>(view.px_y((p.nz - inset) * ch)) + 12,
+                font + 2, ink, 0);
+}
+
+}  // namespace rheomap

@@ -1,0 +1,28 @@
+#pragma once
+// What every map of a sweep shares: the colours of the phases (the legend's order, "failed"
+// last), the axes' titles, and the labels along a plane's frame.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "maps/sweep/sweep_table.hpp"
+#include "render/colour_map.hpp"
+#include "render/plane_view.hpp"
+
+namespace rheomap {
+
+// The maps' categories: each phase in the order of kPhases, then "failed"; names and colours.
+const std::vector<std::pair<std::string, render::Rgb>>& category_colours();
+// A point's category: index into category_colours(), -1 for a point not run (or not analysed).
+int map_category(const SweepTable::Point& p);
+
+std::string axis_title(const std::string& key);  // "A [mm]", "f [Hz]", "Gamma", ... or the key
+
+// Under each column and beside each row of the plane's cells (cell (i, k) spans [i cw, (i+1) cw) x
+// [k ch, (k+1) ch) in the view): the axis values, and the axes' titles.
+// inset: the frame's margin inside the cells' extent, in cells (the damping contour's frame ends at
+// the cells' middles); the axes are labelled along the frame.
+void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, double cw, double ch, int font,
+                 double inset = 0);
+
+}  // namespace rheomap

@@ -1,0 +1,80 @@
+#include "maps/figures/sweep_maps.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+#include "maps/figures/drawing_errors.hpp"
+#include "maps/figures/sweep_pictures.hpp"
+
+namespace rheomap {
+namespace fs = std::filesystem;
+namespace {
+
+// Candidates of a design sweep ranked by psi; * marks a high-damping suspended phase.
+void print_ranking(const SweepTable& t, const std::vector<int>& ranked) {
+  std::printf("\nrank  point ");
+  for (const auto& a : t.axes) std::printf(" %16.16s", axis_title(a.key).c_str());
+  std::printf("  %-26s %8s\n", "phase", "psi");
+  for (std::size_t r = 0; r < ranked.size(); ++r) {
+    const auto& p = t.points[ranked[r]];
+    std::printf("%4zu  %-6s", r + 1, p.folder.c_str());
+    for (std::size_t a = 0; a < t.axes.size(); ++a) std::printf(" %16s", t.axes[a].text(p.values[a]).c_str());
+    std::printf("  %-26s %8.3f%s\n", p.phase ? phase_name(*p.phase).c_str() : "", p.psi,
+                is_high_damping_suspended(p.phase) ? " *" : "");
+  }
+  std::printf("* a high-damping suspended phase (%s)\n", high_damping_suspended_names().c_str());
+}
+
+// One picture per value of the third axis, side by side (or the one plane).
+template <class Draw>
+void write_tiled(const fs::path& file, const SweepTable& t, Draw&& draw, bool quiet) {
+  const SweepPlane first = sweep_plane(t, 0);
+  const int slices = first.a3 < 0 ? 1 : static_cast<int>(t.axes[first.a3].values.size());
+  std::vector<render::Image> panels;
+  for (int s = 0; s < slices; ++s) {
+    const SweepPlane p = sweep_plane(t, s);
+    const std::string at = p.a3 < 0 ? "" : " at " + axis_title(t.axes[p.a3].key) + " = " + t.axes[p.a3].text(t.axes[p.a3].values[s]);
+    render::Image img = draw(p, at);
+    if (img.rgb.empty()) return;  // nothing to draw on this plane
+    panels.push_back(std::move(img));
+  }
+  render::write_png(render::tile(panels, std::min(slices, 3)), file.string());
+  if (!quiet) std::printf("%s\n", file.string().c_str());
+}
+}  // namespace
+
+int write_maps(const fs::path& dir, bool quiet) {
+  SweepTable t;
+  try {
+    t = read_sweep_table(dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rheomap map: %s\n", e.what());
+    return 2;
+  }
+  const auto ranked = t.ranked_by_psi();
+  write_sweep_csv(dir, t);
+  if (!quiet) std::printf("%s\n", (dir / SweepTable::kCsvName).string().c_str());
+  if (!quiet && design_sweep(t)) print_ranking(t, ranked);
+  if (t.axes.size() < 2 || t.axes.size() > 3) {
+    if (!quiet) std::printf("(maps need two grid axes, or three for a parameter study)\n");
+    return 0;
+  }
+  return exit_code_of_drawing([&] {
+    write_tiled(dir / "phase_map.png", t, [&](const SweepPlane& p, const std::string& at) {
+      return phase_map_picture(t, p, "Phase map" + at + " (psi: specific damping capacity)");
+    }, quiet);
+    write_tiled(dir / "damping_contour.png", t, [&](const SweepPlane& p, const std::string& at) {
+      return damping_contour_picture(t, p, "Specific damping capacity psi" + at + "; white lines: phase boundaries");
+    }, quiet);
+    write_tiled(dir / "montage.png", t, [&](const SweepPlane& p, const std::string& at) {
+      return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
+    }, quiet);
+    if (t.axes.size() == 3) {
+      render::write_png(study_picture(t), (dir / "hdsp_regions.png").string());
+      if (!quiet) std::printf("%s\n", (dir / "hdsp_regions.png").string().c_str());
+    }
+  });
+}
+
+}  // namespace rheomap

@@ -1,0 +1,24 @@
+#pragma once
+// The pictures of a sweep, one plane of it each (docs/design.md section 5): the phase map, the damping
+// contour, the montage; and, for a parameter study, how the high-damping phases' regions move.
+#include <filesystem>
+#include <string>
+
+#include "render/image.hpp"
+#include "maps/figures/plane_labels.hpp"
+#include "maps/sweep/sweep_table.hpp"
+
+namespace rheomap {
+
+// A cell per point in its phase's colour, psi on it, a legend; on an (A, f) plane, lines of constant Gamma.
+render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const std::string& title);
+// Filled bands of psi with labelled iso-lines and the phase boundaries; empty when the plane has
+// fewer than 2 x 2 points or psi does not vary.
+render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, const std::string& title);
+// The last frame of each point, framed in its phase's colour, psi on it.
+render::Image montage_picture(const std::filesystem::path& dir, const SweepTable& t, const SweepPlane& p, const std::string& title);
+// A three-axis sweep: a panel per high-damping suspended phase, the outline of its region on the
+// plane for each value of the third axis.
+render::Image study_picture(const SweepTable& t);
+
+}  // namespace rheomap

@@ -1,0 +1,53 @@
+#include "maps/sweep/sweep_manifest.hpp"
+
+#include <stdexcept>
+
+#include "maps/analysis/json_file.hpp"
+
+namespace rheomap {
+namespace {
+
+nlohmann::json to_json(const SweepManifest& m) {
+  nlohmann::json sj;
+  sj["base"] = m.base;
+  sj["set"] = m.set;
+  for (const auto& ax : m.axes) {
+    sj["axes"].push_back({{"key", ax.key}, {"values", ax.values}});
+    if (!ax.labels.empty()) sj["axes"].back()["labels"] = ax.labels;
+  }
+  for (const auto& p : m.points) sj["points"].push_back({{"index", p.index}, {"folder", p.folder}, {"values", p.values}});
+  return sj;
+}
+
+}  // namespace
+
+SweepManifest SweepManifest::of(const SweepSpec& spec) {
+  SweepManifest m;
+  m.base = spec.base_path;
+  m.set = spec.set;
+  for (const auto& ax : spec.axes) m.axes.push_back({ax.key, ax.values, ax.labels});
+  for (const auto& p : spec.points) m.points.push_back({p.index, p.folder, p.values});
+  return m;
+}
+
+std::optional<SweepManifest> SweepManifest::read(const std::filesystem::path& dir) {
+  if (!std::filesystem::exists(in(dir))) return std::nullopt;
+  const auto sj = read_json_file(in(dir));
+  if (!sj) throw std::runtime_error(in(dir).string() + ": unreadable (not JSON)");
+  try {
+    SweepManifest m;
+    m.base = sj->value("base", "");
+    m.set = sj->value("set", std::vector<std::string>{});
+    for (const auto& a : sj->at("axes"))
+      m.axes.push_back({a.at("key"), a.at("values").get<std::vector<double>>(), a.value("labels", std::vector<std::string>{})});
+    for (const auto& p : sj->at("points"))
+      m.points.push_back({p.at("index").get<int>(), p.at("folder").get<std::string>(), p.at("values").get<std::vector<double>>()});
+    return m;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(in(dir).string() + ": unreadable: " + e.what());
+  }
+}
+
+void SweepManifest::write(const std::filesystem::path& dir) const { write_json_atomically(in(dir), to_json(*this)); }
+
+}  // namespace rheomap

@@ -1,0 +1,78 @@
+#include "maps/sweep/sweep_pool.hpp"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+
+#include "maps/analysis/run_summary.hpp"
+#include "sim/checkpoint.hpp"
+
+namespace rheomap {
+namespace fs = std::filesystem;
+
+bool point_done(const fs::path& dir) {
+  const auto s = RunSummary::read(RunSummary::in(dir));
+  return s && (s->analysed() || s->failed());
+}
+
+std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& points, const fs::path& out) {
+  std::vector<const SweepPoint*> todo;
+  for (const auto& p : points)
+    if (!point_done(out / p.folder)) todo.push_back(&p);
+  std::stable_sort(todo.begin(), todo.end(),
+                   [](const SweepPoint* a, const SweepPoint* b) { return a->cost > b->cost; });
+  return todo;
+}
+
+pid_t start_point(const SweepSpec& spec, const SweepPoint& p, const PoolOptions& opts) {
+  const fs::path dir = opts.out / p.folder;
+  // A point killed mid-run goes on from its checkpoint (the sweep's folder holds only this sweep).
+  const PointJob job{spec.base_path, p.overrides, dir, opts.cache_dir, fs::exists(checkpoint_path(dir))};
+  return opts.launch ? opts.launch(job) : -1;
+}
+
+bool exited_ok(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+
+int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint*>& todo, const PoolOptions& opts) {
+  std::map<pid_t, const SweepPoint*> running;
+  std::size_t next = 0;
+  SweepProgress pr = SweepProgress::of(todo);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto fill_slots = [&] {
+    while (running.size() < static_cast<std::size_t>(opts.jobs) && next < todo.size()) {
+      const pid_t pid = start_point(spec, *todo[next], opts);
+      if (pid < 0) return false;
+      running[pid] = todo[next++];
+    }
+    return true;
+  };
+  if (!fill_slots()) return -1;
+  while (!running.empty()) {
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    if (!running.count(pid)) continue;
+    pr.cost_done += running[pid]->cost;
+    running.erase(pid);
+    ++pr.done;
+    if (!exited_ok(status)) ++pr.failed;
+    if (!fill_slots()) return -1;
+    pr.running = running.size();
+    pr.left = todo.size() - next;
+    pr.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (opts.progress) opts.progress(pr);
+  }
+  return static_cast<int>(pr.failed);
+}
+
+bool launched_by_mpirun() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})  // OpenMPI, MPICH
+    if (const char* s = std::getenv(v); s && std::atoi(s) > 1) return true;
+  return false;
+}
+
+}  // namespace rheomap

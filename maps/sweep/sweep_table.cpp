@@ -1,0 +1,135 @@
+#include "maps/sweep/sweep_table.hpp"
+
+#include "maps/sweep/sweep_manifest.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+namespace rheomap {
+namespace fs = std::filesystem;
+
+bool SweepTable::Point::has_psi() const { return std::isfinite(psi); }
+
+SweepTable read_sweep_table(const fs::path& dir) {
+  const auto manifest = SweepManifest::read(dir);
+  if (!manifest) throw std::runtime_error(dir.string() + ": no sweep.json (not a sweep folder)");
+  SweepTable t;
+  for (const auto& a : manifest->axes) t.axes.push_back({a.key, a.values, a.labels});
+  for (const auto& p : manifest->points) {
+    SweepTable::Point q;
+    q.index = p.index;
+    q.folder = p.folder;
+    q.values = p.values;
+    q.psi = std::numeric_limits<double>::quiet_NaN();
+    q.summary = RunSummary::read(RunSummary::in(dir / q.folder));  // a summary being written: the point counts as not run
+    if (q.summary) {
+      q.failed = q.summary->failed();
+      if (!q.failed) q.phase = q.summary->phase();
+      if (const auto psi = q.summary->psi()) q.psi = *psi;
+    }
+    t.points.push_back(std::move(q));
+  }
+  return t;
+}
+
+std::vector<int> SweepTable::ranked_by_psi() const {
+  std::vector<int> order;
+  for (std::size_t q = 0; q < points.size(); ++q)
+    if (points[q].has_psi()) order.push_back(static_cast<int>(q));
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return points[a].psi > points[b].psi; });
+  return order;
+}
+
+namespace {
+std::string number_text(const std::optional<double>& x) {
+  if (!x) return "";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", *x);
+  return b;
+}
+}  // namespace
+
+void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
+  const std::vector<int> ranked = t.ranked_by_psi();
+  std::vector<int> rank(t.points.size(), 0);
+  for (std::size_t r = 0; r < ranked.size(); ++r) rank[ranked[r]] = static_cast<int>(r) + 1;
+  std::ofstream csv(dir / (std::string(SweepTable::kCsvName) + ".tmp"));
+  csv << "point";
+  for (const auto& a : t.axes) csv << "," << a.key;
+  csv << ",gamma,shaking_strength,phase,specific_damping_capacity,loss_factor,dissipated_per_cycle_J,"
+         "energy_balance_residual,psi_rank,high_damping_suspended,wall_s,status\n";
+  for (std::size_t q = 0; q < t.points.size(); ++q) {
+    const auto& p = t.points[q];
+    csv << p.folder;
+    for (std::size_t a = 0; a < p.values.size(); ++a)
+      if (t.axes[a].labels.empty()) csv << "," << p.values[a];
+      else csv << "," << t.axes[a].text(p.values[a]);
+    if (!p.summary) {
+      csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing\n";
+      continue;
+    }
+    const RunSummary& j = *p.summary;
+    const auto label = j.phase();
+    csv << "," << number_text(j.gamma()) << "," << number_text(j.shaking_strength()) << "," << (label ? phase_name(*label) : "")
+        << "," << number_text(j.psi()) << "," << number_text(j.loss_factor()) << "," << number_text(j.dissipated_per_cycle_J())
+        << "," << number_text(j.energy_balance_residual()) << "," << (rank[q] ? std::to_string(rank[q]) : "") << ","
+        << (is_high_damping_suspended(p.phase) ? "yes" : "no") << "," << number_text(j.wall_s()) << "," << j.status() << "\n";
+  }
+  csv.close();
+  fs::rename(dir / (std::string(SweepTable::kCsvName) + ".tmp"), dir / SweepTable::kCsvName);
+}
+
+bool design_sweep(const SweepTable& t) {
+  for (const auto& a : t.axes)
+    if (!a.key.starts_with("drive.") && a.key != "gamma" && a.key != "shaking_strength") return true;
+  return false;
+}
+
+SweepPlane sweep_plane(const SweepTable& t, int i3) {
+  const int n = static_cast<int>(t.axes.size());
+  if (n < 2 || n > 3) throw std::runtime_error("a map needs two or three grid axes");
+  auto find = [&](const char* key) {
+    for (int a = 0; a < n; ++a)
+      if (t.axes[a].key == key) return a;
+    return -1;
+  };
+  SweepPlane p;
+  p.ax = 0, p.az = 1;
+  if (const int a = find("drive.amplitude_m"), f = find("drive.frequency_hz"); a >= 0 && f >= 0) p.ax = a, p.az = f;
+  else if (const int g = find("gamma"), s = find("shaking_strength"); g >= 0 && s >= 0) p.ax = g, p.az = s;
+  if (n == 3) p.a3 = 3 - p.ax - p.az, p.i3 = i3;
+  p.nx = static_cast<int>(t.axes[p.ax].values.size());
+  p.nz = static_cast<int>(t.axes[p.az].values.size());
+  p.point.assign(static_cast<std::size_t>(p.nx) * p.nz, -1);
+  // A point's grid indices from its number: the last axis varies fastest.
+  for (std::size_t q = 0; q < t.points.size(); ++q) {
+    int rest = t.points[q].index;
+    std::vector<int> idx(n);
+    for (int a = n; a-- > 0;) {
+      const int size = static_cast<int>(t.axes[a].values.size());
+      idx[a] = rest % size;
+      rest /= size;
+    }
+    if (p.a3 >= 0 && idx[p.a3] != i3) continue;
+    p.point[static_cast<std::size_t>(idx[p.az]) * p.nx + idx[p.ax]] = static_cast<int>(q);
+  }
+  return p;
+}
+
+double axis_scale(const std::string& key) {
+  return key.ends_with("_m") || key.find("_m[") != std::string::npos ? 1e3 : 1.0;
+}
+
+std::string SweepTable::Axis::text(double v) const {
+  const auto k = static_cast<std::size_t>(v);
+  if (!labels.empty()) return k < labels.size() ? labels[k] : "?";
+  char b[32];
+  std::snprintf(b, sizeof b, axis_scale(key) != 1.0 ? "%.3g" : "%.6g", v * axis_scale(key));  // counts in full
+  return b;
+}
+
+}  // namespace rheomap

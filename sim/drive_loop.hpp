@@ -1,0 +1,50 @@
+#pragma once
+// The drive's timetable and where the drive loop stands: what the run loop's parts share and what a
+// checkpoint saves.
+#include <cmath>
+#include <vector>
+
+#include "sim/energy_ledger.hpp"
+#include "sim/run_file.hpp"
+#include "sim/scene.hpp"
+
+namespace rheomap {
+
+// When things happen, in steps of dt from the drive's start.
+struct DriveSchedule {
+  double dt = 0, period = 0;
+  long n_steps = 0;
+  double t_start = 0;       // the drive starts at top dead centre (see make_schedule)
+  double record_start = 0;  // the first recorded cycle's start
+  long frames_total = 0;
+
+  long step_at(double t) const { return std::lround((t - t_start) / dt); }
+};
+
+// The drive starts at top dead centre (z = A, velocity 0) with the bed lifted by A: switching it on
+// is then a jump in acceleration, not a velocity shock into the resting bed.
+inline DriveSchedule make_schedule(const Scene& s, double dt) {
+  DriveSchedule d;
+  d.dt = dt;
+  d.period = 1.0 / s.drive.frequency_hz;
+  d.n_steps = std::max(1L, std::lround(s.drive.cycles * d.period / dt));
+  d.t_start = s.drive.driven() ? 0.25 * d.period : 0.0;
+  d.record_start = d.t_start + (s.drive.cycles - s.drive.record_cycles) * d.period;
+  d.frames_total = static_cast<long>(s.drive.record_cycles) * s.recording.frames_per_cycle;
+  return d;
+}
+
+// Where the drive loop stands: its counters and what it has recorded so far.
+struct DriveLoop {
+  long step = 0;  // the next step to take
+  long next_sample = 0, sample_index = 0;
+  long frame_index = 1, next_frame = -1;
+  int cycle = 0;
+  long next_cycle = 0;
+  EnergyLedger at_cycle_start;
+  std::vector<double> frame_times;
+  RunFileRows rows;                     // run.h5's rows at this point
+  double wall_s = 0, drive_wall_s = 0;  // spent up to this point
+};
+
+}  // namespace rheomap

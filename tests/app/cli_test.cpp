@@ -1,0 +1,477 @@
+// The rheomap command as a user meets it: bad input, what a run writes, the scene reference.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sim/run_reader.hpp"
+#include "sim/h5.hpp"
+#include "render/image.hpp"
+#include "sim/scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string err;
+};
+
+fs::path temp_dir(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("rheomap_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(RHEOMAP_BINARY) + " " + args + " 2>&1";
+  FILE* f = ::popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, f)) out.append(buf, n);
+  const int status = ::pclose(f);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+const char* kSmall =
+    "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.001\nfrequency_hz = 40.0\ncycles = 2\n"
+    "record_cycles = 1\n[particles]\nfill = \"explicit\"\n"
+    "[[particles.explicit]]\nposition_m = [0.005, 0.003, 0.002]\n"
+    "[[particles.explicit]]\nposition_m = [0.01, 0.003, 0.004]\nvelocity_m_s = [0.1, 0, 0]\n"
+    "[[particles.explicit]]\nposition_m = [0.015, 0.003, 0.006]\n";
+
+struct BadCase {
+  std::string name, scene_extra, set, key;
+};
+
+TEST(Cli, BadInputNamesTheKeyExitsTwoAndWritesNothing) {
+  const fs::path dir = temp_dir("bad");
+  const std::vector<BadCase> cases = {
+      {"unknown key", "[numerics]\nstifness_scale = 1e-3\n", "", "numerics.stifness_scale"},
+      {"wrong type", "", "drive.frequency_hz='fast'", "drive.frequency_hz"},
+      {"zero size", "", "container.size_m=[0.02,0.0,0.02]", "container.size_m"},
+      {"negative diameter", "", "particles.diameter_m=-0.002", "particles.diameter_m"},
+      {"restitution above 1", "", "contact.restitution=1.5", "contact.restitution"},
+      {"restitution zero", "", "contact.wall.restitution=0.0", "contact.wall.restitution"},
+      {"negative friction", "", "contact.friction=-0.1", "contact.friction"},
+      {"too many particles", "[particles]\ncount = 100000\n", "", "particles.count"},
+      {"recorded more than run", "", "drive.record_cycles=5", "drive.record_cycles"},
+      {"integer expected", "", "drive.cycles=2.5", "drive.cycles"},
+      {"unknown material", "", "particles.material='unobtainium'", "particles.material"},
+  };
+  for (const auto& c : cases) {
+    const fs::path scene = dir / "scene.toml";
+    // A scene of its own ([particles] ...) or the small scene with a section added.
+    std::ofstream(scene) << (c.scene_extra.find("[particles]") == 0 ? c.scene_extra : std::string(kSmall) + c.scene_extra);
+    const fs::path out = dir / "out";
+    std::string args = "run " + scene.string() + " --out " + out.string();
+    if (!c.set.empty()) args += " --set " + c.set;
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.key), std::string::npos) << c.name << ": message does not name " << c.key << ": " << r.err;
+    EXPECT_NE(r.err.find(scene.string()), std::string::npos) << c.name << ": message does not name the file";
+    EXPECT_FALSE(fs::exists(out)) << c.name << ": an output folder was written";
+  }
+  const Result missing = run("run " + (dir / "nope.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(missing.code, 2);
+  fs::remove_all(dir);
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+bool has(const nlohmann::json& list, const std::string& name) {
+  for (const auto& x : list)
+    if (x == name) return true;
+  return false;
+}
+
+TEST(Cli, OnlyWhatTheSceneNeedsIsComputedAndWritten) {
+  const fs::path dir = temp_dir("active");
+  std::ofstream(dir / "scene.toml") << kSmall;
+  struct Case {
+    std::string set;
+    bool rotation, tangential, rolling;
+  };
+  for (const Case& c : {Case{"--set contact.friction=0 --set contact.rolling_friction=0", false, false, false},
+                        Case{"--set contact.rolling_friction=0", true, true, false},
+                        Case{"--set contact.friction=0", true, false, true}, Case{"", true, true, true}}) {
+    const fs::path out = dir / "out";
+    const Result r = run("run " + (dir / "scene.toml").string() + " --out " + out.string() + " --quiet " + c.set);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = read_json(out / "summary.json");
+    EXPECT_EQ(has(j["active"], "rotation"), c.rotation) << c.set;
+    EXPECT_EQ(has(j["active"], "mindlin_tangential"), c.tangential) << c.set;
+    EXPECT_EQ(has(j["active"], "rolling_friction"), c.rolling) << c.set;
+    rheomap::h5::Handle f = rheomap::h5::open_file_read((out / "run.h5").string());
+    EXPECT_EQ(rheomap::h5::exists(f, "/particles/angular_velocity"), c.rotation) << c.set;
+    EXPECT_TRUE(rheomap::h5::exists(f, "/particles/position"));
+    EXPECT_EQ(rheomap::h5::dims(f, "/particles/position")[0], 8u);  // 1 cycle x 8 frames
+    EXPECT_TRUE(fs::exists(out / "run.xdmf"));
+    for (const char* key : {"amplitude_m", "frequency_hz", "gamma", "shaking_strength", "dt_s", "steps", "wall_s",
+                            "particle_steps_per_s", "energy_balance_residual", "max_overlap_over_d",
+                            "hertz_overlap_over_d", "hertz_overlap_real_over_d", "dissipated_per_cycle_J", "energy_J",
+                            "active", "version", "status"})
+      EXPECT_TRUE(j.contains(key)) << key;
+    fs::remove_all(out);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Cli, SceneReferenceInDocsIsCurrent) {
+  std::ifstream in(std::string(RHEOMAP_SOURCE_DIR) + "/docs/scene.md");
+  std::stringstream doc;
+  doc << in.rdbuf();
+  EXPECT_EQ(doc.str(), rheomap::scene_reference_markdown()) << "regenerate: build/rheomap scene-keys > docs/scene.md";
+}
+
+TEST(Cli, PaperSceneLoadsWithThePapersSetup) {
+  const rheomap::Scene s = rheomap::load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml");
+  EXPECT_EQ(s.particles.count, 2000);
+  EXPECT_DOUBLE_EQ(s.particles.diameter_m, 0.002);
+  EXPECT_DOUBLE_EQ(s.container.size_m.x, 0.100);
+  EXPECT_DOUBLE_EQ(s.container.size_m.y, 0.006);
+  EXPECT_DOUBLE_EQ(s.container.size_m.z, 0.050);
+  EXPECT_DOUBLE_EQ(s.material("steel").density_kg_m3, 7800);
+  EXPECT_DOUBLE_EQ(s.contact.pair.restitution, 0.92);
+  EXPECT_DOUBLE_EQ(s.contact.wall.restitution, 0.92);
+  EXPECT_DOUBLE_EQ(s.contact.pair.friction, 0.3);
+  EXPECT_DOUBLE_EQ(s.contact.wall.friction, 0.3);
+  EXPECT_DOUBLE_EQ(s.contact.pair.rolling_friction, 0.01);
+  EXPECT_EQ(s.container.wall_material, "perspex");
+}
+
+TEST(Cli, SetOneElementOfAnArrayKey) {
+  const std::string paper = std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml";
+  const rheomap::Scene s = rheomap::load_scene_file(paper, {"container.size_m[1]=0.004"});
+  EXPECT_DOUBLE_EQ(s.container.size_m.y, 0.004);
+  EXPECT_DOUBLE_EQ(s.container.size_m.x, 0.100);
+  EXPECT_DOUBLE_EQ(s.container.size_m.z, 0.050);
+  // A scene without the key: the element replaces one of the documented default's.
+  const fs::path dir = temp_dir("element");
+  std::ofstream(dir / "scene.toml") << "[particles]\ncount = 10\n";
+  const rheomap::Scene d = rheomap::load_scene_file((dir / "scene.toml").string(), {"container.size_m[2]=0.03"});
+  EXPECT_DOUBLE_EQ(d.container.size_m.z, 0.03);
+  EXPECT_DOUBLE_EQ(d.container.size_m.x, 0.100);
+  for (const std::string bad : {"container.size_m[3]=0.01", "container.size_m[-1]=0.01", "container.size_m[x]=0.01",
+                                 "drive.amplitude_m[0]=0.01", "container.size_m[1]=-0.004"}) {
+    try {
+      rheomap::load_scene_file(paper, {bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const rheomap::SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad.substr(0, bad.find('['))), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+std::string capture(const std::string& cmd) {
+  FILE* f = ::popen((cmd + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, f)) out.append(buf, n);
+  ::pclose(f);
+  return out;
+}
+
+// A small driven run with frames: 3 spheres, 2 cycles, the last one recorded at 8 frames.
+fs::path small_run(const std::string& name, const std::string& extra = "") {
+  const fs::path dir = temp_dir(name);
+  std::ofstream(dir / "scene.toml") << kSmall;
+  const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet " + extra);
+  EXPECT_EQ(r.code, 0) << r.err;
+  return dir / "run";
+}
+
+TEST(Cli, OverlapWarningAgainstRealMaterialHertz) {
+  for (const char* scale : {"1e-3", "1"}) {
+    const fs::path run = small_run(std::string("overlap") + scale, std::string("--set numerics.stiffness_scale=") + scale);
+    std::ifstream in(run / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    const double bound = std::max(0.01, 1.25 * j["hertz_overlap_real_over_d"].get<double>());
+    EXPECT_DOUBLE_EQ(j["overlap_warning_over_d"].get<double>(), bound);
+    bool warned = false;
+    for (const auto& w : j["warnings"]) warned |= w.get<std::string>().find("largest overlap") != std::string::npos;
+    EXPECT_EQ(warned, j["max_overlap_over_d"].get<double>() > bound) << scale;
+    if (std::string(scale) == "1") EXPECT_FALSE(warned) << "real steel at these speeds overlaps far less than 1 % of d";
+    else EXPECT_TRUE(warned) << j["max_overlap_over_d"];
+  }
+}
+
+// The 60-sphere test scene of the run-control tests: a 20 x 6 x 20 mm box shaken at 40 Hz.
+std::string sixty_spheres(const char* amplitude_m, int cycles, int record_cycles) {
+  return std::string("[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = ") + amplitude_m +
+         "\nfrequency_hz = 40.0\ncycles = " + std::to_string(cycles) + "\nrecord_cycles = " + std::to_string(record_cycles) +
+         "\n[particles]\ncount = 60\nseed = 3\n[output]\nframes_per_cycle = 8\n";
+}
+
+// `rheomap run ARGS...` in a child process, killed with SIGKILL once `ready()` holds and `delay_ms` more
+// have passed; true when the kill, not the run's end, stopped it.
+template <class Ready>
+bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<std::string> a = {RHEOMAP_BINARY, "run"};
+    a.insert(a.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  for (int k = 0; k < 1000 && !ready(); ++k) ::usleep(10 * 1000);
+  ::usleep(delay_ms * 1000);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFSIGNALED(status);
+}
+
+TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
+  const fs::path dir = temp_dir("killed");
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 400, 400);
+  const std::string scene = (dir / "scene.toml").string(), out = (dir / "run").string();
+  // Killed at twelve moments once frames are being written (of about 10 s of work): wherever the
+  // kill falls, every frame the reader reports reads back whole, and it loses at most the one
+  // being flushed (frames once kept 16 to a compressed chunk, rewritten at each flush: a kill
+  // mid-flush lost all 16 about one time in 25 on a loaded machine).
+  for (int delay_ms : {0, 10, 30, 70, 110, 150, 190, 230, 320, 410, 530, 650}) {
+    fs::remove_all(dir / "run");
+    const fs::path h5 = dir / "run" / "run.h5";
+    ASSERT_TRUE(run_killed({scene, "--out", out, "--quiet", "--cache-dir", (dir / "cache").string()},
+                           [&] { return fs::exists(h5) && fs::file_size(h5) > 200000; }, delay_ms))
+        << "the run ended before it was killed";
+    EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));  // written last: a killed run has none
+    const rheomap::RunReader run((dir / "run" / "run.h5").string());
+    ASSERT_GT(run.frames(), 8u) << delay_ms;
+    EXPECT_LT(run.frames(), 3200u);
+    const rheomap::h5::Handle file = rheomap::h5::open_file_read(h5.string());
+    EXPECT_GE(run.frames() + 1, rheomap::h5::dims(file, "/time").at(0)) << "frames lost at delay " << delay_ms;
+    for (std::size_t k = run.frames() >= 3 ? run.frames() - 3 : 0; k < run.frames(); ++k) {
+      const rheomap::RunFrame f = run.frame(k);
+      for (std::size_t i = 0; i < f.position.size(); ++i) ASSERT_TRUE(std::isfinite(f.position[i]) && f.position[i] != 0) << k;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// Killed after a checkpoint, then resumed: the same run, bit for bit, as one never stopped.
+TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
+  const fs::path dir = temp_dir("resume");
+  // 8 cycles: two threads on 60 spheres are ~20 x slower than one (each step wakes the second
+  // thread three times for microseconds of work), so the run still outlasts the kill below.
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 8, 4);
+  const std::string scene = (dir / "scene.toml").string(), cache = (dir / "cache").string();
+  const std::string whole = (dir / "whole").string(), killed = (dir / "killed").string();
+  // An override with all of a double's digits: the resumed run must rebuild the scene to the last bit.
+  const std::string set = "numerics.stiffness_scale=0.023456789012345678";
+  // Two threads, so the resumed run must also take its thread count from the checkpoint.
+  ASSERT_EQ(run("run " + scene + " --out " + whole + " --quiet --threads 2 --set " + set + " --cache-dir " + cache).code, 0);
+  EXPECT_FALSE(fs::exists(fs::path(whole) / "checkpoint.bin"));  // removed when the run ends
+
+  const fs::path cp = fs::path(killed) / "checkpoint.bin";
+  // Killed a few checkpoints after the first, mid-way between two.
+  ASSERT_TRUE(run_killed({scene, "--out", killed, "--quiet", "--threads", "2", "--set", set, "--cache-dir", cache,
+                          "--checkpoint-every", "0.2"},
+                         [&] { return fs::exists(cp); }, 500))
+      << "the run ended before it was killed";
+  ASSERT_TRUE(fs::exists(cp));
+  const Result r = run("run --resume " + killed + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(cp));
+
+  auto summary = [](const std::string& d) {
+    std::ifstream in(fs::path(d) / "summary.json");
+    return nlohmann::json::parse(in);
+  };
+  const auto a = summary(whole), b = summary(killed);
+  for (const char* key : {"steps", "frames", "dissipated_per_cycle_J", "energy_balance_residual", "max_overlap_over_d",
+                          "neighbour_list_builds"})
+    EXPECT_EQ(a[key], b[key]) << key;
+  EXPECT_EQ(a["scene"], b["scene"]);
+  EXPECT_EQ(a["threads"], 2);
+  EXPECT_EQ(b["threads"], 2);
+  const rheomap::RunReader ra(whole + "/run.h5"), rb(killed + "/run.h5");
+  ASSERT_EQ(ra.frames(), rb.frames());
+  for (std::size_t k : {std::size_t{0}, ra.frames() - 1}) {
+    EXPECT_EQ(ra.frame(k).position, rb.frame(k).position) << "frame " << k;
+    EXPECT_EQ(ra.frame(k).velocity, rb.frame(k).velocity) << "frame " << k;
+  }
+  for (const char* series : {"time_s", "kinetic_J", "wall_work_J", "normal_damping_J"})
+    EXPECT_EQ(ra.energy(series), rb.energy(series)) << series;
+
+  // Nothing to resume: a finished run, a folder without a run.
+  EXPECT_EQ(run("run --resume " + killed).code, 2);
+  const Result none = run("run --resume " + (dir / "nothing").string());
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("nothing to resume"), std::string::npos) << none.err;
+  EXPECT_EQ(run("run " + scene + " --resume " + killed).code, 2);
+  // Below 10 000 spheres a run asks for one thread unless told otherwise.
+  const std::string single = (dir / "single").string();
+  ASSERT_EQ(run("run " + scene + " --out " + single + " --quiet --cache-dir " + cache + " --checkpoint-every 0").code, 0);
+  EXPECT_EQ(summary(single)["threads"], 1);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, UnresolvedContactsStopTheRunWithTheCauseAndTheRemedy) {
+  const fs::path dir = temp_dir("unresolved");
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.002", 4, 4);
+  struct Case {
+    std::string set, cause, remedy;
+  };
+  // A fixed step of 0.4 x the Hertz contact time (2.4e-5 s here): the ledger breaks at the first hard impacts.
+  // A tenth of the automatic stiffness's scale and less: the walls let spheres sink beyond 5 % of d.
+  for (const Case& c : {Case{"numerics.dt_s=1e-5", "energy ledger", "numerics.dt_s"},
+                        Case{"numerics.stiffness_scale=1e-4", "overlap", "numerics.stiffness_scale"}}) {
+    fs::remove_all(dir / "run");
+    const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet --set " +
+                         c.set + " --cache-dir " + (dir / "cache").string());
+    EXPECT_EQ(r.code, 3) << c.set << ": " << r.err;
+    EXPECT_NE(r.err.find(c.cause), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.remedy), std::string::npos) << r.err;
+    std::ifstream in(dir / "run" / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["status"], "failed");
+    EXPECT_NE(j["error"].get<std::string>().find(c.cause), std::string::npos);
+    if (c.cause == "overlap") EXPECT_GT(j["max_overlap_over_d"].get<double>(), 0.05);
+    else EXPECT_GT(j["max_running_residual"]["value"].get<double>(), 0.05);
+    const rheomap::RunReader recorded((dir / "run" / "run.h5").string());  // what it recorded stays readable
+    EXPECT_GE(recorded.energy("time_s").size(), 1u);
+  }
+  // The automatic step and stiffness resolve the same scene, within the overlap bound.
+  EXPECT_EQ(run("run " + (dir / "scene.toml").string() + " --out " + (dir / "ok").string() + " --quiet --cache-dir " +
+                (dir / "cache").string()).code, 0);
+  std::ifstream in(dir / "ok" / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_LT(j["max_overlap_over_d"].get<double>(), 0.05);
+  EXPECT_TRUE(j["stiffness"]["automatic"].get<bool>());
+  fs::remove_all(dir);
+}
+
+TEST(CliRender, SnapshotAndMovieByDefault) {
+  const fs::path out = small_run("render");
+  const Result r = run("render " + out.string() + " --quiet --size 640x360");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "snapshot.png"));
+  const rheomap::render::Image img = rheomap::render::read_png((out / "snapshot.png").string());
+  EXPECT_EQ(img.width, 640);
+  EXPECT_EQ(img.height, 360);
+  EXPECT_GT(img.non_background_fraction(), 0.01);
+  const std::string probe = capture("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                                    "stream=codec_name,width,height,pix_fmt,nb_read_frames -of csv=p=0 " +
+                                    (out / "movie.mp4").string());
+  EXPECT_EQ(probe, "h264,640,360,yuv420p,8\n");
+  // faststart: the index (moov) comes before the data (mdat).
+  std::ifstream mp4(out / "movie.mp4", std::ios::binary);
+  std::string head(4096, '\0');
+  mp4.read(head.data(), head.size());
+  EXPECT_LT(head.find("moov"), head.find("mdat"));
+  // PNG frames on request, each not blank.
+  ASSERT_EQ(run("render " + out.string() + " --movie --png-frames --quiet --size 320x180").code, 0);
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(out / "frames")) {
+    ++frames;
+    EXPECT_GT(rheomap::render::read_png(e.path().string()).non_background_fraction(), 0.01) << e.path();
+  }
+  EXPECT_EQ(frames, 8);
+  // A chosen number of frames per cycle, over a chosen range of cycles (the run recorded cycle 1).
+  ASSERT_EQ(run("render " + out.string() + " --movie --frames-per-cycle 2 --cycles 1:1 --quiet --size 320x180").code, 0);
+  EXPECT_EQ(capture("ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 " +
+                    (out / "movie.mp4").string()),
+            "2\n");
+  fs::remove_all(out.parent_path());
+}
+
+TEST(CliRender, BadInputIsAClearErrorNeverACrash) {
+  const fs::path out = small_run("render_bad", "--set contact.friction=0 --set contact.rolling_friction=0");
+  auto expect_2 = [](const std::string& args, const std::string& says) {
+    const Result r = run("render " + args + " --quiet");
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+  };
+  expect_2(out.string() + " --frame 8", "out of range");
+  expect_2(out.string() + " --time 99", "outside the recorded times");
+  expect_2(out.string() + " --color-by spin", "angular velocities");
+  expect_2(out.string() + " --color-by colour", "unknown quantity");
+  expect_2(out.string() + " --gl glx", "egl or osmesa");
+  expect_2(out.string() + " --range 1:0", "--range");
+  expect_2(out.string() + " --movie --cycles 0:1", "recorded cycles 1..1");
+  expect_2(out.string() + " --movie --frames-per-cycle 3", "must divide");
+  expect_2((out.parent_path() / "nothing").string(), "missing or not an HDF5 file");
+  // Truncated: the first 4 kB of a real run.
+  const fs::path cut = out.parent_path() / "cut";
+  fs::create_directories(cut);
+  {
+    std::ifstream in(out / "run.h5", std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), head.size());
+    std::ofstream(cut / "run.h5", std::ios::binary) << head;
+  }
+  const Result truncated = run("render " + cut.string() + " --quiet");
+  EXPECT_EQ(truncated.code, 2) << truncated.err;
+  EXPECT_FALSE(fs::exists(cut / "snapshot.png"));
+  // Foreign: an HDF5 file that is not a run.
+  const fs::path foreign = out.parent_path() / "foreign";
+  fs::create_directories(foreign);
+  {
+    rheomap::h5::Handle f = rheomap::h5::create_file((foreign / "run.h5").string());
+    rheomap::h5::write_array(f, "data", {1.0, 2.0}, {2});
+  }
+  expect_2(foreign.string(), "not a rheomap run file");
+  fs::remove_all(out.parent_path());
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliRender, RunRendersWhatTheSceneAsksForAndNothingElse) {
+  const fs::path dir = temp_dir("run_render");
+  std::ofstream(dir / "asks.toml") << kSmall << "[output]\nsnapshot = true\ncolor_by = \"height\"\n";
+  std::ofstream(dir / "silent.toml") << kSmall;
+  ASSERT_EQ(run("run " + (dir / "asks.toml").string() + " --out " + (dir / "a").string() + " --quiet --render").code, 0);
+  EXPECT_TRUE(fs::exists(dir / "a" / "snapshot.png"));
+  EXPECT_FALSE(fs::exists(dir / "a" / "movie.mp4"));
+  ASSERT_EQ(run("run " + (dir / "silent.toml").string() + " --out " + (dir / "b").string() + " --quiet --render").code, 0);
+  EXPECT_FALSE(fs::exists(dir / "b" / "snapshot.png"));
+  EXPECT_FALSE(fs::exists(dir / "b" / "movie.mp4"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliRender, FieldsAndEnergyPicturesAfterAnalysis) {
+  const fs::path out = small_run("render_fields");
+  const Result before = run("render " + out.string() + " --fields --quiet");
+  EXPECT_EQ(before.code, 2) << before.err;
+  EXPECT_NE(before.err.find("rheomap analyze"), std::string::npos) << before.err;
+  ASSERT_EQ(run("analyze " + out.string() + " --quiet").code, 0);
+  ASSERT_EQ(run("render " + out.string() + " --fields --energy --quiet --size 640x360").code, 0);
+  for (const char* p : {"fields/packing_fraction.png", "fields/temperature.png", "fields/speed.png",
+                        "fields/packing_fraction_by_phase.png", "energy/dissipation_by_channel.png",
+                        "energy/power_over_cycle.png", "energy/energy_over_cycle.png"}) {
+    ASSERT_TRUE(fs::exists(out / p)) << p;
+    EXPECT_GT(rheomap::render::read_png((out / p).string()).non_background_fraction(), 0.01) << p;
+  }
+  EXPECT_FALSE(fs::exists(out / "snapshot.png"));  // only what was asked for
+  fs::remove_all(out.parent_path());
+}
+
+}  // namespace

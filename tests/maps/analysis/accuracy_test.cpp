@@ -1,0 +1,130 @@
+// The accuracy study: the reference and the cheapest setting within a tolerance, on made-up
+// settings; and `rheomap accuracy` end to end on a small scene, its table, picture and bad input.
+#include <gtest/gtest.h>
+
+#include "tests/shell.hpp"
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "maps/analysis/accuracy.hpp"
+#include "render/image.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rheomap {
+namespace {
+
+AccuracySetting setting(double stiffness, double step, double psi, double wall_s, std::vector<double> phi,
+                        Phase phase = Phase::bouncing_bed) {
+  AccuracySetting s;
+  s.stiffness_scale = stiffness, s.step_scale = step, s.psi = psi, s.wall_s = wall_s, s.phi_profile = phi, s.phase = phase;
+  s.mean_height_m = profile_centroid_m(phi, 0.001);
+  s.ok = true;
+  return s;
+}
+
+TEST(Accuracy, ReferenceIsStiffestAtTheSmallestStepAndCheapestWithinToleranceWins) {
+  const std::vector<double> ref_phi = {0.5, 0.5, 0.2, 0.0};
+  std::vector<AccuracySetting> s = {
+      setting(1e-3, 2, 1.20, 1, {0.5, 0.4, 0.3, 0.0}),   // psi off by 20 %: out
+      setting(1e-3, 1, 1.02, 2, ref_phi),                // 2 % everywhere: the cheapest within 3 %
+      setting(1e-2, 1, 1.01, 5, ref_phi),                // within, but dearer
+      setting(1e-2, 0.5, 1.00, 10, ref_phi),             // the reference
+      setting(3e-3, 0.5, 1.00, 1.5, ref_phi, Phase::leidenfrost),  // right psi, wrong phase: out
+  };
+  const int ref = accuracy_reference(s);
+  ASSERT_EQ(ref, 3);
+  compare_to_reference(s, ref);
+  EXPECT_NEAR(s[0].psi_error, 0.20, 1e-12);
+  EXPECT_GT(s[0].profile_error, 0.05);
+  EXPECT_NEAR(s[1].psi_error, 0.02, 1e-12);
+  EXPECT_EQ(s[1].profile_error, 0.0);
+  EXPECT_TRUE(s[4].phase_changed);
+  EXPECT_EQ(cheapest_within(s, 0.03), 1);
+  EXPECT_EQ(cheapest_within(s, 0.01), 3);  // only the reference itself
+  // The centroid of phi: (0.5 * 0.5 + 0.5 * 1.5 + 0.2 * 2.5) / 1.2 mm.
+  EXPECT_NEAR(s[3].mean_height_m, 0.001 * (0.25 + 0.75 + 0.5) / 1.2, 1e-15);
+}
+
+TEST(Accuracy, TheTwinIsNeitherReferenceNorCandidateAndGivesTheSpread) {
+  const std::vector<double> phi = {0.5, 0.5, 0.2, 0.0};
+  std::vector<AccuracySetting> s = {setting(1e-2, 1, 1.00, 5, phi), setting(1e-2, 0.5, 0.90, 10, phi),
+                                    setting(1e-2, 0.49, 0.99, 0.1, phi)};
+  EXPECT_EQ(run_to_run_spread(s), -1);  // no twin
+  s[2].twin = true;                     // finest and quickest, but the twin
+  const int ref = accuracy_reference(s);
+  ASSERT_EQ(ref, 1);
+  compare_to_reference(s, ref);
+  EXPECT_NEAR(run_to_run_spread(s), 0.09 / 0.90, 1e-12);
+  // The twin, 10 % off and the quickest, is no candidate: 0 (11 % off) within 20 %, the reference within 10.5 %.
+  EXPECT_EQ(cheapest_within(s, 0.2), 0);
+  EXPECT_EQ(cheapest_within(s, 0.105), 1);
+}
+
+TEST(Accuracy, CommandWritesTheTableAndThePicture) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_accuracy_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "small.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.002\n"
+                                       "frequency_hz = 40.0\ncycles = 4\nrecord_cycles = 4\n[particles]\ncount = 60\nseed = 3\n"
+                                       "[output]\nframes_per_cycle = 8\n";
+  const std::string bin = RHEOMAP_BINARY, base = bin + " accuracy " + (dir / "small.toml").string() + " --cache-dir " +
+                                                   (dir / "cache").string() + " --quiet";
+  ASSERT_EQ(shell(base + " --out " + (dir / "study").string() + " --stiffness 1e-2,3e-2 --step 2,1"), 0);
+  std::ifstream csv(dir / "study" / "accuracy.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("stiffness_scale,step_scale,dt_s,wall_s,psi,", 0), 0u) << line;
+  int rows = 0, references = 0, twins = 0;
+  double ref_dt = 0, twin_dt = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    std::stringstream in(line);
+    std::vector<std::string> col;
+    for (std::string c; std::getline(in, c, ',');) col.push_back(c);
+    ASSERT_EQ(col.size(), 16u) << line;
+    // The reference (3e-2, x1) has no error against itself.
+    if (col[15] == "reference") {
+      EXPECT_EQ(line.rfind("0.03,1,", 0), 0u) << line;
+      EXPECT_EQ(col[6], "0");
+      EXPECT_EQ(col[8], "0");
+      ref_dt = std::stod(col[2]);
+      ++references;
+    }
+    // Its twin, at 1.02 x its step, follows another trajectory of the 60 spheres: psi moves.
+    if (col[15] == "twin") {
+      EXPECT_EQ(line.rfind("0.03,1.02,", 0), 0u) << line;
+      EXPECT_GT(std::stod(col[6]), 0) << line;
+      twin_dt = std::stod(col[2]);
+      ++twins;
+    }
+  }
+  EXPECT_EQ(rows, 5);
+  EXPECT_EQ(references, 1);
+  EXPECT_EQ(twins, 1);
+  EXPECT_NEAR(twin_dt / ref_dt, 1.02, 1e-5);
+  const auto img = render::read_png((dir / "study" / "work_precision.png").string());
+  EXPECT_GT(img.non_background_fraction(), 0.01);
+  int blue = 0, red = 0, green = 0;  // the two knobs' curves, and the twin
+  for (std::size_t k = 0; k < img.rgb.size(); k += 3) {
+    blue += img.rgb[k] == 31 && img.rgb[k + 1] == 119 && img.rgb[k + 2] == 180;
+    red += img.rgb[k] == 214 && img.rgb[k + 1] == 39 && img.rgb[k + 2] == 40;
+    green += img.rgb[k] == 44 && img.rgb[k + 1] == 160 && img.rgb[k + 2] == 44;
+  }
+  EXPECT_GT(blue, 50);
+  EXPECT_GT(red, 50);
+  EXPECT_GT(green, 50);
+  // Bad input stops before anything runs.
+  EXPECT_EQ(shell(base + " --out " + (dir / "bad1").string() + " --stiffness 0,1e-3"), 2);
+  EXPECT_EQ(shell(base + " --out " + (dir / "bad2").string() + " --set numerics.stifness_scale=1"), 2);
+  EXPECT_FALSE(fs::exists(dir / "bad1"));
+  EXPECT_FALSE(fs::exists(dir / "bad2"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rheomap

@@ -1,0 +1,354 @@
+// One run's analysis: damping measures on runs with known answers, the phase rules on synthetic
+// order parameters, and the command's bad input.
+#include <gtest/gtest.h>
+
+#include "tests/shell.hpp"
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <random>
+#include <nlohmann/json.hpp>
+
+#include "maps/analysis/phase_classifier.hpp"
+#include "maps/analysis/roll_modes.hpp"
+#include "maps/analysis/surface_waves.hpp"
+#include "sim/run.hpp"
+#include "maps/analysis/run_analysis.hpp"
+#include "sim/run_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rheomap {
+namespace {
+
+nlohmann::json summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+const char* kSmall =
+    "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.0\nfrequency_hz = 40.0\ncycles = 8\n"
+    "record_cycles = 4\n[particles]\nfill = \"explicit\"\n"
+    "[[particles.explicit]]\nposition_m = [0.005, 0.003, 0.001]\n"
+    "[[particles.explicit]]\nposition_m = [0.01, 0.003, 0.004]\nvelocity_m_s = [0.1, 0, 0]\n"
+    "[[particles.explicit]]\nposition_m = [0.015, 0.003, 0.006]\n";
+
+TEST(Analysis, NoDriveDissipatesNothingAndPsiIsUndefined) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_a0_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.toml") << kSmall;
+  ASSERT_EQ(shell(std::string(RHEOMAP_BINARY) + " run " + (dir / "scene.toml").string() + " --out " + (dir / "r").string() + " --quiet"), 0);
+  ASSERT_EQ(shell(std::string(RHEOMAP_BINARY) + " analyze " + (dir / "r").string()), 0);
+  const auto j = summary(dir / "r");
+  EXPECT_EQ(j["dissipated_per_cycle_J"].get<double>(), 0.0);
+  EXPECT_TRUE(j["specific_damping_capacity"].is_null());
+  EXPECT_TRUE(j["loss_factor"].is_null());
+  EXPECT_TRUE(j["damping"].contains("specific_damping_capacity_undefined"));
+  EXPECT_TRUE(fs::exists(dir / "r" / "fields.h5"));
+  fs::remove_all(dir);
+}
+
+TEST(Analysis, BadInputExitsTwo) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_bad_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.toml") << kSmall;
+  const std::string bin = RHEOMAP_BINARY;
+  ASSERT_EQ(shell(bin + " run " + (dir / "scene.toml").string() + " --out " + (dir / "none").string() +
+                  " --quiet --set drive.record_cycles=0"), 0);
+  EXPECT_EQ(shell(bin + " analyze " + (dir / "none").string()), 2);  // no recorded cycles
+  ASSERT_EQ(shell(bin + " run " + (dir / "scene.toml").string() + " --out " + (dir / "ok").string() + " --quiet"), 0);
+  EXPECT_EQ(shell(bin + " analyze " + (dir / "ok").string() + " --fields packing_fraction,vorticity"), 2);
+  EXPECT_EQ(shell(bin + " analyze " + (dir / "missing").string()), 2);
+  fs::remove_all(dir);
+}
+
+// The paper scene below Gamma = 1 moves with the floor: solid, no damping, the whole mass, no lag.
+TEST(Analysis, PaperSceneBelowGammaOneIsSolid) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_solid_" + std::to_string(::getpid()));
+  const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
+                                  {"drive.amplitude_m=0.0005", "drive.frequency_hz=15", "drive.cycles=8",
+                                   "drive.record_cycles=4", "output.frames_per_cycle=8"});
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.fill.cache_dir = (fs::temp_directory_path() / "rheomap_test_cache").string();
+  const RunResult r = run_scene(s, opt);
+  ASSERT_EQ(r.status, "ok");
+  const RunReader run((dir / "run.h5").string());
+  const RunAnalysis a = analyse_run(run, AnalysisOptions{});
+  EXPECT_EQ(a.phase, Phase::solid);
+  ASSERT_TRUE(a.damping.psi.has_value());
+  EXPECT_LT(std::fabs(*a.damping.psi), 0.02);
+  EXPECT_NEAR(a.damping.apparent_mass_kg.mean / r.total_mass_kg, 1.0, 0.02);
+  EXPECT_LT(std::fabs(a.damping.phase_lag_rad.mean), 0.05);
+  fs::remove_all(dir);
+}
+
+// One synthetic set of order parameters per phase, made for it.
+std::vector<std::pair<std::string, OrderParameters>> synthetic() {
+  OrderParameters base;
+  base.box_height_over_d = 25;
+  base.phi_max = 0.55;
+  base.flight_fraction = 0.5;
+  base.z_at_max_over_d = 2;
+  base.phi_floor = 0.5;
+  base.phi_lid = 0.0;
+  auto with = [&](auto change) {
+    OrderParameters o = base;
+    change(o);
+    return o;
+  };
+  return {
+      {"solid", with([](OrderParameters& o) { o.flight_fraction = 0.0; })},
+      {"bouncing_bed", base},
+      {"undulations", with([](OrderParameters& o) { o.undulation_over_d = 2.0; })},
+      {"leidenfrost", with([](OrderParameters& o) { o.z_at_max_over_d = 10, o.phi_floor = 0.1; })},
+      {"buoyancy_convection", with([](OrderParameters& o) { o.z_at_max_over_d = 10, o.phi_floor = 0.1, o.convection = 0.5; })},
+      {"bidirectional_leidenfrost",
+       with([](OrderParameters& o) { o.z_at_max_over_d = 12, o.phi_floor = 0.1, o.phi_lid = 0.05, o.lid_contact_fraction = 1.0; })},
+      {"gas", with([](OrderParameters& o) { o.phi_max = 0.08, o.z_at_max_over_d = 0.5, o.phi_floor = 0.08; })},
+  };
+}
+
+TEST(Analysis, EachPhaseRuleFiresOnItsOwnSyntheticFieldAndNoOther) {
+  const auto cases = synthetic();
+  ASSERT_EQ(cases.size(), phase_rules().size());
+  for (const auto& [name, op] : cases) {
+    for (const auto& rule : phase_rules())
+      EXPECT_EQ(rule.holds(op), phase_name(rule.phase) == name) << "rule " << phase_name(rule.phase) << " on the case made for " << name;
+    EXPECT_EQ(phase_name(classify_phase(op)), name);
+  }
+  // Rolls must stand three times above their noise: the same mean flow, but as noisy, is a
+  // floating cluster without rolls.
+  auto noisy = cases[4].second;
+  ASSERT_EQ(cases[4].first, "buoyancy_convection");
+  noisy.convection_noise = 0.2;
+  EXPECT_EQ(classify_phase(noisy), Phase::leidenfrost);
+  noisy.convection_noise = 0.16;
+  EXPECT_EQ(classify_phase(noisy), Phase::buoyancy_convection);
+}
+
+}  // namespace
+}  // namespace rheomap
+
+namespace rheomap {
+namespace {
+
+TEST(Analysis, RunAnalysesWhenTheSceneAsks) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_ask_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "asks.toml") << kSmall << "[output]\nanalyze = true\nfields = [\"packing_fraction\", \"temperature\"]\n";
+  std::ofstream(dir / "bad.toml") << kSmall << "[output]\nanalyze = true\nfields = [\"vorticity\"]\n";
+  const std::string bin = RHEOMAP_BINARY;
+  ASSERT_EQ(shell(bin + " run " + (dir / "asks.toml").string() + " --out " + (dir / "a").string() + " --quiet"), 0);
+  EXPECT_TRUE(fs::exists(dir / "a" / "fields.h5"));
+  EXPECT_TRUE(summary(dir / "a").contains("phase"));
+  EXPECT_EQ(shell(bin + " run " + (dir / "bad.toml").string() + " --out " + (dir / "b").string() + " --quiet"), 2);
+  EXPECT_FALSE(fs::exists(dir / "b"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rheomap
+
+namespace rheomap {
+namespace {
+
+// Frames sit exactly on unshifted bins' edges (at 8 or 16 per cycle into 8 bins); rounding either
+// way must not put two frames of a cycle in one bin and none in the next.
+// A synthetic run.h5: a slab of 90 spheres (3 simple-cubic layers, phi 0.52) that hangs at 8 d
+// and, in the cycles `lands` picks, sits on the floor for 3 of the 4 frames of one drive-phase
+// bin; the walls take `work(c)` in cycle c. No floor force at all, so the bed counts as in flight.
+fs::path synthetic_bed(const std::string& name, const std::function<bool(int)>& lands, const std::function<double(int)>& work) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const double f_hz = 30, A = 0.002, r = 0.001, omega = 2 * std::numbers::pi * f_hz;
+  const int cycles = 16, fpc = 32, samples = 64;
+  RunFileHeader h;
+  h.scene_text =
+      "[container]\nsize_m = [0.02, 0.006, 0.03]\n[drive]\namplitude_m = 0.002\nfrequency_hz = 30.0\ncycles = 16\n"
+      "record_cycles = 16\n[particles]\ncount = 90\ndiameter_m = 0.002\n[output]\nframes_per_cycle = 32\n";
+  h.amplitude_m = A, h.frequency_hz = f_hz, h.frames_per_cycle = fpc, h.dt_s = 1e-6;
+  h.radius_m.assign(90, r);
+  {
+    RunFileWriter w((dir / "run.h5").string(), h);
+    for (int c = 0; c < cycles; ++c) {
+      int landed = 0;
+      for (int j = 0; j < fpc; ++j) {
+        const double t = (c + (j + 1.0) / fpc) / f_hz, zb = A * std::sin(omega * t);
+        const bool down = lands(c) && phase_bin(std::fmod(omega * t, 2 * std::numbers::pi), 8, fpc) == 2 && landed++ < 3;
+        std::vector<float> pos, vel(90 * 3, 0.0f);
+        for (int k = 0; k < 90; ++k) {
+          const int ix = k % 10, iy = (k / 10) % 3, iz = k / 30;
+          pos.push_back(static_cast<float>(r + 2 * r * ix));
+          pos.push_back(static_cast<float>(r + 2 * r * iy));
+          pos.push_back(static_cast<float>(zb + (down ? 0 : 16 * r) + r + 2 * r * iz));
+        }
+        w.append_frame(t, zb, A * omega * std::cos(omega * t), pos, vel, {});
+      }
+      for (int k = 0; k < samples; ++k) {
+        EnergySample e{};
+        e.t_s = (c + k / double(samples)) / f_hz;
+        w.append_energy(e);
+      }
+      CycleRecord rec;
+      rec.index = c, rec.t_start_s = c / f_hz, rec.wall_work_J = work(c);
+      w.append_cycle(rec);
+    }
+  }
+  return dir;
+}
+
+// Period doubling: a bed that lands only every second cycle is over a dilute floor in every bin
+// of one cycle's phase (at its landings the floor is half full on average), which the Leidenfrost
+// rule reads as a floating cluster. The wall work, alternating hard and soft, says the motion
+// repeats every two cycles; the floor is then judged by bins over two cycles, and the bed is a
+// bouncing bed. The same slab landing every cycle, or never, keeps its label.
+TEST(Analysis, APeriodDoubledBouncingBedIsNotLeidenfrost) {
+  auto jitter = [](int c) { return 1 + 0.01 * std::sin(12.9898 * c); };  // ~1 % scatter, no alternation
+  struct Case {
+    std::string name;
+    std::function<bool(int)> lands;
+    std::function<double(int)> work;
+    bool period_two;
+    std::string phase;
+  };
+  const Case cases[] = {
+      {"every_second", [](int c) { return c % 2 == 0; }, [&](int c) { return (c % 2 ? 1e-5 : 1e-3) * jitter(c); }, true, "bouncing_bed"},
+      {"every", [](int) { return true; }, [&](int c) { return 1e-3 * jitter(c); }, false, "bouncing_bed"},
+      {"never", [](int) { return false; }, [&](int c) { return 1e-4 * jitter(c); }, false, "leidenfrost"}};
+  for (const Case& k : cases) {
+    const fs::path dir = synthetic_bed(k.name, k.lands, k.work);
+    const RunAnalysis a = analyse_run(RunReader((dir / "run.h5").string()), AnalysisOptions{});
+    EXPECT_EQ(a.damping.period_two, k.period_two) << k.name << ": " << a.damping.period_two_test;
+    EXPECT_EQ(phase_name(a.phase), k.phase) << k.name << ": phi_floor " << a.order.phi_floor << ", phi_max " << a.order.phi_max
+                                << ", peak at " << a.order.z_at_max_over_d << " d";
+    EXPECT_GT(a.order.flight_fraction, 0.5);
+    EXPECT_GT(a.order.phi_max, 0.4);
+    if (k.period_two) {  // the trap: judged by one cycle's phase bins, the floor looks dilute
+      double floor_one_cycle = 0;
+      const cg::PlaneCells cells = cg::cells_for_box(0.02, 0.006, 0.03, 0.5 * 0.002);
+      for (const auto& b : a.phase_binned) {
+        const auto prof = cg::profile_over_x(cells, b.packing_fraction);
+        double sum = 0;
+        int n = 0;
+        for (int z = 0; z < cells.nz; ++z)
+          if (cells.z_m(z) < 0.002 && std::isfinite(prof[z])) sum += prof[z], ++n;
+        if (n) floor_one_cycle = std::max(floor_one_cycle, sum / n);
+      }
+      EXPECT_LE(floor_one_cycle, 0.5 * a.order.phi_max);
+      EXPECT_GT(a.order.phi_floor, 0.5 * a.order.phi_max);
+    }
+    fs::remove_all(dir);
+  }
+}
+
+TEST(Analysis, FramesOnBinEdgesFillEveryBinEvenly) {
+  for (int fpc : {8, 16})
+    for (double wobble : {-1e-9, 0.0, 1e-9}) {
+      std::vector<int> count(8, 0);
+      for (int j = 0; j < fpc; ++j) {
+        const double phase = std::fmod(std::numbers::pi / 2 + 2 * std::numbers::pi * j / fpc + wobble + 2 * std::numbers::pi,
+                                       2 * std::numbers::pi);
+        ++count[phase_bin(phase, 8, fpc)];
+      }
+      for (int b = 0; b < 8; ++b) EXPECT_EQ(count[b], fpc / 8) << "fpc " << fpc << ", wobble " << wobble << ", bin " << b;
+    }
+}
+
+// Frames at 8 per cycle into 8 drive-phase bins: every bin of a real run gets its frames.
+TEST(Analysis, EveryDrivePhaseBinGetsItsFrames) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_bins_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.toml") << kSmall;
+  ASSERT_EQ(shell(std::string(RHEOMAP_BINARY) + " run " + (dir / "scene.toml").string() + " --out " + (dir / "r").string() +
+                  " --quiet --set drive.amplitude_m=0.001 --set output.frames_per_cycle=8"), 0);
+  const RunReader run((dir / "r" / "run.h5").string());
+  const RunAnalysis a = analyse_run(run, AnalysisOptions{});
+  ASSERT_EQ(a.phase_binned.size(), 8u);
+  for (std::size_t b = 0; b < 8; ++b) {
+    double mass = 0;
+    for (double rho : a.phase_binned[b].density_kg_m3) mass += std::isfinite(rho) ? rho : 0.0;
+    EXPECT_GT(mass, 0.0) << "bin " << b << " is empty";
+  }
+  fs::remove_all(dir);
+}
+
+// Rolls: a persistent mode-2 mean flow is read at its amplitude with a small noise estimate; noise
+// alone, independent in each quarter of a recording, gives a noise estimate about as large as the
+// "amplitude" it fakes, so it fails the three-times-its-noise test that real rolls pass.
+TEST(Analysis, RollModesTellPersistentFlowFromNoise) {
+  const int nx = 40, nz = 10, bins = 8;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  auto quarter = [&](double roll_m_s, double noise_m_s) {
+    std::vector<cg::Fields> out(bins);
+    for (auto& f : out) {
+      f.cells.nx = nx, f.cells.nz = nz;
+      f.vz_m_s.resize(nx * nz);
+      for (int k = 0; k < nz; ++k)
+        for (int i = 0; i < nx; ++i)
+          f.vz_m_s[k * nx + i] = roll_m_s * std::cos(2 * std::numbers::pi * 2 * (i + 0.5) / nx) + noise_m_s * noise(rng);
+    }
+    return roll_modes(out, std::vector<char>(nz, 1), 0, nx);
+  };
+  auto recording = [&](double roll_m_s, double noise_m_s) {
+    std::vector<std::array<std::complex<double>, 5>> parts;
+    for (int p = 0; p < 4; ++p) parts.push_back(quarter(roll_m_s, noise_m_s));
+    return roll_estimate(parts);
+  };
+  // Rolls alone, 0.02 m/s: exact, no noise.
+  const RollEstimate clean = recording(0.02, 0);
+  EXPECT_NEAR(clean.amplitude_m_s, 0.02, 1e-12);
+  EXPECT_NEAR(clean.noise_m_s, 0.0, 1e-12);
+  // Noise alone (0.1 m/s per cell): over 200 recordings the mode it fakes is never three times its
+  // noise estimate.
+  int passed = 0;
+  double amplitude = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const RollEstimate e = recording(0, 0.1);
+    passed += e.amplitude_m_s >= 3 * e.noise_m_s;
+    amplitude += e.amplitude_m_s / 200;
+  }
+  EXPECT_GT(amplitude, 0.001);  // the noise does fake a mode ...
+  EXPECT_EQ(passed, 0);         // ... which the test sees through
+  // Rolls of 0.01 m/s under a fifth of that noise: read within a tenth, far above three times the noise.
+  const RollEstimate both = recording(0.01, 0.02);
+  EXPECT_NEAR(both.amplitude_m_s, 0.01, 0.001);
+  EXPECT_GT(both.amplitude_m_s, 3 * both.noise_m_s);
+  // Flow that reverses from one quarter to the next is no roll: its mean is zero.
+  const auto a = quarter(0.02, 0);
+  auto b = a;
+  for (auto& m : b) m = -m;
+  EXPECT_NEAR(roll_estimate({a, b, a, b}).amplitude_m_s, 0.0, 1e-12);
+}
+
+// Undulations: a standing wave that swings both ways from cycle to cycle counts at its amplitude; a
+// surface that keeps one tilted or dented shape (a heap, the dent over a roll) is no wave.
+TEST(Analysis, SurfaceWavesAreWhatSwingsAboutTheMeanShape) {
+  const int n = 50;
+  std::vector<std::vector<double>> wave, tilt;
+  for (int t = 0; t < 64; ++t) {
+    std::vector<double> w(n), h(n);
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n;
+      w[i] = 0.004 * std::cos(2 * std::numbers::pi * 3 * x) * (t % 2 ? 1 : -1);  // mode 3, period doubled
+      h[i] = 0.006 * std::cos(std::numbers::pi * 2 * x);                          // a fixed dent
+    }
+    wave.push_back(w), tilt.push_back(h);
+  }
+  EXPECT_NEAR(largest_mode(wave[0]), 0.004, 1e-12);
+  EXPECT_NEAR(wave_amplitude(wave), 0.004, 1e-12);
+  EXPECT_NEAR(largest_mode(tilt[0]), 0.006, 1e-12);
+  EXPECT_NEAR(wave_amplitude(tilt), 0.0, 1e-12);
+  // Both at once: only the wave.
+  for (int t = 0; t < 64; ++t)
+    for (int i = 0; i < n; ++i) tilt[t][i] += wave[t][i];
+  EXPECT_NEAR(wave_amplitude(tilt), 0.004, 1e-12);
+}
+
+}  // namespace
+}  // namespace rheomap

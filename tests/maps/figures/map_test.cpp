@@ -1,0 +1,127 @@
+// rheomap map on a sweep folder written by hand (sweep.json and each point's summary): the
+// ranking by psi, the side-by-side maps of a parameter study and the outlines of each value's
+// high-damping region, checked where they must be.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "render/image.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string run_and_capture(const std::string& cmd, int& code) {
+  std::string out;
+  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int s = ::pclose(p);
+  code = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return out;
+}
+
+// A 2 (gap) x 2 (A) x 2 (f) study. Leidenfrost: at gap 4 mm only in cell (A1, f1); at gap 6 mm
+// in (A0, f1) and (A1, f1). psi = 1 + point number / 10, except where said.
+fs::path make_study() {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_map_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  nlohmann::json sj;
+  sj["axes"] = {{{"key", "container.size_m[1]"}, {"values", {0.004, 0.006}}},
+                {{"key", "drive.amplitude_m"}, {"values", {0.001, 0.003}}},
+                {{"key", "drive.frequency_hz"}, {"values", {20.0, 60.0}}}};
+  for (int n = 0; n < 8; ++n) {
+    const int gap = n / 4, a = (n / 2) % 2, f = n % 2;
+    char folder[8];
+    std::snprintf(folder, sizeof folder, "p%03d", n);
+    sj["points"].push_back({{"index", n}, {"folder", folder},
+                            {"values", {gap ? 0.006 : 0.004, a ? 0.003 : 0.001, f ? 60.0 : 20.0}}});
+    const bool leiden = f == 1 && (a == 1 || gap == 1);
+    nlohmann::json s = {{"phase", leiden ? "leidenfrost" : "bouncing_bed"},
+                        {"specific_damping_capacity", n == 5 ? 9.0 : 1.0 + n / 10.0},
+                        {"gamma", 1.0}, {"amplitude_m", 0.001}, {"frequency_hz", 20.0}, {"status", "ok"}};
+    fs::create_directories(dir / folder);
+    std::ofstream(dir / folder / "summary.json") << s.dump();
+  }
+  std::ofstream(dir / "sweep.json") << sj.dump();
+  return dir;
+}
+
+// Pixels of colour c (within 2 per channel) in [x0, x1) x [y0, y1) (y from the bottom): count and bounding box.
+struct Found {
+  int n = 0, x_min = 1 << 30, y_min = 1 << 30, x_max = -1, y_max = -1;
+};
+Found find_colour(const rheomap::render::Image& img, std::array<int, 3> c, int x0, int x1, int y0, int y1) {
+  Found f;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = img.at(x, y);
+      if (std::abs(p[0] - c[0]) <= 2 && std::abs(p[1] - c[1]) <= 2 && std::abs(p[2] - c[2]) <= 2) {
+        ++f.n;
+        f.x_min = std::min(f.x_min, x), f.x_max = std::max(f.x_max, x);
+        f.y_min = std::min(f.y_min, y), f.y_max = std::max(f.y_max, y);
+      }
+    }
+  return f;
+}
+
+TEST(Map, StudyRanksByPsiAndOutlinesEachValuesRegion) {
+  const fs::path dir = make_study();
+  int code = 0;
+  const std::string out = run_and_capture(std::string(RHEOMAP_BINARY) + " map " + dir.string(), code);
+  ASSERT_EQ(code, 0) << out;
+  // The printed ranking: p005 (psi 9) first and marked as suspended, then by psi downwards.
+  const auto first = out.find("   1  p005"), second = out.find("   2  p007"), last = out.find("   8  p000");
+  ASSERT_NE(first, std::string::npos) << out;
+  EXPECT_NE(out.find('*', first), std::string::npos);
+  EXPECT_TRUE(second != std::string::npos && last != std::string::npos && first < second && second < last) << out;
+  // sweep.csv carries the rank and the suspended mark.
+  std::ifstream csv(dir / "sweep.csv");
+  std::string line, p005;
+  while (std::getline(csv, line))
+    if (line.starts_with("p005,")) p005 = line;
+  EXPECT_NE(p005.find(",1,yes,"), std::string::npos) << p005;
+  // Side by side: one phase map per gap value.
+  const auto map = rheomap::render::read_png((dir / "phase_map.png").string());
+  EXPECT_EQ(map.width, 2 * 1280);
+  EXPECT_EQ(map.height, 800);
+  // The study picture: three panels of 720 x 640; the plot of each spans x 130..690, y 100..490,
+  // 2 x 2 cells of 195 px centred at (410, 295).
+  const auto study = rheomap::render::read_png((dir / "hdsp_regions.png").string());
+  ASSERT_EQ(study.width, 3 * 720);
+  const std::array<int, 3> blue{31, 119, 180}, red{214, 39, 40};  // gap 4 mm, gap 6 mm
+  const Found b = find_colour(study, blue, 130, 690, 100, 500), r = find_colour(study, red, 130, 690, 100, 500);
+  ASSERT_GT(b.n, 500);
+  ASSERT_GT(r.n, 500);
+  // Gap 4 mm: cell (1, 1) only, its outline shifted 0.025 cells down-left: x 405..600, y 290..485.
+  EXPECT_NEAR(b.x_min, 405, 4);
+  EXPECT_NEAR(b.x_max, 600, 4);
+  EXPECT_NEAR(b.y_min, 290, 4);
+  // Gap 6 mm: cells (0, 1) and (1, 1), shifted up-right: x 220..610.
+  EXPECT_NEAR(r.x_min, 220, 4);
+  EXPECT_NEAR(r.x_max, 610, 4);
+  EXPECT_NEAR(r.y_min, 300, 4);
+  // The other two panels' plots hold no region: no outline there.
+  for (int panel : {1, 2}) {
+    EXPECT_EQ(find_colour(study, blue, panel * 720 + 130, panel * 720 + 690, 100, 500).n, 0) << panel;
+    EXPECT_EQ(find_colour(study, red, panel * 720 + 130, panel * 720 + 690, 100, 500).n, 0) << panel;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Map, NotASweepFolderIsBadInput) {
+  int code = 0;
+  const std::string out = run_and_capture(std::string(RHEOMAP_BINARY) + " map " + fs::temp_directory_path().string(), code);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(out.find("sweep.json"), std::string::npos) << out;
+}
+
+}  // namespace

@@ -1,0 +1,199 @@
+// Rendering looks at its pixels: known spheres at known places in known colours, background
+// elsewhere; fields give their colours; EGL and OSMesa agree; nothing is blank.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "render/colour_map.hpp"
+#include "render/plane_view.hpp"
+#include "render/snapshot.hpp"
+
+namespace rheomap::render {
+namespace {
+
+int channel_distance(const unsigned char* p, Rgb c) {
+  return std::max({std::abs(p[0] - c.r), std::abs(p[1] - c.g), std::abs(p[2] - c.b)});
+}
+
+struct Sphere {
+  float x, z, r;
+  Rgb c;
+};
+const Sphere kSpheres[] = {{0.02f, 0.015f, 0.004f, {220, 30, 30}},
+                           {0.05f, 0.030f, 0.005f, {30, 200, 40}},
+                           {0.08f, 0.020f, 0.003f, {40, 60, 230}}};
+
+// The context outlives the view that draws into it (members are destroyed in reverse order).
+struct Drawn {
+  std::unique_ptr<HeadlessContext> ctx;
+  std::unique_ptr<PlaneView> view;
+  Image img;
+};
+
+Drawn draw_spheres(GlBackend gl) {
+  Drawn d;
+  d.ctx = std::make_unique<HeadlessContext>(gl, 400, 240);
+  d.view = std::make_unique<PlaneView>(*d.ctx, WorldRect{0, 0, 0.1, 0.05}, PixelRect{20, 20, 380, 220});
+  std::vector<float> x, z, r;
+  std::vector<Rgb> c;
+  for (const auto& s : kSpheres) x.push_back(s.x), z.push_back(s.z), r.push_back(s.r), c.push_back(s.c);
+  d.view->set_spheres(x, z, r, c);
+  d.img = d.view->render();
+  return d;
+}
+
+TEST(Render, SpheresAppearInTheirColoursAtTheirPlaces) {
+  for (GlBackend gl : {GlBackend::Egl, GlBackend::OsMesa}) {
+    const Drawn d = draw_spheres(gl);
+    const Image& img = d.img;
+    const PlaneView* v = d.view.get();
+    ASSERT_EQ(img.width, 400);
+    ASSERT_EQ(img.height, 240);
+    EXPECT_NEAR(v->px_per_m(), 3600.0, 1e-9);  // 360 px for 0.1 m (width-limited)
+    for (const auto& s : kSpheres) {
+      const int cx = static_cast<int>(std::lround(v->px_x(s.x))), cy = static_cast<int>(std::lround(v->px_y(s.z)));
+      const double r_px = s.r * v->px_per_m();
+      EXPECT_LE(channel_distance(img.at(cx, cy), s.c), 12) << "centre of a sphere";
+      // Inside the rim: the sphere's hue, darker by the shading; outside: background.
+      const unsigned char* in = img.at(cx + static_cast<int>(0.7 * r_px), cy);
+      EXPECT_GT(channel_distance(in, {255, 255, 255}), 60) << "inside the disc";
+      EXPECT_EQ(channel_distance(img.at(cx + static_cast<int>(1.25 * r_px) + 1, cy), {255, 255, 255}), 0) << "outside";
+    }
+    EXPECT_EQ(channel_distance(img.at(5, 5), {255, 255, 255}), 0);
+    EXPECT_EQ(channel_distance(img.at(200, 60), {255, 255, 255}), 0);  // below the middle sphere
+  }
+}
+
+TEST(Render, EglAndOsMesaGiveTheSamePicture) {
+  const Image a = draw_spheres(GlBackend::Egl).img;
+  const Image b = draw_spheres(GlBackend::OsMesa).img;
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < a.rgb.size(); ++k) differ += std::abs(a.rgb[k] - b.rgb[k]) > 8;
+  EXPECT_LT(static_cast<double>(differ) / a.rgb.size(), 0.001);
+}
+
+TEST(Render, ScalarFieldAndArrowsShowTheirValues) {
+  HeadlessContext ctx(GlBackend::Egl, 400, 240);
+  PlaneView v(ctx, WorldRect{0, 0, 0.1, 0.05}, PixelRect{20, 20, 380, 220});
+  const PlaneGrid g{10, 5, 0, 0, 0.01, 0.01};
+  std::vector<double> f(50), vx(50, 0), vz(50, 0);
+  for (int k = 0; k < 5; ++k)
+    for (int i = 0; i < 10; ++i) f[k * 10 + i] = i < 5 ? 0.0 : 2.0;  // left low, right high
+  vz[2 * 10 + 2] = 1.0;                                                  // one arrow, up, in cell (2, 2)
+  v.add_scalar_field(g, f, ColourMap::Sequential, 0.0, 2.0);
+  v.add_arrows(g, vx, vz, 0.02, {0, 0, 0});
+  const Image img = v.render();
+  const int left = static_cast<int>(v.px_x(0.015)), right = static_cast<int>(v.px_x(0.085));
+  const int mid = static_cast<int>(v.px_y(0.045));
+  EXPECT_LE(channel_distance(img.at(left, mid), map_colour(ColourMap::Sequential, 0.0)), 3);
+  EXPECT_LE(channel_distance(img.at(right, mid), map_colour(ColourMap::Sequential, 1.0)), 3);
+  // The arrow: black along its shaft above the centre of cell (2, 2).
+  const int ax = static_cast<int>(std::lround(v.px_x(0.025))), ay = static_cast<int>(std::lround(v.px_y(0.025 + 0.008)));
+  EXPECT_LE(channel_distance(img.at(ax, ay), {0, 0, 0}), 40);
+  EXPECT_LE(channel_distance(img.at(5, 5), {255, 255, 255}), 0);  // outside the field
+}
+
+TEST(Render, SnapshotIsNotBlankAndHasItsColourBar) {
+  HeadlessContext ctx(GlBackend::Egl, 640, 360);
+  SnapshotStyle st;
+  st.box_width_m = 0.1;
+  st.box_height_m = 0.05;
+  st.travel_m = 0.002;
+  st.quantity = "speed [m/s]";
+  st.lo = 0;
+  st.hi = 1;
+  SnapshotRenderer r(ctx, st);
+  std::vector<float> x, z, rad, val;
+  for (int i = 0; i < 40; ++i)
+    for (int k = 0; k < 10; ++k) x.push_back(0.002f + 0.0025f * i), z.push_back(0.001f + 0.002f * k), rad.push_back(0.001f), val.push_back(k / 9.0f);
+  const Image img = r.draw(x, z, rad, val, 0.0, "test");
+  EXPECT_GT(img.non_background_fraction(), 0.05);
+  // The colour bar's top and bottom carry the map's ends (its swatches sample just inside them).
+  bool low = false, high = false;
+  for (int y = 0; y < img.height; ++y)
+    for (int xx = img.width * 7 / 8; xx < img.width; ++xx) {
+      low |= channel_distance(img.at(xx, y), map_colour(ColourMap::Sequential, 0.0)) <= 10;
+      high |= channel_distance(img.at(xx, y), map_colour(ColourMap::Sequential, 1.0)) <= 10;
+    }
+  EXPECT_TRUE(low && high);
+}
+
+}  // namespace
+}  // namespace rheomap::render
+
+#include "render/field_picture.hpp"
+
+namespace rheomap::render {
+namespace {
+
+// A synthetic bed: packing fraction falling linearly with height, and a single convection roll.
+TEST(Render, FieldPictureShowsTheFieldItsBarAndArrows) {
+  HeadlessContext ctx(GlBackend::Egl, 800, 450);
+  const PlaneGrid g{20, 10, 0, 0, 0.005, 0.005};
+  std::vector<double> phi(200), vx(200), vz(200);
+  for (int k = 0; k < 10; ++k)
+    for (int i = 0; i < 20; ++i) {
+      const double x = (i + 0.5) * 0.005 - 0.05, z = (k + 0.5) * 0.005 - 0.025;
+      phi[k * 20 + i] = 0.6 * (1.0 - (k + 0.5) / 10.0);
+      vx[k * 20 + i] = -z;
+      vz[k * 20 + i] = x;
+    }
+  FieldStyle st;
+  st.quantity = "packing fraction [-]";
+  st.lo = 0;
+  st.hi = 0.6;
+  st.title = "synthetic";
+  const Image with = draw_field(ctx, g, phi, vx, vz, st);
+  const Image without = draw_field(ctx, g, phi, {}, {}, st);
+  EXPECT_GT(with.non_background_fraction(), 0.3);
+  // Same placement as draw_field's plot: find the heat map's bottom-left and top-left cells by colour.
+  const Rgb dense = map_colour(ColourMap::Sequential, 0.95), dilute = map_colour(ColourMap::Sequential, 0.05);
+  bool found_dense = false, found_dilute = false;
+  for (int y = 0; y < without.height; ++y)
+    for (int x = 0; x < without.width * 3 / 4; ++x) {
+      found_dense |= channel_distance(without.at(x, y), dense) <= 3;
+      found_dilute |= channel_distance(without.at(x, y), dilute) <= 3;
+    }
+  EXPECT_TRUE(found_dense && found_dilute);
+  // The arrows darken pixels that the plain field leaves coloured.
+  std::size_t darker = 0;
+  for (std::size_t p = 0; p < with.rgb.size(); p += 3)
+    darker += with.rgb[p] + with.rgb[p + 1] + with.rgb[p + 2] + 150 < without.rgb[p] + without.rgb[p + 1] + without.rgb[p + 2];
+  EXPECT_GT(darker, 500u);
+  write_png(with, (std::filesystem::temp_directory_path() / "rheomap_field_test.png").string());
+}
+
+}  // namespace
+}  // namespace rheomap::render
+
+namespace rheomap::render {
+namespace {
+
+TEST(Render, CategoricalCellsAndLegendUseTheirExactColours) {
+  HeadlessContext ctx(GlBackend::Egl, 400, 300);
+  PlaneView v(ctx, WorldRect{0, 0, 0.3, 0.3}, PixelRect{20, 20, 280, 280});
+  const PlaneGrid g{3, 3, 0, 0, 0.1, 0.1};
+  const std::vector<Rgb> palette = {{228, 26, 28}, {55, 126, 184}, {77, 175, 74}, {152, 78, 163}};
+  const std::vector<int> cats = {0, 1, 2, 3, 0, 1, -1, 3, 2};
+  v.add_category_field(g, cats, palette);
+  v.add_legend({"a", "b", "c", "d"}, palette, 300, 280);
+  const Image img = v.render();
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) {
+      const unsigned char* p = img.at(static_cast<int>(v.px_x(0.05 + 0.1 * i)), static_cast<int>(v.px_y(0.05 + 0.1 * k)));
+      const int c = cats[k * 3 + i];
+      EXPECT_EQ(channel_distance(p, c >= 0 ? palette[c] : Rgb{255, 255, 255}), 0) << "cell " << i << "," << k;
+    }
+  // Each legend square shows its colour.
+  for (const Rgb& c : palette) {
+    bool seen = false;
+    for (int y = 0; y < img.height && !seen; ++y)
+      for (int x = 300; x < img.width && !seen; ++x) seen = channel_distance(img.at(x, y), c) == 0;
+    EXPECT_TRUE(seen);
+  }
+}
+
+}  // namespace
+}  // namespace rheomap::render
