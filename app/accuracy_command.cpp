@@ -65,16 +65,23 @@ int accuracy_command(AccuracyArgs a) {
       else
         std::printf("%-10g x%-5g %10.1f %8.3f %7.1f%% %7.1f%% %7.1f%% %7.1f%%  %s%s\n", x.stiffness_scale, x.step_scale, x.wall_s,
                     x.psi, 100 * x.psi_error, 100 * x.height_error, 100 * x.profile_error, 100 * x.max_overlap_over_d,
-                    phase_name(x.phase).c_str(), &x == &s[ref] ? "  (reference)" : x.twin ? "  (the reference's twin)" : "");
+                    phase_name(x.phase).c_str(),
+                    &x == &s[ref] ? "  (reference)"
+                    : x.twin      ? "  (the reference's twin)"
+                                  : "");
     std::printf("psi's own standard error over the recorded cycles at the reference: %.1f %%\n",
                 100 * s[ref].psi_standard_error / std::fabs(s[ref].psi));
     const double spread = run_to_run_spread(s);
     if (spread >= 0) {
-      std::printf("psi's run-to-run spread (the reference against its twin at %g x its step): %.1f %% (errors below it are "
-                  "the bed's chaos, not the numerics)\n", kTwinStepFactor, 100 * spread);
+      std::printf(
+          "psi's run-to-run spread (the reference against its twin at %g x its step): %.1f %% (errors below it are "
+          "the bed's chaos, not the numerics)\n",
+          kTwinStepFactor, 100 * spread);
       if (spread > a.tol)
-        std::printf("the spread exceeds the tolerance (%g %%): no single run can show a setting within it; record more "
-                    "cycles (drive.record_cycles) or compare the settings' psi over several seeds\n", 100 * a.tol);
+        std::printf(
+            "the spread exceeds the tolerance (%g %%): no single run can show a setting within it; record more "
+            "cycles (drive.record_cycles) or compare the settings' psi over several seeds\n",
+            100 * a.tol);
     }
     std::printf("cheapest within %g %% (psi, height, profile; same phase): stiffness_scale = %g, step_scale = %g (%.1f s)\n",
                 100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].wall_s);
@@ -86,21 +93,27 @@ int accuracy_command(AccuracyArgs a) {
 
 void add_accuracy_command(CLI::App& app) {
   auto a = std::make_shared<AccuracyArgs>();
-  auto* cmd = app.add_subcommand("accuracy", "Error against run time: the scene over a ladder of stiffness scales and time steps");
+  auto* cmd =
+      app.add_subcommand("accuracy", "Error against run time: the scene over a ladder of stiffness scales and time steps");
   cmd->add_option("scene", a->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Study folder: pNNN/ per setting, accuracy.csv, work_precision.png")->required();
   cmd->add_option("--tol", a->tol, "Tolerance on the relative errors in psi, bed height and profile (default 0.03)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--stiffness", a->stiffness, "Stiffness scales of the ladder (default: 0.5, 1 and 2 x the scene's automatic scale; "
-                  "0.25, 0.5 and 1 x where 2 x would pass the real moduli)")->delimiter(',');
-  cmd->add_option("--step", a->step, "Time-step multipliers of the ladder, numerics.step_scale (default 2,1,0.5)")->delimiter(',');
+  cmd->add_option("--stiffness", a->stiffness,
+                  "Stiffness scales of the ladder (default: 0.5, 1 and 2 x the scene's automatic scale; "
+                  "0.25, 0.5 and 1 x where 2 x would pass the real moduli)")
+      ->delimiter(',');
+  cmd->add_option("--step", a->step, "Time-step multipliers of the ladder, numerics.step_scale (default 2,1,0.5)")
+      ->delimiter(',');
   cmd->add_option("--set", a->set, "Override a scene key for every setting: section.key=value");
   cmd->add_option("--jobs", a->jobs, "Settings run at once (default: one per core)");
   cmd->add_option("--cache-dir", a->cache_dir, "Where settled fills are cached");
   cmd->add_flag("--quiet", a->quiet, "Print nothing but errors");
   char twin_help[200];
-  std::snprintf(twin_help, sizeof twin_help, "Skip the reference's twin (the reference again at %g x its step, whose "
-                "distance from the reference is psi's run-to-run spread)", kTwinStepFactor);
+  std::snprintf(twin_help, sizeof twin_help,
+                "Skip the reference's twin (the reference again at %g x its step, whose "
+                "distance from the reference is psi's run-to-run spread)",
+                kTwinStepFactor);
   cmd->add_flag("!--no-twin", a->twin, twin_help);
   cmd->callback([a] { set_exit_code(accuracy_command(*a)); });
 }

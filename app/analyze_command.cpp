@@ -19,9 +19,9 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
   }
   if (!quiet) {
     const DampingMeasures& d = a.damping;
-    std::printf("%s: phase %s; dissipated %.4g +- %.2g J per cycle (cycles %d-%d, %s)", dir.c_str(),
-                phase_name(a.phase).c_str(), d.dissipated_per_cycle_J.mean, d.dissipated_per_cycle_J.spread,
-                d.first_cycle, d.last_cycle, d.steady ? "steady" : "NOT steady");
+    std::printf("%s: phase %s; dissipated %.4g +- %.2g J per cycle (cycles %d-%d, %s)", dir.c_str(), phase_name(a.phase).c_str(),
+                d.dissipated_per_cycle_J.mean, d.dissipated_per_cycle_J.spread, d.first_cycle, d.last_cycle,
+                d.steady ? "steady" : "NOT steady");
     if (d.psi) std::printf("; psi = %.4g, eta = %.4g", *d.psi, *d.loss_factor);
     std::printf("\n  apparent mass %.4g kg (bed %.4g kg), phase lag %.3g rad\n", d.apparent_mass_kg.mean,
                 summary.total_mass_kg().value_or(0.0), d.phase_lag_rad.mean);
@@ -36,8 +36,10 @@ void add_analyze_command(CLI::App& app) {
   auto quiet = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("analyze", "Analyse a finished run: DIR/fields.h5, damping and phase in summary.json");
   cmd->add_option("dir", *dir, "Run folder")->required();
-  cmd->add_option("--fields", *fields, "Fields to list as asked for (all are written): packing_fraction, density, "
-                                       "velocity_x, velocity_z, speed, temperature")->delimiter(',');
+  cmd->add_option("--fields", *fields,
+                  "Fields to list as asked for (all are written): packing_fraction, density, "
+                  "velocity_x, velocity_z, speed, temperature")
+      ->delimiter(',');
   cmd->add_flag("--quiet", *quiet, "Print nothing");
   cmd->callback([=] { set_exit_code(analyze_run_dir(*dir, *fields, *quiet)); });
 }

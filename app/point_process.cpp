@@ -16,9 +16,18 @@ namespace rheomap {
 // This very program, by its real path, so `ps` shows what runs.
 pid_t start_point_process(const PointJob& job) {
   static const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  std::vector<std::string> args = {self, "run", job.scene, "--out", job.dir.string(), "--quiet",
-                                   "--cache-dir", job.cache_dir, "--set", "output.analyze=true",
-                                   "--threads", "1"};  // the points share the cores: one thread each
+  std::vector<std::string> args = {self,
+                                   "run",
+                                   job.scene,
+                                   "--out",
+                                   job.dir.string(),
+                                   "--quiet",
+                                   "--cache-dir",
+                                   job.cache_dir,
+                                   "--set",
+                                   "output.analyze=true",
+                                   "--threads",
+                                   "1"};  // the points share the cores: one thread each
   for (const auto& o : job.overrides) args.insert(args.end(), {"--set", o});
   if (job.resume) args = {self, "run", "--resume", job.dir.string(), "--quiet"};
   std::vector<char*> argv;
@@ -33,7 +42,8 @@ void print_sweep_progress(const SweepProgress& p, std::size_t earlier) {
   const double eta = p.eta_s();
   std::fprintf(stderr, "sweep: %zu done (%zu earlier), %zu running, %zu left, %s elapsed, ETA %s%s\n", p.done,
                p.earlier + earlier, p.running, p.left, format_duration(p.elapsed_s).c_str(),
-               p.done ? format_duration(eta).c_str() : "?", p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "");
+               p.done ? format_duration(eta).c_str() : "?",
+               p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "");
 }
 
 SweepRunOptions sweep_run_options(const std::string& cache_dir, int jobs, bool quiet) {

@@ -30,13 +30,12 @@ void ProgressLine::update(const RunProgress& p) {
     std::snprintf(line, sizeof line,
                   "settling: t = %.3f s simulated (at rest from %.3f s, at most %.1f s), kinetic energy %.1e of m g d "
                   "a sphere (rest: %.0e), %s elapsed",
-                  p.t_s, p.rest_from_t_s, p.t_end_s, p.energy_ratio, p.energy_ratio_at_rest,
-                  format_duration(p.wall_s).c_str());
+                  p.t_s, p.rest_from_t_s, p.t_end_s, p.energy_ratio, p.energy_ratio_at_rest, format_duration(p.wall_s).c_str());
   } else {
     const double frac = p.t_end_s > 0 ? p.t_s / p.t_end_s : 0;
     const double eta = frac > 0 ? (1 - frac) / frac * p.stage_wall_s : 0;
-    std::snprintf(line, sizeof line, "driving: t = %.3f / %.3f s (%4.1f%%), ETA %s, %.2e particle-steps/s",
-                  p.t_s, p.t_end_s, 100 * frac, format_duration(eta).c_str(), p.particle_steps_per_s);
+    std::snprintf(line, sizeof line, "driving: t = %.3f / %.3f s (%4.1f%%), ETA %s, %.2e particle-steps/s", p.t_s, p.t_end_s,
+                  100 * frac, format_duration(eta).c_str(), p.particle_steps_per_s);
   }
   std::fprintf(stderr, tty_ ? "\r%-100s" : "%s\n", line);
   shown_ = true;

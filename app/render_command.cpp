@@ -14,7 +14,7 @@ void add_render_command(CLI::App& app) {
     std::string first, second, third;  // size, range, cycles
   };
   auto opts = std::make_shared<Texts>();
-  auto flags = std::make_shared<std::pair<bool, bool>>(false, false);    // --snapshot, --movie
+  auto flags = std::make_shared<std::pair<bool, bool>>(false, false);  // --snapshot, --movie
   auto* cmd = app.add_subcommand("render", "Draw a run: DIR/snapshot.png and DIR/movie.mp4 (default: both)");
   cmd->add_option("dir", req->dir, "Run folder (with run.h5)")->required();
   cmd->add_flag("--snapshot", flags->first, "A snapshot (of the last frame unless --frame/--time)");

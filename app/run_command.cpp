@@ -12,8 +12,8 @@
 #include "maps/figures/run_pictures.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/h5.hpp"
-#include "sim/run_file.hpp"
 #include "sim/run.hpp"
+#include "sim/run_file.hpp"
 
 namespace rheomap {
 namespace {
@@ -31,8 +31,7 @@ struct RunArgs {
 // The scene a checkpointed run was started with: its file's text and overrides, as run.h5 holds them.
 Scene scene_of_run(const std::string& dir) {
   namespace fs = std::filesystem;
-  if (fs::exists(RunSummary::in(dir)))
-    throw SceneError(dir + ": the run there has finished (summary.json): nothing to resume");
+  if (fs::exists(RunSummary::in(dir))) throw SceneError(dir + ": the run there has finished (summary.json): nothing to resume");
   RunFileScene given;
   try {
     given = read_run_file_scene(run_file_path(dir).string());
@@ -72,8 +71,9 @@ int run_command(RunArgs a) {
   opt.resume = !a.resume.empty();
   opt.checkpoint_every_s = a.checkpoint_every_s;
   opt.threads = a.threads > 0 ? a.threads
-                              : automatic_threads(scene.particles.explicit_particles.empty() ? static_cast<std::size_t>(scene.particles.count)
-                                                                                   : scene.particles.explicit_particles.size());
+                              : automatic_threads(scene.particles.explicit_particles.empty()
+                                                      ? static_cast<std::size_t>(scene.particles.count)
+                                                      : scene.particles.explicit_particles.size());
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
   ProgressLine progress(a.quiet);
   opt.progress = [&](const RunProgress& p) { progress.update(p); };
@@ -100,14 +100,15 @@ int run_command(RunArgs a) {
     std::printf("%s: %s, A = %.3g mm, f = %.3g Hz, Gamma = %.3g, S = %.3g\n", a.out.c_str(), r.status.c_str(),
                 scene.drive.amplitude_m * 1e3, scene.drive.frequency_hz, summary.gamma().value_or(0.0),
                 summary.shaking_strength().value_or(0.0));
-    std::printf("  %zu spheres, stiffness scale %.3g (%s), dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, "
-                "%.1f s wall\n",
-                r.particles, scene.numerics.stiffness_scale, scene.numerics.stiffness_automatic ? "automatic" : "set",
-                r.time_step.dt_s, r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s, r.wall_s);
-    std::printf("  dissipated per recorded cycle %.4g J; ledger residual %.2e; largest overlap %.3g %% of d "
-                "(Hertz predicts %.3g %%)\n",
-                r.dissipated_per_cycle_J, r.energy_balance_residual, 100 * r.max_overlap_over_d,
-                100 * r.hertz_overlap_over_d);
+    std::printf(
+        "  %zu spheres, stiffness scale %.3g (%s), dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, "
+        "%.1f s wall\n",
+        r.particles, scene.numerics.stiffness_scale, scene.numerics.stiffness_automatic ? "automatic" : "set", r.time_step.dt_s,
+        r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s, r.wall_s);
+    std::printf(
+        "  dissipated per recorded cycle %.4g J; ledger residual %.2e; largest overlap %.3g %% of d "
+        "(Hertz predicts %.3g %%)\n",
+        r.dissipated_per_cycle_J, r.energy_balance_residual, 100 * r.max_overlap_over_d, 100 * r.hertz_overlap_over_d);
     for (const auto& w : summary.warnings()) std::printf("  warning: %s\n", w.c_str());
   }
   if (r.status != "ok") {

@@ -47,8 +47,9 @@ int sweep_command(const SweepArgs& a) {
 
 void add_sweep_commands(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
-  auto* cmd = app.add_subcommand("sweep", "Run a grid of scenes: DIR/pNNN/, sweep.csv, phase_map.png, damping_contour.png, "
-                                          "montage.png (resumable; under mpirun, points go to the ranks)");
+  auto* cmd = app.add_subcommand("sweep",
+                                 "Run a grid of scenes: DIR/pNNN/, sweep.csv, phase_map.png, damping_contour.png, "
+                                 "montage.png (resumable; under mpirun, points go to the ranks)");
   cmd->add_option("sweep", a->sweep, "Sweep file (TOML: base, [grid], [set])")->required();
   cmd->add_option("--out", a->out, "Sweep folder (required unless --list)");
   cmd->add_flag("--list", a->list, "Check every point's scene and list the points; run nothing");
@@ -58,7 +59,8 @@ void add_sweep_commands(CLI::App& app) {
   cmd->callback([a] { set_exit_code(sweep_command(*a)); });
   auto dir = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
-  auto* map = app.add_subcommand("map", "Redraw a sweep's sweep.csv and pictures from its summaries (and rank design sweeps by psi)");
+  auto* map =
+      app.add_subcommand("map", "Redraw a sweep's sweep.csv and pictures from its summaries (and rank design sweeps by psi)");
   map->add_option("dir", *dir, "Sweep folder")->required();
   map->add_flag("--quiet", *quiet, "Print nothing");
   map->callback([=] { set_exit_code(write_maps(*dir, *quiet)); });

@@ -6,8 +6,8 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -47,12 +47,12 @@ int main(int argc, char** argv) {
   double max_dx = 0;
   for (std::size_t k = 0; k < last[1].p.n; ++k) {
     const int id = last[1].p.id[k];
-    max_dx = std::max({max_dx, std::fabs(last[1].p.x[k] - x1[id]), std::fabs(last[1].p.y[k] - y1[id]),
-                       std::fabs(last[1].p.z[k] - z1[id])});
+    max_dx = std::max(
+        {max_dx, std::fabs(last[1].p.x[k] - x1[id]), std::fabs(last[1].p.y[k] - y1[id]), std::fabs(last[1].p.z[k] - z1[id])});
   }
   std::printf("largest difference in position, 1 thread against %d, after %ld steps: %.2e d\n", cores, steps + 1,
               max_dx / start.p.radius[0] / 2);
-  std::printf("best: 1 thread %.3e, %d threads %.3e particle-steps/s: speed-up %.2f, efficiency %.0f %%\n", best[0],
-              cores, best[1], best[1] / best[0], 100 * best[1] / best[0] / cores);
+  std::printf("best: 1 thread %.3e, %d threads %.3e particle-steps/s: speed-up %.2f, efficiency %.0f %%\n", best[0], cores,
+              best[1], best[1] / best[0], 100 * best[1] / best[0] / cores);
   return 0;
 }

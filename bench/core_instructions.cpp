@@ -5,8 +5,8 @@
 // most of the cycle). A dense bed, every sphere in contact: 2000 0 drive.amplitude_m=0.0005 drive.frequency_hz=15
 #include <valgrind/callgrind.h>
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>

@@ -26,8 +26,8 @@ int main(int argc, char** argv) {
                s.container.size_m.y, s.container.size_m.z + 0.01);
   const double rho = s.material(s.particles.material).density_kg_m3;
   for (std::size_t k = 0; k < sp.size(); ++k)
-    std::fprintf(f, "%zu 1 %.9g %.9g %.12g %.12g %.12g\n", k + 1, sp[k].diameter_m, rho, sp[k].position_m.x,
-                 sp[k].position_m.y, sp[k].position_m.z);
+    std::fprintf(f, "%zu 1 %.9g %.9g %.12g %.12g %.12g\n", k + 1, sp[k].diameter_m, rho, sp[k].position_m.x, sp[k].position_m.y,
+                 sp[k].position_m.z);
   std::fclose(f);
   std::printf("%.9g %.9g\n", choose_time_step(s, drive_impact_speed_m_s(s)).dt_s, s.numerics.stiffness_scale);
   return 0;

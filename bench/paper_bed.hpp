@@ -12,4 +12,4 @@ System vibrating_paper_bed(const std::vector<std::string>& sets, double warm_up_
 // scene scaled up, as gallery/scenes/paper_20k.toml and paper_100k.toml, without settling 100 000
 // spheres: an hour and more on two cores), at rest with the drive set; the caller drives it on its threads.
 System tiled_paper_bed(int copies, const std::vector<std::string>& sets);
-}
+}  // namespace rheomap

@@ -1,9 +1,9 @@
 // Frames per second for 2000 spheres at 1280x720 (EGL on llvmpipe): drawing alone, into PNG
 // files, and into an H.264 MP4 (ffmpeg encoding in a second process).
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <filesystem>
+
+#include <benchmark/benchmark.h>
 
 #include "render/movie.hpp"
 #include "render/snapshot.hpp"
@@ -41,7 +41,9 @@ void frames(benchmark::State& state, Sink&& sink) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_DrawOnly(benchmark::State& s) { frames(s, [](const Image&) {}); }
+void BM_DrawOnly(benchmark::State& s) {
+  frames(s, [](const Image&) {});
+}
 void BM_DrawToPng(benchmark::State& s) {
   const auto path = (std::filesystem::temp_directory_path() / "rheomap_bench.png").string();
   frames(s, [&](const Image& img) { write_png(img, path); });

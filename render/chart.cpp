@@ -62,8 +62,8 @@ Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vect
   return f.view->render();
 }
 
-Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x,
-                        const std::string& x_title, const std::string& y_title, const std::vector<Series>& stacks) {
+Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x, const std::string& x_title,
+                        const std::string& y_title, const std::vector<Series>& stacks) {
   double hi = 0;
   for (std::size_t k = 0; k < x.size(); ++k) {
     double sum = 0;
@@ -112,7 +112,8 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
       wx.push_back(x), wy.push_back(y);
       f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
       if (k < s.labels.size())
-        f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)) + 8, static_cast<int>(f.view->px_y(y)) + 4, font, s.colour);
+        f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)) + 8, static_cast<int>(f.view->px_y(y)) + 4, font,
+                         s.colour);
     }
     if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
   }

@@ -17,8 +17,8 @@ struct Series {
 Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x, const std::string& x_title,
                  const std::string& y_title, const std::vector<Series>& series);
 // One bar per x label, the series stacked in order (values >= 0).
-Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x,
-                        const std::string& x_title, const std::string& y_title, const std::vector<Series>& stacks);
+Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x, const std::string& x_title,
+                        const std::string& y_title, const std::vector<Series>& stacks);
 
 // Points (x, y) joined in order, each marked and labelled, on log10 axes (both > 0; others left out).
 struct PointSeries {

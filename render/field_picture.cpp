@@ -5,8 +5,8 @@
 
 namespace rheomap::render {
 
-Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<double>& values,
-                 const std::vector<double>& vx, const std::vector<double>& vz, const FieldStyle& s) {
+Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<double>& values, const std::vector<double>& vx,
+                 const std::vector<double>& vz, const FieldStyle& s) {
   const int W = ctx.width(), H = ctx.height();
   const int bar_w = std::max(90, W / 8);
   const PixelRect plot{std::max(60, W / 14), std::max(60, H / 7), W - bar_w - std::max(20, W / 30), H - std::max(40, H / 9)};
@@ -21,7 +21,8 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   }
   view.add_rectangle(box, {40, 40, 40}, std::max(1.5, H / 360.0));
   view.add_axes(box, "x [mm]", "z [mm]");
-  view.add_colour_bar(s.map, s.lo, s.hi, s.quantity, {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20});
+  view.add_colour_bar(s.map, s.lo, s.hi, s.quantity,
+                      {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20});
   view.add_text(s.title, plot.left, H - std::max(28, H / 16), std::max(12, H / 36), {20, 20, 20});
   return view.render();
 }

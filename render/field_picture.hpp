@@ -18,7 +18,7 @@ struct FieldStyle {
 };
 
 // vx, vz empty: no arrows.
-Image draw_field(HeadlessContext& ctx, const PlaneGrid& grid, const std::vector<double>& values,
-                 const std::vector<double>& vx, const std::vector<double>& vz, const FieldStyle& style);
+Image draw_field(HeadlessContext& ctx, const PlaneGrid& grid, const std::vector<double>& values, const std::vector<double>& vx,
+                 const std::vector<double>& vz, const FieldStyle& style);
 
 }  // namespace rheomap::render

@@ -49,26 +49,49 @@ struct HeadlessContext::Impl {
     EGLint major = 0, minor = 0;
     if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, &major, &minor))
       throw RenderError("EGL: no surfaceless Mesa display (install libegl-mesa0 libgl1-mesa-dri)");
-    const EGLint config_attr[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                  EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24,
-                                  EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint config_attr[] = {EGL_SURFACE_TYPE,
+                                  EGL_PBUFFER_BIT,
+                                  EGL_RED_SIZE,
+                                  8,
+                                  EGL_GREEN_SIZE,
+                                  8,
+                                  EGL_BLUE_SIZE,
+                                  8,
+                                  EGL_ALPHA_SIZE,
+                                  8,
+                                  EGL_DEPTH_SIZE,
+                                  24,
+                                  EGL_RENDERABLE_TYPE,
+                                  EGL_OPENGL_BIT,
+                                  EGL_NONE};
     EGLConfig config;
     EGLint n = 0;
     if (!eglChooseConfig(dpy, config_attr, &config, 1, &n) || n < 1) throw RenderError("EGL: no RGBA8 pbuffer config");
     const EGLint pb_attr[] = {EGL_WIDTH, w, EGL_HEIGHT, h, EGL_NONE};
     surface = eglCreatePbufferSurface(dpy, config, pb_attr);
     eglBindAPI(EGL_OPENGL_API);
-    const EGLint ctx_attr[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
-                               EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint ctx_attr[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 2, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     egl_ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, ctx_attr);
     if (surface == EGL_NO_SURFACE || egl_ctx == EGL_NO_CONTEXT || !eglMakeCurrent(dpy, surface, surface, egl_ctx))
       throw RenderError("EGL: cannot create an OpenGL 3.2 core context");
   }
 
   void make_osmesa() {
-    const int attr[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                        OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                        OSMESA_CONTEXT_MINOR_VERSION, 2, 0};
+    const int attr[] = {OSMESA_FORMAT,
+                        OSMESA_RGBA,
+                        OSMESA_DEPTH_BITS,
+                        24,
+                        OSMESA_STENCIL_BITS,
+                        8,
+                        OSMESA_PROFILE,
+                        OSMESA_CORE_PROFILE,
+                        OSMESA_CONTEXT_MAJOR_VERSION,
+                        3,
+                        OSMESA_CONTEXT_MINOR_VERSION,
+                        2,
+                        0};
     os_ctx = OSMesaCreateContextAttribs(attr, nullptr);
     if (!os_ctx) throw RenderError("OSMesa: cannot create an OpenGL 3.2 core context (install libosmesa6)");
     os_buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);

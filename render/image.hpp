@@ -9,7 +9,9 @@ struct Image {
   int width = 0, height = 0;
   std::vector<unsigned char> rgb;  // width * height * 3, row 0 at the bottom
 
-  const unsigned char* at(int x, int y_from_bottom) const { return &rgb[(static_cast<std::size_t>(y_from_bottom) * width + x) * 3]; }
+  const unsigned char* at(int x, int y_from_bottom) const {
+    return &rgb[(static_cast<std::size_t>(y_from_bottom) * width + x) * 3];
+  }
   // Fraction of pixels that differ from the corner (background) colour.
   double non_background_fraction() const;
 };

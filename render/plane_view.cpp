@@ -3,12 +3,12 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkArrowSource.h>
-#include <vtkBandedPolyDataContourFilter.h>
-#include <vtkContourFilter.h>
 #include <vtkAxisActor2D.h>
+#include <vtkBandedPolyDataContourFilter.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkContourFilter.h>
 #include <vtkCoordinate.h>
 #include <vtkDataSetMapper.h>
 #include <vtkDoubleArray.h>
@@ -18,13 +18,12 @@
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPlaneSource.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkTexture.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
@@ -33,6 +32,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -179,8 +179,7 @@ void PlaneView::move_rectangle(int i, WorldRect w) {
   p->Modified();
 }
 
-void PlaneView::add_scalar_field(const PlaneGrid& g, const std::vector<double>& values, ColourMap map, double lo,
-                                 double hi) {
+void PlaneView::add_scalar_field(const PlaneGrid& g, const std::vector<double>& values, ColourMap map, double lo, double hi) {
   vtkNew<vtkImageData> img;
   img->SetDimensions(g.nx + 1, 1, g.nz + 1);
   img->SetOrigin(g.x0, 0.05, g.z0);  // behind the spheres and arrows
@@ -189,7 +188,8 @@ void PlaneView::add_scalar_field(const PlaneGrid& g, const std::vector<double>& 
   v->SetName("value");
   v->SetNumberOfValues(static_cast<vtkIdType>(g.nx) * g.nz);
   for (int k = 0; k < g.nz; ++k)
-    for (int i = 0; i < g.nx; ++i) v->SetValue(static_cast<vtkIdType>(k) * g.nx + i, values[static_cast<std::size_t>(k) * g.nx + i]);
+    for (int i = 0; i < g.nx; ++i)
+      v->SetValue(static_cast<vtkIdType>(k) * g.nx + i, values[static_cast<std::size_t>(k) * g.nx + i]);
   img->GetCellData()->SetScalars(v);
   auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi));
   lut->SetNanColor(1, 1, 1, 1);
@@ -248,8 +248,8 @@ void PlaneView::add_legend(const std::vector<std::string>& labels, const std::ve
   }
 }
 
-void PlaneView::add_arrows(const PlaneGrid& g, const std::vector<double>& vx, const std::vector<double>& vz,
-                           double m_per_unit, Rgb colour) {
+void PlaneView::add_arrows(const PlaneGrid& g, const std::vector<double>& vx, const std::vector<double>& vz, double m_per_unit,
+                           Rgb colour) {
   vtkNew<vtkPoints> pts;
   vtkNew<vtkDoubleArray> vec;
   vec->SetName("v");
@@ -507,8 +507,8 @@ void PlaneView::add_scale_bar(double length_m, const std::string& label) {
   a->GetProperty()->SetColor(0.1, 0.1, 0.1);
   a->GetProperty()->SetLineWidth(std::max(2.0f, height_ / 240.0f));
   impl_->renderer->AddActor2D(a);
-  add_text(label, static_cast<int>(x0 + length_m * scale_ + 8), static_cast<int>(y0 - height_ / 90.0),
-           std::max(10, height_ / 45), {25, 25, 25});
+  add_text(label, static_cast<int>(x0 + length_m * scale_ + 8), static_cast<int>(y0 - height_ / 90.0), std::max(10, height_ / 45),
+           {25, 25, 25});
 }
 
 Image PlaneView::render() {

@@ -70,8 +70,8 @@ class PlaneView {
   void add_filled_contours(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,
                            ColourMap map);
   // Iso-lines at the levels, each labelled with its value where it passes nearest the middle.
-  void add_iso_lines(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,
-                     Rgb colour, int font_px);
+  void add_iso_lines(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels, Rgb colour,
+                     int font_px);
   // A picture shown on the world rectangle (thumbnails in a montage).
   void add_image(WorldRect r, const Image& img);
   // A bar of the given length (m) in the bottom-left corner of the plot, labelled.

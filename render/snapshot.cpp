@@ -9,7 +9,8 @@ SnapshotRenderer::SnapshotRenderer(HeadlessContext& ctx, const SnapshotStyle& s)
   const int bar_w = s.quantity.empty() ? 0 : std::max(90, W / 8);
   const PixelRect plot{std::max(20, W / 30), std::max(40, H / 9), W - bar_w - std::max(20, W / 30), H - std::max(40, H / 9)};
   const double pad = 0.02 * s.box_width_m;
-  view_ = std::make_unique<PlaneView>(ctx, WorldRect{-pad, -s.travel_m - pad, s.box_width_m + pad, s.box_height_m + s.travel_m + pad}, plot);
+  view_ = std::make_unique<PlaneView>(
+      ctx, WorldRect{-pad, -s.travel_m - pad, s.box_width_m + pad, s.box_height_m + s.travel_m + pad}, plot);
   outline_ = view_->add_rectangle({0, 0, s.box_width_m, s.box_height_m}, {40, 40, 40}, std::max(1.5, H / 360.0));
   title_ = view_->add_text("", plot.left, H - std::max(28, H / 16), std::max(12, H / 36), {20, 20, 20});
   if (!s.quantity.empty())

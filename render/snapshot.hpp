@@ -14,8 +14,8 @@ namespace rheomap::render {
 
 struct SnapshotStyle {
   double box_width_m = 0.1, box_height_m = 0.05;  // the container's inner x and z size
-  double travel_m = 0;                             // the container moves in [-travel, +travel]
-  std::string quantity;                            // colour-bar title, e.g. "speed [m/s]"; empty: one colour
+  double travel_m = 0;                            // the container moves in [-travel, +travel]
+  std::string quantity;                           // colour-bar title, e.g. "speed [m/s]"; empty: one colour
   ColourMap map = ColourMap::Sequential;
   double lo = 0, hi = 1;
   Rgb single_colour{70, 110, 180};

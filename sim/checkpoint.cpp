@@ -73,9 +73,9 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   auto& p = sys.p;
   a.pod(p.n);
   // The force accumulators are 0 between steps and are not stored.
-  for (auto* v : {&p.x,   &p.y,   &p.z,   &p.vx,  &p.vy,  &p.vz,  &p.ax,     &p.ay,   &p.az,       &p.wx,
-                  &p.wy,  &p.wz,  &p.bx,  &p.by,  &p.bz,  &p.pvx, &p.pvy,    &p.pvz,  &p.pwx,      &p.pwy,
-                  &p.pwz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia})
+  for (auto* v :
+       {&p.x,  &p.y,  &p.z,   &p.vx,  &p.vy,  &p.vz,  &p.ax,  &p.ay,  &p.az,     &p.wx,   &p.wy,       &p.wz,         &p.bx,
+        &p.by, &p.bz, &p.pvx, &p.pvy, &p.pvz, &p.pwx, &p.pwy, &p.pwz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia})
     a.vec(*v);
   a.vec(p.id);
   a.vec(p.wall_spring);
@@ -137,8 +137,8 @@ std::string identity(const Scene& s, double dt_s) {
   std::ostringstream k;
   k.precision(17);
   // The sizes of the records stored raw: a build whose layout differs refuses the file.
-  k << kVersion << ' ' << kLayout << ' ' << sizeof(TangentialSpring) << ' ' << sizeof(EnergyLedger) << ' ' << sizeof(CycleRecord) << ' '
-    << sizeof(StoredEnergy) << ' ' << sizeof(RunFileRows) << ' ' << sizeof(FillInfo) << '\n'
+  k << kVersion << ' ' << kLayout << ' ' << sizeof(TangentialSpring) << ' ' << sizeof(EnergyLedger) << ' ' << sizeof(CycleRecord)
+    << ' ' << sizeof(StoredEnergy) << ' ' << sizeof(RunFileRows) << ' ' << sizeof(FillInfo) << '\n'
     << dt_s << '\n'
     << s.file_text;
   for (const auto& o : s.overrides) k << '\n' << o;
@@ -147,8 +147,7 @@ std::string identity(const Scene& s, double dt_s) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const Scene& s, const System& sys, const DriveLoop& loop,
-                      const RunResult& r) {
+void write_checkpoint(const std::string& path, const Scene& s, const System& sys, const DriveLoop& loop, const RunResult& r) {
   Writer w;
   w.bytes.append(kMagic, sizeof kMagic);
   w.str(identity(s, sys.dt_s));
@@ -173,7 +172,8 @@ System read_checkpoint(const std::string& path, const Scene& s, double dt_s, Dri
   std::string id;
   rd.str(id);
   if (id != identity(s, dt_s))
-    throw CheckpointError(path + ": written by another build of rheomap or for another scene or time step; delete it to run the scene afresh");
+    throw CheckpointError(
+        path + ": written by another build of rheomap or for another scene or time step; delete it to run the scene afresh");
   System sys = make_system(s, {}, dt_s);
   visit(rd, sys, loop, r);
   if (rd.at != bytes.size()) throw CheckpointError(path + ": the checkpoint has trailing bytes");

@@ -17,8 +17,7 @@ namespace rheomap {
 inline std::filesystem::path checkpoint_path(const std::filesystem::path& run_dir) { return run_dir / "checkpoint.bin"; }
 
 // Written aside and renamed into place: a kill while writing leaves the previous checkpoint.
-void write_checkpoint(const std::string& path, const Scene& s, const System& sys, const DriveLoop& loop,
-                      const RunResult& r);
+void write_checkpoint(const std::string& path, const Scene& s, const System& sys, const DriveLoop& loop, const RunResult& r);
 // The System (from make_system for the scene, then the saved state), the loop and the result so far.
 // Throws CheckpointError naming the file when it is missing, cut short, or another scene's or version's.
 System read_checkpoint(const std::string& path, const Scene& s, double dt_s, DriveLoop& loop, RunResult& r);

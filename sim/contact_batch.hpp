@@ -18,14 +18,51 @@ struct ContactBatch {
   static constexpr int kCapacity = 32;
   // Inputs. The geometry slots: a sphere pair's d = x_i - x_j, r_i, r_j, 1/m_i, 1/m_j; a wall's
   // normal, overlap, r_i, m_i. Then the motions of i and of j (a sphere partner only), the spring.
-  enum In { kG0, kG1, kG2, kG3, kG4, kG5, kG6, kVi, kWi = kVi + 3, kHvi = kWi + 3, kHwi = kHvi + 3,
-            kVj = kHwi + 3, kWj = kVj + 3, kHvj = kWj + 3, kHwj = kHvj + 3, kXi = kHwj + 3, kStiff = kXi + 3,
-            kF, kPending = kF + 3, kSliding, kInputs };
-  enum Out { kForce, kTorqueI = kForce + 3, kTorqueJ = kTorqueI + 3, kElastic = kTorqueJ + 3, kNormalDamping,
-             kLateSliding, kLateTangential, kStiffening, kSlidingJ, kTangentialDamping, kRollingI,
-             kRollingJ = kRollingI + 3, kImpact = kRollingJ + 3, kOverlapOverD, kOutXi,
-             kOutStiff = kOutXi + 3, kOutF, kOutPending = kOutF + 3, kOutSliding,
-             kOutputs };
+  enum In {
+    kG0,
+    kG1,
+    kG2,
+    kG3,
+    kG4,
+    kG5,
+    kG6,
+    kVi,
+    kWi = kVi + 3,
+    kHvi = kWi + 3,
+    kHwi = kHvi + 3,
+    kVj = kHwi + 3,
+    kWj = kVj + 3,
+    kHvj = kWj + 3,
+    kHwj = kHvj + 3,
+    kXi = kHwj + 3,
+    kStiff = kXi + 3,
+    kF,
+    kPending = kF + 3,
+    kSliding,
+    kInputs
+  };
+  enum Out {
+    kForce,
+    kTorqueI = kForce + 3,
+    kTorqueJ = kTorqueI + 3,
+    kElastic = kTorqueJ + 3,
+    kNormalDamping,
+    kLateSliding,
+    kLateTangential,
+    kStiffening,
+    kSlidingJ,
+    kTangentialDamping,
+    kRollingI,
+    kRollingJ = kRollingI + 3,
+    kImpact = kRollingJ + 3,
+    kOverlapOverD,
+    kOutXi,
+    kOutStiff = kOutXi + 3,
+    kOutF,
+    kOutPending = kOutF + 3,
+    kOutSliding,
+    kOutputs
+  };
 
   alignas(32) double in[kInputs][kCapacity] = {};
   alignas(32) double out[kOutputs][kCapacity] = {};
@@ -49,8 +86,8 @@ struct ContactBatch {
     if constexpr (Tangential) put_spring(c, *s);
   }
   template <bool Tangential, bool Rolling>
-  void put_wall(std::size_t i, std::size_t wall, Vec3 n, double delta, double r_i, double m_i,
-                const BodyMotion<double>& a, TangentialSpring* s) {
+  void put_wall(std::size_t i, std::size_t wall, Vec3 n, double delta, double r_i, double m_i, const BodyMotion<double>& a,
+                TangentialSpring* s) {
     const int c = start(i, wall, s);
     put3(kG0, c, n), in[kG3][c] = delta, in[kG4][c] = r_i, in[kG5][c] = m_i;
     put_motion<Tangential, Rolling>(kVi, c, a);
@@ -122,8 +159,7 @@ struct ContactBatch {
 
   // Runs the batch, then apply(c) for each contact with the queued releases between, and empties it.
   template <bool Tangential, bool Rolling, Partner P, class Apply, class Release>
-  void flush(const ContactLaw& law, double dt, Apply&& apply, Release&& release, Vec3 v_wall = {},
-             Vec3 v_wall_half = {}) {
+  void flush(const ContactLaw& law, double dt, Apply&& apply, Release&& release, Vec3 v_wall = {}, Vec3 v_wall_half = {}) {
     if (count > 0) run<Tangential, Rolling, P>(law, dt, v_wall, v_wall_half);
     int r = 0;
     for (int c = 0; c < count; ++c) {

@@ -24,7 +24,7 @@ struct BodyMotion {
 // Sphere i and sphere j, d = x_i - x_j (touching: |d| < r_i + r_j).
 template <bool Tangential, bool Rolling, class T>
 [[gnu::always_inline]] inline ContactKinematics<T> sphere_pair(Vec3T<T> d, T r_i, T r_j, T inv_m_i, T inv_m_j,
-                                                              const BodyMotion<T>& a, const BodyMotion<T>& b) {
+                                                               const BodyMotion<T>& a, const BodyMotion<T>& b) {
   constexpr bool Rotation = Tangential || Rolling;
   ContactKinematics<T> k{};
   const T rs = r_i + r_j;
@@ -45,7 +45,7 @@ template <bool Tangential, bool Rolling, class T>
 // Sphere i on a wall of inward normal n, overlap delta; the wall moves at v_wall (v_wall_half at t - dt/2).
 template <bool Tangential, bool Rolling, class T>
 [[gnu::always_inline]] inline ContactKinematics<T> sphere_wall(Vec3T<T> n, T delta, T r_i, T m_i, const BodyMotion<T>& a,
-                                                              Vec3T<T> v_wall, Vec3T<T> v_wall_half) {
+                                                               Vec3T<T> v_wall, Vec3T<T> v_wall_half) {
   constexpr bool Rotation = Tangential || Rolling;
   ContactKinematics<T> k{};
   const T zero{};

@@ -12,10 +12,8 @@ double damping_ratio_for_restitution(double restitution) {
   return -2.0 * std::sqrt(5.0 / 6.0) * beta;
 }
 
-ContactLaw make_contact_law(double E_star_pa, double G_star_pa, double restitution, double friction,
-                            double rolling_friction) {
-  return {E_star_pa, G_star_pa, damping_ratio_for_restitution(restitution), friction,
-          rolling_friction};
+ContactLaw make_contact_law(double E_star_pa, double G_star_pa, double restitution, double friction, double rolling_friction) {
+  return {E_star_pa, G_star_pa, damping_ratio_for_restitution(restitution), friction, rolling_friction};
 }
 
 }  // namespace rheomap

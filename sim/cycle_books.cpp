@@ -24,8 +24,9 @@ EnergyLedger minus(const EnergyLedger& a, const EnergyLedger& b) {
 
 void close_cycle(System& sys, const DriveSchedule& d, DriveLoop& loop, RunResult& r, RunFileWriter* file) {
   const EnergyLedger c_d = minus(sys.ledger, loop.at_cycle_start);
-  CycleRecord c{loop.cycle,     d.t_start + loop.cycle * d.period, c_d.wall_work_J, c_d.normal_damping_J, c_d.tangential_damping_J,
-                c_d.sliding_J,  c_d.rolling_J,                     sys.ledger.max_overlap_over_d};
+  CycleRecord c{loop.cycle,           d.t_start + loop.cycle * d.period, c_d.wall_work_J,
+                c_d.normal_damping_J, c_d.tangential_damping_J,          c_d.sliding_J,
+                c_d.rolling_J,        sys.ledger.max_overlap_over_d};
   r.cycles.push_back(c);
   if (file) file->append_cycle(c);
   r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);

@@ -18,6 +18,12 @@ inline double shaking_strength(double amplitude_m, double frequency_hz, double g
   return g_m_s2 > 0 ? std::pow(amplitude_m * omega, 2) / (g_m_s2 * diameter_m) : 0.0;
 }
 
+// Twice the box's peak speed, 2 A omega: the fastest a sphere meets a wall moving against it.
+// (Written as 4 A pi f, the order the time step has always been computed in.)
+inline double twice_peak_box_speed_m_s(double amplitude_m, double frequency_hz) {
+  return 2 * amplitude_m * 2 * std::numbers::pi * frequency_hz;
+}
+
 // The amplitudes that give a Gamma or an S at frequency f (the sweep's dimensionless axes).
 inline double amplitude_for_gamma(double gamma, double frequency_hz, double g_m_s2) {
   const double omega = omega_rad_s(frequency_hz);

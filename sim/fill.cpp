@@ -72,8 +72,10 @@ bool load_cache(const std::string& path, std::size_t n, std::vector<SphereState>
     if (d.size() != n) return false;
     sp.resize(n);
     for (std::size_t k = 0; k < n; ++k)
-      sp[k] = {{x[3 * k], x[3 * k + 1], x[3 * k + 2]}, {v[3 * k], v[3 * k + 1], v[3 * k + 2]},
-               {w[3 * k], w[3 * k + 1], w[3 * k + 2]}, d[k]};
+      sp[k] = {{x[3 * k], x[3 * k + 1], x[3 * k + 2]},
+               {v[3 * k], v[3 * k + 1], v[3 * k + 2]},
+               {w[3 * k], w[3 * k + 1], w[3 * k + 2]},
+               d[k]};
     info.settle_time_s = h5::read_double_attribute(f, "settle_time_s");
     info.final_energy_ratio = h5::read_double_attribute(f, "final_energy_ratio");
     info.settled = h5::read_double_attribute(f, "settled") > 0;
@@ -124,8 +126,7 @@ std::vector<SphereState> sequential_insertion(const Scene& s) {
     const double r = 0.5 * diam[k];
     bool placed = false;
     for (long t = 0; t < max_tries && !placed; ++t) {
-      const Vec3 c{r + (L.x - 2 * r) * rng.uniform(), r + (L.y - 2 * r) * rng.uniform(),
-                   r + (L.z - 2 * r) * rng.uniform()};
+      const Vec3 c{r + (L.x - 2 * r) * rng.uniform(), r + (L.y - 2 * r) * rng.uniform(), r + (L.z - 2 * r) * rng.uniform()};
       const int cx = cell(c.x, L.x, nx), cy = cell(c.y, L.y, ny), cz = cell(c.z, L.z, nz);
       bool free = true;
       for (int dz = -1; dz <= 1 && free; ++dz)
@@ -170,8 +171,7 @@ std::vector<SphereState> lattice_insertion(const Scene& s) {
     std::vector<Vec3> layer;
     const double x0 = r + jitter + (k % 2 ? a / 2 : 0);
     for (int j = 0; j < ny; ++j)
-      for (double x = x0; x <= L.x - r - jitter; x += a)
-        layer.push_back({x, ny > 1 ? r + j * dy : L.y / 2, r + jitter + k * dz});
+      for (double x = x0; x <= L.x - r - jitter; x += a) layer.push_back({x, ny > 1 ? r + j * dy : L.y / 2, r + jitter + k * dz});
     for (std::size_t i = layer.size(); i > 1; --i)  // a partly filled top layer is a random subset
       std::swap(layer[i - 1], layer[static_cast<std::size_t>(rng.uniform() * i)]);
     for (const Vec3& c : layer)
@@ -209,8 +209,7 @@ double settle_min_time_s(const Scene& s) {
   return g > 0 ? 2 * std::sqrt(2 * s.container.size_m.z / g) : 0.0;
 }
 
-std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
-                                const FillOptions& opt) {
+std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info, const FillOptions& opt) {
   const double g = norm(s.gravity_m_s2);
   const TimeStep ts = choose_time_step(s, settling_impact_speed_m_s(s));
   System sys = make_system(s, spheres, ts.dt_s);
@@ -241,8 +240,7 @@ std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres
   std::vector<SphereState> out(sys.p.n);
   for (std::size_t k = 0; k < sys.p.n; ++k) {
     const int id = sys.p.id[k];
-    out[id] = {{sys.p.x[k], sys.p.y[k], sys.p.z[k]}, sys.synced_velocity(k), sys.synced_angular_velocity(k),
-               2 * sys.p.radius[k]};
+    out[id] = {{sys.p.x[k], sys.p.y[k], sys.p.z[k]}, sys.synced_velocity(k), sys.synced_angular_velocity(k), 2 * sys.p.radius[k]};
   }
   return out;
 }
@@ -251,17 +249,21 @@ std::string fill_cache_key(const Scene& s) {
   // Everything the settled bed depends on, and nothing of the drive.
   std::ostringstream k;
   k.precision(17);
-  auto mat = [&](const Material& m) { k << m.name << ' ' << m.density_kg_m3 << ' ' << m.youngs_modulus_pa << ' ' << m.poisson << ';'; };
+  auto mat = [&](const Material& m) {
+    k << m.name << ' ' << m.density_kg_m3 << ' ' << m.youngs_modulus_pa << ' ' << m.poisson << ';';
+  };
   k << "v2;"  // bump when the physics of settling changes, so stale caches are not reused
-    << s.container.size_m.x << ' ' << s.container.size_m.y << ' ' << s.container.size_m.z << ';' << s.particles.count << ' ' << s.particles.diameter_m << ' '
-    << s.particles.diameter_lo_m << ' ' << s.particles.diameter_hi_m << ';';
+    << s.container.size_m.x << ' ' << s.container.size_m.y << ' ' << s.container.size_m.z << ';' << s.particles.count << ' '
+    << s.particles.diameter_m << ' ' << s.particles.diameter_lo_m << ' ' << s.particles.diameter_hi_m << ';';
   for (double x : s.particles.diameter_list_m) k << x << ',';
   mat(s.material(s.particles.material));
   mat(s.material(s.container.wall_material));
   k << s.particles.seed << ';' << s.particles.settle_energy_ratio << ' ' << s.particles.settle_max_s << ';';
-  for (const ContactSpec* c : {&s.contact.pair, &s.contact.wall}) k << c->restitution << ' ' << c->friction << ' ' << c->rolling_friction << ';';
+  for (const ContactSpec* c : {&s.contact.pair, &s.contact.wall})
+    k << c->restitution << ' ' << c->friction << ' ' << c->rolling_friction << ';';
   k << s.gravity_m_s2.x << ' ' << s.gravity_m_s2.y << ' ' << s.gravity_m_s2.z << ';' << s.numerics.fill_stiffness_scale << ' '
-    << s.numerics.rayleigh_fraction << ' ' << s.numerics.contact_time_fraction << ' ' << s.numerics.dt_s << ' ' << s.numerics.skin_over_d;
+    << s.numerics.rayleigh_fraction << ' ' << s.numerics.contact_time_fraction << ' ' << s.numerics.dt_s << ' '
+    << s.numerics.skin_over_d;
   if (s.numerics.step_scale != 1) k << ' ' << s.numerics.step_scale;  // absent at 1: the caches made before the knob stay valid
   char buf[32];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(k.str())));

@@ -15,9 +15,9 @@ struct FillInfo {
   bool from_cache = false;
   std::string cache_file;
   double settle_time_s = 0;
-  double final_energy_ratio = 0;  // E_kin per sphere / (m g d) when settling stopped
-  bool settled = true;            // false: stopped at settle_max_s
-  bool lattice_insertion = false; // random insertion jammed: the spheres started on a loose lattice
+  double final_energy_ratio = 0;   // E_kin per sphere / (m g d) when settling stopped
+  bool settled = true;             // false: stopped at settle_max_s
+  bool lattice_insertion = false;  // random insertion jammed: the spheres started on a loose lattice
   long steps = 0;
   double dt_s = 0;
 };
@@ -32,8 +32,7 @@ std::vector<double> sphere_diameters(const Scene& s);
 // Non-overlapping positions (container frame): random sequential insertion, or, for fills too
 // dense for it, a jittered loose lattice (*lattice set); throws SceneError when neither fits them.
 std::vector<SphereState> random_insertion(const Scene& s, bool* lattice = nullptr);
-std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info,
-                                const FillOptions& opt);
+std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info, const FillOptions& opt);
 // The bed counts as settled from this time on, once its mean kinetic energy a sphere is below
 // particles.settle_energy_ratio x m g d: two fall times from the lid, so rest is not the insertion's.
 double settle_min_time_s(const Scene& s);

@@ -35,8 +35,8 @@ Handle create_group(hid_t parent, const std::string& name) {
   return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
 }
 
-Series::Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type,
-               std::vector<hsize_t> tail, hsize_t chunk_rows, bool compress)
+Series::Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type, std::vector<hsize_t> tail,
+               hsize_t chunk_rows, bool compress)
     : mem_type_(mem_type), tail_(std::move(tail)) {
   std::vector<hsize_t> cur{0}, max{H5S_UNLIMITED}, chunk{chunk_rows};
   for (hsize_t t : tail_) {
@@ -52,8 +52,8 @@ Series::Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file
     H5Pset_deflate(props, 1);
   }
   // The chunk cache must hold a whole chunk, or every append rewrites it.
-  const hsize_t chunk_bytes = std::accumulate(chunk.begin(), chunk.end(), hsize_t{1}, std::multiplies<>()) *
-                              H5Tget_size(file_type);
+  const hsize_t chunk_bytes =
+      std::accumulate(chunk.begin(), chunk.end(), hsize_t{1}, std::multiplies<>()) * H5Tget_size(file_type);
   Handle access(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
   H5Pset_chunk_cache(access, 521, std::max<hsize_t>(2 * chunk_bytes, 1 << 20), 1.0);
   set_ = Handle(H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, props, access), H5Dclose);
@@ -87,18 +87,14 @@ void Series::append(const void* row) {
   Handle file_space(H5Dget_space(set_), H5Sclose);
   H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   Handle mem_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose);
-  if (H5Dwrite(set_, mem_type_, mem_space, file_space, H5P_DEFAULT, row) < 0)
-    throw Error("cannot write a dataset row");
+  if (H5Dwrite(set_, mem_type_, mem_space, file_space, H5P_DEFAULT, row) < 0) throw Error("cannot write a dataset row");
   ++rows_;
 }
 
-void write_array(hid_t parent, const std::string& name, const std::vector<double>& data,
-                 std::vector<hsize_t> d) {
+void write_array(hid_t parent, const std::string& name, const std::vector<double>& data, std::vector<hsize_t> d) {
   Handle space(H5Screate_simple(static_cast<int>(d.size()), d.data(), nullptr), H5Sclose);
-  Handle set(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
-  if (H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
-    throw Error("cannot write " + name);
+  Handle set(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0) throw Error("cannot write " + name);
 }
 
 void write_string_attribute(hid_t obj, const std::string& name, const std::string& value) {

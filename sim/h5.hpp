@@ -46,7 +46,7 @@ class Handle {
 void quiet();
 
 Handle create_file(const std::string& path);
-Handle open_file_read(const std::string& path);  // throws Error naming the path
+Handle open_file_read(const std::string& path);   // throws Error naming the path
 Handle open_file_write(const std::string& path);  // an existing file, to append to
 Handle create_group(hid_t parent, const std::string& name);
 
@@ -54,8 +54,8 @@ Handle create_group(hid_t parent, const std::string& name);
 class Series {
  public:
   Series() = default;
-  Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type,
-         std::vector<hsize_t> tail, hsize_t chunk_rows, bool compress);
+  Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type, std::vector<hsize_t> tail, hsize_t chunk_rows,
+         bool compress);
   // An existing series, cut back to its first `rows` rows (what a checkpoint had written).
   static Series reopen(hid_t parent, const std::string& name, hid_t mem_type, std::vector<hsize_t> tail, hsize_t rows);
   void append(const void* row_data);  // one row of prod(tail) values of mem_type
@@ -68,8 +68,7 @@ class Series {
   hsize_t rows_ = 0;
 };
 
-void write_array(hid_t parent, const std::string& name, const std::vector<double>& data,
-                 std::vector<hsize_t> dims);
+void write_array(hid_t parent, const std::string& name, const std::vector<double>& data, std::vector<hsize_t> dims);
 void write_string_attribute(hid_t obj, const std::string& name, const std::string& value);
 void write_double_attribute(hid_t obj, const std::string& name, double value);
 

@@ -21,7 +21,9 @@ inline Lanes lane_splat(double v) { return Lanes{v, v, v, v}; }  // keeps -0 (0 
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
 template <class T>
-inline Vec3T<T> select(auto m, Vec3T<T> a, Vec3T<T> b) { return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)}; }
+inline Vec3T<T> select(auto m, Vec3T<T> a, Vec3T<T> b) {
+  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
 
 inline double lane_sqrt(double a) { return std::sqrt(a); }
 inline Lanes lane_sqrt(Lanes a) {

@@ -93,8 +93,7 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
     for (std::size_t i = 0; i < n; ++i)
       for (int k = start[i]; k < start[i + 1]; ++k) {
         const auto key = pair_key(p.id[i], p.id[j[k]]);
-        auto it = std::lower_bound(saved.begin(), saved.end(), key,
-                                   [](auto& e, std::uint64_t v) { return e.first < v; });
+        auto it = std::lower_bound(saved.begin(), saved.end(), key, [](auto& e, std::uint64_t v) { return e.first < v; });
         if (it != saved.end() && it->first == key) spring[k] = it->second, live[k] = 1;
       }
   }

@@ -12,8 +12,9 @@ void apply(std::vector<T>& v, const std::vector<int>& order, std::vector<T>& scr
 
 void Particles::resize(std::size_t count) {
   n = count;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &wx, &wy, &wz, &bx, &by, &bz, &pvx, &pvy, &pvz,
-                  &pwx, &pwy, &pwz, &fx, &fy, &fz, &tx, &ty, &tz, &rtx, &rty, &rtz, &radius, &mass, &inv_mass, &inv_inertia})
+  for (auto* v :
+       {&x,   &y,   &z,   &vx,  &vy, &vz, &ax, &ay, &az, &wx, &wy,  &wz,  &bx,  &by,     &bz,   &pvx,      &pvy,
+        &pvz, &pwx, &pwy, &pwz, &fx, &fy, &fz, &tx, &ty, &tz, &rtx, &rty, &rtz, &radius, &mass, &inv_mass, &inv_inertia})
     v->assign(count, 0.0);
   id.assign(count, 0);
   wall_touching.assign(count, 0);
@@ -23,8 +24,8 @@ void Particles::resize(std::size_t count) {
 void Particles::permute(const std::vector<int>& order) {
   std::vector<double> scratch;
   // The force accumulators are 0 here and need no permuting.
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &wx, &wy, &wz, &bx, &by, &bz, &pvx, &pvy, &pvz,
-                  &pwx, &pwy, &pwz, &radius, &mass, &inv_mass, &inv_inertia})
+  for (auto* v : {&x,  &y,  &z,   &vx,  &vy,  &vz,  &ax,  &ay,  &az,     &wx,   &wy,       &wz,         &bx,
+                  &by, &bz, &pvx, &pvy, &pvz, &pwx, &pwy, &pwz, &radius, &mass, &inv_mass, &inv_inertia})
     apply(*v, order, scratch);
   std::vector<int> iscratch;
   apply(id, order, iscratch);

@@ -23,7 +23,7 @@ struct Particles {
   // accelerations the prediction needs).
   std::vector<double> pvx, pvy, pvz, pwx, pwy, pwz;
   std::vector<double> fx, fy, fz, tx, ty, tz;  // force and torque accumulators (0 between steps)
-  std::vector<double> rtx, rty, rtz;  // the rolling-friction part of t (0 between steps), for its work
+  std::vector<double> rtx, rty, rtz;           // the rolling-friction part of t (0 between steps), for its work
   std::vector<double> radius, mass, inv_mass, inv_inertia;
   std::vector<int> id;
   std::vector<TangentialSpring> wall_spring;  // per (particle, wall): [k * kWalls + w]

@@ -20,9 +20,7 @@ const char* const kVersion = "0.1.0";
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 std::vector<std::string> active_parts(const Scene& s, const ActiveTerms& t) {
   std::vector<std::string> a = {"hertz_normal"};
@@ -66,8 +64,19 @@ std::unique_ptr<RunFileWriter> open_run_file(const Scene& s, const RunOptions& o
   for (const auto& stale : opt.stale_files) std::filesystem::remove(stale);  // a run in progress has none
   if (opt.resume) return std::make_unique<RunFileWriter>(run_file_path(opt.out_dir).string(), sys.terms.rotation(), loop.rows);
   std::filesystem::remove(checkpoint);  // another run's
-  RunFileHeader h{s.text, s.source, s.file_text, s.overrides, kVersion, d.dt, s.drive.amplitude_m, s.drive.frequency_hz,
-                  s.recording.frames_per_cycle, d.record_start, d.t_start, sys.terms.rotation(), {}};
+  RunFileHeader h{s.text,
+                  s.source,
+                  s.file_text,
+                  s.overrides,
+                  kVersion,
+                  d.dt,
+                  s.drive.amplitude_m,
+                  s.drive.frequency_hz,
+                  s.recording.frames_per_cycle,
+                  d.record_start,
+                  d.t_start,
+                  sys.terms.rotation(),
+                  {}};
   h.radius_m.resize(sys.p.n);
   for (std::size_t k = 0; k < sys.p.n; ++k) h.radius_m[sys.p.id[k]] = sys.p.radius[k];
   return std::make_unique<RunFileWriter>(run_file_path(opt.out_dir).string(), h);

@@ -47,11 +47,11 @@ struct RunResult {
   double wall_s = 0;        // whole run, settling included
   double drive_wall_s = 0;  // driven part
   double particle_steps_per_s = 0;
-  EnergyLedger totals;      // over the driven part
+  EnergyLedger totals;  // over the driven part
   StoredEnergy stored_start, stored_end;
   double max_kinetic_J = 0;
   double energy_balance_residual = 0;
-  double max_running_residual = 0;  // the largest residual at any energy sample (the run stops beyond the scene's bound)
+  double max_running_residual = 0;      // the largest residual at any energy sample (the run stops beyond the scene's bound)
   double max_running_residual_t_s = 0;  // when
   double max_overlap_over_d = 0;
   double max_wall_overlap_over_d = 0;
@@ -69,6 +69,5 @@ struct RunResult {
 };
 
 RunResult run_scene(const Scene& s, const RunOptions& opt);
-
 
 }  // namespace rheomap

@@ -1,15 +1,14 @@
 #include "sim/run_file.hpp"
 
-#include <sstream>
-
 #include <fstream>
+#include <sstream>
 
 namespace rheomap {
 namespace {
-const char* kEnergyNames[] = {"time_s", "container_z_m", "container_vz_m_s", "kinetic_J", "rotational_J",
-                              "gravitational_J", "elastic_J", "wall_work_J", "normal_damping_J",
-                              "tangential_damping_J", "sliding_J", "rolling_J"};
-const char* kCycleNames[] = {"index", "t_start_s", "wall_work_J", "normal_damping_J", "tangential_damping_J",
+const char* kEnergyNames[] = {"time_s",           "container_z_m",        "container_vz_m_s", "kinetic_J",
+                              "rotational_J",     "gravitational_J",      "elastic_J",        "wall_work_J",
+                              "normal_damping_J", "tangential_damping_J", "sliding_J",        "rolling_J"};
+const char* kCycleNames[] = {"index",     "t_start_s", "wall_work_J",       "normal_damping_J", "tangential_damping_J",
                              "sliding_J", "rolling_J", "max_overlap_over_d"};
 }  // namespace
 
@@ -77,8 +76,8 @@ RunFileWriter::RunFileWriter(const std::string& path, bool rotation, const RunFi
   for (const char* name : kCycleNames) cycles_.emplace_back(name, f64(std::string("cycles/") + name, {}, rows.cycles));
 }
 
-void RunFileWriter::append_frame(double t, double z, double vz, const std::vector<float>& pos,
-                                 const std::vector<float>& vel, const std::vector<float>& ang) {
+void RunFileWriter::append_frame(double t, double z, double vz, const std::vector<float>& pos, const std::vector<float>& vel,
+                                 const std::vector<float>& ang) {
   time_.append(&t);
   box_z_.append(&z);
   box_vz_.append(&vz);
@@ -90,9 +89,18 @@ void RunFileWriter::append_frame(double t, double z, double vz, const std::vecto
 
 void RunFileWriter::append_energy(const EnergySample& e) {
   const EnergyLedger& L = e.ledger;
-  const double values[] = {e.t_s, e.container_z_m, e.container_vz_m_s, e.stored.kinetic_J, e.stored.rotational_J,
-                           e.stored.gravitational_J, e.stored.elastic_J, L.wall_work_J, L.normal_damping_J,
-                           L.tangential_damping_J, L.sliding_J, L.rolling_J};
+  const double values[] = {e.t_s,
+                           e.container_z_m,
+                           e.container_vz_m_s,
+                           e.stored.kinetic_J,
+                           e.stored.rotational_J,
+                           e.stored.gravitational_J,
+                           e.stored.elastic_J,
+                           L.wall_work_J,
+                           L.normal_damping_J,
+                           L.tangential_damping_J,
+                           L.sliding_J,
+                           L.rolling_J};
   for (std::size_t k = 0; k < energy_.size(); ++k) energy_[k].second.append(&values[k]);
   wall_work_by_wall_.append(L.wall_work_by_wall_J.data());
   double imp[kWalls * 3];
@@ -106,14 +114,13 @@ void RunFileWriter::append_energy(const EnergySample& e) {
 
 void RunFileWriter::append_cycle(const CycleRecord& c) {
   const double values[] = {static_cast<double>(c.index), c.t_start_s, c.wall_work_J, c.normal_damping_J,
-                           c.tangential_damping_J, c.sliding_J, c.rolling_J, c.max_overlap_over_d};
+                           c.tangential_damping_J,       c.sliding_J, c.rolling_J,   c.max_overlap_over_d};
   for (std::size_t k = 0; k < cycles_.size(); ++k) cycles_[k].second.append(&values[k]);
 }
 
 void RunFileWriter::flush() { H5Fflush(file_, H5F_SCOPE_GLOBAL); }
 
-void write_xdmf(const std::string& path, const std::string& h5, const std::vector<double>& times, std::size_t n,
-                bool rotation) {
+void write_xdmf(const std::string& path, const std::string& h5, const std::vector<double>& times, std::size_t n, bool rotation) {
   std::ofstream x(path);
   x.precision(9);
   const std::size_t frames = times.size();

@@ -18,8 +18,8 @@ inline std::filesystem::path xdmf_path(const std::filesystem::path& run_dir) { r
 
 struct RunFileHeader {
   std::string scene_text;
-  std::string scene_source;  // the scene file it came from (what --resume reports)
-  std::string scene_file_text;              // that file's text, and the overrides: the scene to the last bit
+  std::string scene_source;     // the scene file it came from (what --resume reports)
+  std::string scene_file_text;  // that file's text, and the overrides: the scene to the last bit
   std::vector<std::string> scene_overrides;
   std::string version;
   double dt_s = 0;
@@ -74,8 +74,8 @@ class RunFileWriter {
   bool rotation_;
 };
 
-void write_xdmf(const std::string& path, const std::string& h5_name, const std::vector<double>& times,
-                std::size_t n_particles, bool rotation);
+void write_xdmf(const std::string& path, const std::string& h5_name, const std::vector<double>& times, std::size_t n_particles,
+                bool rotation);
 
 // The scene a run file was written for, as given (its file's text, source and overrides): what
 // `run --resume` reloads to the last bit. Throws h5::Error when the file lacks them.

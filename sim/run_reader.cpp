@@ -72,8 +72,8 @@ RunReader::RunReader(const std::string& path) : path_(path) {
 
 RunFrame RunReader::frame(std::size_t k) const {
   if (k >= frames())
-    throw h5::Error(path_ + ": frame " + std::to_string(k) + " is out of range (the run has " +
-                    std::to_string(frames()) + " frames, 0.." + std::to_string(frames() ? frames() - 1 : 0) + ")");
+    throw h5::Error(path_ + ": frame " + std::to_string(k) + " is out of range (the run has " + std::to_string(frames()) +
+                    " frames, 0.." + std::to_string(frames() ? frames() - 1 : 0) + ")");
   RunFrame f;
   f.t_s = times_[k];
   f.box_z_m = box_z_[k];
@@ -87,13 +87,9 @@ RunFrame RunReader::frame(std::size_t k) const {
   return f;
 }
 
-std::vector<double> RunReader::energy(const std::string& name) const {
-  return h5::read_doubles(file_, "/energy/" + name);
-}
+std::vector<double> RunReader::energy(const std::string& name) const { return h5::read_doubles(file_, "/energy/" + name); }
 
-std::vector<double> RunReader::cycles(const std::string& name) const {
-  return h5::read_doubles(file_, "/cycles/" + name);
-}
+std::vector<double> RunReader::cycles(const std::string& name) const { return h5::read_doubles(file_, "/cycles/" + name); }
 
 double RunReader::total_mass_kg() const {
   const double rho = scene_.material(scene_.particles.material).density_kg_m3;

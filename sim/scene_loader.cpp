@@ -67,8 +67,7 @@ class Loader {
   }
 
   void check_range(double x, const KeySpec& k, const std::string& key) const {
-    const bool ok = std::isfinite(x) && (k.lo_open ? x > k.lo : x >= k.lo) &&
-                    (k.hi_open ? x < k.hi : x <= k.hi);
+    const bool ok = std::isfinite(x) && (k.lo_open ? x > k.lo : x >= k.lo) && (k.hi_open ? x < k.hi : x <= k.hi);
     if (!ok) {
       std::ostringstream s;
       s << "value " << x << " is out of range (valid: " << range_text(k) << ")";
@@ -154,15 +153,14 @@ void set_element(toml::table& table, const std::string& part, std::size_t bracke
   auto& target = table[name];
   if (!target.is_array()) L.fail("--set " + path, "not an array");
   if (static_cast<std::size_t>(index) >= target.as_array().size())
-    L.fail("--set " + path, "index " + std::to_string(index) + " is past the end (" +
-                                std::to_string(target.as_array().size()) + " elements)");
+    L.fail("--set " + path,
+           "index " + std::to_string(index) + " is past the end (" + std::to_string(target.as_array().size()) + " elements)");
   target.as_array()[static_cast<std::size_t>(index)] = value;
 }
 
 void apply_override(toml::value& root, const std::string& assignment, const Loader& L) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    L.fail("--set " + assignment, "expected section.key=value");
+  if (eq == std::string::npos || eq == 0) L.fail("--set " + assignment, "expected section.key=value");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   toml::value value;
@@ -276,20 +274,20 @@ void read_particles(const toml::value& root, const Loader& L, Scene& s) {
       if (!field("position_m")) L.fail(key + ".position_m", "required key missing");
       p.position_m = L.vec3(field("position_m"), key + ".position_m", spec + ".position_m", {});
       p.velocity_m_s = L.vec3(field("velocity_m_s"), key + ".velocity_m_s", spec + ".velocity_m_s", {});
-      p.angular_velocity_rad_s = L.vec3(field("angular_velocity_rad_s"), key + ".angular_velocity_rad_s",
-                                        spec + ".angular_velocity_rad_s", {});
+      p.angular_velocity_rad_s =
+          L.vec3(field("angular_velocity_rad_s"), key + ".angular_velocity_rad_s", spec + ".angular_velocity_rad_s", {});
       p.diameter_m = L.number(field("diameter_m"), key + ".diameter_m", spec + ".diameter_m", ps.diameter_m);
       ps.explicit_particles.push_back(p);
     }
   }
   if (ps.fill == "explicit") {
-    if (ps.explicit_particles.empty()) L.fail("particles.explicit", "fill is \"explicit\" but no [[particles.explicit]] is given");
+    if (ps.explicit_particles.empty())
+      L.fail("particles.explicit", "fill is \"explicit\" but no [[particles.explicit]] is given");
     if (at("particles.count") && ps.count != static_cast<int>(ps.explicit_particles.size()))
-      L.fail("particles.count", "is " + std::to_string(ps.count) + " but " +
-                                    std::to_string(ps.explicit_particles.size()) + " explicit spheres are listed");
+      L.fail("particles.count", "is " + std::to_string(ps.count) + " but " + std::to_string(ps.explicit_particles.size()) +
+                                    " explicit spheres are listed");
     ps.count = static_cast<int>(ps.explicit_particles.size());
   }
-
 }
 
 // Materials: built-ins, then [materials.NAME] tables (completing or replacing them); the named ones must exist.
@@ -310,8 +308,8 @@ void read_materials(const toml::value& root, const Loader& L, Scene& s) {
         const auto* v = Loader::lookup(m, field);
         if (!v && !builtin) L.fail(pre + field, "required for a material that is not built in");
       }
-      mat.density_kg_m3 = L.number(Loader::lookup(m, "density_kg_m3"), pre + "density_kg_m3",
-                                   "materials.*.density_kg_m3", mat.density_kg_m3);
+      mat.density_kg_m3 =
+          L.number(Loader::lookup(m, "density_kg_m3"), pre + "density_kg_m3", "materials.*.density_kg_m3", mat.density_kg_m3);
       mat.youngs_modulus_pa = L.number(Loader::lookup(m, "youngs_modulus_pa"), pre + "youngs_modulus_pa",
                                        "materials.*.youngs_modulus_pa", mat.youngs_modulus_pa);
       mat.poisson = L.number(Loader::lookup(m, "poisson"), pre + "poisson", "materials.*.poisson", mat.poisson);
@@ -327,7 +325,6 @@ void read_materials(const toml::value& root, const Loader& L, Scene& s) {
   };
   known("container.wall_material", s.container.wall_material);
   known("particles.material", s.particles.material);
-
 }
 
 // The box holds the spheres: wider than the largest, room for their volume, explicit ones inside.
@@ -341,7 +338,8 @@ void check_geometry(const Loader& L, const Scene& s) {
   if (s.particles.fill == "explicit") {
     for (const auto& p : s.particles.explicit_particles) particle_volume += std::numbers::pi / 6 * std::pow(p.diameter_m, 3);
   } else {
-    const double dm = s.particles.diameter_hi_m > 0 ? 0.5 * (s.particles.diameter_lo_m + s.particles.diameter_hi_m) : s.particles.mean_diameter_m();
+    const double dm = s.particles.diameter_hi_m > 0 ? 0.5 * (s.particles.diameter_lo_m + s.particles.diameter_hi_m)
+                                                    : s.particles.mean_diameter_m();
     particle_volume = s.particles.count * std::numbers::pi / 6 * dm * dm * dm;
   }
   const double box_volume = s.container.size_m.x * s.container.size_m.y * s.container.size_m.z;
@@ -355,7 +353,8 @@ void check_geometry(const Loader& L, const Scene& s) {
     const auto& p = s.particles.explicit_particles[i];
     const double r = p.diameter_m / 2;
     const Vec3 c = p.position_m;
-    if (c.x < r || c.y < r || c.z < r || c.x > s.container.size_m.x - r || c.y > s.container.size_m.y - r || c.z > s.container.size_m.z - r)
+    if (c.x < r || c.y < r || c.z < r || c.x > s.container.size_m.x - r || c.y > s.container.size_m.y - r ||
+        c.z > s.container.size_m.z - r)
       L.fail("particles.explicit[" + std::to_string(i) + "].position_m", "the sphere is not inside the box");
   }
 }
@@ -364,9 +363,10 @@ void check_geometry(const Loader& L, const Scene& s) {
 void resolve_stiffness(const Loader& L, Scene& s) {
   s.numerics.stiffness_automatic = s.numerics.stiffness_scale == 0;
   if (s.numerics.stiffness_automatic && s.numerics.overlap_target_over_d >= s.numerics.max_overlap_over_d)
-    L.fail("numerics.overlap_target_over_d", "the automatic stiffness's overlap target must be below the overlap at "
-                                             "which a run stops (numerics.max_overlap_over_d = " +
-                                                 std::to_string(s.numerics.max_overlap_over_d) + ")");
+    L.fail("numerics.overlap_target_over_d",
+           "the automatic stiffness's overlap target must be below the overlap at "
+           "which a run stops (numerics.max_overlap_over_d = " +
+               std::to_string(s.numerics.max_overlap_over_d) + ")");
   if (s.numerics.stiffness_automatic) {
     s.numerics.stiffness_scale = automatic_stiffness_scale(s, drive_impact_speed_m_s(s));
     s.numerics.fill_stiffness_scale = automatic_stiffness_scale(s, settling_impact_speed_m_s(s));
@@ -430,8 +430,7 @@ double ParticleSpec::max_diameter_m() const { return diameter_range(*this).hi; }
 double ParticleSpec::min_diameter_m() const { return diameter_range(*this).lo; }
 double ParticleSpec::mean_diameter_m() const { return diameter_range(*this).mean; }
 
-Scene load_scene_text(const std::string& toml_text, const std::string& source_name,
-                      const std::vector<std::string>& overrides) {
+Scene load_scene_text(const std::string& toml_text, const std::string& source_name, const std::vector<std::string>& overrides) {
   toml::value root;
   try {
     std::istringstream in(toml_text);

@@ -1,7 +1,6 @@
 #include "sim/scene_schema.hpp"
 
 #include <cstdio>
-#include <functional>
 #include <sstream>
 
 #include "sim/scene.hpp"
@@ -21,12 +20,13 @@ const std::vector<KeySpec>& scene_keys() {
   using S = ContactSpecs;
   using Cs = ContactSpec;
   static const std::vector<KeySpec> keys = {
-      {"container.size_m", K::Vector3, "m", "", 0, inf, true, false, "Inner size of the closed box along x, y, z (gravity along -z).",
-       key_field<&Scene::container, &C::size_m>},
+      {"container.size_m", K::Vector3, "m", "", 0, inf, true, false,
+       "Inner size of the closed box along x, y, z (gravity along -z).", key_field<&Scene::container, &C::size_m>},
       {"container.wall_material", K::String, "", "", 0, 0, false, false,
        "Material of all six walls (a built-in or a [materials.NAME] table).", key_field<&Scene::container, &C::wall_material>},
       {"drive.amplitude_m", K::Number, "m", "", 0, inf, false, false,
-       "A in z_box(t) = A sin(2 pi f t), applied once the bed has settled; 0 = no drive.", key_field<&Scene::drive, &D::amplitude_m>},
+       "A in z_box(t) = A sin(2 pi f t), applied once the bed has settled; 0 = no drive.",
+       key_field<&Scene::drive, &D::amplitude_m>},
       {"drive.frequency_hz", K::Number, "Hz", "", 0, inf, true, false,
        "f of the drive; also sets the run length (cycles / f) when A = 0.", key_field<&Scene::drive, &D::frequency_hz>},
       {"drive.cycles", K::Integer, "", "", 1, 1e7, false, false, "Drive cycles simulated after settling.",
@@ -43,10 +43,18 @@ const std::vector<KeySpec>& scene_keys() {
        "Diameters taken in turn (sphere k gets entry k mod length); replaces diameter_m."},
       {"particles.material", K::String, "", "", 0, 0, false, false, "Material of the spheres.",
        key_field<&Scene::particles, &P::material>},
-      {"particles.fill", K::String, "", "", 0, 0, false, false,
+      {"particles.fill",
+       K::String,
+       "",
+       "",
+       0,
+       0,
+       false,
+       false,
        "\"random\": random non-overlapping insertion (a jittered loose lattice for fills too dense for it) then settling under "
        "gravity (cached); \"explicit\": the [[particles.explicit]] list, used as given.",
-       key_field<&Scene::particles, &P::fill>, {"random", "explicit"}},
+       key_field<&Scene::particles, &P::fill>,
+       {"random", "explicit"}},
       {"particles.seed", K::Integer, "", "", 0, 9e15, false, false, "Seed of the random insertion.",
        key_field<&Scene::particles, &P::seed>},
       {"particles.settle_energy_ratio", K::Number, "", "", 0, 1, true, false,
@@ -59,7 +67,8 @@ const std::vector<KeySpec>& scene_keys() {
       {"particles.explicit[].velocity_m_s", K::Vector3, "m/s", "[0, 0, 0]", -inf, inf, false, false, "Initial velocity."},
       {"particles.explicit[].angular_velocity_rad_s", K::Vector3, "rad/s", "[0, 0, 0]", -inf, inf, false, false,
        "Initial angular velocity."},
-      {"particles.explicit[].diameter_m", K::Number, "m", "particles.diameter_m", 0, inf, true, false, "Diameter of this sphere."},
+      {"particles.explicit[].diameter_m", K::Number, "m", "particles.diameter_m", 0, inf, true, false,
+       "Diameter of this sphere."},
       {"materials.*.density_kg_m3", K::Number, "kg/m^3", "built-in", 0, inf, true, false,
        "Density. Built-ins: steel 7800, perspex 1190, glass 2500, aluminium 2700."},
       {"materials.*.youngs_modulus_pa", K::Number, "Pa", "built-in", 0, inf, true, false,
@@ -95,7 +104,8 @@ const std::vector<KeySpec>& scene_keys() {
        "drive.",
        key_field<&Scene::numerics, &N::max_overlap_over_d>},
       {"numerics.rayleigh_fraction", K::Number, "", "", 0, 1, true, false,
-       "Time step as a fraction of the Rayleigh time of the smallest sphere.", key_field<&Scene::numerics, &N::rayleigh_fraction>},
+       "Time step as a fraction of the Rayleigh time of the smallest sphere.",
+       key_field<&Scene::numerics, &N::rayleigh_fraction>},
       {"numerics.contact_time_fraction", K::Number, "", "", 0, 1, true, false,
        "Time step at most this fraction x sqrt(smallest restitution) of the Hertz contact time at the largest impact speed the "
        "drive can make, 2 A omega + sqrt(2 g L_z) (1/40).",
@@ -103,8 +113,8 @@ const std::vector<KeySpec>& scene_keys() {
       {"numerics.step_scale", K::Number, "", "", 0, 10, true, false,
        "Multiplies the automatic time step (both rules): the time-step knob of `rheomap accuracy`.",
        key_field<&Scene::numerics, &N::step_scale>},
-      {"numerics.dt_s", K::Number, "s", "0 (automatic)", 0, inf, false, false, "Fixed time step; 0 chooses it from the two rules above.",
-       key_field<&Scene::numerics, &N::dt_s>},
+      {"numerics.dt_s", K::Number, "s", "0 (automatic)", 0, inf, false, false,
+       "Fixed time step; 0 chooses it from the two rules above.", key_field<&Scene::numerics, &N::dt_s>},
       {"numerics.max_energy_residual", K::Number, "", "", 0, 1, true, false,
        "The run stops (status failed, exit 3) when the energy ledger's residual exceeds this at any energy sample: the step or "
        "the stiffness no longer resolves the contacts.",
@@ -123,8 +133,16 @@ const std::vector<KeySpec>& scene_keys() {
        "With `rheomap run --render`: draw snapshot.png of the last frame.", Request{}},
       {request_keys::kMovie, K::Boolean, "", "false", 0, 0, false, false,
        "With `rheomap run --render`: draw movie.mp4 of the recorded frames.", Request{}},
-      {request_keys::kColourBy, K::String, "", "\"speed\"", 0, 0, false, false,
-       "What colours the spheres in pictures: speed, vz, height, spin or none.", Request{},
+      {request_keys::kColourBy,
+       K::String,
+       "",
+       "\"speed\"",
+       0,
+       0,
+       false,
+       false,
+       "What colours the spheres in pictures: speed, vz, height, spin or none.",
+       Request{},
        {"speed", "vz", "height", "spin", "none"}},
       {"output.energy_samples_per_cycle", K::Integer, "", "", 1, 100000, false, false,
        "Energy-ledger and wall-force samples per drive cycle (whole driven run).",
@@ -133,30 +151,41 @@ const std::vector<KeySpec>& scene_keys() {
   return keys;
 }
 
+namespace {
+std::string toml_float(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  std::string t = b;
+  if (t.find_first_of(".en") == std::string::npos) t += ".0";  // a float, as TOML writes it
+  return t;
+}
+
+// A bound key's default: its member in a default Scene, as TOML.
+struct DefaultText {
+  Scene& defaults;
+  std::string operator()(std::monostate) const { return ""; }
+  std::string operator()(Request) const { return ""; }
+  std::string operator()(double& (*f)(Scene&)) const { return toml_float(f(defaults)); }
+  std::string operator()(int& (*f)(Scene&)) const { return std::to_string(f(defaults)); }
+  std::string operator()(std::uint64_t& (*f)(Scene&)) const { return std::to_string(f(defaults)); }
+  std::string operator()(std::string& (*f)(Scene&)) const {
+    std::string q(1, '"');
+    q.append(f(defaults)).push_back('"');
+    return q;
+  }
+  std::string operator()(Vec3& (*f)(Scene&)) const {
+    const Vec3 v = f(defaults);
+    std::string t(1, '[');
+    t.append(toml_float(v.x)).append(", ").append(toml_float(v.y)).append(", ").append(toml_float(v.z)).push_back(']');
+    return t;
+  }
+};
+}  // namespace
+
 std::string default_text(const KeySpec& k) {
   if (!k.default_text.empty()) return k.default_text;
   static Scene defaults;  // every member at its initial value
-  auto number = [](double x) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", x);
-    std::string t = b;
-    if (t.find_first_of(".en") == std::string::npos) t += ".0";  // a TOML float
-    return t;
-  };
-  struct Print {
-    std::function<std::string(double)> number;
-    std::string operator()(std::monostate) const { return ""; }
-    std::string operator()(Request) const { return ""; }
-    std::string operator()(double& (*f)(Scene&)) const { return number(f(defaults)); }
-    std::string operator()(int& (*f)(Scene&)) const { return std::to_string(f(defaults)); }
-    std::string operator()(std::uint64_t& (*f)(Scene&)) const { return std::to_string(f(defaults)); }
-    std::string operator()(std::string& (*f)(Scene&)) const { return "\"" + f(defaults) + "\""; }
-    std::string operator()(Vec3& (*f)(Scene&)) const {
-      const Vec3 v = f(defaults);
-      return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]";
-    }
-  };
-  return std::visit(Print{number}, k.bind);
+  return std::visit(DefaultText{defaults}, k.bind);
 }
 
 const KeySpec* find_key_spec(const std::string& path) {
@@ -203,8 +232,8 @@ std::string scene_reference_markdown() {
       case KeyKind::NumberList: type = "list of numbers"; break;
       case KeyKind::StringList: type = "list of strings"; break;
     }
-    md << "| `" << k.path << "` | " << type << " | " << k.unit << " | " << default_text(k)
-       << " | " << range_text(k) << " | " << k.doc << " |\n";
+    md << "| `" << k.path << "` | " << type << " | " << k.unit << " | " << default_text(k) << " | " << range_text(k) << " | "
+       << k.doc << " |\n";
   }
   md << "\nCross-checks: `drive.record_cycles` <= `drive.cycles`; the spheres' volume must be "
         "below 0.6 of the box volume (random close packing is 0.64); every diameter smaller "

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -17,8 +18,8 @@ enum class KeyKind { Number, Integer, Boolean, String, Vector3, Pair, NumberList
 
 // Where a bound key's value goes: the Scene member, or (Request) Scene::requests[path].
 struct Request {};
-using KeyBinding = std::variant<std::monostate, Request, double& (*)(Scene&), int& (*)(Scene&),
-                                std::uint64_t& (*)(Scene&), std::string& (*)(Scene&), Vec3& (*)(Scene&)>;
+using KeyBinding = std::variant<std::monostate, Request, double& (*)(Scene&), int& (*)(Scene&), std::uint64_t& (*)(Scene&),
+                                std::string& (*)(Scene&), Vec3& (*)(Scene&)>;
 
 // A bound member, by its path of member pointers: key_field<&Scene::drive, &DriveSpec::amplitude_m>.
 template <auto... Members>
@@ -38,6 +39,20 @@ struct KeySpec {
   std::string doc;
   KeyBinding bind{};
   std::vector<std::string> choices;  // a string key's allowed values (empty: any)
+
+  KeySpec(std::string path, KeyKind kind, std::string unit, std::string default_text, double lo, double hi, bool lo_open,
+          bool hi_open, std::string doc, KeyBinding bind = {}, std::vector<std::string> choices = {})
+      : path(std::move(path)),
+        kind(kind),
+        unit(std::move(unit)),
+        default_text(std::move(default_text)),
+        lo(lo),
+        hi(hi),
+        lo_open(lo_open),
+        hi_open(hi_open),
+        doc(std::move(doc)),
+        bind(bind),
+        choices(std::move(choices)) {}
 };
 
 // The keys that the layers above the simulation read from Scene::requests.

@@ -204,8 +204,7 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   };
   for (std::size_t i = lo; i < hi; ++i) {
     const double ri = radius[i];
-    const double gap[kWalls] = {x[i], box.size_m.x - x[i], y[i], box.size_m.y - y[i],
-                                z[i] - zb, zb + box.size_m.z - z[i]};
+    const double gap[kWalls] = {x[i], box.size_m.x - x[i], y[i], box.size_m.y - y[i], z[i] - zb, zb + box.size_m.z - z[i]};
     // Most spheres touch no wall and hold no wall spring: one test for all six.
     const double nearest = std::min({gap[0], gap[1], gap[2], gap[3], gap[4], gap[5]});
     if (nearest >= ri && (!Tangential || wall_touching[i] == 0)) continue;
@@ -342,11 +341,11 @@ void System::forces_and_kick() {
   std::vector<double>& work = range_rolling_work_;
   work.assign(std::max(1, threads), 0.0);  // allocates at the first step only
   for_ranges(threads, p.n, [&](std::size_t t, std::size_t lo, std::size_t hi) {
-    kick(lo, hi, dt_s, gravity_m_s2, p.inv_mass.data(), xyz(p.fx, p.fy, p.fz), xyz(p.ax, p.ay, p.az),
-         xyz(p.vx, p.vy, p.vz), xyz(p.pvx, p.pvy, p.pvz));
+    kick(lo, hi, dt_s, gravity_m_s2, p.inv_mass.data(), xyz(p.fx, p.fy, p.fz), xyz(p.ax, p.ay, p.az), xyz(p.vx, p.vy, p.vz),
+         xyz(p.pvx, p.pvy, p.pvz));
     if (rotation)
-      kick(lo, hi, dt_s, Vec3{}, p.inv_inertia.data(), xyz(p.tx, p.ty, p.tz), xyz(p.bx, p.by, p.bz),
-           xyz(p.wx, p.wy, p.wz), xyz(p.pwx, p.pwy, p.pwz));
+      kick(lo, hi, dt_s, Vec3{}, p.inv_inertia.data(), xyz(p.tx, p.ty, p.tz), xyz(p.bx, p.by, p.bz), xyz(p.wx, p.wy, p.wz),
+           xyz(p.pwx, p.pwy, p.pwz));
     if (rolling) work[t] = rolling_work(lo, hi, dt_s, xyz(p.rtx, p.rty, p.rtz), xyz(p.wx, p.wy, p.wz), xyz(p.bx, p.by, p.bz));
   });
   for (double w : work) ledger.rolling_J -= w;  // in range order: repeatable

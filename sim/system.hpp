@@ -80,9 +80,9 @@ class System {
   void split_ranges();
   void size_parts();
   std::vector<ForcePartial> parts_;
-  double elastic_J_ = 0;  // stored contact energy at t, summed in compute_forces
+  double elastic_J_ = 0;                    // stored contact energy at t, summed in compute_forces
   std::vector<double> range_rolling_work_;  // of each thread's range, in forces_and_kick
-  bool check_list_ = true;  // false when the last drift moved no particle half a skin
+  bool check_list_ = true;                  // false when the last drift moved no particle half a skin
 };
 
 }  // namespace rheomap

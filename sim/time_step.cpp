@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/drive.hpp"
+
 namespace rheomap {
 
 double hertz_contact_time_s(double m_star, double R_star, double E_star, double v) {
@@ -16,10 +18,10 @@ double hertz_max_overlap_m(double m_star, double R_star, double E_star, double v
 
 double drive_impact_speed_m_s(const Scene& s) {
   const double g = norm(s.gravity_m_s2);
-  const double drive = s.drive.driven() ? 2 * s.drive.amplitude_m * 2 * std::numbers::pi * s.drive.frequency_hz : 0.0;
+  const double box_m_s = s.drive.driven() ? drive::twice_peak_box_speed_m_s(s.drive.amplitude_m, s.drive.frequency_hz) : 0.0;
   double launched = 0;  // explicit spheres may be launched; two can meet head-on
   for (const auto& p : s.particles.explicit_particles) launched = std::max(launched, 2 * norm(p.velocity_m_s));
-  return drive + std::sqrt(2 * g * s.container.size_m.z) + launched;
+  return box_m_s + std::sqrt(2 * g * s.container.size_m.z) + launched;
 }
 
 double settling_impact_speed_m_s(const Scene& s) { return std::sqrt(2 * norm(s.gravity_m_s2) * s.container.size_m.z); }
@@ -49,10 +51,9 @@ TimeStep choose_time_step(const Scene& s, double v) {
   // The smallest sphere has the shortest contacts (t_c scales with R at fixed density).
   const double m = pm.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
   ts.impact_speed_m_s = std::max(v, 1e-3);
-  const double tc_pair = hertz_contact_time_s(m / 2, R / 2, effective_youngs_pa(pm, pm, s.numerics.stiffness_scale),
-                                              ts.impact_speed_m_s);
-  const double tc_wall = hertz_contact_time_s(m, R, effective_youngs_pa(pm, wm, s.numerics.stiffness_scale),
-                                              ts.impact_speed_m_s);
+  const double tc_pair =
+      hertz_contact_time_s(m / 2, R / 2, effective_youngs_pa(pm, pm, s.numerics.stiffness_scale), ts.impact_speed_m_s);
+  const double tc_wall = hertz_contact_time_s(m, R, effective_youngs_pa(pm, wm, s.numerics.stiffness_scale), ts.impact_speed_m_s);
   ts.hertz_contact_s = std::min(tc_pair, tc_wall);
   const double by_rayleigh = s.numerics.step_scale * s.numerics.rayleigh_fraction * ts.rayleigh_s;
   // Damped contacts end sooner and their damping force needs resolving: scale the limit by sqrt(e)

@@ -12,7 +12,7 @@ struct TimeStep {
   double hertz_contact_s = 0;   // shortest t_c (pair or wall) at impact_speed
   double impact_speed_m_s = 0;  // 2 A omega + sqrt(2 g L_z) (+ twice the fastest launched sphere)
   double dt_s = 0;
-  std::string limited_by;       // "rayleigh", "hertz" or "fixed"
+  std::string limited_by;  // "rayleigh", "hertz" or "fixed"
 };
 
 // Hertz contact time 2.87 (m*^2 / (R* E*^2 v))^(1/5) of a head-on impact at speed v.

@@ -105,8 +105,8 @@ void write_accuracy_csv(const std::filesystem::path& file, const std::vector<Acc
     const char* role = x.twin ? "twin" : &x == &s[ref] ? "reference" : "ladder";
     char b[512];
     std::snprintf(b, sizeof b, "%g,%g,%.6g,%.4g,%.6g,%.3g,%.4g,%.5g,%.4g,%.4g,%s,%s,%.4g,%.3g,%s,%s\n", x.stiffness_scale,
-                  x.step_scale, x.dt_s, x.wall_s, x.psi, x.psi_standard_error, x.psi_error, 1e3 * x.mean_height_m,
-                  x.height_error, x.profile_error, x.ok ? phase_name(x.phase).c_str() : "failed", x.phase_changed ? "yes" : "no",
+                  x.step_scale, x.dt_s, x.wall_s, x.psi, x.psi_standard_error, x.psi_error, 1e3 * x.mean_height_m, x.height_error,
+                  x.profile_error, x.ok ? phase_name(x.phase).c_str() : "failed", x.phase_changed ? "yes" : "no",
                   x.max_overlap_over_d, x.residual, x.folder.c_str(), role);
     csv << b;
   }

@@ -26,7 +26,7 @@ struct SphereFrame {
   const float* velocity;  // N x 3
   const double* radius;   // N
   std::size_t n;
-  double box_z_m;         // container floor, lab frame
+  double box_z_m;  // container floor, lab frame
   double density_kg_m3;
 };
 
@@ -52,8 +52,9 @@ void accumulate_frame(const PlaneCells& c, double reach_m, double (*weight)(cons
 
 template <class Kernel>
 void CoarseGrainer<Kernel>::accumulate(const SphereFrame& f, FieldSums& out) const {
-  accumulate_frame(cells_, kernel_.cutoff_m(), [](const void* k, double r2) { return static_cast<const Kernel*>(k)->weight(r2); },
-                   &kernel_, f, out);
+  accumulate_frame(
+      cells_, kernel_.cutoff_m(), [](const void* k, double r2) { return static_cast<const Kernel*>(k)->weight(r2); }, &kernel_, f,
+      out);
 }
 
 // Averages over the frames a FieldSums holds, per cell (NaN where there is no mass).

@@ -1,11 +1,11 @@
 #include "maps/analysis/damping.hpp"
 
-#include "sim/drive.hpp"
-
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+
+#include "sim/drive.hpp"
 
 namespace rheomap {
 namespace {
@@ -98,14 +98,16 @@ DampingMeasures damping_measures(const RunReader& run) {
     std::snprintf(buf, sizeof buf,
                   "wall work per cycle, first vs second half of cycles %d-%d: %.4g vs %.4g J (difference %.3g J; "
                   "3 standard errors %.3g J, 5 %% of the mean %.3g J)",
-                  d.first_cycle, d.last_cycle, c.a.mean, c.b.mean, c.diff, c.three_se, 0.05 * std::fabs(d.dissipated_per_cycle_J.mean));
+                  d.first_cycle, d.last_cycle, c.a.mean, c.b.mean, c.diff, c.three_se,
+                  0.05 * std::fabs(d.dissipated_per_cycle_J.mean));
     d.steady_test = buf;
     // Period doubling: alternate cycles take different work (a bed that lands every second cycle).
     std::vector<double> even, odd;
     for (int k = 0; k < used; ++k) (k % 2 ? odd : even).push_back(w[k]);
     const Comparison p = compare(even, odd);
     d.period_two = p.differ();
-    std::snprintf(buf, sizeof buf, "wall work per cycle, alternate cycles of %d-%d: %.4g vs %.4g J (difference %.3g J; 3 standard errors %.3g J)",
+    std::snprintf(buf, sizeof buf,
+                  "wall work per cycle, alternate cycles of %d-%d: %.4g vs %.4g J (difference %.3g J; 3 standard errors %.3g J)",
                   d.first_cycle, d.last_cycle, p.a.mean, p.b.mean, p.diff, p.three_se);
     d.period_two_test = buf;
   } else {

@@ -14,10 +14,10 @@ struct MeanSpread {
 };
 
 struct DampingMeasures {
-  MeanSpread dissipated_per_cycle_J;   // work of the walls per cycle
-  MeanSpread channels_per_cycle_J;     // sum of the dissipation channels per cycle (the check)
-  double channels_vs_work = 0;         // |channels - work| / work over the cycles used
-  double reference_energy_J = 0;       // 1/2 M (A omega)^2
+  MeanSpread dissipated_per_cycle_J;       // work of the walls per cycle
+  MeanSpread channels_per_cycle_J;         // sum of the dissipation channels per cycle (the check)
+  double channels_vs_work = 0;             // |channels - work| / work over the cycles used
+  double reference_energy_J = 0;           // 1/2 M (A omega)^2
   std::optional<double> psi, loss_factor;  // undefined when E_ref = 0 (no drive)
   double equivalent_viscous_damping_N_s_m = 0;
   MeanSpread apparent_mass_kg, phase_lag_rad;  // first harmonic of the total wall force, per cycle

@@ -28,8 +28,12 @@ void FieldsFile::write(const std::filesystem::path& file, const RunAnalysis& a, 
   {
     h5::Handle f = h5::create_file(tmp);
     const cg::PlaneCells& c = a.time_averaged.cells;
-    for (auto [name, v] : {std::pair{"dx_m", c.dx}, {"dz_m", c.dz}, {"depth_m", c.depth_m}, {"nx", double(c.nx)},
-                           {"nz", double(c.nz)}, {"phase_bins", double(opt.phase_bins)},
+    for (auto [name, v] : {std::pair{"dx_m", c.dx},
+                           {"dz_m", c.dz},
+                           {"depth_m", c.depth_m},
+                           {"nx", double(c.nx)},
+                           {"nz", double(c.nz)},
+                           {"phase_bins", double(opt.phase_bins)},
                            {"kernel_width_over_d", opt.kernel_width_over_d}})
       h5::write_double_attribute(f, name, v);
     const hsize_t nz = c.nz, nx = c.nx, nb = a.phase_binned.size();

@@ -3,24 +3,24 @@
 namespace rheomap {
 namespace {
 // Thresholds, with their reasons in docs/phases.md.
-constexpr double kFlightSolid = 0.02;     // the bed leaves the floor for < 2 % of the time
-constexpr double kDilute = 0.15;          // a peak packing fraction below this: no dense bed at all
-constexpr double kFloatRatio = 0.5;       // a layer at half the peak density or less is dilute
-constexpr double kFloatHeight = 4.0;      // the peak at least 4 d up: a cluster on a gas cushion
-constexpr double kLidContact = 0.5;       // the lid pushes in more than half of the cycles
-constexpr double kConvection = 0.2;       // mean-flow modes at a fifth of the thermal speed: rolls
-constexpr double kSignalToNoise = 3.0;    // ... and three times their noise: not a chance pattern
-constexpr double kUndulation = 1.0;       // surface modes of a diameter or more: waves
+constexpr double kFlightSolid = 0.02;   // the bed leaves the floor for < 2 % of the time
+constexpr double kDilute = 0.15;        // a peak packing fraction below this: no dense bed at all
+constexpr double kFloatRatio = 0.5;     // a layer at half the peak density or less is dilute
+constexpr double kFloatHeight = 4.0;    // the peak at least 4 d up: a cluster on a gas cushion
+constexpr double kLidContact = 0.5;     // the lid pushes in more than half of the cycles
+constexpr double kConvection = 0.2;     // mean-flow modes at a fifth of the thermal speed: rolls
+constexpr double kSignalToNoise = 3.0;  // ... and three times their noise: not a chance pattern
+constexpr double kUndulation = 1.0;     // surface modes of a diameter or more: waves
 
 bool dense(const OrderParameters& o) { return o.flight_fraction >= kFlightSolid && o.phi_max >= kDilute; }
-bool floated(const OrderParameters& o) {
-  return o.phi_floor <= kFloatRatio * o.phi_max && o.z_at_max_over_d >= kFloatHeight;
-}
+bool floated(const OrderParameters& o) { return o.phi_floor <= kFloatRatio * o.phi_max && o.z_at_max_over_d >= kFloatHeight; }
 bool lid_gas(const OrderParameters& o) {
   return o.phi_lid <= kFloatRatio * o.phi_max && o.z_at_max_over_d <= o.box_height_over_d - kFloatHeight &&
          o.lid_contact_fraction > kLidContact;
 }
-bool rolls(const OrderParameters& o) { return o.convection >= kConvection && o.convection >= kSignalToNoise * o.convection_noise; }
+bool rolls(const OrderParameters& o) {
+  return o.convection >= kConvection && o.convection >= kSignalToNoise * o.convection_noise;
+}
 }  // namespace
 
 const std::vector<PhaseRule>& phase_rules() {
@@ -52,7 +52,7 @@ const std::vector<PhaseRule>& phase_rules() {
 Phase classify_phase(const OrderParameters& op) {
   for (const auto& r : phase_rules())
     if (r.holds(op)) return r.phase;
-  return Phase::bouncing_bed;  // unreachable: the rules cover every case 
+  return Phase::bouncing_bed;  // unreachable: the rules cover every case
 }
 
 }  // namespace rheomap

@@ -1,25 +1,23 @@
 #include "maps/analysis/run_analysis.hpp"
 
-#include "maps/analysis/analysis_request.hpp"
-#include "sim/scene_schema.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
 #include <filesystem>
-#include <stdexcept>
 #include <numbers>
+#include <stdexcept>
 
-#include "sim/drive.hpp"
-#include "sim/h5.hpp"
+#include "maps/analysis/analysis_request.hpp"
 #include "maps/analysis/roll_modes.hpp"
 #include "maps/analysis/surface_waves.hpp"
+#include "sim/drive.hpp"
+#include "sim/h5.hpp"
+#include "sim/scene_schema.hpp"
 
 namespace rheomap {
 
-const std::vector<std::string> kFieldNames = {"packing_fraction", "density", "velocity_x", "velocity_z", "speed",
-                                              "temperature"};
+const std::vector<std::string> kFieldNames = {"packing_fraction", "density", "velocity_x", "velocity_z", "speed", "temperature"};
 
 namespace {
 
@@ -111,8 +109,8 @@ void profile_order(const cg::PlaneCells& cells, const cg::Fields& time_averaged,
 void roll_order(const cg::PlaneCells& cells, const RunAnalysis& a, const std::vector<std::vector<cg::FieldSums>>& part_bins,
                 double d, const AnalysisOptions& opt, OrderParameters& o) {
   // Each mode is averaged over the drive-phase bins with equal weight: a plain time average would
-  // weight each cell by when the moving bed fills it, and a bouncing bed's edges would pass for rolls. Rolls persist at every phase and survive the average.
-  // Only the interior counts (>= 3 d from the side walls): friction at the side walls drives a
+  // weight each cell by when the moving bed fills it, and a bouncing bed's edges would pass for rolls. Rolls persist at every
+  // phase and survive the average. Only the interior counts (>= 3 d from the side walls): friction at the side walls drives a
   // down-flow along them in every shaken bed, which is not buoyancy convection.
   const int i_lo = std::min(cells.nx / 4, static_cast<int>(std::ceil(3 * d / cells.dx)));
   const int i_hi = cells.nx - i_lo;
@@ -161,7 +159,8 @@ void flight_and_lid(const RunReader& run, const DampingMeasures& damping, double
   const auto t = run.energy("time_s");
   const auto imp = run.energy("wall_impulse_Ns");
   const double M = run.total_mass_kg(), period = 1.0 / s.drive.frequency_hz;
-  const double t0 = run.drive_start_s() + damping.first_cycle * period, t1 = run.drive_start_s() + (damping.last_cycle + 1) * period;
+  const double t0 = run.drive_start_s() + damping.first_cycle * period,
+               t1 = run.drive_start_s() + (damping.last_cycle + 1) * period;
   int off = 0, samples = 0;
   std::vector<double> lid_per_cycle(damping.last_cycle - damping.first_cycle + 1, 0.0);
   for (std::size_t k = 1; k < t.size(); ++k) {
@@ -187,7 +186,8 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   if (run.frames() == 0 || s.drive.record_cycles == 0) throw h5::Error("the run has no recorded cycles to analyse");
   a.damping = damping_measures(run);
   const double d = s.particles.mean_diameter_m();
-  const cg::PlaneCells cells = cg::cells_for_box(s.container.size_m.x, s.container.size_m.y, s.container.size_m.z, opt.cell_over_d * d);
+  const cg::PlaneCells cells =
+      cg::cells_for_box(s.container.size_m.x, s.container.size_m.y, s.container.size_m.z, opt.cell_over_d * d);
   const cg::CoarseGrainer<cg::GaussianKernel> cg(cells, cg::GaussianKernel{opt.kernel_width_over_d * d});
   cg::FieldSums all;
   all.resize(cells.cells());

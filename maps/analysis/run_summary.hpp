@@ -31,10 +31,10 @@ class RunSummary {
   // Adds (or replaces) the analysis; `fields`: the fields asked for, listed as such.
   void add_analysis(const RunAnalysis& a, const std::vector<std::string>& fields);
 
-  bool failed() const;     // the run stopped on an error
+  bool failed() const;  // the run stopped on an error
   std::string error() const;
   std::string status() const;  // "ok" or "failed"
-  bool analysed() const;   // the analysis is there (written last: the point is done)
+  bool analysed() const;       // the analysis is there (written last: the point is done)
   std::optional<Phase> phase() const;
   std::optional<double> psi() const;  // the specific damping capacity (none without a drive)
   std::optional<double> loss_factor() const;

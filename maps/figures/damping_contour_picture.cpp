@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/headless_context.hpp"
 #include "maps/figures/sweep_pictures.hpp"
+#include "render/headless_context.hpp"
 
 namespace rheomap {
 

@@ -2,8 +2,8 @@
 // Drawing a run's pictures: bad input (run.h5, fields.h5, the GL backend) is a message and exit 2.
 #include <cstdio>
 
-#include "sim/h5.hpp"
 #include "render/headless_context.hpp"
+#include "sim/h5.hpp"
 
 namespace rheomap {
 

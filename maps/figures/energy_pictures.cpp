@@ -1,14 +1,13 @@
 #include "maps/figures/energy_pictures.hpp"
 
-#include "sim/drive.hpp"
-
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
-#include "render/chart.hpp"
 #include "maps/analysis/damping.hpp"
 #include "maps/figures/drawing_errors.hpp"
+#include "render/chart.hpp"
+#include "sim/drive.hpp"
 #include "sim/run_reader.hpp"
 
 namespace rheomap {
@@ -94,7 +93,8 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
       if (t[k] >= t0 && t[k] < t1) gmin = std::min(gmin, grav[k]);
     std::vector<render::Series> energy = {{"kinetic + rotational", value_by_phase(kin, 0), {148, 103, 189}},
                                           {"potential (above min.)", value_by_phase(grav, gmin), {140, 86, 75}}};
-    std::snprintf(title, sizeof title, "The bed's energy over one drive cycle (mean of cycles %d-%d)", d.first_cycle, d.last_cycle);
+    std::snprintf(title, sizeof title, "The bed's energy over one drive cycle (mean of cycles %d-%d)", d.first_cycle,
+                  d.last_cycle);
     render::write_png(render::draw_lines(ctx, title, phase_deg, "drive phase [deg]", "energy [J]", energy),
                       (fs::path(dir) / "energy" / "energy_over_cycle.png").string());
     if (!quiet) std::printf("%s/energy/: dissipation_by_channel, power_over_cycle, energy_over_cycle (.png)\n", dir.c_str());

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <limits>
 
-#include "render/field_picture.hpp"
 #include "maps/analysis/fields_file.hpp"
 #include "maps/analysis/run_summary.hpp"
-#include "sim/h5.hpp"
 #include "maps/figures/drawing_errors.hpp"
+#include "render/field_picture.hpp"
+#include "sim/h5.hpp"
 #include "sim/run_reader.hpp"
 
 namespace rheomap {
@@ -73,7 +73,8 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     double vmax = 0;
     for (std::size_t k = 0; k < vx.size(); ++k) vmax = std::max(vmax, std::hypot(vx[k], vz[k]));
     st.arrow_m_per_unit = vmax > 0 ? 0.9 * std::max(1, nx / 25) * grid.dx / vmax : 0;  // longest = arrow spacing
-    render::write_png(render::draw_field(ctx, grid, phi, vx, vz, st), (fs::path(dir) / "fields" / "packing_fraction.png").string());
+    render::write_png(render::draw_field(ctx, grid, phi, vx, vz, st),
+                      (fs::path(dir) / "fields" / "packing_fraction.png").string());
     st.arrow_m_per_unit = 0;
     const auto& temp = f.time_averaged.at("temperature");
     st.quantity = "granular temperature [m^2/s^2]";
@@ -91,8 +92,10 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     st.lo = 0;
     st.hi = 0.65;
     for (int b = 0; b < bins; ++b) {
-      std::vector<double> one(phi_bins.begin() + static_cast<long>(b) * nx * nz, phi_bins.begin() + static_cast<long>(b + 1) * nx * nz);
-      std::snprintf(title, sizeof title, "drive phase %d/%d: %.0f-%.0f deg", b + 1, bins, 360.0 * b / bins, 360.0 * (b + 1) / bins);
+      std::vector<double> one(phi_bins.begin() + static_cast<long>(b) * nx * nz,
+                              phi_bins.begin() + static_cast<long>(b + 1) * nx * nz);
+      std::snprintf(title, sizeof title, "drive phase %d/%d: %.0f-%.0f deg", b + 1, bins, 360.0 * b / bins,
+                    360.0 * (b + 1) / bins);
       st.title = title;
       panels.push_back(render::draw_field(small, grid, one, {}, {}, st));
     }

@@ -2,10 +2,10 @@
 // points placed on the plane's grid.
 #include <cstdio>
 
-#include "render/headless_context.hpp"
-#include "sim/run_reader.hpp"
-#include "render/snapshot.hpp"
 #include "maps/figures/sweep_pictures.hpp"
+#include "render/headless_context.hpp"
+#include "render/snapshot.hpp"
+#include "sim/run_reader.hpp"
 
 namespace rheomap {
 namespace fs = std::filesystem;

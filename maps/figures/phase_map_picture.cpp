@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "render/headless_context.hpp"
 #include "maps/figures/sweep_pictures.hpp"
+#include "render/headless_context.hpp"
 #include "sim/drive.hpp"
 
 namespace rheomap {

@@ -62,8 +62,8 @@ void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane&
     view.add_text(az.text(az.values[k]), left - 12, static_cast<int>(view.px_y((k + 0.5) * ch)) - font / 2, font, ink, 2);
   view.add_text(axis_title(ax.key), static_cast<int>(view.px_x(p.nx * cw / 2)), bottom - 62, font + 2, ink, 1);
   // Above the value column: a long title (S = ...) has no room beside the axis.
-  view.add_text(axis_title(az.key), std::max(10, left - 120), static_cast<int>(view.px_y((p.nz - inset) * ch)) + 12,
-                font + 2, ink, 0);
+  view.add_text(axis_title(az.key), std::max(10, left - 120), static_cast<int>(view.px_y((p.nz - inset) * ch)) + 12, font + 2,
+                ink, 0);
 }
 
 }  // namespace rheomap

@@ -6,11 +6,11 @@
 #include <filesystem>
 
 #include "maps/analysis/run_summary.hpp"
-#include "sim/drive.hpp"
-#include "sim/scene_schema.hpp"
 #include "render/movie.hpp"
-#include "sim/run_reader.hpp"
 #include "render/snapshot.hpp"
+#include "sim/drive.hpp"
+#include "sim/run_reader.hpp"
+#include "sim/scene_schema.hpp"
 
 namespace rheomap {
 namespace {
@@ -35,9 +35,12 @@ std::vector<float> values_of(const Quantity& q, const RunFrame& f) {
   std::vector<float> v(n);
   for (std::size_t k = 0; k < n; ++k) {
     const float* u = &f.velocity[3 * k];
-    if (!std::strcmp(q.name, "speed")) v[k] = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    else if (!std::strcmp(q.name, "vz")) v[k] = u[2];
-    else if (!std::strcmp(q.name, "height")) v[k] = static_cast<float>((f.position[3 * k + 2] - f.box_z_m) * 1e3);
+    if (!std::strcmp(q.name, "speed"))
+      v[k] = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    else if (!std::strcmp(q.name, "vz"))
+      v[k] = u[2];
+    else if (!std::strcmp(q.name, "height"))
+      v[k] = static_cast<float>((f.position[3 * k + 2] - f.box_z_m) * 1e3);
     else if (!std::strcmp(q.name, "spin")) {
       const float* w = &f.angular_velocity[3 * k];
       v[k] = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
@@ -49,8 +52,8 @@ std::vector<float> values_of(const Quantity& q, const RunFrame& f) {
 std::string title_of(const Scene& s, double t, const std::string& phase) {
   char b[256];
   std::snprintf(b, sizeof b, "A = %.3g mm   f = %.3g Hz   Gamma = %.3g   t = %.3f s%s%s", s.drive.amplitude_m * 1e3,
-                s.drive.frequency_hz, drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)), t, phase.empty() ? "" : "   ",
-                phase.c_str());
+                s.drive.frequency_hz, drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)), t,
+                phase.empty() ? "" : "   ", phase.c_str());
   return b;
 }
 }  // namespace
@@ -82,7 +85,8 @@ int render_run(const RenderRequest& r) {
       snap = run.frame_at_time(r.time_s);
     }
     std::string phase;
-    if (const auto summary = RunSummary::read(RunSummary::in(r.dir)); summary && summary->phase()) phase = phase_name(*summary->phase());
+    if (const auto summary = RunSummary::read(RunSummary::in(r.dir)); summary && summary->phase())
+      phase = phase_name(*summary->phase());
     const Scene& s = run.scene();
     render::SnapshotStyle style;
     style.box_width_m = s.container.size_m.x;
@@ -122,8 +126,8 @@ int render_run(const RenderRequest& r) {
     std::vector<std::size_t> movie_frames;
     const int rec_fpc = run.frames_per_cycle();
     if (r.frames_per_cycle && (r.frames_per_cycle > rec_fpc || rec_fpc % r.frames_per_cycle))
-      return fail("--frames-per-cycle " + std::to_string(r.frames_per_cycle) + ": must divide the " +
-                  std::to_string(rec_fpc) + " frames per cycle the run recorded");
+      return fail("--frames-per-cycle " + std::to_string(r.frames_per_cycle) + ": must divide the " + std::to_string(rec_fpc) +
+                  " frames per cycle the run recorded");
     const int every = r.frames_per_cycle ? rec_fpc / r.frames_per_cycle : 1;
     const int c_first = run.cycle_of_frame(0), c_last = run.cycle_of_frame(run.frames() - 1);
     const int a = r.first_cycle >= 0 ? r.first_cycle : c_first, b = r.last_cycle >= 0 ? r.last_cycle : c_last;
@@ -136,7 +140,8 @@ int render_run(const RenderRequest& r) {
     }
     if (r.movie || r.png_frames) {
       std::unique_ptr<render::MovieWriter> movie;
-      if (r.movie) movie = std::make_unique<render::MovieWriter>((fs::path(r.dir) / "movie.mp4").string(), r.width, r.height, r.fps);
+      if (r.movie)
+        movie = std::make_unique<render::MovieWriter>((fs::path(r.dir) / "movie.mp4").string(), r.width, r.height, r.fps);
       if (r.png_frames) fs::create_directories(fs::path(r.dir) / "frames");
       for (std::size_t n = 0; n < movie_frames.size(); ++n) {
         const std::size_t k = movie_frames[n];

@@ -10,8 +10,8 @@ namespace rheomap {
 struct RenderRequest {
   std::string dir;
   bool snapshot = true, movie = true, png_frames = false;
-  long frame = -1;      // -1: the last (or --time)
-  double time_s = -1;   // < 0: not given
+  long frame = -1;     // -1: the last (or --time)
+  double time_s = -1;  // < 0: not given
   std::string colour_by = "speed";
   std::string gl = "egl";
   int width = 1280, height = 720;

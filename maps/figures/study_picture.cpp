@@ -1,13 +1,13 @@
 // A parameter study (the paper's gap, diameter and container studies): for each high-damping
 // suspended phase, where on the plane it sits at each value of the third axis, as outlines.
-#include "render/headless_context.hpp"
 #include "maps/figures/sweep_pictures.hpp"
+#include "render/headless_context.hpp"
 
 namespace rheomap {
 
 render::Image study_picture(const SweepTable& t) {
-  static const std::vector<render::Rgb> kValueColours = {{31, 119, 180}, {214, 39, 40},   {44, 160, 44},
-                                                          {148, 103, 189}, {140, 86, 75}, {227, 119, 194}};
+  static const std::vector<render::Rgb> kValueColours = {{31, 119, 180},  {214, 39, 40}, {44, 160, 44},
+                                                         {148, 103, 189}, {140, 86, 75}, {227, 119, 194}};
   const SweepPlane first = sweep_plane(t, 0);
   const auto& param = t.axes[first.a3];
   const int values = static_cast<int>(param.values.size());
@@ -42,8 +42,7 @@ render::Image study_picture(const SweepTable& t) {
           if (!inside(i, k - 1)) view.add_polyline({i + d, i + 1 + d}, {k + d, k + d}, c, 3);
           if (!inside(i, k + 1)) view.add_polyline({i + d, i + 1 + d}, {k + 1 + d, k + 1 + d}, c, 3);
         }
-      labels.push_back(axis_title(param.key) + " = " + param.text(param.values[v]) +
-                       (cells ? "" : " (none)"));
+      labels.push_back(axis_title(param.key) + " = " + param.text(param.values[v]) + (cells ? "" : " (none)"));
       colours.push_back(c);
     }
     view.add_rectangle({0, 0, double(first.nx), double(first.nz)}, {40, 40, 40}, 1.5);

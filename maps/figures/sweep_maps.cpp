@@ -34,7 +34,8 @@ void write_tiled(const fs::path& file, const SweepTable& t, Draw&& draw, bool qu
   std::vector<render::Image> panels;
   for (int s = 0; s < slices; ++s) {
     const SweepPlane p = sweep_plane(t, s);
-    const std::string at = p.a3 < 0 ? "" : " at " + axis_title(t.axes[p.a3].key) + " = " + t.axes[p.a3].text(t.axes[p.a3].values[s]);
+    const std::string at =
+        p.a3 < 0 ? "" : " at " + axis_title(t.axes[p.a3].key) + " = " + t.axes[p.a3].text(t.axes[p.a3].values[s]);
     render::Image img = draw(p, at);
     if (img.rgb.empty()) return;  // nothing to draw on this plane
     panels.push_back(std::move(img));
@@ -61,15 +62,24 @@ int write_maps(const fs::path& dir, bool quiet) {
     return 0;
   }
   return exit_code_of_drawing([&] {
-    write_tiled(dir / "phase_map.png", t, [&](const SweepPlane& p, const std::string& at) {
-      return phase_map_picture(t, p, "Phase map" + at + " (psi: specific damping capacity)");
-    }, quiet);
-    write_tiled(dir / "damping_contour.png", t, [&](const SweepPlane& p, const std::string& at) {
-      return damping_contour_picture(t, p, "Specific damping capacity psi" + at + "; white lines: phase boundaries");
-    }, quiet);
-    write_tiled(dir / "montage.png", t, [&](const SweepPlane& p, const std::string& at) {
-      return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
-    }, quiet);
+    write_tiled(
+        dir / "phase_map.png", t,
+        [&](const SweepPlane& p, const std::string& at) {
+          return phase_map_picture(t, p, "Phase map" + at + " (psi: specific damping capacity)");
+        },
+        quiet);
+    write_tiled(
+        dir / "damping_contour.png", t,
+        [&](const SweepPlane& p, const std::string& at) {
+          return damping_contour_picture(t, p, "Specific damping capacity psi" + at + "; white lines: phase boundaries");
+        },
+        quiet);
+    write_tiled(
+        dir / "montage.png", t,
+        [&](const SweepPlane& p, const std::string& at) {
+          return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
+        },
+        quiet);
     if (t.axes.size() == 3) {
       render::write_png(study_picture(t), (dir / "hdsp_regions.png").string());
       if (!quiet) std::printf("%s\n", (dir / "hdsp_regions.png").string().c_str());

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <string>
 
-#include "render/image.hpp"
 #include "maps/figures/plane_labels.hpp"
 #include "maps/sweep/sweep_table.hpp"
+#include "render/image.hpp"
 
 namespace rheomap {
 
@@ -16,7 +16,8 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
 // fewer than 2 x 2 points or psi does not vary.
 render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, const std::string& title);
 // The last frame of each point, framed in its phase's colour, psi on it.
-render::Image montage_picture(const std::filesystem::path& dir, const SweepTable& t, const SweepPlane& p, const std::string& title);
+render::Image montage_picture(const std::filesystem::path& dir, const SweepTable& t, const SweepPlane& p,
+                              const std::string& title);
 // A three-axis sweep: a panel per high-damping suspended phase, the outline of its region on the
 // plane for each value of the third axis.
 render::Image study_picture(const SweepTable& t);

@@ -41,11 +41,11 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
     for (auto* series : {&steps, &stiffs, &rest, &twin})
       if (!series->x.empty()) drawn.push_back(std::move(*series));
     render::HeadlessContext ctx(render::GlBackend::Egl, 1000, 640);
-    panels.push_back(render::draw_log_log(
-        ctx, panel == 0 ? "Relative error in psi against run time (the reference, error 0, not drawn)"
-                        : "Error in the packing-fraction profile phi(z) (rms / peak)",
-        "log10 wall time [s]", panel == 0 ? "log10 psi error" : "log10 phi error",
-        drawn));
+    panels.push_back(render::draw_log_log(ctx,
+                                          panel == 0
+                                              ? "Relative error in psi against run time (the reference, error 0, not drawn)"
+                                              : "Error in the packing-fraction profile phi(z) (rms / peak)",
+                                          "log10 wall time [s]", panel == 0 ? "log10 psi error" : "log10 phi error", drawn));
   }
   render::write_png(render::tile(panels, 2), file.string());
 }

@@ -41,7 +41,8 @@ std::optional<SweepManifest> SweepManifest::read(const std::filesystem::path& di
     for (const auto& a : sj->at("axes"))
       m.axes.push_back({a.at("key"), a.at("values").get<std::vector<double>>(), a.value("labels", std::vector<std::string>{})});
     for (const auto& p : sj->at("points"))
-      m.points.push_back({p.at("index").get<int>(), p.at("folder").get<std::string>(), p.at("values").get<std::vector<double>>()});
+      m.points.push_back(
+          {p.at("index").get<int>(), p.at("folder").get<std::string>(), p.at("values").get<std::vector<double>>()});
     return m;
   } catch (const std::exception& e) {
     throw std::runtime_error(in(dir).string() + ": unreadable: " + e.what());

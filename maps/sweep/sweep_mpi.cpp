@@ -13,8 +13,8 @@
 
 namespace rheomap {
 namespace {
-constexpr int kTagAsk = 1;    // worker -> 0: {point index just finished or -1, its exit status ok}
-constexpr int kTagGive = 2;   // 0 -> worker: a point index, or -1 for "no more"
+constexpr int kTagAsk = 1;   // worker -> 0: {point index just finished or -1, its exit status ok}
+constexpr int kTagGive = 2;  // 0 -> worker: a point index, or -1 for "no more"
 
 int serve_as_rank0(const SweepSpec& spec, const std::vector<SweepPoint>& points, const PoolOptions& opts, int ranks) {
   const auto todo = points_to_run(points, opts.out);
@@ -52,8 +52,10 @@ int serve_as_rank0(const SweepSpec& spec, const std::vector<SweepPoint>& points,
       MPI_Recv(msg, 2, MPI_INT, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (msg[0] >= 0) --pr.running, finished(msg[1] != 0, points[msg[0]].cost);
       int give = -1;
-      if (next < todo.size()) give = todo[next++]->index, ++pr.running;
-      else --workers_left;
+      if (next < todo.size())
+        give = todo[next++]->index, ++pr.running;
+      else
+        --workers_left;
       MPI_Send(&give, 1, MPI_INT, st.MPI_SOURCE, kTagGive, MPI_COMM_WORLD);
     }
     int status = 0;
@@ -95,8 +97,10 @@ int run_points_over_mpi(const SweepSpec& spec, const std::vector<SweepPoint>& po
   MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
   int result = go ? 0 : -2;
   if (go) {
-    if (rank == 0) result = serve_as_rank0(spec, points, opts, ranks);
-    else serve_as_worker(spec, points, opts);
+    if (rank == 0)
+      result = serve_as_rank0(spec, points, opts, ranks);
+    else
+      serve_as_worker(spec, points, opts);
   }
   MPI_Barrier(MPI_COMM_WORLD);
   MPI_Finalize();

@@ -23,8 +23,7 @@ std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& poin
   std::vector<const SweepPoint*> todo;
   for (const auto& p : points)
     if (!point_done(out / p.folder)) todo.push_back(&p);
-  std::stable_sort(todo.begin(), todo.end(),
-                   [](const SweepPoint* a, const SweepPoint* b) { return a->cost > b->cost; });
+  std::stable_sort(todo.begin(), todo.end(), [](const SweepPoint* a, const SweepPoint* b) { return a->cost > b->cost; });
   return todo;
 }
 

@@ -48,9 +48,9 @@ struct PointJob {
 using PointLauncher = std::function<pid_t(const PointJob&)>;
 
 struct PoolOptions {
-  std::filesystem::path out;   // the sweep folder; point k runs in out / folder
-  std::string cache_dir;       // settled fills
-  int jobs = 1;                // points at once on this process's machine
+  std::filesystem::path out;                           // the sweep folder; point k runs in out / folder
+  std::string cache_dir;                               // settled fills
+  int jobs = 1;                                        // points at once on this process's machine
   std::function<void(const SweepProgress&)> progress;  // after each finished point (may be empty)
   PointLauncher launch;
 };

@@ -60,7 +60,8 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
   int failed = 0;
   if (mpi) {
     int rank = 0;
-    failed = run_points_over_mpi(spec, spec.points, opts, [&] { return prepare(spec, out, opts.cache_dir); }, rank);
+    failed = run_points_over_mpi(
+        spec, spec.points, opts, [&] { return prepare(spec, out, opts.cache_dir); }, rank);
     report_here = rank == 0;  // rank 0 reports and draws
     if (rank != 0) return 0;
     if (failed == -2) return 2;

@@ -1,7 +1,5 @@
 #include "maps/sweep/sweep_spec.hpp"
 
-#include "sim/drive.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +10,7 @@
 #include <sstream>
 #include <toml.hpp>
 
+#include "sim/drive.hpp"
 #include "sim/fill.hpp"
 #include "sim/scene_schema.hpp"
 #include "sim/time_step.hpp"
@@ -37,7 +36,8 @@ std::vector<double> axis_values(const toml::value& v, const std::string& where) 
   } else if (v.is_table()) {
     const auto& t = v.as_table();
     const bool lin = t.count("linspace"), log = t.count("logspace");
-    if (lin == log || t.size() != 1) throw SceneError(where + ": expected { linspace = [lo, hi, n] } or { logspace = [lo, hi, n] }");
+    if (lin == log || t.size() != 1)
+      throw SceneError(where + ": expected { linspace = [lo, hi, n] } or { logspace = [lo, hi, n] }");
     const auto& a = t.at(lin ? "linspace" : "logspace");
     if (!a.is_array() || a.as_array().size() != 3) throw SceneError(where + ": expected [lo, hi, n]");
     const double lo = number(a.as_array()[0]), hi = number(a.as_array()[1]);
@@ -111,9 +111,12 @@ std::vector<SweepPoint> grid_points(const SweepSpec& s, const std::string& path)
     for (std::size_t a = 0; a < s.axes.size(); ++a) {
       const double v = s.axes[a].values[idx[a]];
       p.values.push_back(v);
-      if (!s.axes[a].labels.empty()) p.overrides.push_back(s.axes[a].key + "=\"" + s.axes[a].labels[idx[a]] + "\"");
-      else if (dimensionless && is_drive_axis(s.axes[a].key)) drive[s.axes[a].key] = v;
-      else p.overrides.push_back(override_text(s.axes[a].key, v));
+      if (!s.axes[a].labels.empty())
+        p.overrides.push_back(s.axes[a].key + "=\"" + s.axes[a].labels[idx[a]] + "\"");
+      else if (dimensionless && is_drive_axis(s.axes[a].key))
+        drive[s.axes[a].key] = v;
+      else
+        p.overrides.push_back(override_text(s.axes[a].key, v));
     }
     if (dimensionless) {
       Scene sc;
@@ -141,12 +144,14 @@ void expand_sweep(SweepSpec& s) {
     dimensionless += a.key == kGammaAxis || a.key == kShakingStrengthAxis;
   }
   if (dimensionless && drive_axes != 2)
-    throw SceneError(s.source + ": [grid]: gamma and shaking_strength need exactly two drive axes (gamma, shaking_strength, "
+    throw SceneError(s.source +
+                     ": [grid]: gamma and shaking_strength need exactly two drive axes (gamma, shaking_strength, "
                      "drive.amplitude_m, drive.frequency_hz) to fix A and f");
   for (const auto& a : s.axes)
     if (dimensionless && is_drive_axis(a.key))
       for (double v : a.values)
-        if (!(v > 0)) throw SceneError(s.source + ": grid." + a.key + ": with gamma / shaking_strength every drive value must be > 0");
+        if (!(v > 0))
+          throw SceneError(s.source + ": grid." + a.key + ": with gamma / shaking_strength every drive value must be > 0");
   s.points = grid_points(s, s.source);
   // Every point's scene must load, and every distinct random fill must fit in its box (the
   // insertion takes milliseconds; settling is left to the runs): a point that could not start
@@ -187,11 +192,12 @@ SweepSpec load_sweep(const std::string& path) {
   s.source = path;
   for (const auto& [k, v] : root.as_table())
     if (k != "base" && k != "grid" && k != "set") throw SceneError(path + ": " + k + ": unknown key (base, [grid], [set])");
-  if (!root.contains("base") || !root.at("base").is_string()) throw SceneError(path + ": base: the base scene (a path) is required");
+  if (!root.contains("base") || !root.at("base").is_string())
+    throw SceneError(path + ": base: the base scene (a path) is required");
   // Absolute: the folder's sweep.json must name the same base from any working directory.
   s.base_path = std::filesystem::absolute(std::filesystem::path(path).parent_path() / root.at("base").as_string().str)
-                     .lexically_normal()
-                     .string();
+                    .lexically_normal()
+                    .string();
   if (!root.contains("grid") || !root.at("grid").is_table() || root.at("grid").as_table().empty())
     throw SceneError(path + ": [grid]: the grid is empty: give at least one axis");
   for (const auto& [k, v] : root.at("grid").as_table()) {

@@ -40,7 +40,7 @@ struct SweepSpec {
   std::string source;
   std::string base_path;  // resolved against the sweep file's folder
   std::vector<SweepAxis> axes;
-  std::vector<std::string> set;  // "key=value" for every point
+  std::vector<std::string> set;    // "key=value" for every point
   std::vector<SweepPoint> points;  // the grid, the last axis varying fastest
 };
 

@@ -1,13 +1,13 @@
 #include "maps/sweep/sweep_table.hpp"
 
-#include "maps/sweep/sweep_manifest.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+
+#include "maps/sweep/sweep_manifest.hpp"
 
 namespace rheomap {
 namespace fs = std::filesystem;
@@ -66,8 +66,10 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
     const auto& p = t.points[q];
     csv << p.folder;
     for (std::size_t a = 0; a < p.values.size(); ++a)
-      if (t.axes[a].labels.empty()) csv << "," << p.values[a];
-      else csv << "," << t.axes[a].text(p.values[a]);
+      if (t.axes[a].labels.empty())
+        csv << "," << p.values[a];
+      else
+        csv << "," << t.axes[a].text(p.values[a]);
     if (!p.summary) {
       csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing\n";
       continue;
@@ -99,8 +101,10 @@ SweepPlane sweep_plane(const SweepTable& t, int i3) {
   };
   SweepPlane p;
   p.ax = 0, p.az = 1;
-  if (const int a = find("drive.amplitude_m"), f = find("drive.frequency_hz"); a >= 0 && f >= 0) p.ax = a, p.az = f;
-  else if (const int g = find("gamma"), s = find("shaking_strength"); g >= 0 && s >= 0) p.ax = g, p.az = s;
+  if (const int a = find("drive.amplitude_m"), f = find("drive.frequency_hz"); a >= 0 && f >= 0)
+    p.ax = a, p.az = f;
+  else if (const int g = find("gamma"), s = find("shaking_strength"); g >= 0 && s >= 0)
+    p.ax = g, p.az = s;
   if (n == 3) p.a3 = 3 - p.ax - p.az, p.i3 = i3;
   p.nx = static_cast<int>(t.axes[p.ax].values.size());
   p.nz = static_cast<int>(t.axes[p.az].values.size());
@@ -120,9 +124,7 @@ SweepPlane sweep_plane(const SweepTable& t, int i3) {
   return p;
 }
 
-double axis_scale(const std::string& key) {
-  return key.ends_with("_m") || key.find("_m[") != std::string::npos ? 1e3 : 1.0;
-}
+double axis_scale(const std::string& key) { return key.ends_with("_m") || key.find("_m[") != std::string::npos ? 1e3 : 1.0; }
 
 std::string SweepTable::Axis::text(double v) const {
   const auto k = static_cast<std::size_t>(v);

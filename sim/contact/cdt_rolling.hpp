@@ -7,9 +7,8 @@ namespace rheomap {
 
 struct CdtRolling {
   template <class T>
-  [[gnu::always_inline]] static void apply(const ContactLaw& law, const ContactGeometry<T>& g,
-                                           const NormalContact<T>& nc, const ContactMotion<T>& m,
-                                           ContactOutput<T>& out) {
+  [[gnu::always_inline]] static void apply(const ContactLaw& law, const ContactGeometry<T>& g, const NormalContact<T>& nc,
+                                           const ContactMotion<T>& m, ContactOutput<T>& out) {
     const Vec3T<T> w_rel = m.w_i - m.w_j;
     const T w_len = lane_sqrt(norm2(w_rel));
     const auto turning = w_len > 0;

@@ -9,9 +9,8 @@ namespace rheomap {
 template <class Damping>
 struct MindlinTangential {
   template <class T>
-  [[gnu::always_inline]] static void apply(const ContactLaw& law, const ContactGeometry<T>& g,
-                                           const NormalContact<T>& nc, const ContactMotion<T>& m,
-                                           SpringState<T>& spring, double dt, ContactPower<T>& p,
+  [[gnu::always_inline]] static void apply(const ContactLaw& law, const ContactGeometry<T>& g, const NormalContact<T>& nc,
+                                           const ContactMotion<T>& m, SpringState<T>& spring, double dt, ContactPower<T>& p,
                                            ContactOutput<T>& out, Vec3T<T>& force) {
     const T zero{}, one = zero + 1.0;
     Vec3T<T> xi = spring.xi;
@@ -66,8 +65,8 @@ struct MindlinTangential {
 struct NoTangential {
   template <class T>
   [[gnu::always_inline]] static void apply(const ContactLaw&, const ContactGeometry<T>&, const NormalContact<T>&,
-                                           const ContactMotion<T>&, SpringState<T>&, double, ContactPower<T>&,
-                                           ContactOutput<T>&, Vec3T<T>&) {}
+                                           const ContactMotion<T>&, SpringState<T>&, double, ContactPower<T>&, ContactOutput<T>&,
+                                           Vec3T<T>&) {}
 };
 
 }  // namespace rheomap

@@ -1,5 +1,4 @@
 // The rheomap command as a user meets it: bad input, what a run writes, the scene reference.
-#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,9 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "sim/run_reader.hpp"
-#include "sim/h5.hpp"
+#include <gtest/gtest.h>
+
 #include "render/image.hpp"
+#include "sim/h5.hpp"
+#include "sim/run_reader.hpp"
 #include "sim/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -120,9 +121,8 @@ TEST(Cli, OnlyWhatTheSceneNeedsIsComputedAndWritten) {
     EXPECT_EQ(rheomap::h5::dims(f, "/particles/position")[0], 8u);  // 1 cycle x 8 frames
     EXPECT_TRUE(fs::exists(out / "run.xdmf"));
     for (const char* key : {"amplitude_m", "frequency_hz", "gamma", "shaking_strength", "dt_s", "steps", "wall_s",
-                            "particle_steps_per_s", "energy_balance_residual", "max_overlap_over_d",
-                            "hertz_overlap_over_d", "hertz_overlap_real_over_d", "dissipated_per_cycle_J", "energy_J",
-                            "active", "version", "status"})
+                            "particle_steps_per_s", "energy_balance_residual", "max_overlap_over_d", "hertz_overlap_over_d",
+                            "hertz_overlap_real_over_d", "dissipated_per_cycle_J", "energy_J", "active", "version", "status"})
       EXPECT_TRUE(j.contains(key)) << key;
     fs::remove_all(out);
   }
@@ -165,7 +165,7 @@ TEST(Cli, SetOneElementOfAnArrayKey) {
   EXPECT_DOUBLE_EQ(d.container.size_m.z, 0.03);
   EXPECT_DOUBLE_EQ(d.container.size_m.x, 0.100);
   for (const std::string bad : {"container.size_m[3]=0.01", "container.size_m[-1]=0.01", "container.size_m[x]=0.01",
-                                 "drive.amplitude_m[0]=0.01", "container.size_m[1]=-0.004"}) {
+                                "drive.amplitude_m[0]=0.01", "container.size_m[1]=-0.004"}) {
     try {
       rheomap::load_scene_file(paper, {bad});
       ADD_FAILURE() << bad << " was accepted";
@@ -208,8 +208,10 @@ TEST(Cli, OverlapWarningAgainstRealMaterialHertz) {
     bool warned = false;
     for (const auto& w : j["warnings"]) warned |= w.get<std::string>().find("largest overlap") != std::string::npos;
     EXPECT_EQ(warned, j["max_overlap_over_d"].get<double>() > bound) << scale;
-    if (std::string(scale) == "1") EXPECT_FALSE(warned) << "real steel at these speeds overlaps far less than 1 % of d";
-    else EXPECT_TRUE(warned) << j["max_overlap_over_d"];
+    if (std::string(scale) == "1")
+      EXPECT_FALSE(warned) << "real steel at these speeds overlaps far less than 1 % of d";
+    else
+      EXPECT_TRUE(warned) << j["max_overlap_over_d"];
   }
 }
 
@@ -253,8 +255,9 @@ TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
   for (int delay_ms : {0, 10, 30, 70, 110, 150, 190, 230, 320, 410, 530, 650}) {
     fs::remove_all(dir / "run");
     const fs::path h5 = dir / "run" / "run.h5";
-    ASSERT_TRUE(run_killed({scene, "--out", out, "--quiet", "--cache-dir", (dir / "cache").string()},
-                           [&] { return fs::exists(h5) && fs::file_size(h5) > 200000; }, delay_ms))
+    ASSERT_TRUE(run_killed(
+        {scene, "--out", out, "--quiet", "--cache-dir", (dir / "cache").string()},
+        [&] { return fs::exists(h5) && fs::file_size(h5) > 200000; }, delay_ms))
         << "the run ended before it was killed";
     EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));  // written last: a killed run has none
     const rheomap::RunReader run((dir / "run" / "run.h5").string());
@@ -286,9 +289,9 @@ TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
 
   const fs::path cp = fs::path(killed) / "checkpoint.bin";
   // Killed a few checkpoints after the first, mid-way between two.
-  ASSERT_TRUE(run_killed({scene, "--out", killed, "--quiet", "--threads", "2", "--set", set, "--cache-dir", cache,
-                          "--checkpoint-every", "0.2"},
-                         [&] { return fs::exists(cp); }, 500))
+  ASSERT_TRUE(run_killed(
+      {scene, "--out", killed, "--quiet", "--threads", "2", "--set", set, "--cache-dir", cache, "--checkpoint-every", "0.2"},
+      [&] { return fs::exists(cp); }, 500))
       << "the run ended before it was killed";
   ASSERT_TRUE(fs::exists(cp));
   const Result r = run("run --resume " + killed + " --quiet");
@@ -300,8 +303,8 @@ TEST(Cli, ResumedRunEqualsAnUninterruptedOne) {
     return nlohmann::json::parse(in);
   };
   const auto a = summary(whole), b = summary(killed);
-  for (const char* key : {"steps", "frames", "dissipated_per_cycle_J", "energy_balance_residual", "max_overlap_over_d",
-                          "neighbour_list_builds"})
+  for (const char* key :
+       {"steps", "frames", "dissipated_per_cycle_J", "energy_balance_residual", "max_overlap_over_d", "neighbour_list_builds"})
     EXPECT_EQ(a[key], b[key]) << key;
   EXPECT_EQ(a["scene"], b["scene"]);
   EXPECT_EQ(a["threads"], 2);
@@ -339,8 +342,8 @@ TEST(Cli, UnresolvedContactsStopTheRunWithTheCauseAndTheRemedy) {
   for (const Case& c : {Case{"numerics.dt_s=1e-5", "energy ledger", "numerics.dt_s"},
                         Case{"numerics.stiffness_scale=1e-4", "overlap", "numerics.stiffness_scale"}}) {
     fs::remove_all(dir / "run");
-    const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet --set " +
-                         c.set + " --cache-dir " + (dir / "cache").string());
+    const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet --set " + c.set +
+                         " --cache-dir " + (dir / "cache").string());
     EXPECT_EQ(r.code, 3) << c.set << ": " << r.err;
     EXPECT_NE(r.err.find(c.cause), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(c.remedy), std::string::npos) << r.err;
@@ -348,14 +351,18 @@ TEST(Cli, UnresolvedContactsStopTheRunWithTheCauseAndTheRemedy) {
     const auto j = nlohmann::json::parse(in);
     EXPECT_EQ(j["status"], "failed");
     EXPECT_NE(j["error"].get<std::string>().find(c.cause), std::string::npos);
-    if (c.cause == "overlap") EXPECT_GT(j["max_overlap_over_d"].get<double>(), 0.05);
-    else EXPECT_GT(j["max_running_residual"]["value"].get<double>(), 0.05);
+    if (c.cause == "overlap")
+      EXPECT_GT(j["max_overlap_over_d"].get<double>(), 0.05);
+    else
+      EXPECT_GT(j["max_running_residual"]["value"].get<double>(), 0.05);
     const rheomap::RunReader recorded((dir / "run" / "run.h5").string());  // what it recorded stays readable
     EXPECT_GE(recorded.energy("time_s").size(), 1u);
   }
   // The automatic step and stiffness resolve the same scene, within the overlap bound.
   EXPECT_EQ(run("run " + (dir / "scene.toml").string() + " --out " + (dir / "ok").string() + " --quiet --cache-dir " +
-                (dir / "cache").string()).code, 0);
+                (dir / "cache").string())
+                .code,
+            0);
   std::ifstream in(dir / "ok" / "summary.json");
   const auto j = nlohmann::json::parse(in);
   EXPECT_LT(j["max_overlap_over_d"].get<double>(), 0.05);
@@ -372,9 +379,10 @@ TEST(CliRender, SnapshotAndMovieByDefault) {
   EXPECT_EQ(img.width, 640);
   EXPECT_EQ(img.height, 360);
   EXPECT_GT(img.non_background_fraction(), 0.01);
-  const std::string probe = capture("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                                    "stream=codec_name,width,height,pix_fmt,nb_read_frames -of csv=p=0 " +
-                                    (out / "movie.mp4").string());
+  const std::string probe = capture(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,width,height,pix_fmt,nb_read_frames -of csv=p=0 " +
+      (out / "movie.mp4").string());
   EXPECT_EQ(probe, "h264,640,360,yuv420p,8\n");
   // faststart: the index (moov) comes before the data (mdat).
   std::ifstream mp4(out / "movie.mp4", std::ios::binary);
@@ -391,9 +399,9 @@ TEST(CliRender, SnapshotAndMovieByDefault) {
   EXPECT_EQ(frames, 8);
   // A chosen number of frames per cycle, over a chosen range of cycles (the run recorded cycle 1).
   ASSERT_EQ(run("render " + out.string() + " --movie --frames-per-cycle 2 --cycles 1:1 --quiet --size 320x180").code, 0);
-  EXPECT_EQ(capture("ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 " +
-                    (out / "movie.mp4").string()),
-            "2\n");
+  EXPECT_EQ(
+      capture("ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 " + (out / "movie.mp4").string()),
+      "2\n");
   fs::remove_all(out.parent_path());
 }
 
@@ -464,9 +472,9 @@ TEST(CliRender, FieldsAndEnergyPicturesAfterAnalysis) {
   EXPECT_NE(before.err.find("rheomap analyze"), std::string::npos) << before.err;
   ASSERT_EQ(run("analyze " + out.string() + " --quiet").code, 0);
   ASSERT_EQ(run("render " + out.string() + " --fields --energy --quiet --size 640x360").code, 0);
-  for (const char* p : {"fields/packing_fraction.png", "fields/temperature.png", "fields/speed.png",
-                        "fields/packing_fraction_by_phase.png", "energy/dissipation_by_channel.png",
-                        "energy/power_over_cycle.png", "energy/energy_over_cycle.png"}) {
+  for (const char* p :
+       {"fields/packing_fraction.png", "fields/temperature.png", "fields/speed.png", "fields/packing_fraction_by_phase.png",
+        "energy/dissipation_by_channel.png", "energy/power_over_cycle.png", "energy/energy_over_cycle.png"}) {
     ASSERT_TRUE(fs::exists(out / p)) << p;
     EXPECT_GT(rheomap::render::read_png((out / p).string()).non_background_fraction(), 0.01) << p;
   }

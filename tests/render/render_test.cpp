@@ -1,9 +1,9 @@
 // Rendering looks at its pixels: known spheres at known places in known colours, background
 // elsewhere; fields give their colours; EGL and OSMesa agree; nothing is blank.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "render/colour_map.hpp"
 #include "render/plane_view.hpp"
@@ -20,9 +20,8 @@ struct Sphere {
   float x, z, r;
   Rgb c;
 };
-const Sphere kSpheres[] = {{0.02f, 0.015f, 0.004f, {220, 30, 30}},
-                           {0.05f, 0.030f, 0.005f, {30, 200, 40}},
-                           {0.08f, 0.020f, 0.003f, {40, 60, 230}}};
+const Sphere kSpheres[] = {
+    {0.02f, 0.015f, 0.004f, {220, 30, 30}}, {0.05f, 0.030f, 0.005f, {30, 200, 40}}, {0.08f, 0.020f, 0.003f, {40, 60, 230}}};
 
 // The context outlives the view that draws into it (members are destroyed in reverse order).
 struct Drawn {
@@ -81,7 +80,7 @@ TEST(Render, ScalarFieldAndArrowsShowTheirValues) {
   std::vector<double> f(50), vx(50, 0), vz(50, 0);
   for (int k = 0; k < 5; ++k)
     for (int i = 0; i < 10; ++i) f[k * 10 + i] = i < 5 ? 0.0 : 2.0;  // left low, right high
-  vz[2 * 10 + 2] = 1.0;                                                  // one arrow, up, in cell (2, 2)
+  vz[2 * 10 + 2] = 1.0;                                              // one arrow, up, in cell (2, 2)
   v.add_scalar_field(g, f, ColourMap::Sequential, 0.0, 2.0);
   v.add_arrows(g, vx, vz, 0.02, {0, 0, 0});
   const Image img = v.render();
@@ -107,7 +106,8 @@ TEST(Render, SnapshotIsNotBlankAndHasItsColourBar) {
   SnapshotRenderer r(ctx, st);
   std::vector<float> x, z, rad, val;
   for (int i = 0; i < 40; ++i)
-    for (int k = 0; k < 10; ++k) x.push_back(0.002f + 0.0025f * i), z.push_back(0.001f + 0.002f * k), rad.push_back(0.001f), val.push_back(k / 9.0f);
+    for (int k = 0; k < 10; ++k)
+      x.push_back(0.002f + 0.0025f * i), z.push_back(0.001f + 0.002f * k), rad.push_back(0.001f), val.push_back(k / 9.0f);
   const Image img = r.draw(x, z, rad, val, 0.0, "test");
   EXPECT_GT(img.non_background_fraction(), 0.05);
   // The colour bar's top and bottom carry the map's ends (its swatches sample just inside them).

@@ -1,8 +1,8 @@
 // Binary collisions against Hertz theory: contact time (e = 1) and restitution.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 #include "tests/sim/test_support.hpp"
 
@@ -14,10 +14,14 @@ std::string pair_scene(double e, double v_rel) {
   return "[container]\nsize_m = [0.04, 0.01, 0.01]\n[drive]\namplitude_m = 0.0\n"
          "[particles]\nfill = \"explicit\"\nmaterial = \"steel\"\n"
          "[[particles.explicit]]\nposition_m = [0.0185, 0.005, 0.005]\nvelocity_m_s = [" +
-         std::to_string(v_rel / 2) + ", 0, 0]\ndiameter_m = 0.002\n"
+         std::to_string(v_rel / 2) +
+         ", 0, 0]\ndiameter_m = 0.002\n"
          "[[particles.explicit]]\nposition_m = [0.0215, 0.005, 0.005]\nvelocity_m_s = [" +
-         std::to_string(-v_rel / 2) + ", 0, 0]\ndiameter_m = 0.002\n"
-         "[contact]\nrestitution = " + std::to_string(e) + "\nfriction = 0.0\nrolling_friction = 0.0\n"
+         std::to_string(-v_rel / 2) +
+         ", 0, 0]\ndiameter_m = 0.002\n"
+         "[contact]\nrestitution = " +
+         std::to_string(e) +
+         "\nfriction = 0.0\nrolling_friction = 0.0\n"
          "[gravity]\ng_m_s2 = [0, 0, 0]\n[numerics]\nstiffness_scale = 1e-3\n";
 }
 
@@ -107,8 +111,9 @@ namespace {
 
 // Largest wall overlap when a vertical column of k touching spheres lands on the floor at v.
 double column_wall_overlap(int k, double v) {
-  std::string t = "[container]\nsize_m = [0.01, 0.01, 0.06]\nwall_material = \"perspex\"\n[drive]\namplitude_m = 0.0\n"
-                  "[particles]\nfill = \"explicit\"\n";
+  std::string t =
+      "[container]\nsize_m = [0.01, 0.01, 0.06]\nwall_material = \"perspex\"\n[drive]\namplitude_m = 0.0\n"
+      "[particles]\nfill = \"explicit\"\n";
   for (int i = 0; i < k; ++i) {
     char b[200];
     std::snprintf(b, sizeof b, "[[particles.explicit]]\nposition_m = [0.005, 0.005, %g]\nvelocity_m_s = [0, 0, %g]\n",
@@ -156,7 +161,9 @@ TEST(Collision, AutomaticStiffnessPutsTheOverlapAtItsTarget) {
   const double v_design = 2.0, d = 0.002, R = 1e-3;
   const double wall_E = 1 / ((1 - kSteelNu * kSteelNu) / kSteelE + (1 - kPerspexNu * kPerspexNu) / kPerspexE);
   const double pair_E = kSteelE / (2 * (1 - kSteelNu * kSteelNu));
-  auto overlap = [&](double m, double r, double E, double v) { return std::pow(15 * m * v * v / (16 * E * std::sqrt(r)), 0.4) / d; };
+  auto overlap = [&](double m, double r, double E, double v) {
+    return std::pow(15 * m * v * v / (16 * E * std::sqrt(r)), 0.4) / d;
+  };
   const double real = std::max(overlap(kMass, R, wall_E, v_design), overlap(kMass / 2, R / 2, pair_E, v_design));
   EXPECT_NEAR(s.numerics.stiffness_scale, std::pow(real / 0.03, 2.5), 1e-9 * s.numerics.stiffness_scale);
   EXPECT_LT(s.numerics.stiffness_scale, 1.0);
@@ -215,8 +222,8 @@ double exit_velocity_error_order(double e, std::vector<double>* errors_out) {
 TEST(Integrator, ElasticCollisionConvergesAtSecondOrder) {
   std::vector<double> err;
   const double order = exit_velocity_error_order(1.0, &err);
-  std::printf("e = 1: exit-velocity errors at t_c/10..t_c/160: %.2e %.2e %.2e %.2e %.2e, order %.2f\n", err[0], err[1],
-              err[2], err[3], err[4], order);
+  std::printf("e = 1: exit-velocity errors at t_c/10..t_c/160: %.2e %.2e %.2e %.2e %.2e, order %.2f\n", err[0], err[1], err[2],
+              err[3], err[4], order);
   EXPECT_NEAR(order, 2.0, 0.25);
   EXPECT_LT(err[2], 1e-3);  // t_c / 40, the default's neighbourhood
 }
@@ -224,8 +231,8 @@ TEST(Integrator, ElasticCollisionConvergesAtSecondOrder) {
 TEST(Integrator, DampedCollisionOrderIsMeasured) {
   std::vector<double> err;
   const double order = exit_velocity_error_order(0.5, &err);
-  std::printf("e = 0.5: restitution errors against t_c/1280 at t_c/10..t_c/160: %.2e %.2e %.2e %.2e %.2e, order %.2f\n",
-              err[0], err[1], err[2], err[3], err[4], order);
+  std::printf("e = 0.5: restitution errors against t_c/1280 at t_c/10..t_c/160: %.2e %.2e %.2e %.2e %.2e, order %.2f\n", err[0],
+              err[1], err[2], err[3], err[4], order);
   EXPECT_GT(order, 1.5);  // measured 1.76: close to second order with the extrapolated velocity
 }
 

@@ -1,13 +1,14 @@
 // The batched contact law: contacts put through it kLanes at a time get exactly the bits the scalar
 // law gives them one by one, and the caller sees contacts and spring releases in the order it queued them.
-#include <gtest/gtest.h>
+#include "sim/contact_batch.hpp"
 
 #include <cstring>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "sim/contact_batch.hpp"
+#include <gtest/gtest.h>
+
 #include "sim/contact_kinematics.hpp"
 
 namespace rheomap {
@@ -93,23 +94,72 @@ TEST(ContactBatch, LanesGiveTheScalarCodesBitsForEveryContact) {
     batch.spring_back(c);
     const TangentialSpring& b = batched[which];
     using B = ContactBatch;
-    const double lane[] = {batch.out3(B::kForce, c).x, batch.out3(B::kForce, c).y, batch.out3(B::kForce, c).z,
-                           batch.out3(B::kTorqueI, c).x, batch.out3(B::kTorqueI, c).y, batch.out3(B::kTorqueI, c).z,
-                           batch.out3(B::kTorqueJ, c).x, batch.out3(B::kTorqueJ, c).y, batch.out3(B::kTorqueJ, c).z,
-                           batch.out[B::kElastic][c], batch.out[B::kNormalDamping][c], batch.out[B::kLateSliding][c],
-                           batch.out[B::kLateTangential][c], batch.out[B::kStiffening][c], batch.out[B::kSlidingJ][c],
-                           batch.out[B::kTangentialDamping][c], batch.out3(B::kRollingI, c).x,
-                           batch.out3(B::kRollingI, c).y, batch.out3(B::kRollingI, c).z,
-                           batch.out3(B::kRollingJ, c).x, batch.out3(B::kRollingJ, c).y,
-                           batch.out3(B::kRollingJ, c).z, batch.out[B::kImpact][c],
-                           batch.out[B::kOverlapOverD][c], b.xi.x, b.xi.y, b.xi.z, b.stiffness, b.force.x, b.force.y,
-                           b.force.z, b.pending_J, b.sliding};
-    const double one[] = {o.force_i.x, o.force_i.y, o.force_i.z, o.torque_i.x, o.torque_i.y, o.torque_i.z,
-                          o.torque_j.x, o.torque_j.y, o.torque_j.z, o.elastic_J, p.normal_damping,
-                          p.late_sliding, p.late_tangential, p.stiffening, p.sliding, p.tangential_damping,
-                          o.rolling_i.x, o.rolling_i.y, o.rolling_i.z, o.rolling_j.x, o.rolling_j.y,
-                          o.rolling_j.z, m.impact_m_s, m.overlap_over_d, s.xi.x, s.xi.y, s.xi.z, s.stiffness,
-                          s.force.x, s.force.y, s.force.z, s.pending_J, s.sliding};
+    const double lane[] = {batch.out3(B::kForce, c).x,
+                           batch.out3(B::kForce, c).y,
+                           batch.out3(B::kForce, c).z,
+                           batch.out3(B::kTorqueI, c).x,
+                           batch.out3(B::kTorqueI, c).y,
+                           batch.out3(B::kTorqueI, c).z,
+                           batch.out3(B::kTorqueJ, c).x,
+                           batch.out3(B::kTorqueJ, c).y,
+                           batch.out3(B::kTorqueJ, c).z,
+                           batch.out[B::kElastic][c],
+                           batch.out[B::kNormalDamping][c],
+                           batch.out[B::kLateSliding][c],
+                           batch.out[B::kLateTangential][c],
+                           batch.out[B::kStiffening][c],
+                           batch.out[B::kSlidingJ][c],
+                           batch.out[B::kTangentialDamping][c],
+                           batch.out3(B::kRollingI, c).x,
+                           batch.out3(B::kRollingI, c).y,
+                           batch.out3(B::kRollingI, c).z,
+                           batch.out3(B::kRollingJ, c).x,
+                           batch.out3(B::kRollingJ, c).y,
+                           batch.out3(B::kRollingJ, c).z,
+                           batch.out[B::kImpact][c],
+                           batch.out[B::kOverlapOverD][c],
+                           b.xi.x,
+                           b.xi.y,
+                           b.xi.z,
+                           b.stiffness,
+                           b.force.x,
+                           b.force.y,
+                           b.force.z,
+                           b.pending_J,
+                           b.sliding};
+    const double one[] = {o.force_i.x,
+                          o.force_i.y,
+                          o.force_i.z,
+                          o.torque_i.x,
+                          o.torque_i.y,
+                          o.torque_i.z,
+                          o.torque_j.x,
+                          o.torque_j.y,
+                          o.torque_j.z,
+                          o.elastic_J,
+                          p.normal_damping,
+                          p.late_sliding,
+                          p.late_tangential,
+                          p.stiffening,
+                          p.sliding,
+                          p.tangential_damping,
+                          o.rolling_i.x,
+                          o.rolling_i.y,
+                          o.rolling_i.z,
+                          o.rolling_j.x,
+                          o.rolling_j.y,
+                          o.rolling_j.z,
+                          m.impact_m_s,
+                          m.overlap_over_d,
+                          s.xi.x,
+                          s.xi.y,
+                          s.xi.z,
+                          s.stiffness,
+                          s.force.x,
+                          s.force.y,
+                          s.force.z,
+                          s.pending_J,
+                          s.sliding};
     // A wall batch does not store the partner's torques (a wall takes none): the law gives it none.
     auto partner_field = [](std::size_t f) { return (f >= 6 && f < 9) || (f >= 19 && f < 22); };
     for (std::size_t f = 0; f < std::size(one); ++f) {
@@ -132,7 +182,8 @@ TEST(ContactBatch, LanesGiveTheScalarCodesBitsForEveryContact) {
       if (cases[c].wall == wall) put(batch, cases[c], index.size(), &batched[c]), index.push_back(c);
     auto apply = [&](int c) { check(batch, index[c], c); };
     if (wall)
-      batch.flush<true, true, Partner::wall>(law, dt, apply, [](TangentialSpring&) {}, kWallV, kWallVHalf);
+      batch.flush<true, true, Partner::wall>(
+          law, dt, apply, [](TangentialSpring&) {}, kWallV, kWallVHalf);
     else
       batch.flush<true, true, Partner::sphere>(law, dt, apply, [](TangentialSpring&) {});
   }
@@ -160,8 +211,9 @@ TEST(ContactBatch, ContactsAndReleasesComeBackInTheOrderQueued) {
     queued += 'r' + std::to_string(r);
   };
   release(9), contact(0), contact(1), release(8), release(7), contact(2), release(6);
-  batch.flush<true, true, Partner::sphere>(law, 1e-6, [&](int c) { seen += 'c' + std::to_string(c); },
-                          [&](TangentialSpring& s) { seen += 'r' + std::to_string(&s - springs.data()); });
+  batch.flush<true, true, Partner::sphere>(
+      law, 1e-6, [&](int c) { seen += 'c' + std::to_string(c); },
+      [&](TangentialSpring& s) { seen += 'r' + std::to_string(&s - springs.data()); });
   EXPECT_EQ(seen, queued);
   EXPECT_EQ(batch.count, 0);
   EXPECT_EQ(batch.n_released, 0);

@@ -1,9 +1,9 @@
 // Conservation and passivity: an elastic gas conserves energy; friction never creates it.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 #include "tests/sim/test_support.hpp"
 
@@ -26,8 +26,7 @@ std::string gas_scene() {
       for (int k = 0; k < 4; ++k) {
         if (i * 16 + j * 4 + k >= 60) continue;
         char buf[256];
-        std::snprintf(buf, sizeof buf,
-                      "[[particles.explicit]]\nposition_m = [%g, %g, %g]\nvelocity_m_s = [%g, %g, %g]\n",
+        std::snprintf(buf, sizeof buf, "[[particles.explicit]]\nposition_m = [%g, %g, %g]\nvelocity_m_s = [%g, %g, %g]\n",
                       0.0025 + 0.005 * i, 0.0025 + 0.005 * j, 0.0025 + 0.005 * k, 2 * u() - 1, 2 * u() - 1, 2 * u() - 1);
         t += buf;
       }
@@ -141,9 +140,8 @@ TEST(Energy, ObliqueAndGrazingImpactsWithFrictionNeverGainEnergy) {
 TEST(Energy, ABedAtRestBooksItsRollingFrictionExactly) {
   const auto cache = std::filesystem::temp_directory_path() / "rheomap_test_cache";
   const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
-                                  {"particles.count=200", "container.size_m=[0.01, 0.006, 0.05]",
-                                   "drive.amplitude_m=0.0005", "drive.frequency_hz=15", "drive.cycles=1",
-                                   "drive.record_cycles=1"});
+                                  {"particles.count=200", "container.size_m=[0.01, 0.006, 0.05]", "drive.amplitude_m=0.0005",
+                                   "drive.frequency_hz=15", "drive.cycles=1", "drive.record_cycles=1"});
   RunOptions opt;
   opt.fill.cache_dir = cache.string();
   const RunResult r = run_scene(s, opt);

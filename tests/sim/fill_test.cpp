@@ -1,11 +1,12 @@
 // Insertion: polydisperse diameters as asked, every sphere inside the box, none overlapping (at
 // random, or on a loose lattice for dense fills);
 // the fill cache key follows the bed's inputs and ignores the drive.
-#include <gtest/gtest.h>
+#include "sim/fill.hpp"
 
 #include <cmath>
 
-#include "sim/fill.hpp"
+#include <gtest/gtest.h>
+
 #include "tests/sim/test_support.hpp"
 
 namespace rheomap::test {

@@ -1,8 +1,8 @@
 // A sphere on the floor: sliding decelerates at mu g and ends rolling at 5/7 of the launch
 // speed; rolling friction decelerates a rolling sphere at 5/7 mu_r g (mu_r r_lever / r).
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "tests/sim/test_support.hpp"
 

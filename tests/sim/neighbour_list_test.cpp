@@ -1,14 +1,14 @@
 // The pair list against brute force, in the paper's box and in one 50 times longer (the 100k
 // scene's), where the cells go along the long axis so that a sphere's neighbours sit a few slots
 // away, not a whole layer of cells (the layer-by-layer order put them up to 3671 slots away here).
-#include <gtest/gtest.h>
+#include "sim/neighbour_list.hpp"
 
 #include <algorithm>
 #include <random>
 #include <set>
 #include <utility>
 
-#include "sim/neighbour_list.hpp"
+#include <gtest/gtest.h>
 
 namespace rheomap {
 namespace {

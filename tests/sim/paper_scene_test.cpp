@@ -1,10 +1,10 @@
 // The paper scene vibrated a few cycles at the automatic (reduced) stiffness and at the real
 // moduli: the ledger closes, nothing leaves the box, and overlaps stay within Hertz's prediction
 // at the largest impact speed seen.
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "sim/run.hpp"
 
@@ -45,9 +45,9 @@ TEST(PaperScene, VibratedBedKeepsItsBooks) {
 // (psi against the stiffest setting needs the 40-cycle study: gallery/accuracy/paper_a5f150.)
 TEST(PaperScene, ExtremeDriveWithDefaultsStaysResolved) {
   const auto cache = std::filesystem::temp_directory_path() / "rheomap_test_cache";
-  const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
-                                  {"drive.amplitude_m=0.005", "drive.frequency_hz=150", "drive.cycles=6",
-                                   "drive.record_cycles=2"});
+  const Scene s =
+      load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
+                      {"drive.amplitude_m=0.005", "drive.frequency_hz=150", "drive.cycles=6", "drive.record_cycles=2"});
   ASSERT_TRUE(s.numerics.stiffness_automatic);
   RunOptions opt;
   opt.fill.cache_dir = cache.string();
@@ -66,9 +66,9 @@ TEST(PaperScene, ExtremeDriveWithDefaultsStaysResolved) {
 // once, is in docs/validation.md. The ledger closes to 1e-4 and the overlaps are Hertz's.
 TEST(PaperScene, RealStiffnessRunsStably) {
   const auto cache = std::filesystem::temp_directory_path() / "rheomap_test_cache";
-  const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
-                                  {"particles.count=200", "numerics.stiffness_scale=1", "drive.cycles=3",
-                                   "drive.record_cycles=1"});
+  const Scene s =
+      load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
+                      {"particles.count=200", "numerics.stiffness_scale=1", "drive.cycles=3", "drive.record_cycles=1"});
   RunOptions opt;
   opt.fill.cache_dir = cache.string();
   const RunResult r = run_scene(s, opt);
@@ -77,8 +77,8 @@ TEST(PaperScene, RealStiffnessRunsStably) {
   EXPECT_GT(r.totals.wall_work_J, 0);
   EXPECT_LE(r.max_overlap_over_d, 1.25 * r.hertz_overlap_over_d);
   EXPECT_GT(r.max_overlap_over_d, 0.5 * r.hertz_overlap_over_d);  // the spheres did hit something
-  std::printf("real stiffness: dt %.3g s, %ld steps, ledger %.2e, overlap/d %.4f vs Hertz %.4f\n", r.time_step.dt_s,
-              r.steps, r.energy_balance_residual, r.max_overlap_over_d, r.hertz_overlap_over_d);
+  std::printf("real stiffness: dt %.3g s, %ld steps, ledger %.2e, overlap/d %.4f vs Hertz %.4f\n", r.time_step.dt_s, r.steps,
+              r.energy_balance_residual, r.max_overlap_over_d, r.hertz_overlap_over_d);
 }
 
 }  // namespace

@@ -2,10 +2,10 @@
 // sphere is in contact, so forces cross the threads' ranges at every step. The two differ only by
 // the order of sums (round-off), so after a few hundred steps they agree to far below a contact's
 // scale; a lost or doubled cross-range force would move spheres by orders of magnitude more.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "sim/fill.hpp"
 #include "sim/setup.hpp"
@@ -41,8 +41,8 @@ TEST(Threads, TwoThreadsGiveOneThreadsRunUpToRoundOff) {
     dv_max = std::max(dv_max, std::fabs(one.p.vz[k] - two.p.vz[k]));
     v_max = std::max(v_max, std::fabs(one.p.vz[k]));
   }
-  std::printf("after %ld steps: largest position difference %.2e d, velocity %.2e of the largest\n", steps,
-              dx_max / d, dv_max / v_max);
+  std::printf("after %ld steps: largest position difference %.2e d, velocity %.2e of the largest\n", steps, dx_max / d,
+              dv_max / v_max);
   EXPECT_LT(dx_max / d, 1e-10);
   EXPECT_LT(dv_max / v_max, 1e-8);
   // The energy channels are the same sums in another order.

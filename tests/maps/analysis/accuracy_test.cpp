@@ -1,8 +1,7 @@
 // The accuracy study: the reference and the cheapest setting within a tolerance, on made-up
 // settings; and `rheomap accuracy` end to end on a small scene, its table, picture and bad input.
-#include <gtest/gtest.h>
+#include "maps/analysis/accuracy.hpp"
 
-#include "tests/shell.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,8 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "maps/analysis/accuracy.hpp"
+#include <gtest/gtest.h>
+
 #include "render/image.hpp"
+#include "tests/shell.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,10 +31,10 @@ AccuracySetting setting(double stiffness, double step, double psi, double wall_s
 TEST(Accuracy, ReferenceIsStiffestAtTheSmallestStepAndCheapestWithinToleranceWins) {
   const std::vector<double> ref_phi = {0.5, 0.5, 0.2, 0.0};
   std::vector<AccuracySetting> s = {
-      setting(1e-3, 2, 1.20, 1, {0.5, 0.4, 0.3, 0.0}),   // psi off by 20 %: out
-      setting(1e-3, 1, 1.02, 2, ref_phi),                // 2 % everywhere: the cheapest within 3 %
-      setting(1e-2, 1, 1.01, 5, ref_phi),                // within, but dearer
-      setting(1e-2, 0.5, 1.00, 10, ref_phi),             // the reference
+      setting(1e-3, 2, 1.20, 1, {0.5, 0.4, 0.3, 0.0}),             // psi off by 20 %: out
+      setting(1e-3, 1, 1.02, 2, ref_phi),                          // 2 % everywhere: the cheapest within 3 %
+      setting(1e-2, 1, 1.01, 5, ref_phi),                          // within, but dearer
+      setting(1e-2, 0.5, 1.00, 10, ref_phi),                       // the reference
       setting(3e-3, 0.5, 1.00, 1.5, ref_phi, Phase::leidenfrost),  // right psi, wrong phase: out
   };
   const int ref = accuracy_reference(s);
@@ -73,7 +74,7 @@ TEST(Accuracy, CommandWritesTheTableAndThePicture) {
                                        "frequency_hz = 40.0\ncycles = 4\nrecord_cycles = 4\n[particles]\ncount = 60\nseed = 3\n"
                                        "[output]\nframes_per_cycle = 8\n";
   const std::string bin = RHEOMAP_BINARY, base = bin + " accuracy " + (dir / "small.toml").string() + " --cache-dir " +
-                                                   (dir / "cache").string() + " --quiet";
+                                                 (dir / "cache").string() + " --quiet";
   ASSERT_EQ(shell(base + " --out " + (dir / "study").string() + " --stiffness 1e-2,3e-2 --step 2,1"), 0);
   std::ifstream csv(dir / "study" / "accuracy.csv");
   std::string line;

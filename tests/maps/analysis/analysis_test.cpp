@@ -1,24 +1,24 @@
 // One run's analysis: damping measures on runs with known answers, the phase rules on synthetic
 // order parameters, and the command's bad input.
-#include <gtest/gtest.h>
-
-#include "tests/shell.hpp"
 #include <sys/wait.h>
 
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
-#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
 
 #include "maps/analysis/phase_classifier.hpp"
 #include "maps/analysis/roll_modes.hpp"
+#include "maps/analysis/run_analysis.hpp"
 #include "maps/analysis/surface_waves.hpp"
 #include "sim/run.hpp"
-#include "maps/analysis/run_analysis.hpp"
 #include "sim/run_file.hpp"
+#include "tests/shell.hpp"
 
 namespace fs = std::filesystem;
 
@@ -41,7 +41,9 @@ TEST(Analysis, NoDriveDissipatesNothingAndPsiIsUndefined) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_an_a0_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "scene.toml") << kSmall;
-  ASSERT_EQ(shell(std::string(RHEOMAP_BINARY) + " run " + (dir / "scene.toml").string() + " --out " + (dir / "r").string() + " --quiet"), 0);
+  ASSERT_EQ(shell(std::string(RHEOMAP_BINARY) + " run " + (dir / "scene.toml").string() + " --out " + (dir / "r").string() +
+                  " --quiet"),
+            0);
   ASSERT_EQ(shell(std::string(RHEOMAP_BINARY) + " analyze " + (dir / "r").string()), 0);
   const auto j = summary(dir / "r");
   EXPECT_EQ(j["dissipated_per_cycle_J"].get<double>(), 0.0);
@@ -58,7 +60,8 @@ TEST(Analysis, BadInputExitsTwo) {
   std::ofstream(dir / "scene.toml") << kSmall;
   const std::string bin = RHEOMAP_BINARY;
   ASSERT_EQ(shell(bin + " run " + (dir / "scene.toml").string() + " --out " + (dir / "none").string() +
-                  " --quiet --set drive.record_cycles=0"), 0);
+                  " --quiet --set drive.record_cycles=0"),
+            0);
   EXPECT_EQ(shell(bin + " analyze " + (dir / "none").string()), 2);  // no recorded cycles
   ASSERT_EQ(shell(bin + " run " + (dir / "scene.toml").string() + " --out " + (dir / "ok").string() + " --quiet"), 0);
   EXPECT_EQ(shell(bin + " analyze " + (dir / "ok").string() + " --fields packing_fraction,vorticity"), 2);
@@ -70,8 +73,8 @@ TEST(Analysis, BadInputExitsTwo) {
 TEST(Analysis, PaperSceneBelowGammaOneIsSolid) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_an_solid_" + std::to_string(::getpid()));
   const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
-                                  {"drive.amplitude_m=0.0005", "drive.frequency_hz=15", "drive.cycles=8",
-                                   "drive.record_cycles=4", "output.frames_per_cycle=8"});
+                                  {"drive.amplitude_m=0.0005", "drive.frequency_hz=15", "drive.cycles=8", "drive.record_cycles=4",
+                                   "output.frames_per_cycle=8"});
   RunOptions opt;
   opt.out_dir = dir.string();
   opt.fill.cache_dir = (fs::temp_directory_path() / "rheomap_test_cache").string();
@@ -107,8 +110,9 @@ std::vector<std::pair<std::string, OrderParameters>> synthetic() {
       {"undulations", with([](OrderParameters& o) { o.undulation_over_d = 2.0; })},
       {"leidenfrost", with([](OrderParameters& o) { o.z_at_max_over_d = 10, o.phi_floor = 0.1; })},
       {"buoyancy_convection", with([](OrderParameters& o) { o.z_at_max_over_d = 10, o.phi_floor = 0.1, o.convection = 0.5; })},
-      {"bidirectional_leidenfrost",
-       with([](OrderParameters& o) { o.z_at_max_over_d = 12, o.phi_floor = 0.1, o.phi_lid = 0.05, o.lid_contact_fraction = 1.0; })},
+      {"bidirectional_leidenfrost", with([](OrderParameters& o) {
+         o.z_at_max_over_d = 12, o.phi_floor = 0.1, o.phi_lid = 0.05, o.lid_contact_fraction = 1.0;
+       })},
       {"gas", with([](OrderParameters& o) { o.phi_max = 0.08, o.z_at_max_over_d = 0.5, o.phi_floor = 0.08; })},
   };
 }
@@ -118,7 +122,8 @@ TEST(Analysis, EachPhaseRuleFiresOnItsOwnSyntheticFieldAndNoOther) {
   ASSERT_EQ(cases.size(), phase_rules().size());
   for (const auto& [name, op] : cases) {
     for (const auto& rule : phase_rules())
-      EXPECT_EQ(rule.holds(op), phase_name(rule.phase) == name) << "rule " << phase_name(rule.phase) << " on the case made for " << name;
+      EXPECT_EQ(rule.holds(op), phase_name(rule.phase) == name)
+          << "rule " << phase_name(rule.phase) << " on the case made for " << name;
     EXPECT_EQ(phase_name(classify_phase(op)), name);
   }
   // Rolls must stand three times above their noise: the same mean flow, but as noisy, is a
@@ -216,16 +221,16 @@ TEST(Analysis, APeriodDoubledBouncingBedIsNotLeidenfrost) {
     bool period_two;
     std::string phase;
   };
-  const Case cases[] = {
-      {"every_second", [](int c) { return c % 2 == 0; }, [&](int c) { return (c % 2 ? 1e-5 : 1e-3) * jitter(c); }, true, "bouncing_bed"},
-      {"every", [](int) { return true; }, [&](int c) { return 1e-3 * jitter(c); }, false, "bouncing_bed"},
-      {"never", [](int) { return false; }, [&](int c) { return 1e-4 * jitter(c); }, false, "leidenfrost"}};
+  const Case cases[] = {{"every_second", [](int c) { return c % 2 == 0; },
+                         [&](int c) { return (c % 2 ? 1e-5 : 1e-3) * jitter(c); }, true, "bouncing_bed"},
+                        {"every", [](int) { return true; }, [&](int c) { return 1e-3 * jitter(c); }, false, "bouncing_bed"},
+                        {"never", [](int) { return false; }, [&](int c) { return 1e-4 * jitter(c); }, false, "leidenfrost"}};
   for (const Case& k : cases) {
     const fs::path dir = synthetic_bed(k.name, k.lands, k.work);
     const RunAnalysis a = analyse_run(RunReader((dir / "run.h5").string()), AnalysisOptions{});
     EXPECT_EQ(a.damping.period_two, k.period_two) << k.name << ": " << a.damping.period_two_test;
     EXPECT_EQ(phase_name(a.phase), k.phase) << k.name << ": phi_floor " << a.order.phi_floor << ", phi_max " << a.order.phi_max
-                                << ", peak at " << a.order.z_at_max_over_d << " d";
+                                            << ", peak at " << a.order.z_at_max_over_d << " d";
     EXPECT_GT(a.order.flight_fraction, 0.5);
     EXPECT_GT(a.order.phi_max, 0.4);
     if (k.period_two) {  // the trap: judged by one cycle's phase bins, the floor looks dilute
@@ -265,7 +270,8 @@ TEST(Analysis, EveryDrivePhaseBinGetsItsFrames) {
   fs::create_directories(dir);
   std::ofstream(dir / "scene.toml") << kSmall;
   ASSERT_EQ(shell(std::string(RHEOMAP_BINARY) + " run " + (dir / "scene.toml").string() + " --out " + (dir / "r").string() +
-                  " --quiet --set drive.amplitude_m=0.001 --set output.frames_per_cycle=8"), 0);
+                  " --quiet --set drive.amplitude_m=0.001 --set output.frames_per_cycle=8"),
+            0);
   const RunReader run((dir / "r" / "run.h5").string());
   const RunAnalysis a = analyse_run(run, AnalysisOptions{});
   ASSERT_EQ(a.phase_binned.size(), 8u);
@@ -336,7 +342,7 @@ TEST(Analysis, SurfaceWavesAreWhatSwingsAboutTheMeanShape) {
     for (int i = 0; i < n; ++i) {
       const double x = (i + 0.5) / n;
       w[i] = 0.004 * std::cos(2 * std::numbers::pi * 3 * x) * (t % 2 ? 1 : -1);  // mode 3, period doubled
-      h[i] = 0.006 * std::cos(std::numbers::pi * 2 * x);                          // a fixed dent
+      h[i] = 0.006 * std::cos(std::numbers::pi * 2 * x);                         // a fixed dent
     }
     wave.push_back(w), tilt.push_back(h);
   }

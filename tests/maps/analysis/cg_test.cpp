@@ -1,10 +1,10 @@
 // Coarse-graining against numbers known without the code: a lattice's packing fraction, the total
 // mass, a uniform translation, and a velocity distribution of known variance.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "maps/analysis/cg_fields.hpp"
 
@@ -93,7 +93,8 @@ TEST(CoarseGraining, RandomVelocitiesGiveTheirVariance) {
   double t = 0, w = 0;
   for (int k = 0; k < kCells.nz; ++k)
     for (int i = 0; i < kCells.nx; ++i)
-      if (bulk(i, k)) t += f.temperature_m2_s2[k * kCells.nx + i] * f.density_kg_m3[k * kCells.nx + i], w += f.density_kg_m3[k * kCells.nx + i];
+      if (bulk(i, k))
+        t += f.temperature_m2_s2[k * kCells.nx + i] * f.density_kg_m3[k * kCells.nx + i], w += f.density_kg_m3[k * kCells.nx + i];
   EXPECT_NEAR(t / w / (sigma * sigma), 1.0, 0.02);
 }
 

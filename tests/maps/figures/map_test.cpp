@@ -1,7 +1,6 @@
 // rheomap map on a sweep folder written by hand (sweep.json and each point's summary): the
 // ranking by psi, the side-by-side maps of a parameter study and the outlines of each value's
 // high-damping region, checked where they must be.
-#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +10,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "render/image.hpp"
 
@@ -42,12 +43,15 @@ fs::path make_study() {
     const int gap = n / 4, a = (n / 2) % 2, f = n % 2;
     char folder[8];
     std::snprintf(folder, sizeof folder, "p%03d", n);
-    sj["points"].push_back({{"index", n}, {"folder", folder},
-                            {"values", {gap ? 0.006 : 0.004, a ? 0.003 : 0.001, f ? 60.0 : 20.0}}});
+    sj["points"].push_back(
+        {{"index", n}, {"folder", folder}, {"values", {gap ? 0.006 : 0.004, a ? 0.003 : 0.001, f ? 60.0 : 20.0}}});
     const bool leiden = f == 1 && (a == 1 || gap == 1);
     nlohmann::json s = {{"phase", leiden ? "leidenfrost" : "bouncing_bed"},
                         {"specific_damping_capacity", n == 5 ? 9.0 : 1.0 + n / 10.0},
-                        {"gamma", 1.0}, {"amplitude_m", 0.001}, {"frequency_hz", 20.0}, {"status", "ok"}};
+                        {"gamma", 1.0},
+                        {"amplitude_m", 0.001},
+                        {"frequency_hz", 20.0},
+                        {"status", "ok"}};
     fs::create_directories(dir / folder);
     std::ofstream(dir / folder / "summary.json") << s.dump();
   }

@@ -1,22 +1,22 @@
 // Sweeps: a 3 x 3 grid completes and maps one correctly coloured cell per point; a sweep killed
 // mid-way and restarted equals an uninterrupted one; bad sweep files stop before anything runs.
-#include <gtest/gtest.h>
-
-#include "tests/shell.hpp"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
-#include <array>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "render/image.hpp"
+#include <gtest/gtest.h>
+
 #include "maps/sweep/sweep_pool.hpp"
 #include "maps/sweep/sweep_spec.hpp"
+#include "render/image.hpp"
+#include "tests/shell.hpp"
 
 namespace fs = std::filesystem;
 
@@ -29,11 +29,14 @@ fs::path make_sweep(const std::string& name, const std::string& grid, const std:
   fs::create_directories(dir);
   std::ofstream(dir / "small.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\nfrequency_hz = 40.0\ncycles = 4\n"
                                        "record_cycles = 4\n[particles]\ncount = 60\nseed = 3\n";
-  std::ofstream(dir / "sweep.toml") << "base = \"small.toml\"\n[grid]\n" << grid << "[set]\n\"output.frames_per_cycle\" = 8\n" << extra_set;
+  std::ofstream(dir / "sweep.toml") << "base = \"small.toml\"\n[grid]\n"
+                                    << grid << "[set]\n\"output.frames_per_cycle\" = 8\n"
+                                    << extra_set;
   return dir;
 }
 
-const std::string kGrid = "\"drive.amplitude_m\" = { linspace = [0.0003, 0.002, 3] }\n\"drive.frequency_hz\" = [20.0, 40.0, 60.0]\n";
+const std::string kGrid =
+    "\"drive.amplitude_m\" = { linspace = [0.0003, 0.002, 3] }\n\"drive.frequency_hz\" = [20.0, 40.0, 60.0]\n";
 
 std::string csv_without_times(const fs::path& p) {
   std::ifstream in(p);
@@ -50,7 +53,8 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
   const fs::path dir = make_sweep("grid", kGrid);
   const std::string bin = RHEOMAP_BINARY;
   ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --cache-dir " +
-                  (dir / "cache").string() + " --jobs 2 --quiet"), 0);
+                  (dir / "cache").string() + " --jobs 2 --quiet"),
+            0);
   std::ifstream csv(dir / "out" / "sweep.csv");
   std::string line;
   int rows = 0;
@@ -60,16 +64,18 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
   // The map's cells: the layout of write_maps (1280 x 800, plot x 150..950, y 110..710, 3 x 3 cells).
   const auto img = rheomap::render::read_png((dir / "out" / "phase_map.png").string());
   const double scale = std::min(800.0 / 3, 600.0 / 3), cx = 150 + 800 / 2.0, cy = 110 + 600 / 2.0;
-  const std::map<std::string, std::array<int, 3>> colour = {{"solid", {120, 120, 120}}, {"bouncing_bed", {31, 119, 180}},
-      {"undulations", {23, 190, 207}}, {"leidenfrost", {214, 39, 40}}, {"buoyancy_convection", {255, 127, 14}},
-      {"bidirectional_leidenfrost", {148, 103, 189}}, {"gas", {188, 189, 34}}};
+  const std::map<std::string, std::array<int, 3>> colour = {
+      {"solid", {120, 120, 120}},     {"bouncing_bed", {31, 119, 180}},        {"undulations", {23, 190, 207}},
+      {"leidenfrost", {214, 39, 40}}, {"buoyancy_convection", {255, 127, 14}}, {"bidirectional_leidenfrost", {148, 103, 189}},
+      {"gas", {188, 189, 34}}};
   std::ifstream sj(dir / "out" / "sweep.json");
   const auto sweep = nlohmann::json::parse(sj);
   for (const auto& p : sweep["points"]) {
     std::ifstream in(dir / "out" / p["folder"].get<std::string>() / "summary.json");
     const auto j = nlohmann::json::parse(in);
     const int n = p["index"].get<int>(), ia = n / 3, jf = n % 3;  // amplitude across, frequency up
-    const int x = static_cast<int>(cx + (ia + 0.5 - 1.5) * scale + 0.35 * scale), y = static_cast<int>(cy + (jf + 0.5 - 1.5) * scale);
+    const int x = static_cast<int>(cx + (ia + 0.5 - 1.5) * scale + 0.35 * scale),
+              y = static_cast<int>(cy + (jf + 0.5 - 1.5) * scale);
     // Most of a 21 x 21 patch there (a line of constant Gamma or a label may cross it).
     const auto c = colour.at(j["phase"].get<std::string>());
     int match = 0;
@@ -92,7 +98,8 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
     const auto c = colour.at(phase);
     std::size_t pixels = 0;
     for (std::size_t k = 0; k < montage.rgb.size(); k += 3)
-      pixels += std::abs(montage.rgb[k] - c[0]) <= 2 && std::abs(montage.rgb[k + 1] - c[1]) <= 2 && std::abs(montage.rgb[k + 2] - c[2]) <= 2;
+      pixels += std::abs(montage.rgb[k] - c[0]) <= 2 && std::abs(montage.rgb[k + 1] - c[1]) <= 2 &&
+                std::abs(montage.rgb[k + 2] - c[2]) <= 2;
     EXPECT_GT(pixels, 1000u * n) << phase;  // a frame of ~ 3000 px per point at this size
   }
   // The damping contour is drawn: its bands fill the square between the cell centres (2 x 2 of the
@@ -134,11 +141,14 @@ TEST(Sweep, KilledAndRestartedEqualsUninterrupted) {
 TEST(Sweep, TwoMpiRanksEqualTheThreadedSweep) {
   const fs::path dir = make_sweep("mpi", kGrid);
   const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(), cache = (dir / "cache").string();
-  ASSERT_EQ(shell(bin + " sweep " + sweep + " --out " + (dir / "threads").string() + " --cache-dir " + cache + " --jobs 2 --quiet"), 0);
+  ASSERT_EQ(
+      shell(bin + " sweep " + sweep + " --out " + (dir / "threads").string() + " --cache-dir " + cache + " --jobs 2 --quiet"), 0);
   ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + sweep + " --out " +
-                  (dir / "ranks").string() + " --cache-dir " + cache + " --quiet"), 0);
+                  (dir / "ranks").string() + " --cache-dir " + cache + " --quiet"),
+            0);
   EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "threads" / "sweep.csv"));
-  for (const char* picture : {"phase_map.png", "damping_contour.png", "montage.png"}) EXPECT_TRUE(fs::exists(dir / "ranks" / picture));
+  for (const char* picture : {"phase_map.png", "damping_contour.png", "montage.png"})
+    EXPECT_TRUE(fs::exists(dir / "ranks" / picture));
   fs::remove_all(dir);
 }
 
@@ -146,7 +156,8 @@ TEST(Sweep, GammaAndShakingStrengthAxesSetTheDrive) {
   const fs::path dir = make_sweep("gs", "gamma = [2.0, 8.0]\nshaking_strength = [1.0, 4.0]\n", "\"drive.cycles\" = 4\n");
   const std::string bin = RHEOMAP_BINARY;
   ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --cache-dir " +
-                  (dir / "cache").string() + " --quiet"), 0);
+                  (dir / "cache").string() + " --quiet"),
+            0);
   std::ifstream sj(dir / "out" / "sweep.json");
   const auto sweep = nlohmann::json::parse(sj);
   ASSERT_EQ(sweep["points"].size(), 4u);
@@ -155,7 +166,8 @@ TEST(Sweep, GammaAndShakingStrengthAxesSetTheDrive) {
     const auto j = nlohmann::json::parse(in);
     // Axes in key order: gamma, shaking_strength. The run's own Gamma and S are computed from its A and f.
     EXPECT_NEAR(j["gamma"].get<double>(), p["values"][0].get<double>(), 1e-9 * p["values"][0].get<double>()) << p["folder"];
-    EXPECT_NEAR(j["shaking_strength"].get<double>(), p["values"][1].get<double>(), 1e-9 * p["values"][1].get<double>()) << p["folder"];
+    EXPECT_NEAR(j["shaking_strength"].get<double>(), p["values"][1].get<double>(), 1e-9 * p["values"][1].get<double>())
+        << p["folder"];
     // S / Gamma = A / d with d = 2 mm.
     EXPECT_NEAR(j["amplitude_m"].get<double>(), 0.002 * p["values"][1].get<double>() / p["values"][0].get<double>(), 1e-12);
   }
@@ -164,12 +176,14 @@ TEST(Sweep, GammaAndShakingStrengthAxesSetTheDrive) {
 
 TEST(Sweep, AFolderResumesOnlyTheSweepItHolds) {
   const fs::path dir = make_sweep("other", "\"drive.amplitude_m\" = [0.001]\n");
-  const std::string bin = RHEOMAP_BINARY, out = " --out " + (dir / "out").string() + " --cache-dir " + (dir / "cache").string() + " --quiet";
+  const std::string bin = RHEOMAP_BINARY,
+                    out = " --out " + (dir / "out").string() + " --cache-dir " + (dir / "cache").string() + " --quiet";
   ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + out), 0);
   const auto first = fs::last_write_time(dir / "out" / "p000" / "summary.json");
   EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + out), 0);  // the same sweep: nothing left to run
   EXPECT_EQ(fs::last_write_time(dir / "out" / "p000" / "summary.json"), first);
-  std::ofstream(dir / "other.toml") << "base = \"small.toml\"\n[grid]\n\"drive.amplitude_m\" = [0.002]\n[set]\n\"output.frames_per_cycle\" = 8\n";
+  std::ofstream(dir / "other.toml")
+      << "base = \"small.toml\"\n[grid]\n\"drive.amplitude_m\" = [0.002]\n[set]\n\"output.frames_per_cycle\" = 8\n";
   EXPECT_EQ(shell(bin + " sweep " + (dir / "other.toml").string() + out), 2);  // p000 would be the other A's
   EXPECT_EQ(fs::last_write_time(dir / "out" / "p000" / "summary.json"), first);
   fs::remove_all(dir);
@@ -194,7 +208,7 @@ TEST(Sweep, TheDearestPointsStartFirst) {
       if (has(p, a, f)) return p;
     return todo.front();
   };
-  EXPECT_TRUE(has(todo.front(), "0.0003", "20")) << todo.front()->folder;  // Gamma 0.48
+  EXPECT_TRUE(has(todo.front(), "0.0003", "20")) << todo.front()->folder;    // Gamma 0.48
   EXPECT_LT(todo.front()->driven_steps, find("0.002", "20")->driven_steps);  // Gamma 3.2: more steps, in flight more
   EXPECT_TRUE(has(todo.back(), "0.0003", "60")) << todo.back()->folder;
   // Four cycles at 20 Hz: 0.2 s over a step of at most a few microseconds.
@@ -219,14 +233,16 @@ TEST(Sweep, EtaFollowsTheCostLeftNotThePointsLeft) {
 
 TEST(Sweep, BadSweepFilesFailBeforeRunningAnything) {
   const std::string bin = RHEOMAP_BINARY;
-  for (const std::string& grid : {std::string("\"drive.amplitud_m\" = [0.001, 0.002]\n"), std::string(""),
-                                  std::string("\"drive.amplitude_m\" = []\n"), std::string("\"drive.amplitude_m\" = [-0.001]\n"),
-                                  std::string("gamma = [2.0, 3.0]\n"),  // Gamma alone does not fix A and f
-                                  std::string("\"container.size_m[3]\" = [0.004]\n"),
-                                  // 300 spheres are fewer than fit (0.52 of the box) but more than insertion places (at random or on the lattice)
-                                  std::string("\"particles.count\" = [60, 300]\n")}) {
+  for (const std::string& grid :
+       {std::string("\"drive.amplitud_m\" = [0.001, 0.002]\n"), std::string(""), std::string("\"drive.amplitude_m\" = []\n"),
+        std::string("\"drive.amplitude_m\" = [-0.001]\n"),
+        std::string("gamma = [2.0, 3.0]\n"),  // Gamma alone does not fix A and f
+        std::string("\"container.size_m[3]\" = [0.004]\n"),
+        // 300 spheres are fewer than fit (0.52 of the box) but more than insertion places (at random or on the lattice)
+        std::string("\"particles.count\" = [60, 300]\n")}) {
     const fs::path dir = make_sweep("bad", grid);
-    EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet"), 2) << grid;
+    EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet"), 2)
+        << grid;
     EXPECT_FALSE(fs::exists(dir / "out")) << grid;
     fs::remove_all(dir);
   }
