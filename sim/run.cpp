@@ -93,7 +93,7 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   DriveLoop loop;
   System sys = opt.resume ? read_checkpoint(checkpoint, s, d.dt, loop, r) : settled_system(s, opt, d, loop, r, wall_t0);
   r.threads = sys.threads;
-  sys.box.amplitude_m = s.drive.amplitude_m;
+  sys.box.amplitude_m = s.drive.amplitude_m;  // a resumed System's drive (a fresh one was lifted with it)
   sys.box.frequency_hz = s.drive.frequency_hz;
   r.particles = sys.p.n;
   r.total_mass_kg = sys.total_mass_kg();
