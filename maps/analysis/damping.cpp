@@ -38,6 +38,23 @@ double wrap(double a) {
   while (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
   return a;
 }
+// The wall work of every driven cycle, from its stationary start on.
+CycleSeries cycle_series(const std::vector<double>& work, double reference_energy_J) {
+  CycleSeries c;
+  c.cycles = static_cast<int>(work.size());
+  const WarmUpCut cut = mser5_cut(work);
+  c.stationary_from_cycle = static_cast<int>(cut.start);
+  c.stationary = cut.stationary;
+  const std::vector<double> window(work.begin() + static_cast<long>(cut.start), work.end());
+  c.period_cycles = motion_period(window);
+  c.wall_work_J = batch_means_interval(window, c.period_cycles);
+  c.levels = level_split(window);
+  if (reference_energy_J > 0) {
+    c.psi = c.wall_work_J.mean / reference_energy_J;
+    if (c.wall_work_J.half_width >= 0) c.psi_half_width = c.wall_work_J.half_width / reference_energy_J;
+  }
+  return c;
+}
 }  // namespace
 
 void first_harmonic(const std::vector<double>& t, const std::vector<double>& f, double omega, double& c0, double& R,
@@ -87,6 +104,8 @@ DampingMeasures damping_measures(const RunReader& run) {
     d.loss_factor = *d.psi / (2 * std::numbers::pi);
     d.equivalent_viscous_damping_N_s_m = d.dissipated_per_cycle_J.mean / (std::numbers::pi * omega * A * A);
   }
+
+  d.series = cycle_series(work, d.reference_energy_J);
 
   // Steady state: the two halves of the cycles used dissipate alike.
   if (used >= 4) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/cycle_statistics.hpp"
 #include "sim/run_reader.hpp"
 
 namespace rheomap {
@@ -11,6 +12,19 @@ namespace rheomap {
 struct MeanSpread {
   double mean = 0, spread = 0;  // spread: standard deviation over cycles
   int cycles = 0;
+};
+
+// The wall work per cycle over the whole drive as a series: where it becomes stationary (MSER-5),
+// the motion's period, the mean's 95 % interval by batch means over whole periods from there on,
+// and whether it holds two levels (sim/cycle_statistics.hpp).
+struct CycleSeries {
+  int cycles = 0;                 // driven cycles in the series
+  int stationary_from_cycle = 0;  // the warm-up cut
+  bool stationary = false;
+  int period_cycles = 1;
+  MeanInterval wall_work_J;                   // over the stationary window
+  std::optional<double> psi, psi_half_width;  // the same over E_ref (no drive: none)
+  Levels levels;
 };
 
 struct DampingMeasures {
@@ -26,6 +40,7 @@ struct DampingMeasures {
   bool period_two = false;  // alternate cycles dissipate differently: the motion repeats every 2 cycles
   std::string period_two_test;
   int first_cycle = 0, last_cycle = 0;
+  CycleSeries series;
   std::vector<std::string> warnings;
 };
 

@@ -129,6 +129,22 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
     j["damping"]["specific_damping_capacity_undefined"] =
         "no drive: E_ref = 1/2 M (A omega)^2 is 0, so psi = dE / E_ref is undefined";
   }
+  const CycleSeries& cs = d.series;
+  auto optional_number = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
+  j["damping"]["cycle_series"] = {
+      {"cycles", cs.cycles},
+      {"stationary_from_cycle", cs.stationary_from_cycle},
+      {"stationary", cs.stationary},
+      {"period_cycles", cs.period_cycles},
+      {"batches", cs.wall_work_J.batches},
+      {"effective_samples", cs.wall_work_J.effective_samples},
+      {"wall_work_mean_J", cs.wall_work_J.mean},
+      {"wall_work_half_width_95_J", cs.wall_work_J.half_width >= 0 ? json(cs.wall_work_J.half_width) : json(nullptr)},
+      {"psi", optional_number(cs.psi)},
+      {"psi_half_width_95", optional_number(cs.psi_half_width)},
+      {"two_levels", cs.levels.two_levels},
+      {"levels_J", {cs.levels.low, cs.levels.high}},
+      {"fraction_high", cs.levels.fraction_high}};
   j["apparent_mass_kg"] = finite_or_null(d.apparent_mass_kg.mean);
   j["phase_lag_rad"] = finite_or_null(d.phase_lag_rad.mean);
   j["damping"]["apparent_mass_kg"] = mean_spread(d.apparent_mass_kg);
@@ -189,6 +205,30 @@ std::optional<double> RunSummary::wall_s() const { return number("wall_s"); }
 std::optional<double> RunSummary::drive_wall_s() const { return number("drive_wall_s"); }
 std::optional<double> RunSummary::dt_s() const { return number("dt_s"); }
 std::optional<double> RunSummary::total_mass_kg() const { return number("total_mass_kg"); }
+std::optional<double> RunSummary::stiffness_scale() const {
+  const auto it = j_.find("stiffness");
+  if (it == j_.end() || !it->is_object() || !it->contains("scale") || !(*it)["scale"].is_number()) return std::nullopt;
+  return (*it)["scale"].get<double>();
+}
+
+std::optional<RunSummary::Series> RunSummary::cycle_series() const {
+  if (!j_.contains("damping") || !j_["damping"].is_object() || !j_["damping"].contains("cycle_series")) return std::nullopt;
+  const json& c = j_["damping"]["cycle_series"];
+  auto number = [&](const char* key) -> std::optional<double> {
+    if (!c.contains(key) || !c[key].is_number()) return std::nullopt;
+    return c[key].get<double>();
+  };
+  Series s;
+  s.cycles = c.value("cycles", 0);
+  s.stationary_from_cycle = c.value("stationary_from_cycle", 0);
+  s.period_cycles = c.value("period_cycles", 1);
+  s.stationary = c.value("stationary", false);
+  s.two_levels = c.value("two_levels", false);
+  s.psi = number("psi");
+  s.psi_half_width = number("psi_half_width_95");
+  return s;
+}
+
 std::vector<std::string> RunSummary::warnings() const {
   std::vector<std::string> w;
   if (const auto it = j_.find("warnings"); it != j_.end() && it->is_array())

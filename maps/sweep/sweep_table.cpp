@@ -61,7 +61,8 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
   csv << "point";
   for (const auto& a : t.axes) csv << "," << a.key;
   csv << ",gamma,shaking_strength,phase,specific_damping_capacity,loss_factor,dissipated_per_cycle_J,"
-         "energy_balance_residual,psi_rank,high_damping_suspended,wall_s,status\n";
+         "energy_balance_residual,psi_rank,high_damping_suspended,wall_s,status,stiffness_scale,cycles,"
+         "stationary_from_cycle,period_cycles,psi_stationary,psi_half_width_95,two_levels\n";
   for (std::size_t q = 0; q < t.points.size(); ++q) {
     const auto& p = t.points[q];
     csv << p.folder;
@@ -71,7 +72,7 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
       else
         csv << "," << t.axes[a].text(p.values[a]);
     if (!p.summary) {
-      csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing\n";
+      csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing,,,,,,,\n";
       continue;
     }
     const RunSummary& j = *p.summary;
@@ -79,7 +80,13 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
     csv << "," << number_text(j.gamma()) << "," << number_text(j.shaking_strength()) << "," << (label ? phase_name(*label) : "")
         << "," << number_text(j.psi()) << "," << number_text(j.loss_factor()) << "," << number_text(j.dissipated_per_cycle_J())
         << "," << number_text(j.energy_balance_residual()) << "," << (rank[q] ? std::to_string(rank[q]) : "") << ","
-        << (is_high_damping_suspended(p.phase) ? "yes" : "no") << "," << number_text(j.wall_s()) << "," << j.status() << "\n";
+        << (is_high_damping_suspended(p.phase) ? "yes" : "no") << "," << number_text(j.wall_s()) << "," << j.status() << ","
+        << number_text(j.stiffness_scale());
+    if (const auto cs = j.cycle_series())
+      csv << "," << cs->cycles << "," << cs->stationary_from_cycle << "," << cs->period_cycles << "," << number_text(cs->psi)
+          << "," << number_text(cs->psi_half_width) << "," << (cs->two_levels ? "yes" : "no") << "\n";
+    else
+      csv << ",,,,,,\n";
   }
   csv.close();
   fs::rename(dir / (std::string(SweepTable::kCsvName) + ".tmp"), dir / SweepTable::kCsvName);

@@ -87,6 +87,12 @@ TEST(Analysis, PaperSceneBelowGammaOneIsSolid) {
   EXPECT_LT(std::fabs(*a.damping.psi), 0.02);
   EXPECT_NEAR(a.damping.apparent_mass_kg.mean / r.total_mass_kg, 1.0, 0.02);
   EXPECT_LT(std::fabs(a.damping.phase_lag_rad.mean), 0.05);
+  // The whole drive as a per-cycle series: every cycle in it, an interval, and a solid psi inside it.
+  const CycleSeries& cs = a.damping.series;
+  EXPECT_EQ(cs.cycles, 8);
+  ASSERT_TRUE(cs.psi && cs.psi_half_width);
+  EXPECT_LT(std::fabs(*cs.psi), 0.02);
+  EXPECT_FALSE(cs.levels.two_levels);
   fs::remove_all(dir);
 }
 

@@ -10,6 +10,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -41,10 +42,22 @@ const std::string kGrid =
 std::string csv_without_times(const fs::path& p) {
   std::ifstream in(p);
   std::string line, out;
+  auto fields = [](const std::string& l) {
+    std::vector<std::string> f(1);
+    for (char c : l)
+      if (c == ',') f.emplace_back();
+      else f.back().push_back(c);
+    return f;
+  };
+  std::size_t wall = std::string::npos;  // wall_s: the only column allowed to differ
   while (std::getline(in, line)) {
-    // Drop wall_s (the second to last column): it is the only one allowed to differ.
-    const auto last = line.rfind(','), before = line.rfind(',', last - 1);
-    out += line.substr(0, before) + line.substr(last) + "\n";
+    const auto f = fields(line);
+    if (wall == std::string::npos)
+      for (std::size_t k = 0; k < f.size(); ++k)
+        if (f[k] == "wall_s") wall = k;
+    for (std::size_t k = 0; k < f.size(); ++k)
+      if (k != wall) out += f[k] + ",";
+    out += "\n";
   }
   return out;
 }
