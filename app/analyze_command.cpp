@@ -26,7 +26,7 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
     const CycleSeries& cs = d.series;
     if (cs.psi && cs.psi_half_width)
       std::printf("\n  from cycle %d of %d (%s, period %d): psi = %.4g +- %.2g (95 %%, %d batches, %.0f effective cycles)%s",
-                  cs.stationary_from_cycle, cs.cycles, cs.stationary ? "stationary" : "NOT stationary", cs.period_cycles, *cs.psi,
+                  cs.stationary_from_cycle, cs.cycles, !cs.stationarity_judged ? "too short to judge stationarity" : cs.stationary ? "stationary" : "NOT stationary", cs.period_cycles, *cs.psi,
                   *cs.psi_half_width, cs.wall_work_J.batches, cs.wall_work_J.effective_samples,
                   cs.levels.two_levels ? "; two levels of wall work" : "");
     std::printf("\n  apparent mass %.4g kg (bed %.4g kg), phase lag %.3g rad\n", d.apparent_mass_kg.mean,

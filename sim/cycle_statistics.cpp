@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 
 namespace rheomap {
 namespace {
@@ -14,7 +15,7 @@ double mean_of(const double* b, const double* e) { return std::accumulate(b, e, 
 WarmUpCut mser5_cut(const std::vector<double>& x) {
   constexpr std::size_t kBatch = 5;
   const std::size_t nb = x.size() / kBatch;
-  if (nb < 2) return {0, false};  // too short to judge
+  if (nb < 2) return {0, false, false};  // too short to judge
   std::vector<double> b(nb);
   for (std::size_t j = 0; j < nb; ++j) b[j] = mean_of(x.data() + j * kBatch, x.data() + (j + 1) * kBatch);
   std::size_t best = 0;
@@ -45,7 +46,7 @@ WarmUpCut mser5_cut(const std::vector<double>& x) {
   }
   var /= static_cast<double>(n - 2);
   const double slope_error = std::sqrt(var * statistical_inefficiency(residual) / sxx);
-  return {start, std::fabs(slope) <= 3 * slope_error};
+  return {start, true, std::fabs(slope) <= 3 * slope_error};
 }
 
 double statistical_inefficiency(const std::vector<double>& x) {
@@ -76,22 +77,34 @@ int motion_period(const std::vector<double>& x, int max_period) {
   if (sst <= 0) return 1;
   // The share of the variance that the means of each cycle phase explain.
   std::vector<double> explained(max_period + 1, 0.0);
-  for (int p = 2; p <= max_period && static_cast<std::size_t>(2 * p) <= n; ++p) {
+  auto share = [&](const std::vector<double>& y, int p) {
     double ssb = 0;
     for (int k = 0; k < p; ++k) {
       double sum = 0;
       int count = 0;
-      for (std::size_t i = k; i < n; i += p) sum += x[i], ++count;
+      for (std::size_t i = k; i < n; i += p) sum += y[i], ++count;
       ssb += count * (sum / count - m) * (sum / count - m);
     }
-    explained[p] = ssb / sst;
-  }
+    return ssb / sst;
+  };
+  for (int p = 2; p <= max_period && static_cast<std::size_t>(4 * p) <= n; ++p) explained[p] = share(x, p);
   const double most = *std::max_element(explained.begin(), explained.end());
   // A rhythm holds at least half the variance; a longer period that only repeats a shorter one
-  // (4 after 2) explains no more than it.
+  // (4 after 2) explains no more than it; and chance does not explain as much (a fixed-seed
+  // permutation test, so the answer is repeatable).
   constexpr double kRhythm = 0.5;
-  for (int p = 2; p <= max_period; ++p)
-    if (explained[p] >= kRhythm && explained[p] >= 0.9 * most) return p;
+  constexpr int kShuffles = 100;
+  for (int p = 2; p <= max_period; ++p) {
+    if (!(explained[p] >= kRhythm && explained[p] >= 0.9 * most)) continue;
+    std::mt19937_64 rng(12345);
+    std::vector<double> y = x;
+    int as_much = 0;
+    for (int k = 0; k < kShuffles; ++k) {
+      std::shuffle(y.begin(), y.end(), rng);
+      as_much += share(y, p) >= explained[p];
+    }
+    if (as_much <= kShuffles / 100) return p;
+  }
   return 1;
 }
 
@@ -100,22 +113,36 @@ MeanInterval batch_means_interval(const std::vector<double>& x, int period) {
   const std::size_t n = x.size();
   if (n == 0) return r;
   r.mean = mean_of(x.data(), x.data() + n);
-  r.effective_samples = static_cast<double>(n) / statistical_inefficiency(x);
   constexpr std::size_t kBatches = 10, kFewest = 4;
-  const std::size_t p = static_cast<std::size_t>(std::max(1, period));
-  const std::size_t length = p * std::max<std::size_t>(1, n / (kBatches * p));
-  const std::size_t nb = n / length;
+  // The unit is a period of the motion: the means of whole periods, the last ones (the start is
+  // nearest the warm-up).
+  const std::size_t p = static_cast<std::size_t>(std::max(1, period)), m = n / p;
+  if (m < 2) return r;
+  std::vector<double> y(m);
+  for (std::size_t k = 0; k < m; ++k) y[k] = mean_of(x.data() + n - (m - k) * p, x.data() + n - (m - k - 1) * p);
+  const double g = statistical_inefficiency(y);
+  r.effective_samples = static_cast<double>(m) / g * static_cast<double>(p);
+  const std::size_t length = std::max<std::size_t>({1, m / kBatches, static_cast<std::size_t>(std::ceil(2 * g))});
+  const std::size_t nb = m / length;
   if (nb < kFewest) return r;
-  // The whole batches at the end (the start is nearest the warm-up).
-  const std::size_t first = n - nb * length;
+  const std::size_t first = m - nb * length;
   std::vector<double> b(nb);
-  for (std::size_t j = 0; j < nb; ++j) b[j] = mean_of(x.data() + first + j * length, x.data() + first + (j + 1) * length);
+  for (std::size_t j = 0; j < nb; ++j) b[j] = mean_of(y.data() + first + j * length, y.data() + first + (j + 1) * length);
   const double mb = mean_of(b.data(), b.data() + nb);
   double ss = 0;
   for (double v : b) ss += (v - mb) * (v - mb);
   r.mean = mb;
   r.batches = static_cast<int>(nb);
-  r.half_width = student_t_975(static_cast<int>(nb) - 1) * std::sqrt(ss / static_cast<double>(nb - 1) / static_cast<double>(nb));
+  const double batch_width =
+      student_t_975(static_cast<int>(nb) - 1) * std::sqrt(ss / static_cast<double>(nb - 1) / static_cast<double>(nb));
+  // And from the autocorrelation of the same periods: the wider of the two, since either alone is
+  // too narrow in short correlated series (batch means still correlated, g underestimated).
+  double var = 0;
+  for (std::size_t k = first; k < m; ++k) var += (y[k] - mb) * (y[k] - mb);
+  const double used = static_cast<double>(m - first);
+  var /= used - 1;
+  const int nu = std::max(1, static_cast<int>(used / g) - 1);
+  r.half_width = std::max(batch_width, student_t_975(nu) * std::sqrt(var * g / used));
   return r;
 }
 
@@ -142,6 +169,7 @@ Levels level_split(const std::vector<double>& x, double separation) {
   r.high = (prefix[n] - prefix[cut]) / static_cast<double>(n - cut);
   r.fraction_high = static_cast<double>(n - cut) / static_cast<double>(n);
   const double sd = std::sqrt(std::max(0.0, best) / static_cast<double>(n - 2));
+  if (!(r.high > r.low)) return r;  // one value throughout: one level
   r.separation_sd = sd > 0 ? (r.high - r.low) / sd : INFINITY;
   // Held for runs of cycles: independent draws would change level 2 f (1 - f) (n - 1) times.
   const double threshold = 0.5 * (r.low + r.high);

@@ -14,6 +14,7 @@ namespace rheomap {
 // of 0, the error from the residuals' statistical inefficiency), so the series no longer drifts.
 struct WarmUpCut {
   std::size_t start = 0;
+  bool judged = false;  // false below 10 observations: too short to say
   bool stationary = false;
 };
 WarmUpCut mser5_cut(const std::vector<double>& x);
@@ -22,12 +23,17 @@ WarmUpCut mser5_cut(const std::vector<double>& x);
 // effective sample count is N / g.
 double statistical_inefficiency(const std::vector<double>& x);
 
-// The period of the motion in cycles (1 to max_period): the shortest p whose cycle-phase means
-// hold at least half the series' variance and nine tenths of what any period up to max_period holds.
+// The period of the motion in cycles (1 to max_period): the shortest p, seen at least 4 times, whose
+// cycle-phase means hold at least half the series' variance, nine tenths of what any period up to
+// max_period holds, and more than the same series shuffled does in 99 of 100 shuffles (chance alone
+// explains about (p - 1) / (n - 1) of it).
 int motion_period(const std::vector<double>& x, int max_period = 4);
 
-// The mean with its 95 % interval from the means of batches of whole periods (about 10 batches, at
-// least 4; the t quantile for their count): half_width < 0 when the series is too short for it.
+// The mean with its 95 % interval from the means of batches of whole periods, each batch at least
+// 2 g cycles long (g the statistical inefficiency) so that the batch means are nearly independent,
+// about 10 batches where the series is long enough, at least 4 (the t quantile for their count);
+// widened to the autocorrelation-corrected interval t sqrt(s^2 g / N) where that is wider.
+// half_width < 0 when the series is too short for 4 batches.
 struct MeanInterval {
   double mean = 0, half_width = -1;
   int batches = 0;

@@ -1,6 +1,7 @@
 #include "sim/scene_schema.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "sim/scene.hpp"
@@ -154,7 +155,9 @@ const std::vector<KeySpec>& scene_keys() {
 namespace {
 std::string toml_float(double x) {
   char b[32];
-  std::snprintf(b, sizeof b, "%g", x);
+  // The fewest digits that read back as the same double (array defaults are parsed from this text).
+  for (int digits = 6; digits <= 17; ++digits)
+    if (std::snprintf(b, sizeof b, "%.*g", digits, x); std::strtod(b, nullptr) == x) break;
   std::string t = b;
   if (t.find_first_of(".en") == std::string::npos) t += ".0";  // a float, as TOML writes it
   return t;

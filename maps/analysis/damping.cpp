@@ -45,11 +45,12 @@ CycleSeries cycle_series(const std::vector<double>& work, double reference_energ
   const WarmUpCut cut = mser5_cut(work);
   c.stationary_from_cycle = static_cast<int>(cut.start);
   c.stationary = cut.stationary;
+  c.stationarity_judged = cut.judged;
   const std::vector<double> window(work.begin() + static_cast<long>(cut.start), work.end());
   c.period_cycles = motion_period(window);
   c.wall_work_J = batch_means_interval(window, c.period_cycles);
   c.levels = level_split(window);
-  if (reference_energy_J > 0) {
+  if (reference_energy_J > 0 && !window.empty()) {
     c.psi = c.wall_work_J.mean / reference_energy_J;
     if (c.wall_work_J.half_width >= 0) c.psi_half_width = c.wall_work_J.half_width / reference_energy_J;
   }

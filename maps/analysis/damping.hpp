@@ -21,6 +21,7 @@ struct CycleSeries {
   int cycles = 0;                 // driven cycles in the series
   int stationary_from_cycle = 0;  // the warm-up cut
   bool stationary = false;
+  bool stationarity_judged = false;  // fewer than 10 cycles: too short to say
   int period_cycles = 1;
   MeanInterval wall_work_J;                   // over the stationary window
   std::optional<double> psi, psi_half_width;  // the same over E_ref (no drive: none)

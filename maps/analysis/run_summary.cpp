@@ -134,7 +134,7 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
   j["damping"]["cycle_series"] = {
       {"cycles", cs.cycles},
       {"stationary_from_cycle", cs.stationary_from_cycle},
-      {"stationary", cs.stationary},
+      {"stationary", cs.stationarity_judged ? json(cs.stationary) : json(nullptr)},
       {"period_cycles", cs.period_cycles},
       {"batches", cs.wall_work_J.batches},
       {"effective_samples", cs.wall_work_J.effective_samples},
@@ -222,7 +222,7 @@ std::optional<RunSummary::Series> RunSummary::cycle_series() const {
   s.cycles = c.value("cycles", 0);
   s.stationary_from_cycle = c.value("stationary_from_cycle", 0);
   s.period_cycles = c.value("period_cycles", 1);
-  s.stationary = c.value("stationary", false);
+  s.stationary = c.contains("stationary") && c["stationary"].is_boolean() && c["stationary"].get<bool>();
   s.two_levels = c.value("two_levels", false);
   s.psi = number("psi");
   s.psi_half_width = number("psi_half_width_95");

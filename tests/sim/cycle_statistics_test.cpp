@@ -45,6 +45,25 @@ TEST(CycleStatistics, TheIntervalCoversTheTrueMeanAtItsStatedRate) {
   }
 }
 
+// At the lengths runs have (a 60-cycle drive less its warm-up): batches of at least 2 g cycles.
+TEST(CycleStatistics, TheIntervalCoversTheTrueMeanInShortCorrelatedSeries) {
+  std::mt19937_64 rng(29);
+  for (std::size_t n : {40, 60}) {
+    int covered = 0, resolved = 0;
+    const int series = 2000;
+    for (int k = 0; k < series; ++k) {
+      const MeanInterval m = batch_means_interval(ar1(rng, n, 3.0, 0.5));
+      if (m.half_width < 0) continue;
+      ++resolved;
+      covered += std::fabs(m.mean - 3.0) <= m.half_width;
+    }
+    std::printf("AR(1), phi 0.5, %zu cycles: an interval in %d of %d series, covering the mean in %d\n", n, resolved, series,
+                covered);
+    EXPECT_GE(resolved, 0.9 * series);  // the rest: fewer than 4 batches of 2 g cycles, no interval given
+    EXPECT_NEAR(static_cast<double>(covered) / resolved, 0.95, 0.03) << n << " cycles";
+  }
+}
+
 TEST(CycleStatistics, TheInefficiencyOfAnAr1SeriesIsItsCorrelationTime) {
   std::mt19937_64 rng(5);
   double g = 0;
@@ -58,7 +77,9 @@ TEST(CycleStatistics, MserCutsTheWarmUpAndCallsADriftUnsteady) {
   auto x = ar1(rng, 60, 1.0, 0.3);
   for (std::size_t i = 0; i < x.size(); ++i) x[i] += 8.0 * std::exp(-static_cast<double>(i) / 4.0);  // a transient
   const WarmUpCut cut = mser5_cut(x);
+  EXPECT_TRUE(cut.judged);
   EXPECT_TRUE(cut.stationary);
+  EXPECT_FALSE(mser5_cut(std::vector<double>(8, 1.0)).judged);  // 8 cycles: too short to say
   EXPECT_GE(cut.start, 5u);
   EXPECT_LE(cut.start, 30u);
   // Over many series: a steady one is called stationary, one drifting by 12 sd over its 60 cycles not.
@@ -89,6 +110,8 @@ TEST(CycleStatistics, ATwoLevelSeriesIsFlaggedAndAnAlternatingOneIsPeriodTwo) {
   EXPECT_FALSE(level_split(alternating).two_levels);
   EXPECT_EQ(motion_period(alternating), 2);
   EXPECT_FALSE(level_split(ar1(rng, 40, 0.0, 0.5)).two_levels);
+  EXPECT_FALSE(level_split(std::vector<double>(40, 0.0)).two_levels);  // an undriven run: no work, one level
+  EXPECT_FALSE(level_split(std::vector<double>(40, 0.5)).two_levels);
 }
 
 TEST(CycleStatistics, ARhythmsPeriodIsFoundAndNoiseHasNone) {
@@ -100,6 +123,11 @@ TEST(CycleStatistics, ARhythmsPeriodIsFoundAndNoiseHasNone) {
   EXPECT_EQ(motion_period(three), 3);
   EXPECT_EQ(motion_period(four), 4);
   EXPECT_EQ(motion_period(ar1(rng, 40, 1.0, 0.3)), 1);
+  // Short noise finds no rhythm by chance: two periods (2 and 3) tested at 1 % each.
+  int false_rhythms = 0;
+  for (int k = 0; k < 500; ++k) false_rhythms += motion_period(ar1(rng, 12, 0.0, 0.0)) > 1;
+  std::printf("white noise, 12 cycles: a period above 1 in %d of 500 series\n", false_rhythms);
+  EXPECT_LE(false_rhythms, 15);
   // Batches of whole periods: the rhythm's interval is as narrow as its noise, not its swing.
   const MeanInterval m = batch_means_interval(three, 3);
   EXPECT_LT(m.half_width, 0.1);
