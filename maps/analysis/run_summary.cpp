@@ -211,21 +211,29 @@ std::optional<double> RunSummary::stiffness_scale() const {
   return (*it)["scale"].get<double>();
 }
 
-std::optional<RunSummary::Series> RunSummary::cycle_series() const {
+std::optional<CycleSeries> RunSummary::cycle_series() const {
   if (!j_.contains("damping") || !j_["damping"].is_object() || !j_["damping"].contains("cycle_series")) return std::nullopt;
   const json& c = j_["damping"]["cycle_series"];
   auto number = [&](const char* key) -> std::optional<double> {
     if (!c.contains(key) || !c[key].is_number()) return std::nullopt;
     return c[key].get<double>();
   };
-  Series s;
+  CycleSeries s;
   s.cycles = c.value("cycles", 0);
   s.stationary_from_cycle = c.value("stationary_from_cycle", 0);
   s.period_cycles = c.value("period_cycles", 1);
-  s.stationary = c.contains("stationary") && c["stationary"].is_boolean() && c["stationary"].get<bool>();
-  s.two_levels = c.value("two_levels", false);
+  s.stationarity_judged = c.contains("stationary") && c["stationary"].is_boolean();
+  s.stationary = s.stationarity_judged && c["stationary"].get<bool>();
+  s.wall_work_J.batches = c.value("batches", 0);
+  s.wall_work_J.effective_samples = number("effective_samples").value_or(0.0);
+  s.wall_work_J.mean = number("wall_work_mean_J").value_or(0.0);
+  s.wall_work_J.half_width = number("wall_work_half_width_95_J").value_or(-1.0);
   s.psi = number("psi");
   s.psi_half_width = number("psi_half_width_95");
+  s.levels.two_levels = c.value("two_levels", false);
+  if (c.contains("levels_J") && c["levels_J"].is_array() && c["levels_J"].size() == 2)
+    s.levels.low = c["levels_J"][0].get<double>(), s.levels.high = c["levels_J"][1].get<double>();
+  s.levels.fraction_high = number("fraction_high").value_or(0.0);
   return s;
 }
 

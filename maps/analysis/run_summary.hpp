@@ -46,13 +46,9 @@ class RunSummary {
   std::optional<double> wall_s() const, drive_wall_s() const, dt_s() const, total_mass_kg() const;
   std::vector<std::string> warnings() const;
   std::optional<double> stiffness_scale() const;  // the scale the run used (automatic or set)
-  // The analysis's per-cycle series (damping.cycle_series): none before the analysis.
-  struct Series {
-    int cycles = 0, stationary_from_cycle = 0, period_cycles = 1;
-    bool stationary = false, two_levels = false;
-    std::optional<double> psi, psi_half_width;
-  };
-  std::optional<Series> cycle_series() const;
+  // The analysis's per-cycle series (damping.cycle_series), as add_analysis wrote it: none before
+  // the analysis.
+  std::optional<CycleSeries> cycle_series() const;
 
  private:
   std::optional<double> number(const char* key) const;

@@ -84,7 +84,7 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
         << number_text(j.stiffness_scale());
     if (const auto cs = j.cycle_series())
       csv << "," << cs->cycles << "," << cs->stationary_from_cycle << "," << cs->period_cycles << "," << number_text(cs->psi)
-          << "," << number_text(cs->psi_half_width) << "," << (cs->two_levels ? "yes" : "no") << "\n";
+          << "," << number_text(cs->psi_half_width) << "," << (cs->levels.two_levels ? "yes" : "no") << "\n";
     else
       csv << ",,,,,,\n";
   }
