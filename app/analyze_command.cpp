@@ -22,13 +22,17 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
     std::printf("%s: phase %s; dissipated %.4g +- %.2g J per cycle (cycles %d-%d, %s)", dir.c_str(), phase_name(a.phase).c_str(),
                 d.dissipated_per_cycle_J.mean, d.dissipated_per_cycle_J.spread, d.first_cycle, d.last_cycle,
                 d.steady ? "steady" : "NOT steady");
-    if (d.psi) std::printf("; psi = %.4g, eta = %.4g", *d.psi, *d.loss_factor);
     const CycleSeries& cs = d.series;
+    if (d.psi) std::printf("\n  psi = %s (95 %%), eta = %.3g", psi_text(d).c_str(), *d.loss_factor);
     if (cs.psi && cs.psi_half_width)
-      std::printf("\n  from cycle %d of %d (%s, period %d): psi = %.4g +- %.2g (95 %%, %d batches, %.0f effective cycles)%s",
-                  cs.stationary_from_cycle, cs.cycles, !cs.stationarity_judged ? "too short to judge stationarity" : cs.stationary ? "stationary" : "NOT stationary", cs.period_cycles, *cs.psi,
-                  *cs.psi_half_width, cs.wall_work_J.batches, cs.wall_work_J.effective_samples,
+      std::printf(" over cycles %d-%d (%s, period %d, %d batches, %.0f effective cycles)%s", cs.stationary_from_cycle,
+                  cs.cycles - 1,
+                  !cs.stationarity_judged ? "too short to judge stationarity"
+                  : cs.stationary         ? "stationary"
+                                          : "NOT stationary",
+                  cs.period_cycles, cs.wall_work_J.batches, cs.wall_work_J.effective_samples,
                   cs.levels.two_levels ? "; two levels of wall work" : "");
+    if (d.resting) std::printf("; the bed rests on the floor");
     std::printf("\n  apparent mass %.4g kg (bed %.4g kg), phase lag %.3g rad\n", d.apparent_mass_kg.mean,
                 summary.total_mass_kg().value_or(0.0), d.phase_lag_rad.mean);
     for (const auto& w : d.warnings) std::printf("  warning: %s\n", w.c_str());

@@ -105,6 +105,13 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.pod(loop.cycle);
   a.pod(loop.next_cycle);
   a.pod(loop.at_cycle_start);
+  a.pod(loop.floor_sample_t_s);
+  a.pod(loop.floor_sample_impulse_Ns);
+  a.pod(loop.floor_sampled);
+  a.pod(loop.min_floor_force_N);
+  a.pod(loop.end_cycle);
+  a.pod(loop.stop);
+  a.pod(loop.judged_at_cycle);
   a.vec(loop.frame_times);
   a.pod(loop.rows);
   a.pod(loop.wall_s);
@@ -130,7 +137,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
 }
 
 // Raised whenever visit() changes what it stores.
-constexpr int kLayout = 4;  // 4: TangentialSpring::sliding is a double
+constexpr int kLayout = 5;  // 5: run control's end cycle and the floor's force
 
 // What ties a checkpoint to its run: the version, the scene as loaded, and the step.
 std::string identity(const Scene& s, double dt_s) {

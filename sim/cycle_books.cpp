@@ -1,6 +1,7 @@
 #include "sim/cycle_books.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rheomap {
 namespace {
@@ -22,11 +23,13 @@ EnergyLedger minus(const EnergyLedger& a, const EnergyLedger& b) {
 
 }  // namespace
 
-void close_cycle(System& sys, const DriveSchedule& d, DriveLoop& loop, RunResult& r, RunFileWriter* file) {
+void close_cycle(System& sys, const DriveSchedule& d, double weight_N, DriveLoop& loop, RunResult& r, RunFileWriter* file) {
   const EnergyLedger c_d = minus(sys.ledger, loop.at_cycle_start);
+  const double floor_over_weight = weight_N > 0 && std::isfinite(loop.min_floor_force_N) ? loop.min_floor_force_N / weight_N : 0;
   CycleRecord c{loop.cycle,           d.t_start + loop.cycle * d.period, c_d.wall_work_J,
                 c_d.normal_damping_J, c_d.tangential_damping_J,          c_d.sliding_J,
-                c_d.rolling_J,        sys.ledger.max_overlap_over_d};
+                c_d.rolling_J,        sys.ledger.max_overlap_over_d,     floor_over_weight};
+  loop.min_floor_force_N = INFINITY;
   r.cycles.push_back(c);
   if (file) file->append_cycle(c);
   r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);
@@ -43,7 +46,7 @@ double mean_recorded_wall_work_J(const std::vector<CycleRecord>& cycles, const D
   double w = 0;
   int nc = 0;
   for (const auto& c : cycles)
-    if (c.index >= drive.cycles - drive.record_cycles) {
+    if (c.index >= static_cast<int>(cycles.size()) - drive.record_cycles) {
       w += c.wall_work_J;
       ++nc;
     }

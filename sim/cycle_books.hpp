@@ -8,8 +8,9 @@
 
 namespace rheomap {
 
-// Closes the cycle that ends at this step and opens the next.
-void close_cycle(System& sys, const DriveSchedule& d, DriveLoop& loop, RunResult& r, RunFileWriter* file);
+// Closes the cycle that ends at this step and opens the next (weight_N: the bed's, for the floor's
+// force over it).
+void close_cycle(System& sys, const DriveSchedule& d, double weight_N, DriveLoop& loop, RunResult& r, RunFileWriter* file);
 
 // The mean wall work of the recorded cycles: the dissipation per cycle the summary reports.
 double mean_recorded_wall_work_J(const std::vector<CycleRecord>& cycles, const DriveSpec& drive);

@@ -18,6 +18,12 @@ inline double shaking_strength(double amplitude_m, double frequency_hz, double g
   return g_m_s2 > 0 ? std::pow(amplitude_m * omega, 2) / (g_m_s2 * diameter_m) : 0.0;
 }
 
+// E_ref = 1/2 M (A omega)^2, the energy psi = (wall work per cycle) / E_ref is measured against.
+inline double reference_energy_J(double mass_kg, double amplitude_m, double frequency_hz) {
+  const double v = amplitude_m * omega_rad_s(frequency_hz);
+  return 0.5 * mass_kg * v * v;
+}
+
 // Twice the box's peak speed, 2 A omega: the fastest a sphere meets a wall moving against it.
 // (Written as 4 A pi f, the order the time step has always been computed in.)
 inline double twice_peak_box_speed_m_s(double amplitude_m, double frequency_hz) {

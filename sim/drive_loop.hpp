@@ -1,10 +1,12 @@
 #pragma once
 // The drive's timetable and where the drive loop stands: what the run loop's parts share and what a
 // checkpoint saves.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "sim/energy_ledger.hpp"
+#include "sim/run_control.hpp"
 #include "sim/run_file.hpp"
 #include "sim/scene.hpp"
 
@@ -23,14 +25,17 @@ struct DriveSchedule {
 
 // The drive starts at top dead centre (z = A, velocity 0) with the bed lifted by A: switching it on
 // is then a jump in acceleration, not a velocity shock into the resting bed.
-inline DriveSchedule make_schedule(const Scene& s, double dt) {
+// A run of `cycles` cycles (drive.cycles, or fewer where run control stopped it), the last
+// drive.record_cycles of them recorded.
+inline DriveSchedule make_schedule(const Scene& s, double dt, int cycles) {
   DriveSchedule d;
   d.dt = dt;
   d.period = 1.0 / s.drive.frequency_hz;
-  d.n_steps = std::max(1L, std::lround(s.drive.cycles * d.period / dt));
+  d.n_steps = std::max(1L, std::lround(cycles * d.period / dt));
   d.t_start = s.drive.driven() ? 0.25 * d.period : 0.0;
-  d.record_start = d.t_start + (s.drive.cycles - s.drive.record_cycles) * d.period;
-  d.frames_total = static_cast<long>(s.drive.record_cycles) * s.recording.frames_per_cycle;
+  const int recorded = std::min(s.drive.record_cycles, cycles);
+  d.record_start = d.t_start + (cycles - recorded) * d.period;
+  d.frames_total = static_cast<long>(recorded) * s.recording.frames_per_cycle;
   return d;
 }
 
@@ -42,6 +47,15 @@ struct DriveLoop {
   int cycle = 0;
   long next_cycle = 0;
   EnergyLedger at_cycle_start;
+  // The floor's force on the bed, each energy sample's mean: the last sample's time and impulse, and
+  // the smallest mean force of the cycle so far (+inf before its first).
+  double floor_sample_t_s = 0, floor_sample_impulse_Ns = 0;
+  bool floor_sampled = false;
+  double min_floor_force_N = INFINITY;
+  // When the run ends (cycles driven in all: drive.cycles until run control stops it sooner) and why.
+  int end_cycle = 0;
+  StopReason stop = StopReason::Running;
+  int judged_at_cycle = -1;  // the cycles closed when run control stopped it
   std::vector<double> frame_times;
   RunFileRows rows;                     // run.h5's rows at this point
   double wall_s = 0, drive_wall_s = 0;  // spent up to this point

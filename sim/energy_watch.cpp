@@ -44,6 +44,12 @@ std::string EnergyWatch::sample(const Scene& s, const System& sys, const DriveSc
   r.stored_end = e;
   r.max_kinetic_J = std::max(r.max_kinetic_J, e.kinetic_J + e.rotational_J);
   if (file) file->append_energy({sys.t_s, sys.box.z_m(sys.t_s), sys.box.vz_m_s(sys.t_s), e, sys.ledger});
+  // The floor's mean force since the last sample: the smallest of the cycle tells a flight.
+  const double floor_impulse_Ns = sys.ledger.wall_impulse_Ns[kFloorWall].z;
+  if (loop.floor_sampled && sys.t_s > loop.floor_sample_t_s)
+    loop.min_floor_force_N = std::min(loop.min_floor_force_N,
+                                      (floor_impulse_Ns - loop.floor_sample_impulse_Ns) / (sys.t_s - loop.floor_sample_t_s));
+  loop.floor_sample_t_s = sys.t_s, loop.floor_sample_impulse_Ns = floor_impulse_Ns, loop.floor_sampled = true;
   loop.next_sample = d.step_at(d.t_start + ++loop.sample_index * d.period / s.recording.energy_samples_per_cycle);
   std::string broken = broken_state(sys);
   const double running = balance_residual(r.stored_start, e, sys.ledger, std::max(r.max_kinetic_J, lift_one_diameter_J));

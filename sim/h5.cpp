@@ -106,6 +106,7 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
 }
 
 void write_double_attribute(hid_t obj, const std::string& name, double value) {
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());  // a rewrite replaces it
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle attr(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);

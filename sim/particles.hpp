@@ -11,6 +11,7 @@
 namespace rheomap {
 
 constexpr int kWalls = 6;  // x=0, x=Lx, y=0, y=Ly, floor, lid
+constexpr int kFloorWall = 4, kLidWall = 5;
 
 struct Particles {
   std::size_t n = 0;

@@ -8,6 +8,7 @@
 
 #include "sim/checkpoint.hpp"
 #include "sim/cycle_books.hpp"
+#include "sim/drive.hpp"
 #include "sim/drive_loop.hpp"
 #include "sim/energy_watch.hpp"
 #include "sim/frame_recorder.hpp"
@@ -34,6 +35,10 @@ std::vector<std::string> active_parts(const Scene& s, const ActiveTerms& t) {
   return a;
 }
 
+long first_frame_step(const Scene& s, const DriveSchedule& d) {
+  return s.drive.record_cycles > 0 ? d.step_at(d.record_start + d.period / s.recording.frames_per_cycle) : -1;
+}
+
 // A fresh run: the settled bed (or the cached one), lifted by the drive's top dead centre.
 System settled_system(const Scene& s, const RunOptions& opt, const DriveSchedule& d, DriveLoop& loop, RunResult& r,
                       Clock::time_point wall_t0) {
@@ -50,9 +55,26 @@ System settled_system(const Scene& s, const RunOptions& opt, const DriveSchedule
   sys.box.frequency_hz = s.drive.frequency_hz;
   sys.t_s = d.t_start;
   for (std::size_t k = 0; k < sys.p.n; ++k) sys.p.z[k] += sys.box.z_m(d.t_start);
-  loop.next_frame = s.drive.record_cycles > 0 ? d.step_at(d.record_start + d.period / s.recording.frames_per_cycle) : -1;
+  loop.end_cycle = s.drive.cycles;
+  loop.next_frame = first_frame_step(s, d);
   loop.next_cycle = d.step_at(d.t_start + d.period);
   return sys;
+}
+
+// Run control at a cycle's close: once psi is known (or the bed rests), the run records
+// drive.record_cycles more cycles, inside the same stationary window, and ends.
+void apply_run_control(const Scene& s, double reference_energy_J, const RunResult& r, DriveLoop& loop, DriveSchedule& d,
+                       RunFileWriter* file) {
+  const StopReason why = judge_stop(r.cycles, reference_energy_J, s.run_control);
+  if (why == StopReason::Running) return;
+  loop.stop = why;
+  loop.judged_at_cycle = loop.cycle;
+  const int end = std::min(s.drive.cycles, loop.cycle + s.drive.record_cycles);
+  if (end >= loop.end_cycle) return;  // the recording has begun: the run ends where it was to
+  loop.end_cycle = end;
+  d = make_schedule(s, d.dt, end);
+  loop.next_frame = first_frame_step(s, d);
+  if (file) file->set_record_start(d.record_start);
 }
 
 // run.h5, new or (resuming) cut back to the checkpoint's rows; none without an output folder.
@@ -87,11 +109,12 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   RunResult r;
   const auto wall_t0 = Clock::now();
   r.time_step = choose_time_step(s, drive_impact_speed_m_s(s));
-  const DriveSchedule d = make_schedule(s, r.time_step.dt_s);
+  DriveSchedule d = make_schedule(s, r.time_step.dt_s, s.drive.cycles);
   const std::string checkpoint = opt.out_dir.empty() ? "" : checkpoint_path(opt.out_dir).string();
 
   DriveLoop loop;
   System sys = opt.resume ? read_checkpoint(checkpoint, s, d.dt, loop, r) : settled_system(s, opt, d, loop, r, wall_t0);
+  if (opt.resume) d = make_schedule(s, d.dt, loop.end_cycle);  // where run control had set the end
   r.threads = sys.threads;
   sys.box.amplitude_m = s.drive.amplitude_m;  // a resumed System's drive (a fresh one was lifted with it)
   sys.box.frequency_hz = s.drive.frequency_hz;
@@ -100,7 +123,11 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   r.active = active_parts(s, sys.terms);
   std::unique_ptr<RunFileWriter> file = open_run_file(s, opt, d, sys, loop, checkpoint);
 
-  const EnergyWatch watch{r.total_mass_kg * norm(s.gravity_m_s2) * s.particles.mean_diameter_m()};
+  const double weight_N = r.total_mass_kg * norm(s.gravity_m_s2);
+  const EnergyWatch watch{weight_N * s.particles.mean_diameter_m()};
+  const double reference_energy_J = drive::reference_energy_J(r.total_mass_kg, s.drive.driven() ? s.drive.amplitude_m : 0.0,
+                                                              s.drive.frequency_hz);
+  const bool controlled = s.run_control.adaptive() && reference_energy_J > 0;
   FrameRecorder frames(sys);
   const auto t_drive = Clock::now();
   auto last_report = t_drive, last_checkpoint = t_drive;
@@ -121,7 +148,10 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
     }
     if (step == loop.next_frame && loop.frame_index <= d.frames_total)
       frames.record(sys, d, s.recording.frames_per_cycle, loop, file.get());
-    if (step == loop.next_cycle && loop.cycle < s.drive.cycles) close_cycle(sys, d, loop, r, file.get());
+    if (step == loop.next_cycle && loop.cycle < loop.end_cycle) {
+      close_cycle(sys, d, weight_N, loop, r, file.get());
+      if (controlled && loop.stop == StopReason::Running) apply_run_control(s, reference_energy_J, r, loop, d, file.get());
+    }
     if (step == d.n_steps) break;
     sys.drift();
     if (opt.progress && (step & 1023) == 0 && seconds_since(last_report) > 1.0) {
@@ -141,6 +171,9 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
       write_checkpoint(checkpoint, s, sys, at, r);
     }
   }
+  if (loop.stop == StopReason::Running) loop.stop = controlled ? StopReason::Maximum : StopReason::Fixed;
+  r.stop = loop.stop;
+  r.judged_at_cycle = loop.judged_at_cycle;
   r.steps = sys.steps;
   r.neighbour_list_builds = sys.nlist.builds;
   r.drive_wall_s = drive_wall_before_s + seconds_since(t_drive);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/fill.hpp"
+#include "sim/run_control.hpp"
 #include "sim/run_file.hpp"
 #include "sim/scene.hpp"
 #include "sim/time_step.hpp"
@@ -61,6 +62,8 @@ struct RunResult {
   double hertz_overlap_real_over_d = 0;
   double dissipated_per_cycle_J = 0;  // mean wall work per recorded cycle
   std::vector<CycleRecord> cycles;
+  StopReason stop = StopReason::Running;  // why the drive ended (run_control)
+  int judged_at_cycle = -1;               // cycles closed when run control stopped it (-1: it did not)
   std::vector<std::string> active;
   double total_mass_kg = 0;
   long frames = 0;

@@ -43,6 +43,9 @@ struct CycleRecord {
   double t_start_s = 0;
   double wall_work_J = 0, normal_damping_J = 0, tangential_damping_J = 0, sliding_J = 0, rolling_J = 0;
   double max_overlap_over_d = 0;
+  // The floor's smallest force on the bed over the cycle (each an energy sample's mean), over the
+  // bed's weight: 0 when the bed flew.
+  double min_floor_force_over_weight = 0;
   double dissipated_J() const { return normal_damping_J + tangential_damping_J + sliding_J + rolling_J; }
 };
 
@@ -61,6 +64,8 @@ class RunFileWriter {
                     const std::vector<float>& velocity, const std::vector<float>& angular_velocity);
   void append_energy(const EnergySample& e);
   void append_cycle(const CycleRecord& c);
+  // Where the recording starts, once run control has moved the run's end.
+  void set_record_start(double t_s);
   void flush();
   hsize_t frames() const { return time_.rows(); }
   RunFileRows rows() const { return {time_.rows(), energy_.front().second.rows(), cycles_.front().second.rows()}; }

@@ -74,6 +74,7 @@ struct NumericsSpec {
   double stiffness_scale = 0;
   double fill_stiffness_scale = 0;  // the settling bed's: automatic at a fall from the lid (one fill serves a whole (A, f) map)
   bool stiffness_automatic = true;
+  double automatic_stiffness_scale = 0;  // what automatic would choose (also where the scale is set by hand)
   double overlap_target_over_d = 0.03;
   double max_overlap_over_d = 0.05;  // beyond it the run stops
   double rayleigh_fraction = 0.2;
@@ -82,6 +83,20 @@ struct NumericsSpec {
   double dt_s = 0;                    // 0: automatic
   double skin_over_d = 0.1;           // Verlet skin, in mean diameters
   double max_energy_residual = 0.05;  // the ledger's bound, checked at every energy sample: beyond it the run stops
+};
+
+// How long a driven run lasts and how many beds a point gets (docs/design.md section 4, run
+// control): "adaptive" stops once psi is known to max(tolerance |psi|, psi_floor) or the bed rests
+// on the floor; "fixed" runs drive.cycles, which is the adaptive run's maximum too.
+struct RunControlSpec {
+  std::string mode = "adaptive";
+  double tolerance = 0.03;           // relative, on psi's 95 % half-width
+  double psi_floor = 0.005;          // absolute: below it no ranking of damper settings turns
+  int min_stationary_cycles = 20;    // before the interval is believed
+  int replicas = 1;                  // independent beds of the point (insertion seeds seed, seed + 1, ...)
+  std::string replicate = "always";  // or "multistable": the others only where the first switches level
+
+  bool adaptive() const { return mode == "adaptive"; }
 };
 
 struct RecordingSpec {
@@ -109,6 +124,7 @@ struct Scene {
   Vec3 gravity_m_s2{0, 0, -9.81};
   NumericsSpec numerics;
   RecordingSpec recording;
+  RunControlSpec run_control;
   std::map<std::string, RequestValue> requests;
 
   const Material& material(const std::string& name) const { return materials.at(name); }

@@ -367,8 +367,9 @@ void resolve_stiffness(const Loader& L, Scene& s) {
            "the automatic stiffness's overlap target must be below the overlap at "
            "which a run stops (numerics.max_overlap_over_d = " +
                std::to_string(s.numerics.max_overlap_over_d) + ")");
+  s.numerics.automatic_stiffness_scale = automatic_stiffness_scale(s, drive_impact_speed_m_s(s));
   if (s.numerics.stiffness_automatic) {
-    s.numerics.stiffness_scale = automatic_stiffness_scale(s, drive_impact_speed_m_s(s));
+    s.numerics.stiffness_scale = s.numerics.automatic_stiffness_scale;
     s.numerics.fill_stiffness_scale = automatic_stiffness_scale(s, settling_impact_speed_m_s(s));
   } else {
     s.numerics.fill_stiffness_scale = s.numerics.stiffness_scale;

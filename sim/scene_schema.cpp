@@ -18,6 +18,7 @@ const std::vector<KeySpec>& scene_keys() {
   using P = ParticleSpec;
   using N = NumericsSpec;
   using R = RecordingSpec;
+  using Rc = RunControlSpec;
   using S = ContactSpecs;
   using Cs = ContactSpec;
   static const std::vector<KeySpec> keys = {
@@ -122,6 +123,27 @@ const std::vector<KeySpec>& scene_keys() {
        key_field<&Scene::numerics, &N::max_energy_residual>},
       {"numerics.skin_over_d", K::Number, "", "", 0, 2, true, false, "Verlet skin of the neighbour list, in mean diameters.",
        key_field<&Scene::numerics, &N::skin_over_d>},
+      {"run_control.mode", K::String, "", "", 0, 0, false, false,
+       "\"adaptive\": a driven run stops once psi's 95 % half-width is within max(tolerance |psi|, psi_floor) over at "
+       "least min_stationary_cycles stationary cycles, or once the bed rests on the floor (psi then a bound, < psi_floor), "
+       "or at drive.cycles; then it records drive.record_cycles more. \"fixed\": drive.cycles, the last record_cycles "
+       "recorded.",
+       key_field<&Scene::run_control, &Rc::mode>, {"adaptive", "fixed"}},
+      {"run_control.tolerance", K::Number, "", "", 0, 1, true, false,
+       "Relative 95 % half-width on psi at which an adaptive run stops.", key_field<&Scene::run_control, &Rc::tolerance>},
+      {"run_control.psi_floor", K::Number, "", "", 0, 1, false, false,
+       "Absolute half-width on psi that is always enough; a resting bed's psi is reported as below it.",
+       key_field<&Scene::run_control, &Rc::psi_floor>},
+      {"run_control.min_stationary_cycles", K::Integer, "", "", 4, 1e7, false, false,
+       "Stationary cycles (after the MSER-5 warm-up cut) an adaptive run needs before it may stop converged.",
+       key_field<&Scene::run_control, &Rc::min_stationary_cycles>},
+      {"run_control.replicas", K::Integer, "", "", 1, 1000, false, false,
+       "Independent beds of the point (insertion seeds particles.seed, +1, ...), pooled in replicas.json.",
+       key_field<&Scene::run_control, &Rc::replicas>},
+      {"run_control.replicate", K::String, "", "", 0, 0, false, false,
+       "\"always\": every replica runs; \"multistable\": the others only where the first run's per-cycle series switches "
+       "between two levels.",
+       key_field<&Scene::run_control, &Rc::replicate>, {"always", "multistable"}},
       {"output.frames_per_cycle", K::Integer, "", "", 1, 10000, false, false, "Particle frames written per recorded drive cycle.",
        key_field<&Scene::recording, &R::frames_per_cycle>},
       {request_keys::kAnalyze, K::Boolean, "", "false", 0, 0, false, false,

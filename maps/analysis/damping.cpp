@@ -38,24 +38,18 @@ double wrap(double a) {
   while (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
   return a;
 }
-// The wall work of every driven cycle, from its stationary start on.
-CycleSeries cycle_series(const std::vector<double>& work, double reference_energy_J) {
-  CycleSeries c;
-  c.cycles = static_cast<int>(work.size());
-  const WarmUpCut cut = mser5_cut(work);
-  c.stationary_from_cycle = static_cast<int>(cut.start);
-  c.stationary = cut.stationary;
-  c.stationarity_judged = cut.judged;
-  const std::vector<double> window(work.begin() + static_cast<long>(cut.start), work.end());
-  c.period_cycles = motion_period(window);
-  c.wall_work_J = batch_means_interval(window, c.period_cycles);
-  c.levels = level_split(window);
-  if (reference_energy_J > 0 && !window.empty()) {
-    c.psi = c.wall_work_J.mean / reference_energy_J;
-    if (c.wall_work_J.half_width >= 0) c.psi_half_width = c.wall_work_J.half_width / reference_energy_J;
+// The cycles' records as the run booked them (wall work, and the floor's force that tells a flight).
+std::vector<CycleRecord> cycle_records(const RunReader& run) {
+  const auto work = run.cycles("wall_work_J"), floor = run.cycles("min_floor_force_over_weight");
+  std::vector<CycleRecord> c(work.size());
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    c[k].index = static_cast<int>(k);
+    c[k].wall_work_J = work[k];
+    c[k].min_floor_force_over_weight = k < floor.size() ? floor[k] : 0.0;
   }
   return c;
 }
+
 }  // namespace
 
 void first_harmonic(const std::vector<double>& t, const std::vector<double>& f, double omega, double& c0, double& R,
@@ -98,15 +92,27 @@ DampingMeasures damping_measures(const RunReader& run) {
   d.channels_vs_work = std::fabs(W) > 0 ? std::fabs(C - W) / std::fabs(W) : 0.0;
 
   const double omega = drive::omega_rad_s(s.drive.frequency_hz), A = s.drive.driven() ? s.drive.amplitude_m : 0.0;
-  const double M = run.total_mass_kg();
-  d.reference_energy_J = 0.5 * M * (A * omega) * (A * omega);
-  if (d.reference_energy_J > 0) {
-    d.psi = d.dissipated_per_cycle_J.mean / d.reference_energy_J;
-    d.loss_factor = *d.psi / (2 * std::numbers::pi);
-    d.equivalent_viscous_damping_N_s_m = d.dissipated_per_cycle_J.mean / (std::numbers::pi * omega * A * A);
-  }
-
+  d.reference_energy_J = drive::reference_energy_J(run.total_mass_kg(), A, s.drive.frequency_hz);
   d.series = cycle_series(work, d.reference_energy_J);
+  d.resting = resting_bed(cycle_records(run), d.reference_energy_J, s.run_control.psi_floor);
+  d.psi_floor = s.run_control.psi_floor;
+  if (d.reference_energy_J > 0) {
+    // psi over the stationary window, where it has an interval; else over the recorded cycles.
+    const bool windowed = d.series.psi && d.series.psi_half_width;
+    const double work_J = windowed ? d.series.wall_work_J.mean : d.dissipated_per_cycle_J.mean;
+    d.psi = work_J / d.reference_energy_J;
+    d.psi_half_width = d.series.psi_half_width;
+    d.loss_factor = *d.psi / (2 * std::numbers::pi);
+    d.equivalent_viscous_damping_N_s_m = work_J / (std::numbers::pi * omega * A * A);
+  }
+  if (!d.series.psi_half_width && d.reference_energy_J > 0)
+    d.warnings.push_back("psi has no interval: fewer than 4 batches of whole periods after the warm-up cut (cycle " +
+                         std::to_string(d.series.stationary_from_cycle) + "); simulate more cycles");
+  if (d.first_cycle < d.series.stationary_from_cycle)
+    d.warnings.push_back("the recorded cycles begin at cycle " + std::to_string(d.first_cycle) +
+                         ", before the stationary window (cycle " + std::to_string(d.series.stationary_from_cycle) +
+                         "): fields and phase label include the warm-up (run_control.mode = \"adaptive\" records "
+                         "inside it)");
 
   // Steady state: the two halves of the cycles used dissipate alike.
   if (used >= 4) {
@@ -170,6 +176,23 @@ DampingMeasures damping_measures(const RunReader& run) {
   }
   (void)index;
   return d;
+}
+
+std::string psi_text(const DampingMeasures& d) {
+  char b[96];
+  if (!d.psi) return "undefined";
+  if (d.resting) {
+    std::snprintf(b, sizeof b, "< %g", d.psi_floor);
+    return b;
+  }
+  if (!d.psi_half_width || !(*d.psi_half_width > 0)) {
+    std::snprintf(b, sizeof b, "%.3g", *d.psi);
+    return b;
+  }
+  // Two significant digits of the half-width, the value to the same decimal.
+  const int decimals = std::max(0, 1 - static_cast<int>(std::floor(std::log10(*d.psi_half_width))));
+  std::snprintf(b, sizeof b, "%.*f +- %.*f", decimals, *d.psi, decimals, *d.psi_half_width);
+  return b;
 }
 
 }  // namespace rheomap

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/cycle_statistics.hpp"
+#include "sim/run_control.hpp"
 #include "sim/run_reader.hpp"
 
 namespace rheomap {
@@ -14,26 +14,16 @@ struct MeanSpread {
   int cycles = 0;
 };
 
-// The wall work per cycle over the whole drive as a series: where it becomes stationary (MSER-5),
-// the motion's period, the mean's 95 % interval by batch means over whole periods from there on,
-// and whether it holds two levels (sim/cycle_statistics.hpp).
-struct CycleSeries {
-  int cycles = 0;                 // driven cycles in the series
-  int stationary_from_cycle = 0;  // the warm-up cut
-  bool stationary = false;
-  bool stationarity_judged = false;  // fewer than 10 cycles: too short to say
-  int period_cycles = 1;
-  MeanInterval wall_work_J;                   // over the stationary window
-  std::optional<double> psi, psi_half_width;  // the same over E_ref (no drive: none)
-  Levels levels;
-};
-
 struct DampingMeasures {
   MeanSpread dissipated_per_cycle_J;       // work of the walls per cycle
   MeanSpread channels_per_cycle_J;         // sum of the dissipation channels per cycle (the check)
   double channels_vs_work = 0;             // |channels - work| / work over the cycles used
   double reference_energy_J = 0;           // 1/2 M (A omega)^2
-  std::optional<double> psi, loss_factor;  // undefined when E_ref = 0 (no drive)
+  // psi over the stationary window (the recorded cycles where it has no interval), its 95 %
+  // half-width; undefined when E_ref = 0 (no drive).
+  std::optional<double> psi, psi_half_width, loss_factor;
+  bool resting = false;   // a bed resting on the floor: psi is reported as the bound < psi_floor
+  double psi_floor = 0;   // run_control.psi_floor
   double equivalent_viscous_damping_N_s_m = 0;
   MeanSpread apparent_mass_kg, phase_lag_rad;  // first harmonic of the total wall force, per cycle
   bool steady = false;
@@ -46,6 +36,10 @@ struct DampingMeasures {
 };
 
 DampingMeasures damping_measures(const RunReader& run);
+
+// psi as a reader should see it: "< 0.005" for a resting bed, "0.234 +- 0.005" with its interval
+// (to the interval's digits), the value alone without one, "undefined" without a drive.
+std::string psi_text(const DampingMeasures& d);
 
 // First harmonic of f(t) sampled at t (least squares c0 + a cos wt + b sin wt): amplitude and phase
 // theta with f ~ c0 + R sin(w t + theta).

@@ -13,6 +13,8 @@
 #include "maps/analysis/surface_waves.hpp"
 #include "sim/drive.hpp"
 #include "sim/h5.hpp"
+#include "sim/particles.hpp"
+#include "sim/run_control.hpp"
 #include "sim/scene_schema.hpp"
 
 namespace rheomap {
@@ -166,11 +168,12 @@ void flight_and_lid(const RunReader& run, const DampingMeasures& damping, double
   for (std::size_t k = 1; k < t.size(); ++k) {
     const double tm = 0.5 * (t[k] + t[k - 1]);
     if (tm < t0 || tm >= t1) continue;
-    const double floor_f = (imp[(k * 6 + 4) * 3 + 2] - imp[((k - 1) * 6 + 4) * 3 + 2]) / (t[k] - t[k - 1]);
-    off += floor_f < 0.05 * M * g;
+    const double floor_f =
+        (imp[(k * kWalls + kFloorWall) * 3 + 2] - imp[((k - 1) * kWalls + kFloorWall) * 3 + 2]) / (t[k] - t[k - 1]);
+    off += floor_f < kFlightForceOverWeight * M * g;
     ++samples;
     const int c = std::min(static_cast<int>((tm - t0) / period), static_cast<int>(lid_per_cycle.size()) - 1);
-    lid_per_cycle[c] += std::fabs(imp[(k * 6 + 5) * 3 + 2] - imp[((k - 1) * 6 + 5) * 3 + 2]);
+    lid_per_cycle[c] += std::fabs(imp[(k * kWalls + kLidWall) * 3 + 2] - imp[((k - 1) * kWalls + kLidWall) * 3 + 2]);
   }
   o.flight_fraction = samples ? static_cast<double>(off) / samples : 0;
   int lid_cycles = 0;

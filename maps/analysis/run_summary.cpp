@@ -13,6 +13,48 @@ namespace {
 using nlohmann::json;
 json mean_spread(const MeanSpread& m) { return {{"mean", m.mean}, {"spread", m.spread}, {"cycles", m.cycles}}; }
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+// Which stiffness the run is in, against what the accuracy study validated (docs/validation.md): the
+// automatic scale (or stiffer) with overlaps up to kOverlapMargin x its target, or the real moduli.
+// A scale set by hand below the automatic one, or overlaps beyond the margin, leave it: a warning.
+constexpr double kOverlapMargin = 1.5;
+struct StiffnessRegime {
+  std::string name, warning;
+  double overlap_warning_over_d = 0;
+};
+StiffnessRegime stiffness_regime(const Scene& s, const RunResult& r) {
+  const NumericsSpec& n = s.numerics;
+  StiffnessRegime g;
+  char b[400];
+  if (n.stiffness_scale >= 1) {
+    g.name = "real moduli";
+    g.overlap_warning_over_d = INFINITY;
+    return g;
+  }
+  g.overlap_warning_over_d = kOverlapMargin * n.overlap_target_over_d;
+  if (n.stiffness_automatic) {
+    g.name = "automatic";
+  } else if (n.stiffness_scale >= n.automatic_stiffness_scale) {
+    g.name = "set by hand, at or above the automatic scale";
+  } else {
+    g.name = "set by hand, below the automatic scale";
+    std::snprintf(b, sizeof b,
+                  "numerics.stiffness_scale = %.3g is below the automatic %.3g: softer than the accuracy study validated, "
+                  "results depend on the reduced stiffness (leave it automatic, 0)",
+                  n.stiffness_scale, n.automatic_stiffness_scale);
+    g.warning = b;
+    return g;
+  }
+  if (r.max_overlap_over_d > g.overlap_warning_over_d) {
+    std::snprintf(b, sizeof b,
+                  "largest overlap %.2f %% of d, beyond %.2f %% (%.1f x the automatic stiffness's target "
+                  "numerics.overlap_target_over_d): outside what the accuracy study validated (raise "
+                  "numerics.stiffness_scale)",
+                  100 * r.max_overlap_over_d, 100 * g.overlap_warning_over_d, kOverlapMargin);
+    g.warning = b;
+  }
+  return g;
+}
 }  // namespace
 
 RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
@@ -80,18 +122,19 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
   j["active"] = r.active;
   std::vector<std::string> warnings;
   if (!r.fill.settled) warnings.push_back("the bed had not settled at particles.settle_max_s");
-  // Real spheres overlap as Hertz says for the real moduli: beyond that (and 1 % of d) the
-  // reduced stiffness shows in the results.
-  const double overlap_bound = std::max(0.01, 1.25 * r.hertz_overlap_real_over_d);
-  j["overlap_warning_over_d"] = overlap_bound;
-  if (r.max_overlap_over_d > overlap_bound) {
-    char b[256];
-    std::snprintf(b, sizeof b,
-                  "largest overlap %.2f %% of d, above %.2f %% (the larger of 1 %% and 1.25 x Hertz for the real materials): "
-                  "results depend on the reduced stiffness (raise numerics.stiffness_scale)",
-                  100 * r.max_overlap_over_d, 100 * overlap_bound);
-    warnings.push_back(b);
-  }
+  const StiffnessRegime regime = stiffness_regime(s, r);
+  j["stiffness"]["regime"] = regime.name;
+  j["stiffness"]["automatic_scale"] = s.numerics.automatic_stiffness_scale;
+  j["overlap_warning_over_d"] = finite_or_null(regime.overlap_warning_over_d);
+  if (!regime.warning.empty()) warnings.push_back(regime.warning);
+  j["run_control"] = {{"mode", s.run_control.mode},
+                      {"tolerance", s.run_control.tolerance},
+                      {"psi_floor", s.run_control.psi_floor},
+                      {"min_stationary_cycles", s.run_control.min_stationary_cycles},
+                      {"max_cycles", s.drive.cycles},
+                      {"cycles_run", r.cycles.size()},
+                      {"stop_reason", stop_reason_name(r.stop)},
+                      {"judged_at_cycle", r.judged_at_cycle >= 0 ? json(r.judged_at_cycle) : json(nullptr)}};
   j["warnings"] = warnings;
   return out;
 }
@@ -123,6 +166,11 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
   if (d.psi) {
     j["specific_damping_capacity"] = *d.psi;
     j["loss_factor"] = *d.loss_factor;
+    j["psi"] = {{"value", *d.psi},
+                {"half_width_95", d.psi_half_width ? json(*d.psi_half_width) : json(nullptr)},
+                {"upper_bound", d.resting ? json(d.psi_floor) : json(nullptr)},
+                {"resting_bed", d.resting},
+                {"reported", psi_text(d)}};
   } else {
     j["specific_damping_capacity"] = nullptr;
     j["loss_factor"] = nullptr;
@@ -186,6 +234,30 @@ std::optional<Phase> RunSummary::phase() const {
   return phase_from_name(it->get<std::string>());
 }
 std::optional<double> RunSummary::psi() const { return number("specific_damping_capacity"); }
+std::optional<double> RunSummary::psi_half_width() const {
+  if (!j_.contains("psi") || !j_["psi"].is_object() || !j_["psi"].contains("half_width_95") ||
+      !j_["psi"]["half_width_95"].is_number())
+    return std::nullopt;
+  return j_["psi"]["half_width_95"].get<double>();
+}
+std::string RunSummary::psi_reported() const {
+  if (!j_.contains("psi") || !j_["psi"].is_object()) return "";
+  return j_["psi"].value("reported", "");
+}
+std::optional<double> RunSummary::psi_upper_bound() const {
+  if (!j_.contains("psi") || !j_["psi"].is_object() || !j_["psi"].contains("upper_bound") ||
+      !j_["psi"]["upper_bound"].is_number())
+    return std::nullopt;
+  return j_["psi"]["upper_bound"].get<double>();
+}
+std::string RunSummary::stop_reason() const {
+  if (!j_.contains("run_control") || !j_["run_control"].is_object()) return "";
+  return j_["run_control"].value("stop_reason", "");
+}
+int RunSummary::cycles_run() const {
+  if (!j_.contains("run_control") || !j_["run_control"].is_object()) return 0;
+  return j_["run_control"].value("cycles_run", 0);
+}
 std::optional<double> RunSummary::loss_factor() const { return number("loss_factor"); }
 std::optional<double> RunSummary::dissipated_per_cycle_J() const { return number("dissipated_per_cycle_J"); }
 MeanSpread RunSummary::dissipated_over_cycles() const {

@@ -37,6 +37,11 @@ class RunSummary {
   bool analysed() const;       // the analysis is there (written last: the point is done)
   std::optional<Phase> phase() const;
   std::optional<double> psi() const;  // the specific damping capacity (none without a drive)
+  std::optional<double> psi_half_width() const;   // its 95 % half-width (none: no interval)
+  std::optional<double> psi_upper_bound() const;  // a resting bed's: psi < this
+  std::string psi_reported() const;               // "< 0.005", "0.234 +- 0.005" (empty before the analysis)
+  std::string stop_reason() const;                // run_control's: fixed, converged, solid, maximum
+  int cycles_run() const;
   std::optional<double> loss_factor() const;
   std::optional<double> dissipated_per_cycle_J() const;
   MeanSpread dissipated_over_cycles() const;  // the analysis's mean, spread and cycles of the wall work

@@ -198,20 +198,31 @@ fs::path small_run(const std::string& name, const std::string& extra = "") {
   return dir / "run";
 }
 
-TEST(Cli, OverlapWarningAgainstRealMaterialHertz) {
-  for (const char* scale : {"1e-3", "1"}) {
+TEST(Cli, OverlapWarningOnlyOutsideWhatTheStudyValidated) {
+  // Automatic stiffness (the validated default), the real moduli, and a scale set by hand far below
+  // the automatic one: only the last warns.
+  for (const char* scale : {"0", "1", "1e-3"}) {
     const fs::path run = small_run(std::string("overlap") + scale, std::string("--set numerics.stiffness_scale=") + scale);
     std::ifstream in(run / "summary.json");
     const auto j = nlohmann::json::parse(in);
-    const double bound = std::max(0.01, 1.25 * j["hertz_overlap_real_over_d"].get<double>());
-    EXPECT_DOUBLE_EQ(j["overlap_warning_over_d"].get<double>(), bound);
     bool warned = false;
-    for (const auto& w : j["warnings"]) warned |= w.get<std::string>().find("largest overlap") != std::string::npos;
-    EXPECT_EQ(warned, j["max_overlap_over_d"].get<double>() > bound) << scale;
-    if (std::string(scale) == "1")
-      EXPECT_FALSE(warned) << "real steel at these speeds overlaps far less than 1 % of d";
-    else
-      EXPECT_TRUE(warned) << j["max_overlap_over_d"];
+    for (const auto& w : j["warnings"])
+      warned |= w.get<std::string>().find("stiffness") != std::string::npos ||
+                w.get<std::string>().find("largest overlap") != std::string::npos;
+    const std::string regime = j["stiffness"]["regime"];
+    const std::string s = scale;
+    if (s == "0") {
+      EXPECT_EQ(regime, "automatic");
+      EXPECT_DOUBLE_EQ(j["overlap_warning_over_d"].get<double>(), 1.5 * j["stiffness"]["overlap_target_over_d"].get<double>());
+      EXPECT_EQ(warned, j["max_overlap_over_d"].get<double>() > j["overlap_warning_over_d"].get<double>());
+    } else if (s == "1") {
+      EXPECT_EQ(regime, "real moduli");
+      EXPECT_FALSE(warned);
+    } else {
+      EXPECT_EQ(regime, "set by hand, below the automatic scale");
+      EXPECT_LT(j["stiffness"]["scale"].get<double>(), j["stiffness"]["automatic_scale"].get<double>());
+      EXPECT_TRUE(warned);
+    }
   }
 }
 
