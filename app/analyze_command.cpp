@@ -23,7 +23,8 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
                 d.dissipated_per_cycle_J.mean, d.dissipated_per_cycle_J.spread, d.first_cycle, d.last_cycle,
                 d.steady ? "steady" : "NOT steady");
     const CycleSeries& cs = d.series;
-    if (d.psi) std::printf("\n  psi = %s (95 %%), eta = %.3g", psi_text(d).c_str(), *d.loss_factor);
+    if (d.psi && d.resting) std::printf("\n  psi %s (the bed rests on the floor)", psi_text(d).c_str());
+    else if (d.psi) std::printf("\n  psi = %s (95 %%), eta = %.3g", psi_text(d).c_str(), *d.loss_factor);
     if (cs.psi && cs.psi_half_width)
       std::printf(" over cycles %d-%d (%s, period %d, %d batches, %.0f effective cycles)%s", cs.stationary_from_cycle,
                   cs.cycles - 1,
@@ -32,7 +33,6 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
                                           : "NOT stationary",
                   cs.period_cycles, cs.wall_work_J.batches, cs.wall_work_J.effective_samples,
                   cs.levels.two_levels ? "; two levels of wall work" : "");
-    if (d.resting) std::printf("; the bed rests on the floor");
     std::printf("\n  apparent mass %.4g kg (bed %.4g kg), phase lag %.3g rad\n", d.apparent_mass_kg.mean,
                 summary.total_mass_kg().value_or(0.0), d.phase_lag_rad.mean);
     for (const auto& w : d.warnings) std::printf("  warning: %s\n", w.c_str());

@@ -29,6 +29,8 @@ pid_t start_point_process(const PointJob& job) {
                                    "--threads",
                                    "1"};  // the points share the cores: one thread each
   for (const auto& o : job.overrides) args.insert(args.end(), {"--set", o});
+  // One bed: the caller (a sweep, a replica set) runs the point's replicas as points of their own.
+  args.insert(args.end(), {"--set", "run_control.replicas=1"});
   if (job.resume) args = {self, "run", "--resume", job.dir.string(), "--quiet"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

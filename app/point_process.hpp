@@ -10,7 +10,8 @@
 
 namespace rheomap {
 
-// `rheomap run BASE --out DIR --quiet --cache-dir C --set output.analyze=true --threads 1 --set ...`,
+// `rheomap run BASE --out DIR --quiet --cache-dir C --set output.analyze=true --threads 1 --set ...
+// --set run_control.replicas=1` (one bed: replicas are points of their own),
 // or `rheomap run --resume DIR --quiet` for a point with a checkpoint. Its pid, or -1.
 pid_t start_point_process(const PointJob& job);
 

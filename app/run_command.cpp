@@ -7,6 +7,7 @@
 #include "app/analyze_command.hpp"
 #include "app/commands.hpp"
 #include "app/progress.hpp"
+#include "app/replicas.hpp"
 #include "maps/analysis/analysis_request.hpp"
 #include "maps/analysis/run_summary.hpp"
 #include "maps/figures/run_pictures.hpp"
@@ -29,26 +30,40 @@ struct RunArgs {
 };
 
 // The scene a checkpointed run was started with: its file's text and overrides, as run.h5 holds them.
-Scene scene_of_run(const std::string& dir) {
+// `finished`: the run itself is over (its summary written), which only a replica set may resume.
+Scene scene_of_run(const std::string& dir, RunFileScene& given, bool& finished) {
   namespace fs = std::filesystem;
-  if (fs::exists(RunSummary::in(dir))) throw SceneError(dir + ": the run there has finished (summary.json): nothing to resume");
-  RunFileScene given;
+  finished = fs::exists(RunSummary::in(dir));
   try {
     given = read_run_file_scene(run_file_path(dir).string());
   } catch (const h5::Error& e) {
     throw SceneError(std::string(e.what()) + ": nothing to resume");
   }
-  return load_scene_text(given.file_text, given.source, given.overrides);
+  Scene s = load_scene_text(given.file_text, given.source, given.overrides);
+  if (finished && s.run_control.replicas <= 1)
+    throw SceneError(dir + ": the run there has finished (summary.json): nothing to resume");
+  return s;
+}
+
+// The replica set after the point's own run, where the scene asks for one.
+int replicas_after(const RunArgs& a, const Scene& scene, const std::string& scene_path, const std::vector<std::string>& overrides) {
+  if (scene.run_control.replicas <= 1) return 0;
+  return run_replicas(scene, scene_path, overrides, a.out, a.no_cache ? "" : a.cache_dir, a.quiet);
 }
 
 int run_command(RunArgs a) {
   Scene scene;
+  std::string scene_path = a.scene;
+  std::vector<std::string> overrides = a.set;
+  bool finished = false;
   try {
     if (!a.resume.empty()) {
       if (!a.scene.empty() || !a.set.empty() || !a.out.empty())
         throw SceneError("--resume DIR continues the run in DIR with its own scene: give no scene, --set or --out");
       a.out = a.resume;
-      scene = scene_of_run(a.out);
+      RunFileScene given;
+      scene = scene_of_run(a.out, given, finished);
+      scene_path = given.source, overrides = given.overrides;
     } else {
       if (a.scene.empty() || a.out.empty()) throw SceneError("a scene and --out DIR are needed (or --resume DIR)");
       scene = load_scene_file(a.scene, a.set);
@@ -57,6 +72,7 @@ int run_command(RunArgs a) {
     std::fprintf(stderr, "rheomap run: %s\n", e.what());
     return 2;
   }
+  if (finished) return replicas_after(a, scene, scene_path, overrides);  // the point's own run is done
   AnalysisRequest analysis;
   try {
     analysis = analysis_request(scene);
@@ -119,10 +135,11 @@ int run_command(RunArgs a) {
     std::fprintf(stderr, "rheomap run: failed: %s\n", r.error.c_str());
     return 3;
   }
-  if (analysis.analyze) {
+  if (analysis.analyze || scene.run_control.replicas > 1) {  // the replicas are pooled by their analyses
     const int code = analyze_run_dir(a.out, analysis.fields, a.quiet);
     if (code != 0) return code;
   }
+  if (const int code = replicas_after(a, scene, scene_path, overrides); code != 0) return code;
   // Pictures only when asked for, and only what the scene's [output] names.
   if (a.render && (pictures.snapshot || pictures.movie)) {
     RenderRequest req;

@@ -14,6 +14,21 @@ using nlohmann::json;
 json mean_spread(const MeanSpread& m) { return {{"mean", m.mean}, {"spread", m.spread}, {"cycles", m.cycles}}; }
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
+// The order parameters under their summary.json names, in the order the phase rules read them.
+std::vector<std::pair<std::string, double>> named_order_parameters(const OrderParameters& o) {
+  return {{"gamma", o.gamma},
+          {"shaking_strength", o.shaking_strength},
+          {"flight_fraction", o.flight_fraction},
+          {"lid_contact_fraction", o.lid_contact_fraction},
+          {"phi_max", o.phi_max},
+          {"z_at_max_over_d", o.z_at_max_over_d},
+          {"phi_floor", o.phi_floor},
+          {"phi_lid", o.phi_lid},
+          {"convection", o.convection},
+          {"convection_noise", o.convection_noise},
+          {"undulation_over_d", o.undulation_over_d}};
+}
+
 // Which stiffness the run is in, against what the accuracy study validated (docs/validation.md): the
 // automatic scale (or stiffer) with overlaps up to kOverlapMargin x its target, or the real moduli.
 // A scale set by hand below the automatic one, or overlaps beyond the margin, leave it: a warning.
@@ -199,17 +214,8 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
   j["damping"]["phase_lag_rad"] = mean_spread(d.phase_lag_rad);
   const OrderParameters& o = a.order;
   j["phase"] = phase_name(a.phase);
-  j["order_parameters"] = {{"gamma", o.gamma},
-                           {"shaking_strength", o.shaking_strength},
-                           {"flight_fraction", o.flight_fraction},
-                           {"lid_contact_fraction", o.lid_contact_fraction},
-                           {"phi_max", o.phi_max},
-                           {"z_at_max_over_d", o.z_at_max_over_d},
-                           {"phi_floor", o.phi_floor},
-                           {"phi_lid", o.phi_lid},
-                           {"convection", o.convection},
-                           {"convection_noise", o.convection_noise},
-                           {"undulation_over_d", o.undulation_over_d}};
+  j["order_parameters"] = json::object();
+  for (const auto& [name, value] : named_order_parameters(o)) j["order_parameters"][name] = value;
   if (!fields.empty()) j["fields"] = fields;
   auto warnings = j.value("warnings", json::array());
   for (const auto& w : d.warnings) warnings.push_back(w);
@@ -234,6 +240,20 @@ std::optional<Phase> RunSummary::phase() const {
   return phase_from_name(it->get<std::string>());
 }
 std::optional<double> RunSummary::psi() const { return number("specific_damping_capacity"); }
+const std::vector<std::string>& RunSummary::order_parameter_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, value] : named_order_parameters(OrderParameters{})) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+std::optional<double> RunSummary::order_parameter(const std::string& name) const {
+  if (!j_.contains("order_parameters") || !j_["order_parameters"].is_object()) return std::nullopt;
+  const json& o = j_["order_parameters"];
+  if (!o.contains(name) || !o[name].is_number()) return std::nullopt;
+  return o[name].get<double>();
+}
 std::optional<double> RunSummary::psi_half_width() const {
   if (!j_.contains("psi") || !j_["psi"].is_object() || !j_["psi"].contains("half_width_95") ||
       !j_["psi"]["half_width_95"].is_number())

@@ -42,6 +42,9 @@ class RunSummary {
   std::string psi_reported() const;               // "< 0.005", "0.234 +- 0.005" (empty before the analysis)
   std::string stop_reason() const;                // run_control's: fixed, converged, solid, maximum
   int cycles_run() const;
+  // The order parameters that decided the label (summary.json's order_parameters), by name.
+  static const std::vector<std::string>& order_parameter_names();
+  std::optional<double> order_parameter(const std::string& name) const;
   std::optional<double> loss_factor() const;
   std::optional<double> dissipated_per_cycle_J() const;
   MeanSpread dissipated_over_cycles() const;  // the analysis's mean, spread and cycles of the wall work

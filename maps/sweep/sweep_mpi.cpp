@@ -87,7 +87,8 @@ void serve_as_worker(const SweepSpec& spec, const std::vector<SweepPoint>& point
 }  // namespace
 
 int run_points_over_mpi(const SweepSpec& spec, const std::vector<SweepPoint>& points, const PoolOptions& opts,
-                        const std::function<bool()>& prepare, int& rank) {
+                        const std::function<bool()>& prepare, int& rank, const std::vector<SweepPoint>& candidates,
+                        const std::function<std::vector<int>()>& second) {
   MPI_Init(nullptr, nullptr);
   int ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -96,11 +97,27 @@ int run_points_over_mpi(const SweepSpec& spec, const std::vector<SweepPoint>& po
   if (rank == 0) go = prepare() ? 1 : 0;
   MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
   int result = go ? 0 : -2;
-  if (go) {
+  auto serve = [&](const std::vector<SweepPoint>& round) {
     if (rank == 0)
-      result = serve_as_rank0(spec, points, opts, ranks);
+      result += serve_as_rank0(spec, round, opts, ranks);
     else
-      serve_as_worker(spec, points, opts);
+      serve_as_worker(spec, round, opts);
+  };
+  if (go) serve(points);
+  if (go && second) {
+    // Every first-round summary is on disk: rank 0 picks, every rank builds the same list.
+    MPI_Barrier(MPI_COMM_WORLD);
+    std::vector<int> picked = rank == 0 ? second() : std::vector<int>{};
+    int n = static_cast<int>(picked.size());
+    MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    picked.resize(n);
+    if (n > 0) MPI_Bcast(picked.data(), n, MPI_INT, 0, MPI_COMM_WORLD);
+    std::vector<SweepPoint> round;
+    for (int k : picked) {
+      round.push_back(candidates.at(static_cast<std::size_t>(k)));
+      round.back().index = static_cast<int>(round.size()) - 1;
+    }
+    if (n > 0) serve(round);
   }
   MPI_Barrier(MPI_COMM_WORLD);
   MPI_Finalize();

@@ -74,10 +74,13 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
 bool launched_by_mpirun();
 
 // Rank 0 runs `prepare` (sweep.json, the shared settle; false stops every rank), then hands the
-// points not yet done out one at a time as ranks ask for work, running opts.jobs of them itself.
-// Every rank returns when all are done: the failures on rank 0 (-2:
-// prepare failed), 0 elsewhere; `rank` says which this is.
+// points not yet done out one at a time as ranks ask for work, running opts.jobs of them itself
+// (a point's `index` is its place in `points`). Then, where `second` is given, a second round the
+// same way: the `candidates` that `second` picks on rank 0 (their indices; broadcast to all).
+// Every rank returns when all are done: the failures on rank 0 (-2: prepare failed), 0 elsewhere;
+// `rank` says which this is.
 int run_points_over_mpi(const SweepSpec& spec, const std::vector<SweepPoint>& points, const PoolOptions& opts,
-                        const std::function<bool()>& prepare, int& rank);
+                        const std::function<bool()>& prepare, int& rank, const std::vector<SweepPoint>& candidates = {},
+                        const std::function<std::vector<int>()>& second = {});
 
 }  // namespace rheomap

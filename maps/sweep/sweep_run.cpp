@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
 #include <thread>
 
+#include "maps/sweep/replica_set.hpp"
 #include "maps/sweep/sweep_manifest.hpp"
 #include "sim/fill.hpp"
 
@@ -22,14 +24,21 @@ bool holds_another_sweep(const SweepSpec& spec, const fs::path& out) {
 }
 
 // sweep.json and the shared settled bed, before any point starts from it.
-bool prepare(const SweepSpec& spec, const fs::path& out, const std::string& cache) {
+bool prepare(const SweepSpec& spec, const std::vector<SweepPoint>& first, const fs::path& out, const std::string& cache) {
   fs::create_directories(out);
   SweepManifest::of(spec).write(out);
   FillOptions fo;
   fo.cache_dir = cache;
   FillInfo info;
   try {
-    initial_spheres(load_scene_file(spec.base_path, spec.points.front().overrides), fo, info);
+    // Every distinct bed of the first round (the replicas' seeds each settle their own), one after
+    // another, before two points could settle the same one at once.
+    std::set<std::string> settled;
+    for (const auto& p : first) {
+      const Scene sc = load_scene_file(spec.base_path, p.overrides);
+      if (sc.particles.fill != "random" || !settled.insert(fill_cache_key(sc)).second) continue;
+      initial_spheres(sc, fo, info);
+    }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "rheomap sweep: %s\n", e.what());
     return false;
@@ -58,23 +67,36 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
     if (a.progress) a.progress(p, earlier);
   };
   int failed = 0;
+  // Two rounds: the points with the replicas that always run, then the replicas of the points whose
+  // own run switches level.
+  const std::vector<SweepPoint> first = first_round(spec.points), candidates = multistable_candidates(spec.points);
   if (mpi) {
     int rank = 0;
     failed = run_points_over_mpi(
-        spec, spec.points, opts, [&] { return prepare(spec, out, opts.cache_dir); }, rank);
+        spec, first, opts, [&] { return prepare(spec, first, out, opts.cache_dir); }, rank, candidates,
+        [&] { return multistable_wanted(candidates, out); });
     report_here = rank == 0;  // rank 0 reports and draws
     if (rank != 0) return 0;
     if (failed == -2) return 2;
   } else {
-    if (!prepare(spec, out, opts.cache_dir)) return 2;
-    const auto todo = points_to_run(spec.points, out);
-    earlier = spec.points.size() - todo.size();
-    failed = run_points_locally(spec, todo, opts);
+    if (!prepare(spec, first, out, opts.cache_dir)) return 2;
+    std::vector<SweepPoint> round = first;
+    for (int r = 0; r < 2 && failed >= 0; ++r) {
+      if (r == 1) {
+        round.clear();
+        for (int k : multistable_wanted(candidates, out)) round.push_back(candidates[k]);
+      }
+      const auto todo = points_to_run(round, out);
+      earlier = round.size() - todo.size();
+      const int f = run_points_locally(spec, todo, opts);
+      failed = f < 0 ? f : failed + f;
+    }
     if (failed < 0) {
       std::fprintf(stderr, "rheomap sweep: cannot start a run\n");
       return 3;
     }
   }
+  pool_replicas(spec.points, out);
   if (failed > 0) std::fprintf(stderr, "rheomap sweep: %d point(s) failed (see their folders)\n", failed);
   return failed ? 3 : 0;
 }

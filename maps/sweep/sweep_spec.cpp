@@ -161,6 +161,9 @@ void expand_sweep(SweepSpec& s) {
     try {
       const Scene sc = load_scene_file(s.base_path, p.overrides);
       if (sc.particles.fill == "random" && fills.insert(fill_cache_key(sc)).second) random_insertion(sc);
+      p.replicas = sc.run_control.replicas;
+      p.replicate_multistable = sc.run_control.replicate == "multistable";
+      p.seed = sc.particles.seed;
       if (sc.drive.driven()) {
         p.driven_steps = sc.drive.cycles / sc.drive.frequency_hz / choose_time_step(sc, drive_impact_speed_m_s(sc)).dt_s;
         const double g = norm(sc.gravity_m_s2);

@@ -1,5 +1,6 @@
 #pragma once
 // A sweep: a base scene, a grid over scene keys, overrides for every point (docs/design.md section 5).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct SweepPoint {
   std::vector<std::string> overrides;  // the [set] ones, then the axes' ones (gamma / S as A and f)
   double driven_steps = 0;             // time steps of its drive (cycles / f / dt)
   double cost = 0;                     // what it costs, roughly: driven_steps x dense_step_weight(Gamma)
+  // Its scene's run_control.replicas, replicate = "multistable" and insertion seed (maps/sweep/replica_set.hpp).
+  int replicas = 1;
+  bool replicate_multistable = false;
+  std::uint64_t seed = 1;
 };
 
 // What a step of a bed driven at Gamma costs, in steps of a bed in flight: every sphere of a bed

@@ -31,6 +31,7 @@ SweepTable read_sweep_table(const fs::path& dir) {
       if (!q.failed) q.phase = q.summary->phase();
       if (const auto psi = q.summary->psi()) q.psi = *psi;
     }
+    q.replicas = ReplicaPool::read(dir / q.folder);
     t.points.push_back(std::move(q));
   }
   return t;
@@ -62,7 +63,11 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
   for (const auto& a : t.axes) csv << "," << a.key;
   csv << ",gamma,shaking_strength,phase,specific_damping_capacity,loss_factor,dissipated_per_cycle_J,"
          "energy_balance_residual,psi_rank,high_damping_suspended,wall_s,status,stiffness_scale,cycles,"
-         "stationary_from_cycle,period_cycles,psi_stationary,psi_half_width_95,two_levels\n";
+         "stationary_from_cycle,period_cycles,psi_stationary,psi_half_width_95,two_levels,stop_reason,psi_reported,"
+         "replicas,psi_replicas_mean,psi_replicas_half_width_95,psi_replicas_spread,states,multistable";
+  for (const auto& name : RunSummary::order_parameter_names()) csv << "," << name;
+  csv << "\n";
+  const std::string no_order_parameters(RunSummary::order_parameter_names().size(), ',');
   for (std::size_t q = 0; q < t.points.size(); ++q) {
     const auto& p = t.points[q];
     csv << p.folder;
@@ -72,7 +77,8 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
       else
         csv << "," << t.axes[a].text(p.values[a]);
     if (!p.summary) {
-      csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing,,,,,,,\n";
+      csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing,,,,,,,,,,,,,,," << no_order_parameters
+          << "\n";
       continue;
     }
     const RunSummary& j = *p.summary;
@@ -84,9 +90,20 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
         << number_text(j.stiffness_scale());
     if (const auto cs = j.cycle_series())
       csv << "," << cs->cycles << "," << cs->stationary_from_cycle << "," << cs->period_cycles << "," << number_text(cs->psi)
-          << "," << number_text(cs->psi_half_width) << "," << (cs->levels.two_levels ? "yes" : "no") << "\n";
+          << "," << number_text(cs->psi_half_width) << "," << (cs->levels.two_levels ? "yes" : "no");
     else
-      csv << ",,,,,,\n";
+      csv << ",,,,,,";
+    csv << "," << j.stop_reason() << "," << j.psi_reported();
+    if (p.replicas) {
+      const ReplicaPool& r = *p.replicas;
+      csv << "," << r.beds.size() << "," << number_text(r.psi_mean) << ","
+          << (r.psi_half_width_95 >= 0 ? number_text(r.psi_half_width_95) : "") << "," << number_text(r.psi_spread) << ",\""
+          << r.states_text() << "\"," << (r.multistable() ? "yes" : "no");
+    } else {
+      csv << ",1,,,,,";
+    }
+    for (const auto& name : RunSummary::order_parameter_names()) csv << "," << number_text(j.order_parameter(name));
+    csv << "\n";
   }
   csv.close();
   fs::rename(dir / (std::string(SweepTable::kCsvName) + ".tmp"), dir / SweepTable::kCsvName);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "maps/analysis/phase.hpp"
+#include "maps/analysis/replica_pool.hpp"
 #include "maps/analysis/run_summary.hpp"
 
 namespace rheomap {
@@ -28,6 +29,7 @@ struct SweepTable {
     std::optional<RunSummary> summary;  // none when the point has not run (or is being written)
     bool failed = false;                // the run failed
     std::optional<Phase> phase;         // the label, none when not run, failed or not analysed
+    std::optional<ReplicaPool> replicas;  // its replicas.json, where the point has replicas
     double psi = 0;                     // NaN when undefined or not run
     bool has_psi() const;
   };
@@ -40,7 +42,8 @@ struct SweepTable {
 
 // Throws std::runtime_error when DIR has no readable sweep.json.
 SweepTable read_sweep_table(const std::filesystem::path& dir);
-// DIR/sweep.csv: a row per point with its axes, drive, phase, damping, psi rank and status.
+// DIR/sweep.csv: a row per point with its axes, drive, phase, damping, psi rank and status; psi's
+// interval, run control's stop, the replicas pooled with the states found, and the order parameters.
 void write_sweep_csv(const std::filesystem::path& dir, const SweepTable& t);
 
 // A map's plane: axis `ax` across, `az` up; with a third axis, the points with its index `i3`.

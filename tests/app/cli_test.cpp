@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -68,6 +69,14 @@ TEST(Cli, BadInputNamesTheKeyExitsTwoAndWritesNothing) {
       {"recorded more than run", "", "drive.record_cycles=5", "drive.record_cycles"},
       {"integer expected", "", "drive.cycles=2.5", "drive.cycles"},
       {"unknown material", "", "particles.material='unobtainium'", "particles.material"},
+      {"tolerance zero", "", "run_control.tolerance=0.0", "run_control.tolerance"},
+      {"tolerance above 1", "", "run_control.tolerance=1.5", "run_control.tolerance"},
+      {"negative psi floor", "", "run_control.psi_floor=-0.01", "run_control.psi_floor"},
+      {"no replicas", "", "run_control.replicas=0", "run_control.replicas"},
+      {"too many replicas", "", "run_control.replicas=5000", "run_control.replicas"},
+      {"unknown run mode", "", "run_control.mode='auto'", "run_control.mode"},
+      {"unknown replicate rule", "", "run_control.replicate='sometimes'", "run_control.replicate"},
+      {"too few stationary cycles", "", "run_control.min_stationary_cycles=2", "run_control.min_stationary_cycles"},
   };
   for (const auto& c : cases) {
     const fs::path scene = dir / "scene.toml";
@@ -231,6 +240,79 @@ std::string sixty_spheres(const char* amplitude_m, int cycles, int record_cycles
   return std::string("[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = ") + amplitude_m +
          "\nfrequency_hz = 40.0\ncycles = " + std::to_string(cycles) + "\nrecord_cycles = " + std::to_string(record_cycles) +
          "\n[particles]\ncount = 60\nseed = 3\n[output]\nframes_per_cycle = 8\n";
+}
+
+TEST(Cli, RunControlStopsOnceKnownWithTheLongRunsPsiInsideAndARestingBedAsABound) {
+  const fs::path dir = temp_dir("control");
+  std::ofstream(dir / "gas.toml") << sixty_spheres("0.001", 200, 2);
+  std::ofstream(dir / "rest.toml") << sixty_spheres("0.0003", 40, 2);  // run at 20 Hz: Gamma 0.48
+  const std::string cache = " --quiet --set output.analyze=true --cache-dir " + (dir / "cache").string();
+  ASSERT_EQ(run("run " + (dir / "gas.toml").string() + " --out " + (dir / "adaptive").string() + cache +
+                " --set run_control.tolerance=0.05").code,
+            0);
+  ASSERT_EQ(run("run " + (dir / "gas.toml").string() + " --out " + (dir / "fixed").string() + cache +
+                " --set run_control.mode=fixed").code,
+            0);
+  const auto adaptive = read_json(dir / "adaptive" / "summary.json"), fixed = read_json(dir / "fixed" / "summary.json");
+  EXPECT_EQ(adaptive["run_control"]["stop_reason"], "converged");
+  EXPECT_EQ(fixed["run_control"]["stop_reason"], "fixed");
+  EXPECT_EQ(fixed["run_control"]["cycles_run"], 200);
+  const int judged = adaptive["run_control"]["judged_at_cycle"], ran = adaptive["run_control"]["cycles_run"];
+  EXPECT_EQ(ran, judged + 2) << "then the recorded cycles";
+  EXPECT_LT(ran, 150) << "a gas-like bed of 60 spheres is known to 5 % well before 200 cycles";
+  const double psi = adaptive["psi"]["value"], hw = adaptive["psi"]["half_width_95"];
+  const double psi_long = fixed["psi"]["value"], hw_long = fixed["psi"]["half_width_95"];
+  EXPECT_LE(hw, 0.05 * psi * 1.5) << "the interval at the stop, widened by the recorded cycles at most a little";
+  EXPECT_LE(std::fabs(psi - psi_long), std::hypot(hw, hw_long)) << psi << " +- " << hw << " vs " << psi_long << " +- " << hw_long;
+  // The frames lie in the stationary window of psi.
+  EXPECT_GE(adaptive["damping"]["cycles_used"][0].get<int>(), adaptive["damping"]["cycle_series"]["stationary_from_cycle"].get<int>());
+
+  // A bed shaken below 1 g rests on the floor: stopped once 8 cycles show it, psi a bound.
+  ASSERT_EQ(run("run " + (dir / "rest.toml").string() + " --out " + (dir / "rest").string() + cache +
+                " --set drive.frequency_hz=20.0").code,
+            0);
+  const auto rest = read_json(dir / "rest" / "summary.json");
+  EXPECT_EQ(rest["run_control"]["stop_reason"], "solid");
+  EXPECT_EQ(rest["run_control"]["cycles_run"], 12);
+  EXPECT_EQ(rest["psi"]["reported"], "< 0.005");
+  EXPECT_TRUE(rest["psi"]["resting_bed"].get<bool>());
+  EXPECT_LT(rest["psi"]["value"].get<double>(), 0.005);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, AReplicaSetPoolsIndependentBedsAndResumesLikeASweep) {
+  const fs::path dir = temp_dir("replicas");
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 12, 4);
+  const std::string scene = (dir / "scene.toml").string(), out = (dir / "set").string();
+  const std::string args = " --quiet --cache-dir " + (dir / "cache").string() + " --set run_control.replicas=3";
+  ASSERT_EQ(run("run " + scene + " --out " + out + args).code, 0);
+  const auto pool = read_json(fs::path(out) / "replicas.json");
+  ASSERT_EQ(pool["beds"].size(), 3u);
+  EXPECT_EQ(pool["replicas_asked"], 3);
+  std::set<double> psi;
+  for (const auto& b : pool["beds"]) psi.insert(b["psi"].get<double>());
+  EXPECT_EQ(psi.size(), 3u) << "each replica settles its own bed (seeds 3, 4, 5)";
+  double fractions = 0;
+  for (const auto& s : pool["states_by_phase"]) fractions += s["fraction"].get<double>();
+  EXPECT_NEAR(fractions, 1.0, 1e-12);
+  EXPECT_GT(pool["psi"]["spread"].get<double>(), 0);
+  {
+    const rheomap::RunReader own(out + "/run.h5"), second(out + "/replica_02/run.h5");
+    EXPECT_NE(own.frame(0).position, second.frame(0).position);
+  }  // closed: the resumed set rewrites replica_02
+
+  // A replica that never finished runs again on --resume; the finished ones are kept.
+  const fs::path done = fs::path(out) / "replica_01" / "summary.json";
+  const auto stamp = fs::last_write_time(done);
+  fs::remove(fs::path(out) / "replica_02" / "summary.json");
+  fs::remove(fs::path(out) / "replicas.json");
+  const Result resumed = run("run --resume " + out + " --quiet");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(fs::last_write_time(done), stamp);
+  const auto again = read_json(fs::path(out) / "replicas.json");
+  ASSERT_EQ(again["beds"].size(), 3u);
+  EXPECT_EQ(again["psi"], pool["psi"]) << "the resumed set pools the same beds";
+  fs::remove_all(dir);
 }
 
 // `rheomap run ARGS...` in a child process, killed with SIGKILL once `ready()` holds and `delay_ms` more

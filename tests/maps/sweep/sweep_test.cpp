@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "maps/sweep/replica_set.hpp"
 #include "maps/sweep/sweep_pool.hpp"
 #include "maps/sweep/sweep_spec.hpp"
 #include "render/image.hpp"
@@ -162,6 +163,76 @@ TEST(Sweep, TwoMpiRanksEqualTheThreadedSweep) {
   EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "threads" / "sweep.csv"));
   for (const char* picture : {"phase_map.png", "damping_contour.png", "montage.png"})
     EXPECT_TRUE(fs::exists(dir / "ranks" / picture));
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, ReplicasRunOnEveryPointHereAndOverMpiRanksAndArePooled) {
+  const fs::path dir = make_sweep("replicas", "\"drive.amplitude_m\" = [0.001, 0.002]\n", "\"run_control.replicas\" = 2\n");
+  const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(), cache = (dir / "cache").string();
+  ASSERT_EQ(
+      shell(bin + " sweep " + sweep + " --out " + (dir / "threads").string() + " --cache-dir " + cache + " --jobs 2 --quiet"), 0);
+  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + sweep + " --out " +
+                  (dir / "ranks").string() + " --cache-dir " + cache + " --quiet"),
+            0);
+  for (const char* out : {"threads", "ranks"})
+    for (const char* point : {"p000", "p001"}) {
+      EXPECT_TRUE(fs::exists(dir / out / point / "replica_01" / "summary.json")) << out << " " << point;
+      std::ifstream in(dir / out / point / "replicas.json");
+      const auto pool = nlohmann::json::parse(in);
+      EXPECT_EQ(pool["beds"].size(), 2u);
+      EXPECT_NE(pool["beds"][0]["psi"], pool["beds"][1]["psi"]) << "two seeds, two beds";
+    }
+  const std::string csv = csv_without_times(dir / "threads" / "sweep.csv");
+  EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv);
+  EXPECT_NE(csv.find("replicas"), std::string::npos);
+  std::ifstream in(dir / "threads" / "sweep.csv");
+  std::string header, row;
+  std::getline(in, header), std::getline(in, row);
+  auto fields = [](const std::string& l) {
+    std::vector<std::string> f(1);
+    for (char c : l)
+      if (c == ',') f.emplace_back();
+      else f.back().push_back(c);
+    return f;
+  };
+  const auto names = fields(header), values = fields(row);
+  ASSERT_EQ(names.size(), values.size());
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == "replicas") {
+      EXPECT_EQ(values[k], "2");
+    }
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, MultistableReplicasRunOnlyWhereTheFirstRunSwitchesLevel) {
+  const fs::path dir = make_sweep("multistable", "\"drive.amplitude_m\" = [0.001, 0.002]\n",
+                                  "\"run_control.replicas\" = 3\n\"run_control.replicate\" = \"multistable\"\n");
+  const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(), cache = (dir / "cache").string();
+  const fs::path out = dir / "out";
+  ASSERT_EQ(shell(bin + " sweep " + sweep + " --out " + out.string() + " --cache-dir " + cache + " --quiet"), 0);
+  // Four cycles show no second level: the points' own runs are enough.
+  for (const char* point : {"p000", "p001"}) {
+    EXPECT_FALSE(fs::exists(out / point / "replica_01")) << point;
+    std::ifstream in(out / point / "replicas.json");
+    EXPECT_EQ(nlohmann::json::parse(in)["beds"].size(), 1u);
+  }
+  // A first run whose series switches level (its summary says so) wants its replicas.
+  const rheomap::SweepSpec spec = rheomap::load_sweep(sweep);
+  const auto candidates = rheomap::multistable_candidates(spec.points);
+  ASSERT_EQ(candidates.size(), 4u);  // two replicas of each point
+  EXPECT_TRUE(rheomap::multistable_wanted(candidates, out).empty());
+  std::ifstream in(out / "p001" / "summary.json");
+  auto j = nlohmann::json::parse(in);
+  j["damping"]["cycle_series"]["two_levels"] = true;
+  std::ofstream(out / "p001" / "summary.json") << j.dump();
+  const auto wanted = rheomap::multistable_wanted(candidates, out);
+  ASSERT_EQ(wanted.size(), 2u);
+  for (int k : wanted) EXPECT_EQ(candidates[k].folder.substr(0, 4), "p001");
+  ASSERT_EQ(shell(bin + " sweep " + sweep + " --out " + out.string() + " --cache-dir " + cache + " --quiet"), 0);
+  EXPECT_TRUE(fs::exists(out / "p001" / "replica_02" / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "p000" / "replica_01"));
+  std::ifstream pool(out / "p001" / "replicas.json");
+  EXPECT_EQ(nlohmann::json::parse(pool)["beds"].size(), 3u);
   fs::remove_all(dir);
 }
 
