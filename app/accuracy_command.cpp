@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/point_process.hpp"
 #include "maps/analysis/accuracy.hpp"
+#include "maps/analysis/replica_pool.hpp"
 #include "maps/figures/drawing_errors.hpp"
 #include "maps/figures/work_precision_picture.hpp"
 #include "maps/sweep/accuracy_ladder.hpp"
@@ -27,18 +28,31 @@ struct AccuracyArgs {
   int jobs = 0;
   bool quiet = false;
   bool twin = true;  // run the reference's twin, for psi's run-to-run spread
+  int replicas = 1;  // beds of the reference (its replicas measure psi's bed-to-bed spread)
 };
 
 int accuracy_command(AccuracyArgs a) {
   SweepSpec spec;
   std::size_t ladder = 0;
+  double psi_floor = 0;
   try {
-    if (a.stiffness.empty()) a.stiffness = default_stiffness_ladder(load_scene_file(a.scene, a.set));
+    const Scene scene = load_scene_file(a.scene, a.set);
+    psi_floor = scene.run_control.psi_floor;
+    if (a.stiffness.empty()) a.stiffness = default_stiffness_ladder(scene);
     spec = accuracy_study(a.scene, a.set, a.stiffness, a.step, a.twin, ladder);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "rheomap accuracy: %s\n", e.what());
     return 2;
   }
+  // The reference's replicas: the stiffest setting at the finest step, on other beds.
+  SweepPoint* reference_point = nullptr;
+  for (std::size_t k = 0; k < ladder; ++k) {
+    SweepPoint& p = spec.points[k];
+    if (!reference_point || p.values[1] > reference_point->values[1] ||
+        (p.values[1] == reference_point->values[1] && p.values[0] < reference_point->values[0]))
+      reference_point = &p;
+  }
+  if (reference_point) reference_point->replicas = a.replicas, reference_point->replicate_multistable = false;
   bool report = true;
   const int code = run_sweep(spec, a.out, sweep_run_options(a.cache_dir, a.jobs, a.quiet), report);
   if (!report || code == 2) return code;
@@ -53,38 +67,44 @@ int accuracy_command(AccuracyArgs a) {
     return 3;
   }
   compare_to_reference(s, ref);
+  std::vector<double> beds;
+  if (const auto pool = ReplicaPool::read(fs::path(a.out) / s[ref].folder))
+    for (const auto& b : pool->beds) beds.push_back(b.psi);
+  const AccuracyRule rule = judge_settings(s, ref, a.tol, psi_floor, beds);
   write_accuracy_csv(fs::path(a.out) / "accuracy.csv", s, ref);
   const int drawn = exit_code_of_drawing([&] { draw_work_precision(fs::path(a.out) / "work_precision.png", s, ref); });
-  const int best = cheapest_within(s, a.tol);
+  const int best = cheapest_within(s);
   if (!a.quiet) {
-    std::printf("%-10s %-6s %10s %8s %8s %8s %8s %8s  %s\n", "stiffness", "step", "wall [s]", "psi", "psi err", "h err",
-                "phi err", "overlap", "phase");
+    std::printf("%-10s %-6s %10s %8s %8s %8s %8s %8s  %-10s %s\n", "stiffness", "step", "wall [s]", "psi", "psi err", "h err",
+                "phi err", "overlap", "verdict", "phase");
     for (const auto& x : s)
       if (!x.ok)
         std::printf("%-10g x%-5g failed: %s\n", x.stiffness_scale, x.step_scale, x.failure.c_str());
       else
-        std::printf("%-10g x%-5g %10.1f %8.3f %7.1f%% %7.1f%% %7.1f%% %7.1f%%  %s%s\n", x.stiffness_scale, x.step_scale, x.wall_s,
-                    x.psi, 100 * x.psi_error, 100 * x.height_error, 100 * x.profile_error, 100 * x.max_overlap_over_d,
-                    phase_name(x.phase).c_str(),
+        std::printf("%-10g x%-5g %10.1f %8.4f %7.1f%% %7.1f%% %7.1f%% %7.1f%%  %-10s %s%s\n", x.stiffness_scale, x.step_scale,
+                    x.wall_s, x.psi, 100 * x.psi_error, 100 * x.height_error, 100 * x.profile_error, 100 * x.max_overlap_over_d,
+                    verdict_name(x.verdict), phase_name(x.phase).c_str(),
                     &x == &s[ref] ? "  (reference)"
                     : x.twin      ? "  (the reference's twin)"
                                   : "");
-    std::printf("psi's own standard error over the recorded cycles at the reference: %.1f %%\n",
-                100 * s[ref].psi_standard_error / std::fabs(s[ref].psi));
-    const double spread = run_to_run_spread(s);
-    if (spread >= 0) {
-      std::printf(
-          "psi's run-to-run spread (the reference against its twin at %g x its step): %.1f %% (errors below it are "
-          "the bed's chaos, not the numerics)\n",
-          kTwinStepFactor, 100 * spread);
-      if (spread > a.tol)
-        std::printf(
-            "the spread exceeds the tolerance (%g %%): no single run can show a setting within it; record more "
-            "cycles (drive.record_cycles) or compare the settings' psi over several seeds\n",
-            100 * a.tol);
-    }
-    std::printf("cheapest within %g %% (psi, height, profile; same phase): stiffness_scale = %g, step_scale = %g (%.1f s)\n",
-                100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].wall_s);
+    std::printf("psi's tolerance: max(%g %% of the reference's %.4g, %g) = %.4g\n", 100 * a.tol, s[ref].psi, psi_floor,
+                rule.psi_tolerance);
+    if (rule.bed_spread >= 0)
+      std::printf("psi's bed-to-bed spread at the reference: %.3g (standard deviation, %s)%s\n", rule.bed_spread,
+                  rule.spread_beds > 2 || beds.size() >= 2
+                      ? (std::to_string(rule.spread_beds) + " beds: its replicas").c_str()
+                      : "from its twin at 1.02 x its step: one difference of two beds",
+                  rule.resolved() ? ": within the tolerance, the comparisons are resolved"
+                                  : ": ABOVE the tolerance, every comparison is unresolved (no single run can show a "
+                                    "setting within or outside it)");
+    else
+      std::printf("psi's bed-to-bed spread: not measured (no twin, no replicas): the comparisons assume it is small\n");
+    if (best >= 0)
+      std::printf("cheapest within (psi to the tolerance, height and profile to %g %%, same phase): stiffness_scale = %g, "
+                  "step_scale = %g (%.1f s)\n",
+                  100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].wall_s);
+    else
+      std::printf("no setting is within: %s\n", rule.resolved() ? "every one misses" : "the point is unresolved");
     std::printf("%s/accuracy.csv, %s/work_precision.png\n", a.out.c_str(), a.out.c_str());
   }
   return code ? code : drawn;
@@ -115,6 +135,10 @@ void add_accuracy_command(CLI::App& app) {
                 "distance from the reference is psi's run-to-run spread)",
                 kTwinStepFactor);
   cmd->add_flag("!--no-twin", a->twin, twin_help);
+  cmd->add_option("--replicas", a->replicas,
+                  "Beds of the reference setting (1-1000, default 1): their psi's standard deviation is the bed-to-bed "
+                  "spread the comparisons are judged against (else the twin's distance)")
+      ->check(CLI::Range(1, 1000));
   cmd->callback([a] { set_exit_code(accuracy_command(*a)); });
 }
 

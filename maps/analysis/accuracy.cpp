@@ -8,6 +8,7 @@
 #include "maps/analysis/fields_file.hpp"
 #include "maps/analysis/run_summary.hpp"
 #include "sim/h5.hpp"
+#include "sim/run_control.hpp"
 
 namespace rheomap {
 
@@ -38,11 +39,53 @@ void compare_to_reference(std::vector<AccuracySetting>& s, int reference) {
   }
 }
 
-int cheapest_within(const std::vector<AccuracySetting>& s, double tol) {
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::Within: return "within";
+    case Verdict::Outside: return "outside";
+    case Verdict::Unresolved: return "unresolved";
+    case Verdict::Failed: return "failed";
+  }
+  return "failed";
+}
+
+AccuracyRule judge_settings(std::vector<AccuracySetting>& s, int reference, double tol, double psi_floor,
+                            const std::vector<double>& replica_psi) {
+  AccuracyRule rule;
+  if (reference < 0) return rule;
+  const AccuracySetting& r = s[reference];
+  RunControlSpec rc;
+  rc.tolerance = tol, rc.psi_floor = psi_floor;
+  rule.psi_tolerance = psi_tolerance(rc, r.psi);
+  if (replica_psi.size() >= 2) {
+    double m = 0, v = 0;
+    for (double x : replica_psi) m += x / static_cast<double>(replica_psi.size());
+    for (double x : replica_psi) v += (x - m) * (x - m);
+    rule.bed_spread = std::sqrt(v / static_cast<double>(replica_psi.size() - 1));
+    rule.spread_beds = static_cast<int>(replica_psi.size());
+  } else {
+    for (const auto& x : s)
+      if (x.twin && x.ok) rule.bed_spread = std::fabs(x.psi - r.psi) / std::sqrt(2.0), rule.spread_beds = 2;
+  }
+  for (auto& x : s) {
+    if (!x.ok)
+      x.verdict = Verdict::Failed;
+    else if (!rule.resolved())
+      x.verdict = Verdict::Unresolved;
+    else
+      x.verdict = std::fabs(x.psi - r.psi) <= rule.psi_tolerance && x.height_error <= tol && x.profile_error <= tol &&
+                          !x.phase_changed
+                      ? Verdict::Within
+                      : Verdict::Outside;
+  }
+  return rule;
+}
+
+int cheapest_within(const std::vector<AccuracySetting>& s) {
   int best = -1;
   for (int k = 0; k < static_cast<int>(s.size()); ++k) {
     const auto& x = s[k];
-    if (!x.ok || x.twin || x.phase_changed || x.psi_error > tol || x.height_error > tol || x.profile_error > tol) continue;
+    if (x.twin || x.verdict != Verdict::Within) continue;
     if (best < 0 || x.wall_s < s[best].wall_s) best = k;
   }
   return best;
@@ -100,14 +143,14 @@ AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double s
 void write_accuracy_csv(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int ref) {
   std::ofstream csv(file.string() + ".tmp");
   csv << "stiffness_scale,step_scale,dt_s,wall_s,psi,psi_standard_error,psi_error,mean_height_mm,height_error,"
-         "profile_error,phase,phase_changed,max_overlap_over_d,energy_balance_residual,folder,role\n";
+         "profile_error,phase,phase_changed,max_overlap_over_d,energy_balance_residual,folder,role,verdict\n";
   for (const auto& x : s) {
     const char* role = x.twin ? "twin" : &x == &s[ref] ? "reference" : "ladder";
     char b[512];
-    std::snprintf(b, sizeof b, "%g,%g,%.6g,%.4g,%.6g,%.3g,%.4g,%.5g,%.4g,%.4g,%s,%s,%.4g,%.3g,%s,%s\n", x.stiffness_scale,
+    std::snprintf(b, sizeof b, "%g,%g,%.6g,%.4g,%.6g,%.3g,%.4g,%.5g,%.4g,%.4g,%s,%s,%.4g,%.3g,%s,%s,%s\n", x.stiffness_scale,
                   x.step_scale, x.dt_s, x.wall_s, x.psi, x.psi_standard_error, x.psi_error, 1e3 * x.mean_height_m, x.height_error,
                   x.profile_error, x.ok ? phase_name(x.phase).c_str() : "failed", x.phase_changed ? "yes" : "no",
-                  x.max_overlap_over_d, x.residual, x.folder.c_str(), role);
+                  x.max_overlap_over_d, x.residual, x.folder.c_str(), role, verdict_name(x.verdict));
     csv << b;
   }
   csv.close();

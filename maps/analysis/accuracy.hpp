@@ -14,6 +14,12 @@ namespace rheomap {
 // which a granular bed's chaos sets and no within-run standard error shows.
 inline constexpr double kTwinStepFactor = 1.02;
 
+// A setting against the reference: psi (and height, profile, phase) within the tolerance, outside
+// it, or unresolved (the bed-to-bed spread of psi at the point exceeds the tolerance: no single run
+// can show either), or the run failed.
+enum class Verdict { Within, Outside, Unresolved, Failed };
+const char* verdict_name(Verdict v);
+
 struct AccuracySetting {
   double stiffness_scale = 0, step_scale = 0;
   std::string folder;  // the point's folder in the study
@@ -29,15 +35,31 @@ struct AccuracySetting {
   // Against the reference: relative errors, and the profile's rms difference over its peak.
   double psi_error = 0, height_error = 0, profile_error = 0;
   bool phase_changed = false;
+  Verdict verdict = Verdict::Failed;
 };
+
+// The study's rule (docs/validation.md): psi agrees when |psi - psi_ref| <= max(tol |psi_ref|,
+// psi_floor); the comparison is resolved where psi's bed-to-bed spread is within that tolerance.
+// The spread: the standard deviation of psi over the reference's replicas (its replicas.json) where
+// there are at least two, else from its twin, |psi_twin - psi_ref| / sqrt 2 (one difference of two
+// beds); none (-1): taken as resolved, and said so.
+struct AccuracyRule {
+  double psi_tolerance = 0;  // absolute
+  double bed_spread = -1;    // absolute, -1: not measured
+  int spread_beds = 0;       // beds it comes from (2 for the twin)
+  bool resolved() const { return bed_spread < 0 || bed_spread <= psi_tolerance; }
+};
+// Sets every setting's verdict (after compare_to_reference); `replica_psi`: the reference's beds.
+AccuracyRule judge_settings(std::vector<AccuracySetting>& s, int reference, double tol, double psi_floor,
+                            const std::vector<double>& replica_psi);
 
 // The reference: the largest stiffness scale, and at it the smallest step scale (-1: none ran).
 // The twin is never the reference, nor a candidate for the cheapest.
 int accuracy_reference(const std::vector<AccuracySetting>& s);
 void compare_to_reference(std::vector<AccuracySetting>& s, int reference);
-// The quickest setting whose psi, height and profile errors are all <= tol and whose phase is the
-// reference's (the reference itself qualifies); -1 when none ran.
-int cheapest_within(const std::vector<AccuracySetting>& s, double tol);
+// The quickest setting judged within (the reference itself qualifies); -1 when none is (none ran, or
+// the point is unresolved).
+int cheapest_within(const std::vector<AccuracySetting>& s);
 // psi's run-to-run spread: the twin's relative distance from the reference (after
 // compare_to_reference); -1 when no twin ran.
 double run_to_run_spread(const std::vector<AccuracySetting>& s);
