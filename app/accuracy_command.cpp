@@ -46,6 +46,7 @@ int accuracy_command(AccuracyArgs a) {
   }
   // The reference's replicas: the stiffest setting at the finest step, on other beds.
   SweepPoint* reference_point = nullptr;
+  for (auto& p : spec.points) p.replicas = 1, p.replicate_multistable = false;  // one bed each, but
   for (std::size_t k = 0; k < ladder; ++k) {
     SweepPoint& p = spec.points[k];
     if (!reference_point || p.values[1] > reference_point->values[1] ||
@@ -67,10 +68,9 @@ int accuracy_command(AccuracyArgs a) {
     return 3;
   }
   compare_to_reference(s, ref);
-  std::vector<double> beds;
-  if (const auto pool = ReplicaPool::read(fs::path(a.out) / s[ref].folder))
-    for (const auto& b : pool->beds) beds.push_back(b.psi);
-  const AccuracyRule rule = judge_settings(s, ref, a.tol, psi_floor, beds);
+  const auto pool = ReplicaPool::read(fs::path(a.out) / s[ref].folder);
+  const AccuracyRule rule =
+      judge_settings(s, ref, a.tol, psi_floor, pool ? static_cast<int>(pool->beds.size()) : 0, pool ? pool->psi_spread : 0.0);
   write_accuracy_csv(fs::path(a.out) / "accuracy.csv", s, ref);
   const int drawn = exit_code_of_drawing([&] { draw_work_precision(fs::path(a.out) / "work_precision.png", s, ref); });
   const int best = cheapest_within(s);
@@ -91,9 +91,8 @@ int accuracy_command(AccuracyArgs a) {
                 rule.psi_tolerance);
     if (rule.bed_spread >= 0)
       std::printf("psi's bed-to-bed spread at the reference: %.3g (standard deviation, %s)%s\n", rule.bed_spread,
-                  rule.spread_beds > 2 || beds.size() >= 2
-                      ? (std::to_string(rule.spread_beds) + " beds: its replicas").c_str()
-                      : "from its twin at 1.02 x its step: one difference of two beds",
+                  pool && pool->beds.size() >= 2 ? (std::to_string(rule.spread_beds) + " beds: its replicas").c_str()
+                                                 : "from its twin at 1.02 x its step: one difference of two beds",
                   rule.resolved() ? ": within the tolerance, the comparisons are resolved"
                                   : ": ABOVE the tolerance, every comparison is unresolved (no single run can show a "
                                     "setting within or outside it)");

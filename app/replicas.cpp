@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "app/point_process.hpp"
@@ -17,9 +18,12 @@ namespace fs = std::filesystem;
 
 int run_replicas(const Scene& s, const std::string& scene_path, const std::vector<std::string>& overrides,
                  const std::string& out, const std::string& cache_dir, bool quiet) {
+  // The point's own scene file, as its run.h5 holds it: the replicas run exactly that scene, from
+  // any working directory and whatever became of the file since.
   SweepSpec spec;
   spec.source = scene_path;
-  spec.base_path = fs::absolute(scene_path).lexically_normal().string();
+  spec.base_path = fs::absolute(fs::path(out) / "replica_scene.toml").string();
+  std::ofstream(spec.base_path) << s.file_text;
   SweepPoint own;
   own.folder = "";
   own.overrides = overrides;
@@ -29,8 +33,7 @@ int run_replicas(const Scene& s, const std::string& scene_path, const std::vecto
   std::vector<SweepPoint> replicas = replica_points(own);
   if (own.replicate_multistable) {
     const auto summary = RunSummary::read(RunSummary::in(out));
-    const auto series = summary ? summary->cycle_series() : std::nullopt;
-    if (!(series && series->levels.two_levels)) replicas.clear();  // one state: the point's own run is enough
+    if (!(summary && summary->switches_level())) replicas.clear();  // one state: the point's own run is enough
   }
   PoolOptions opts;
   opts.out = out;

@@ -127,7 +127,10 @@ int run_command(RunArgs a) {
         r.dissipated_per_cycle_J, r.energy_balance_residual, 100 * r.max_overlap_over_d, 100 * r.hertz_overlap_over_d);
     std::printf("  %zu of at most %d cycles (run_control %s: %s", r.cycles.size(), scene.drive.cycles,
                 scene.run_control.mode.c_str(), stop_reason_name(r.stop));
-    if (r.judged_at_cycle >= 0) std::printf(" after cycle %d, then %d recorded", r.judged_at_cycle, scene.drive.record_cycles);
+    if (r.judged_at_cycle >= 0 && static_cast<int>(r.cycles.size()) == r.judged_at_cycle + scene.drive.record_cycles)
+      std::printf(" after cycle %d, then %d recorded", r.judged_at_cycle, scene.drive.record_cycles);
+    else if (r.judged_at_cycle >= 0)
+      std::printf(" after cycle %d, inside the last %d recorded", r.judged_at_cycle, scene.drive.record_cycles);
     std::printf(")\n");
     for (const auto& w : summary.warnings()) std::printf("  warning: %s\n", w.c_str());
   }

@@ -171,7 +171,10 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
       write_checkpoint(checkpoint, s, sys, at, r);
     }
   }
-  if (loop.stop == StopReason::Running) loop.stop = controlled ? StopReason::Maximum : StopReason::Fixed;
+  if (r.status != "ok")
+    loop.stop = StopReason::Failed;
+  else if (loop.stop == StopReason::Running)
+    loop.stop = controlled ? StopReason::Maximum : StopReason::Fixed;
   r.stop = loop.stop;
   r.judged_at_cycle = loop.judged_at_cycle;
   r.steps = sys.steps;

@@ -12,6 +12,7 @@ const char* stop_reason_name(StopReason r) {
     case StopReason::Converged: return "converged";
     case StopReason::Solid: return "solid";
     case StopReason::Maximum: return "maximum";
+    case StopReason::Failed: return "failed";
   }
   return "running";
 }

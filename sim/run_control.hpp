@@ -13,8 +13,9 @@
 namespace rheomap {
 
 // Why a run stopped: "fixed" (a fixed-length run), "converged", "solid" (resting bed, psi a bound),
-// "maximum" (drive.cycles reached unconverged); "running" before.
-enum class StopReason { Running, Fixed, Converged, Solid, Maximum };
+// "maximum" (drive.cycles reached unconverged), "failed" (the run stopped on an error); "running"
+// before.
+enum class StopReason { Running, Fixed, Converged, Solid, Maximum, Failed };
 const char* stop_reason_name(StopReason r);
 
 // The wall work per cycle as a series: where it becomes stationary (MSER-5), the motion's period,

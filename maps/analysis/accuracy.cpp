@@ -49,20 +49,16 @@ const char* verdict_name(Verdict v) {
   return "failed";
 }
 
-AccuracyRule judge_settings(std::vector<AccuracySetting>& s, int reference, double tol, double psi_floor,
-                            const std::vector<double>& replica_psi) {
+AccuracyRule judge_settings(std::vector<AccuracySetting>& s, int reference, double tol, double psi_floor, int replica_beds,
+                            double replica_spread) {
   AccuracyRule rule;
   if (reference < 0) return rule;
   const AccuracySetting& r = s[reference];
   RunControlSpec rc;
   rc.tolerance = tol, rc.psi_floor = psi_floor;
   rule.psi_tolerance = psi_tolerance(rc, r.psi);
-  if (replica_psi.size() >= 2) {
-    double m = 0, v = 0;
-    for (double x : replica_psi) m += x / static_cast<double>(replica_psi.size());
-    for (double x : replica_psi) v += (x - m) * (x - m);
-    rule.bed_spread = std::sqrt(v / static_cast<double>(replica_psi.size() - 1));
-    rule.spread_beds = static_cast<int>(replica_psi.size());
+  if (replica_beds >= 2) {
+    rule.bed_spread = replica_spread, rule.spread_beds = replica_beds;
   } else {
     for (const auto& x : s)
       if (x.twin && x.ok) rule.bed_spread = std::fabs(x.psi - r.psi) / std::sqrt(2.0), rule.spread_beds = 2;

@@ -49,9 +49,10 @@ struct AccuracyRule {
   int spread_beds = 0;       // beds it comes from (2 for the twin)
   bool resolved() const { return bed_spread < 0 || bed_spread <= psi_tolerance; }
 };
-// Sets every setting's verdict (after compare_to_reference); `replica_psi`: the reference's beds.
-AccuracyRule judge_settings(std::vector<AccuracySetting>& s, int reference, double tol, double psi_floor,
-                            const std::vector<double>& replica_psi);
+// Sets every setting's verdict (after compare_to_reference); `replica_beds` and `replica_spread`:
+// the reference's beds pooled (replicas.json) and psi's standard deviation over them.
+AccuracyRule judge_settings(std::vector<AccuracySetting>& s, int reference, double tol, double psi_floor, int replica_beds = 0,
+                            double replica_spread = 0);
 
 // The reference: the largest stiffness scale, and at it the smallest step scale (-1: none ran).
 // The twin is never the reference, nor a candidate for the cheapest.

@@ -1,11 +1,13 @@
 #include "maps/analysis/damping.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
 #include "sim/drive.hpp"
+#include "sim/h5.hpp"
 
 namespace rheomap {
 namespace {
@@ -40,7 +42,12 @@ double wrap(double a) {
 }
 // The cycles' records as the run booked them (wall work, and the floor's force that tells a flight).
 std::vector<CycleRecord> cycle_records(const RunReader& run) {
-  const auto work = run.cycles("wall_work_J"), floor = run.cycles("min_floor_force_over_weight");
+  const auto work = run.cycles("wall_work_J");
+  std::vector<double> floor;  // none in a run.h5 from before 2026-12-17: no bed counts as resting
+  try {
+    floor = run.cycles("min_floor_force_over_weight");
+  } catch (const h5::Error&) {
+  }
   std::vector<CycleRecord> c(work.size());
   for (std::size_t k = 0; k < c.size(); ++k) {
     c[k].index = static_cast<int>(k);
@@ -94,7 +101,11 @@ DampingMeasures damping_measures(const RunReader& run) {
   const double omega = drive::omega_rad_s(s.drive.frequency_hz), A = s.drive.driven() ? s.drive.amplitude_m : 0.0;
   d.reference_energy_J = drive::reference_energy_J(run.total_mass_kg(), A, s.drive.frequency_hz);
   d.series = cycle_series(work, d.reference_energy_J);
-  d.resting = resting_bed(cycle_records(run), d.reference_energy_J, s.run_control.psi_floor);
+  // Resting over the 8 cycles before the recorded ones (where run control stopped it) or the last 8.
+  const std::vector<CycleRecord> books = cycle_records(run);
+  const std::vector<CycleRecord> before_recording(books.begin(), books.end() - std::min<long>(s.drive.record_cycles, books.size()));
+  const bool rested = resting_bed(books, d.reference_energy_J, s.run_control.psi_floor) ||
+                      resting_bed(before_recording, d.reference_energy_J, s.run_control.psi_floor);
   d.psi_floor = s.run_control.psi_floor;
   if (d.reference_energy_J > 0) {
     // psi over the stationary window, where it has an interval; else over the recorded cycles.
@@ -102,6 +113,7 @@ DampingMeasures damping_measures(const RunReader& run) {
     const double work_J = windowed ? d.series.wall_work_J.mean : d.dissipated_per_cycle_J.mean;
     d.psi = work_J / d.reference_energy_J;
     d.psi_half_width = d.series.psi_half_width;
+    d.resting = rested && *d.psi < d.psi_floor;
     d.loss_factor = *d.psi / (2 * std::numbers::pi);
     d.equivalent_viscous_damping_N_s_m = work_J / (std::numbers::pi * omega * A * A);
   }
@@ -190,7 +202,7 @@ std::string psi_text(const DampingMeasures& d) {
     return b;
   }
   // Two significant digits of the half-width, the value to the same decimal.
-  const int decimals = std::max(0, 1 - static_cast<int>(std::floor(std::log10(*d.psi_half_width))));
+  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(*d.psi_half_width))), 0, 12);
   std::snprintf(b, sizeof b, "%.*f +- %.*f", decimals, *d.psi, decimals, *d.psi_half_width);
   return b;
 }

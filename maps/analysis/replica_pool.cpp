@@ -58,7 +58,9 @@ std::optional<double> psi_cluster_cut(const std::vector<ReplicaPool::Bed>& beds)
   mean_and_spread({psi.begin(), psi.begin() + static_cast<long>(gap_at)}, m_lo, s_lo);
   mean_and_spread({psi.begin() + static_cast<long>(gap_at), psi.end()}, m_hi, s_hi);
   const double gap = psi[gap_at] - psi[gap_at - 1];
-  if (!(gap > 4 * std::max({s_lo, s_hi, widest_interval}))) return std::nullopt;
+  // Apart by more than what is measured: with single beds and no intervals there is nothing to compare.
+  const double scale = std::max({s_lo, s_hi, widest_interval});
+  if (!(scale > 0 && gap > 4 * scale)) return std::nullopt;
   return 0.5 * (psi[gap_at] + psi[gap_at - 1]);
 }
 

@@ -329,6 +329,11 @@ std::optional<CycleSeries> RunSummary::cycle_series() const {
   return s;
 }
 
+bool RunSummary::switches_level() const {
+  const auto series = cycle_series();
+  return analysed() && series && series->levels.two_levels;
+}
+
 std::vector<std::string> RunSummary::warnings() const {
   std::vector<std::string> w;
   if (const auto it = j_.find("warnings"); it != j_.end() && it->is_array())

@@ -57,6 +57,9 @@ class RunSummary {
   // The analysis's per-cycle series (damping.cycle_series), as add_analysis wrote it: none before
   // the analysis.
   std::optional<CycleSeries> cycle_series() const;
+  // The analysed run's wall work per cycle switches between two levels: a point that may hold two
+  // states (where replicate = "multistable" asks for its replicas).
+  bool switches_level() const;
 
  private:
   std::optional<double> number(const char* key) const;

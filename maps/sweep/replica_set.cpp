@@ -41,9 +41,7 @@ std::vector<int> multistable_wanted(const std::vector<SweepPoint>& candidates, c
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const fs::path point = (out / candidates[k].folder).parent_path();
     const auto s = RunSummary::read(RunSummary::in(point));
-    if (!s || !s->analysed()) continue;
-    const auto series = s->cycle_series();
-    if (series && series->levels.two_levels) wanted.push_back(static_cast<int>(k));
+    if (s && s->switches_level()) wanted.push_back(static_cast<int>(k));
   }
   return wanted;
 }

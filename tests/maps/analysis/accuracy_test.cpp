@@ -46,11 +46,11 @@ TEST(Accuracy, ReferenceIsStiffestAtTheSmallestStepAndCheapestWithinToleranceWin
   EXPECT_NEAR(s[1].psi_error, 0.02, 1e-12);
   EXPECT_EQ(s[1].profile_error, 0.0);
   EXPECT_TRUE(s[4].phase_changed);
-  judge_settings(s, ref, 0.03, 0.005, {});  // no twin, no replicas: the spread is not measured
+  judge_settings(s, ref, 0.03, 0.005);  // no twin, no replicas: the spread is not measured
   EXPECT_EQ(cheapest_within(s), 1);
   EXPECT_EQ(s[0].verdict, Verdict::Outside);
   EXPECT_EQ(s[4].verdict, Verdict::Outside);
-  judge_settings(s, ref, 0.01, 0.005, {});
+  judge_settings(s, ref, 0.01, 0.005);
   EXPECT_EQ(cheapest_within(s), 3);  // only the reference itself
   // The centroid of phi: (0.5 * 0.5 + 0.5 * 1.5 + 0.2 * 2.5) / 1.2 mm.
   EXPECT_NEAR(s[3].mean_height_m, 0.001 * (0.25 + 0.75 + 0.5) / 1.2, 1e-15);
@@ -68,14 +68,14 @@ TEST(Accuracy, TheTwinIsNeitherReferenceNorCandidateAndGivesTheSpread) {
   EXPECT_NEAR(run_to_run_spread(s), 0.09 / 0.90, 1e-12);
   // The twin, 10 % off and the quickest, is no candidate: 0 (11 % off) within 20 %, the reference
   // within 10.5 %; the spread, 0.09 / sqrt 2 = 0.064, is within both tolerances (0.18, 0.0945).
-  const AccuracyRule loose = judge_settings(s, ref, 0.2, 0.005, {});
+  const AccuracyRule loose = judge_settings(s, ref, 0.2, 0.005);
   EXPECT_NEAR(loose.bed_spread, 0.09 / std::sqrt(2.0), 1e-12);
   EXPECT_TRUE(loose.resolved());
   EXPECT_EQ(cheapest_within(s), 0);
-  judge_settings(s, ref, 0.105, 0.005, {});
+  judge_settings(s, ref, 0.105, 0.005);
   EXPECT_EQ(cheapest_within(s), 1);
   // At 5 % (0.045) the spread is larger: nothing passes or fails.
-  const AccuracyRule tight = judge_settings(s, ref, 0.05, 0.005, {});
+  const AccuracyRule tight = judge_settings(s, ref, 0.05, 0.005);
   EXPECT_FALSE(tight.resolved());
   EXPECT_EQ(cheapest_within(s), -1);
   for (const auto& x : s) EXPECT_EQ(x.verdict, Verdict::Unresolved);
@@ -85,8 +85,8 @@ TEST(Accuracy, ReplicasGiveTheSpreadAndTheFloorJudgesAResolvedSolidPoint) {
   const std::vector<double> phi = {0.6, 0.6, 0.6, 0.0};
   std::vector<AccuracySetting> s = {setting(1e-2, 1, 0.95, 5, phi), setting(1e-2, 0.5, 0.90, 10, phi)};
   compare_to_reference(s, 1);
-  // Three beds of the reference, standard deviation 0.05, above 3 % of 0.90: unresolved.
-  const AccuracyRule r = judge_settings(s, 1, 0.03, 0.005, {0.90, 0.95, 0.85});
+  // Three beds of the reference, psi's standard deviation 0.05 over them, above 3 % of 0.90: unresolved.
+  const AccuracyRule r = judge_settings(s, 1, 0.03, 0.005, 3, 0.05);
   EXPECT_NEAR(r.bed_spread, 0.05, 1e-12);
   EXPECT_EQ(r.spread_beds, 3);
   EXPECT_EQ(s[0].verdict, Verdict::Unresolved);
@@ -95,7 +95,7 @@ TEST(Accuracy, ReplicasGiveTheSpreadAndTheFloorJudgesAResolvedSolidPoint) {
   std::vector<AccuracySetting> solid = {setting(1e-2, 1, 0.0010, 5, phi, Phase::solid),
                                         setting(2e-2, 0.5, 0.0017, 10, phi, Phase::solid)};
   compare_to_reference(solid, 1);
-  const AccuracyRule f = judge_settings(solid, 1, 0.03, 0.005, {0.0017, 0.0015, 0.0019});
+  const AccuracyRule f = judge_settings(solid, 1, 0.03, 0.005, 3, 0.0002);
   EXPECT_TRUE(f.resolved());
   EXPECT_DOUBLE_EQ(f.psi_tolerance, 0.005);
   EXPECT_EQ(solid[0].verdict, Verdict::Within);
