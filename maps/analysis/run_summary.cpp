@@ -13,6 +13,12 @@ namespace {
 using nlohmann::json;
 json mean_spread(const MeanSpread& m) { return {{"mean", m.mean}, {"spread", m.spread}, {"cycles", m.cycles}}; }
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+// j[object][key] where it is a number.
+std::optional<double> number_in(const json& j, const char* object, const std::string& key) {
+  const auto it = j.find(object);
+  if (it == j.end() || !it->is_object() || !it->contains(key) || !(*it)[key].is_number()) return std::nullopt;
+  return (*it)[key].get<double>();
+}
 
 // The order parameters under their summary.json names, in the order the phase rules read them.
 std::vector<std::pair<std::string, double>> named_order_parameters(const OrderParameters& o) {
@@ -249,27 +255,14 @@ const std::vector<std::string>& RunSummary::order_parameter_names() {
   return names;
 }
 std::optional<double> RunSummary::order_parameter(const std::string& name) const {
-  if (!j_.contains("order_parameters") || !j_["order_parameters"].is_object()) return std::nullopt;
-  const json& o = j_["order_parameters"];
-  if (!o.contains(name) || !o[name].is_number()) return std::nullopt;
-  return o[name].get<double>();
+  return number_in(j_, "order_parameters", name);
 }
-std::optional<double> RunSummary::psi_half_width() const {
-  if (!j_.contains("psi") || !j_["psi"].is_object() || !j_["psi"].contains("half_width_95") ||
-      !j_["psi"]["half_width_95"].is_number())
-    return std::nullopt;
-  return j_["psi"]["half_width_95"].get<double>();
-}
+std::optional<double> RunSummary::psi_half_width() const { return number_in(j_, "psi", "half_width_95"); }
 std::string RunSummary::psi_reported() const {
   if (!j_.contains("psi") || !j_["psi"].is_object()) return "";
   return j_["psi"].value("reported", "");
 }
-std::optional<double> RunSummary::psi_upper_bound() const {
-  if (!j_.contains("psi") || !j_["psi"].is_object() || !j_["psi"].contains("upper_bound") ||
-      !j_["psi"]["upper_bound"].is_number())
-    return std::nullopt;
-  return j_["psi"]["upper_bound"].get<double>();
-}
+std::optional<double> RunSummary::psi_upper_bound() const { return number_in(j_, "psi", "upper_bound"); }
 std::string RunSummary::stop_reason() const {
   if (!j_.contains("run_control") || !j_["run_control"].is_object()) return "";
   return j_["run_control"].value("stop_reason", "");
@@ -297,11 +290,7 @@ std::optional<double> RunSummary::wall_s() const { return number("wall_s"); }
 std::optional<double> RunSummary::drive_wall_s() const { return number("drive_wall_s"); }
 std::optional<double> RunSummary::dt_s() const { return number("dt_s"); }
 std::optional<double> RunSummary::total_mass_kg() const { return number("total_mass_kg"); }
-std::optional<double> RunSummary::stiffness_scale() const {
-  const auto it = j_.find("stiffness");
-  if (it == j_.end() || !it->is_object() || !it->contains("scale") || !(*it)["scale"].is_number()) return std::nullopt;
-  return (*it)["scale"].get<double>();
-}
+std::optional<double> RunSummary::stiffness_scale() const { return number_in(j_, "stiffness", "scale"); }
 
 std::optional<CycleSeries> RunSummary::cycle_series() const {
   if (!j_.contains("damping") || !j_["damping"].is_object() || !j_["damping"].contains("cycle_series")) return std::nullopt;
