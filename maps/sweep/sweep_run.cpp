@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <set>
+#include <map>
 #include <thread>
 
 #include "maps/sweep/replica_set.hpp"
@@ -31,14 +31,16 @@ bool prepare(const SweepSpec& spec, const std::vector<SweepPoint>& first, const 
   fo.cache_dir = cache;
   FillInfo info;
   try {
-    // Every distinct bed of the first round (the replicas' seeds each settle their own), one after
-    // another, before two points could settle the same one at once.
-    std::set<std::string> settled;
+    // Every bed that two or more points of the first round share (an (A, f) map's, a replica
+    // seed's), before two points could settle it at once; a bed of one point only (a design
+    // sweep's, an accuracy ladder's) its point settles, in parallel with the others.
+    std::map<std::string, std::vector<const SweepPoint*>> sharing;
     for (const auto& p : first) {
       const Scene sc = load_scene_file(spec.base_path, p.overrides);
-      if (sc.particles.fill != "random" || !settled.insert(fill_cache_key(sc)).second) continue;
-      initial_spheres(sc, fo, info);
+      if (sc.particles.fill == "random") sharing[fill_cache_key(sc)].push_back(&p);
     }
+    for (const auto& [key, points] : sharing)
+      if (points.size() > 1) initial_spheres(load_scene_file(spec.base_path, points.front()->overrides), fo, info);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "rheomap sweep: %s\n", e.what());
     return false;
