@@ -337,6 +337,39 @@ bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms)
   return WIFSIGNALED(status);
 }
 
+TEST(Cli, AnAdaptiveRunKilledAnywhereResumesToTheSameStop) {
+  const fs::path dir = temp_dir("adaptive_resume");
+  // Stops converged after ~43 cycles of ~63 (20 recorded after the stop): kills before and after it.
+  std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 200, 20);
+  const std::string scene = (dir / "scene.toml").string(), cache = (dir / "cache").string();
+  const std::vector<std::string> common = {"--quiet", "--cache-dir", cache, "--set", "run_control.tolerance=0.05"};
+  std::vector<std::string> whole_args = {scene, "--out", (dir / "whole").string()};
+  whole_args.insert(whole_args.end(), common.begin(), common.end());
+  std::string whole_cmd = "run";
+  for (const auto& a : whole_args) whole_cmd += " " + a;
+  ASSERT_EQ(run(whole_cmd).code, 0);
+  const auto whole = read_json(dir / "whole" / "summary.json");
+  ASSERT_EQ(whole["run_control"]["stop_reason"], "converged");
+  int resumed = 0;
+  for (int delay_ms : {300, 1500, 3000, 4500}) {
+    const fs::path out = dir / ("killed" + std::to_string(delay_ms));
+    std::vector<std::string> args = {scene, "--out", out.string(), "--checkpoint-every", "0.1"};
+    args.insert(args.end(), common.begin(), common.end());
+    if (!run_killed(args, [&] { return fs::exists(out / "checkpoint.bin"); }, delay_ms)) continue;  // it finished first
+    ASSERT_EQ(run("run --resume " + out.string() + " --quiet").code, 0) << delay_ms;
+    ++resumed;
+    const auto b = read_json(out / "summary.json");
+    for (const char* key : {"steps", "frames", "dissipated_per_cycle_J"}) EXPECT_EQ(b[key], whole[key]) << key << " " << delay_ms;
+    EXPECT_EQ(b["run_control"], whole["run_control"]) << delay_ms;
+    const rheomap::RunReader ra((dir / "whole" / "run.h5").string()), rb((out / "run.h5").string());
+    ASSERT_EQ(ra.frames(), rb.frames());
+    EXPECT_EQ(ra.frame(0).position, rb.frame(0).position);
+    EXPECT_EQ(ra.cycles("wall_work_J"), rb.cycles("wall_work_J"));
+  }
+  EXPECT_GE(resumed, 2) << "the runs ended before the kills";
+  fs::remove_all(dir);
+}
+
 TEST(Cli, RunKilledMidwayLeavesItsFramesReadable) {
   const fs::path dir = temp_dir("killed");
   std::ofstream(dir / "scene.toml") << sixty_spheres("0.001", 400, 400);
