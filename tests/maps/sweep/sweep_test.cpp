@@ -228,7 +228,10 @@ TEST(Sweep, MultistableReplicasRunOnlyWhereTheFirstRunSwitchesLevel) {
   const auto wanted = rheomap::multistable_wanted(candidates, out);
   ASSERT_EQ(wanted.size(), 2u);
   for (int k : wanted) EXPECT_EQ(candidates[k].folder.substr(0, 4), "p001");
-  ASSERT_EQ(shell(bin + " sweep " + sweep + " --out " + out.string() + " --cache-dir " + cache + " --quiet"), 0);
+  // Resumed over two MPI ranks: rank 0 picks the second round and deals it out.
+  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + sweep + " --out " + out.string() +
+                  " --cache-dir " + cache + " --quiet"),
+            0);
   EXPECT_TRUE(fs::exists(out / "p001" / "replica_02" / "summary.json"));
   EXPECT_FALSE(fs::exists(out / "p000" / "replica_01"));
   std::ifstream pool(out / "p001" / "replicas.json");
