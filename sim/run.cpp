@@ -140,17 +140,21 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
       r.status = "failed", r.error = stop;
       break;
     }
-    if (step == loop.next_sample || step == d.n_steps) {
-      if (const std::string stop = watch.sample(s, sys, d, step, loop, r, file.get()); !stop.empty()) {
-        r.status = "failed", r.error = stop;
-        break;
-      }
-    }
+    // The energy sample, false when the run must stop.
+    auto sample = [&] {
+      const std::string stop = watch.sample(s, sys, d, step, loop, r, file.get());
+      if (!stop.empty()) r.status = "failed", r.error = stop;
+      return stop.empty();
+    };
+    const bool sampled = step == loop.next_sample || step == d.n_steps;
+    if (sampled && !sample()) break;
     if (step == loop.next_frame && loop.frame_index <= d.frames_total)
       frames.record(sys, d, s.recording.frames_per_cycle, loop, file.get());
     if (step == loop.next_cycle && loop.cycle < loop.end_cycle) {
       close_cycle(sys, d, weight_N, loop, r, file.get());
       if (controlled && loop.stop == StopReason::Running) apply_run_control(s, reference_energy_J, r, loop, d, file.get());
+      // Stopped here with nothing more to record: the run's last energy sample is this step's.
+      if (step == d.n_steps && !sampled && !sample()) break;
     }
     if (step == d.n_steps) break;
     sys.drift();
