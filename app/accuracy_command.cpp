@@ -99,9 +99,10 @@ int accuracy_command(AccuracyArgs a) {
     else
       std::printf("psi's bed-to-bed spread: not measured (no twin, no replicas): the comparisons assume it is small\n");
     if (best >= 0)
-      std::printf("cheapest within (psi to the tolerance, height and profile to %g %%, same phase): stiffness_scale = %g, "
-                  "step_scale = %g (%.1f s)\n",
-                  100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].wall_s);
+      std::printf(
+          "cheapest within (psi to the tolerance, height and profile to %g %%, same phase): stiffness_scale = %g, "
+          "step_scale = %g (%.1f s)\n",
+          100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].wall_s);
     else
       std::printf("no setting is within: %s\n", rule.resolved() ? "every one misses" : "the point is unresolved");
     std::printf("%s/accuracy.csv, %s/work_precision.png\n", a.out.c_str(), a.out.c_str());

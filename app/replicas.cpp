@@ -16,8 +16,8 @@
 namespace rheomap {
 namespace fs = std::filesystem;
 
-int run_replicas(const Scene& s, const std::string& scene_path, const std::vector<std::string>& overrides,
-                 const std::string& out, const std::string& cache_dir, bool quiet) {
+int run_replicas(const Scene& s, const std::string& scene_path, const std::vector<std::string>& overrides, const std::string& out,
+                 const std::string& cache_dir, bool quiet) {
   // The point's own scene file, as its run.h5 holds it: the replicas run exactly that scene, from
   // any working directory and whatever became of the file since.
   SweepSpec spec;

@@ -11,7 +11,7 @@
 namespace rheomap {
 
 // Exit code: 0; 3 when a replica failed or could not start.
-int run_replicas(const Scene& s, const std::string& scene_path, const std::vector<std::string>& overrides,
-                 const std::string& out, const std::string& cache_dir, bool quiet);
+int run_replicas(const Scene& s, const std::string& scene_path, const std::vector<std::string>& overrides, const std::string& out,
+                 const std::string& cache_dir, bool quiet);
 
 }  // namespace rheomap

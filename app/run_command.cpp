@@ -46,7 +46,8 @@ Scene scene_of_run(const std::string& dir, RunFileScene& given, bool& finished) 
 }
 
 // The replica set after the point's own run, where the scene asks for one.
-int replicas_after(const RunArgs& a, const Scene& scene, const std::string& scene_path, const std::vector<std::string>& overrides) {
+int replicas_after(const RunArgs& a, const Scene& scene, const std::string& scene_path,
+                   const std::vector<std::string>& overrides) {
   if (scene.run_control.replicas <= 1) return 0;
   return run_replicas(scene, scene_path, overrides, a.out, a.no_cache ? "" : a.cache_dir, a.quiet);
 }

@@ -47,8 +47,8 @@ std::string EnergyWatch::sample(const Scene& s, const System& sys, const DriveSc
   // The floor's mean force since the last sample: the smallest of the cycle tells a flight.
   const double floor_impulse_Ns = sys.ledger.wall_impulse_Ns[kFloorWall].z;
   if (loop.floor_sampled && sys.t_s > loop.floor_sample_t_s)
-    loop.min_floor_force_N = std::min(loop.min_floor_force_N,
-                                      (floor_impulse_Ns - loop.floor_sample_impulse_Ns) / (sys.t_s - loop.floor_sample_t_s));
+    loop.min_floor_force_N =
+        std::min(loop.min_floor_force_N, (floor_impulse_Ns - loop.floor_sample_impulse_Ns) / (sys.t_s - loop.floor_sample_t_s));
   loop.floor_sample_t_s = sys.t_s, loop.floor_sample_impulse_Ns = floor_impulse_Ns, loop.floor_sampled = true;
   loop.next_sample = d.step_at(d.t_start + ++loop.sample_index * d.period / s.recording.energy_samples_per_cycle);
   std::string broken = broken_state(sys);

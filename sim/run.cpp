@@ -125,8 +125,8 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
 
   const double weight_N = r.total_mass_kg * norm(s.gravity_m_s2);
   const EnergyWatch watch{weight_N * s.particles.mean_diameter_m()};
-  const double reference_energy_J = drive::reference_energy_J(r.total_mass_kg, s.drive.driven() ? s.drive.amplitude_m : 0.0,
-                                                              s.drive.frequency_hz);
+  const double reference_energy_J =
+      drive::reference_energy_J(r.total_mass_kg, s.drive.driven() ? s.drive.amplitude_m : 0.0, s.drive.frequency_hz);
   const bool controlled = s.run_control.adaptive() && reference_energy_J > 0;
   FrameRecorder frames(sys);
   const auto t_drive = Clock::now();

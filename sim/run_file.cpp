@@ -8,9 +8,8 @@ namespace {
 const char* kEnergyNames[] = {"time_s",           "container_z_m",        "container_vz_m_s", "kinetic_J",
                               "rotational_J",     "gravitational_J",      "elastic_J",        "wall_work_J",
                               "normal_damping_J", "tangential_damping_J", "sliding_J",        "rolling_J"};
-const char* kCycleNames[] = {"index",     "t_start_s", "wall_work_J",       "normal_damping_J", "tangential_damping_J",
-                             "sliding_J", "rolling_J", "max_overlap_over_d",
-                             "min_floor_force_over_weight"};
+const char* kCycleNames[] = {"index",     "t_start_s", "wall_work_J",        "normal_damping_J",           "tangential_damping_J",
+                             "sliding_J", "rolling_J", "max_overlap_over_d", "min_floor_force_over_weight"};
 }  // namespace
 
 RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& h) : rotation_(h.rotation) {

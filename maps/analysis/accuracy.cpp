@@ -69,10 +69,10 @@ AccuracyRule judge_settings(std::vector<AccuracySetting>& s, int reference, doub
     else if (!rule.resolved())
       x.verdict = Verdict::Unresolved;
     else
-      x.verdict = std::fabs(x.psi - r.psi) <= rule.psi_tolerance && x.height_error <= tol && x.profile_error <= tol &&
-                          !x.phase_changed
-                      ? Verdict::Within
-                      : Verdict::Outside;
+      x.verdict =
+          std::fabs(x.psi - r.psi) <= rule.psi_tolerance && x.height_error <= tol && x.profile_error <= tol && !x.phase_changed
+              ? Verdict::Within
+              : Verdict::Outside;
   }
   return rule;
 }

@@ -103,7 +103,8 @@ DampingMeasures damping_measures(const RunReader& run) {
   d.series = cycle_series(work, d.reference_energy_J);
   // Resting over the 8 cycles before the recorded ones (where run control stopped it) or the last 8.
   const std::vector<CycleRecord> books = cycle_records(run);
-  const std::vector<CycleRecord> before_recording(books.begin(), books.end() - std::min<long>(s.drive.record_cycles, books.size()));
+  const std::vector<CycleRecord> before_recording(books.begin(),
+                                                  books.end() - std::min<long>(s.drive.record_cycles, books.size()));
   const bool rested = resting_bed(books, d.reference_energy_J, s.run_control.psi_floor) ||
                       resting_bed(before_recording, d.reference_energy_J, s.run_control.psi_floor);
   d.psi_floor = s.run_control.psi_floor;

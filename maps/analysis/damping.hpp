@@ -15,15 +15,15 @@ struct MeanSpread {
 };
 
 struct DampingMeasures {
-  MeanSpread dissipated_per_cycle_J;       // work of the walls per cycle
-  MeanSpread channels_per_cycle_J;         // sum of the dissipation channels per cycle (the check)
-  double channels_vs_work = 0;             // |channels - work| / work over the cycles used
-  double reference_energy_J = 0;           // 1/2 M (A omega)^2
+  MeanSpread dissipated_per_cycle_J;  // work of the walls per cycle
+  MeanSpread channels_per_cycle_J;    // sum of the dissipation channels per cycle (the check)
+  double channels_vs_work = 0;        // |channels - work| / work over the cycles used
+  double reference_energy_J = 0;      // 1/2 M (A omega)^2
   // psi over the stationary window (the recorded cycles where it has no interval), its 95 %
   // half-width; undefined when E_ref = 0 (no drive).
   std::optional<double> psi, psi_half_width, loss_factor;
-  bool resting = false;   // a bed resting on the floor: psi is reported as the bound < psi_floor
-  double psi_floor = 0;   // run_control.psi_floor
+  bool resting = false;  // a bed resting on the floor: psi is reported as the bound < psi_floor
+  double psi_floor = 0;  // run_control.psi_floor
   double equivalent_viscous_damping_N_s_m = 0;
   MeanSpread apparent_mass_kg, phase_lag_rad;  // first harmonic of the total wall force, per cycle
   bool steady = false;

@@ -84,7 +84,8 @@ ReplicaPool ReplicaPool::of(const fs::path& point_dir, int asked) {
   for (const auto& b : p.beds) psi.push_back(b.psi);
   mean_and_spread(psi, p.psi_mean, p.psi_spread);
   if (psi.size() >= 2)
-    p.psi_half_width_95 = student_t_975(static_cast<int>(psi.size()) - 1) * p.psi_spread / std::sqrt(static_cast<double>(psi.size()));
+    p.psi_half_width_95 =
+        student_t_975(static_cast<int>(psi.size()) - 1) * p.psi_spread / std::sqrt(static_cast<double>(psi.size()));
   std::map<std::string, std::vector<double>> by_phase;
   for (const auto& b : p.beds) by_phase[b.phase].push_back(b.psi);
   for (const auto& [name, v] : by_phase) p.phases.push_back(state_of(name, v, p.beds.size()));
@@ -163,7 +164,8 @@ std::optional<ReplicaPool> ReplicaPool::read(const fs::path& point_dir) {
     for (const auto& b : (*j)["beds"]) {
       Bed d;
       d.folder = b.value("folder", ""), d.phase = b.value("phase", ""), d.psi = b.value("psi", 0.0);
-      d.psi_half_width = b.contains("psi_half_width_95") && b["psi_half_width_95"].is_number() ? b["psi_half_width_95"].get<double>() : -1;
+      d.psi_half_width =
+          b.contains("psi_half_width_95") && b["psi_half_width_95"].is_number() ? b["psi_half_width_95"].get<double>() : -1;
       d.stop_reason = b.value("stop_reason", ""), d.cycles = b.value("cycles", 0);
       p.beds.push_back(d);
     }

@@ -25,12 +25,12 @@ struct SweepTable {
   struct Point {
     int index = 0;
     std::string folder;
-    std::vector<double> values;         // one per axis
-    std::optional<RunSummary> summary;  // none when the point has not run (or is being written)
-    bool failed = false;                // the run failed
-    std::optional<Phase> phase;         // the label, none when not run, failed or not analysed
+    std::vector<double> values;           // one per axis
+    std::optional<RunSummary> summary;    // none when the point has not run (or is being written)
+    bool failed = false;                  // the run failed
+    std::optional<Phase> phase;           // the label, none when not run, failed or not analysed
     std::optional<ReplicaPool> replicas;  // its replicas.json, where the point has replicas
-    double psi = 0;                     // NaN when undefined or not run
+    double psi = 0;                       // NaN when undefined or not run
     bool has_psi() const;
   };
   std::vector<Axis> axes;

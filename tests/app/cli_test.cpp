@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -248,11 +248,13 @@ TEST(Cli, RunControlStopsOnceKnownWithTheLongRunsPsiInsideAndARestingBedAsABound
   std::ofstream(dir / "rest.toml") << sixty_spheres("0.0003", 40, 2);  // run at 20 Hz: Gamma 0.48
   const std::string cache = " --quiet --set output.analyze=true --cache-dir " + (dir / "cache").string();
   ASSERT_EQ(run("run " + (dir / "gas.toml").string() + " --out " + (dir / "adaptive").string() + cache +
-                " --set run_control.tolerance=0.05").code,
+                " --set run_control.tolerance=0.05")
+                .code,
             0);
-  ASSERT_EQ(run("run " + (dir / "gas.toml").string() + " --out " + (dir / "fixed").string() + cache +
-                " --set run_control.mode=fixed").code,
-            0);
+  ASSERT_EQ(
+      run("run " + (dir / "gas.toml").string() + " --out " + (dir / "fixed").string() + cache + " --set run_control.mode=fixed")
+          .code,
+      0);
   const auto adaptive = read_json(dir / "adaptive" / "summary.json"), fixed = read_json(dir / "fixed" / "summary.json");
   EXPECT_EQ(adaptive["run_control"]["stop_reason"], "converged");
   EXPECT_EQ(fixed["run_control"]["stop_reason"], "fixed");
@@ -265,12 +267,14 @@ TEST(Cli, RunControlStopsOnceKnownWithTheLongRunsPsiInsideAndARestingBedAsABound
   EXPECT_LE(hw, 0.05 * psi * 1.5) << "the interval at the stop, widened by the recorded cycles at most a little";
   EXPECT_LE(std::fabs(psi - psi_long), std::hypot(hw, hw_long)) << psi << " +- " << hw << " vs " << psi_long << " +- " << hw_long;
   // The frames lie in the stationary window of psi.
-  EXPECT_GE(adaptive["damping"]["cycles_used"][0].get<int>(), adaptive["damping"]["cycle_series"]["stationary_from_cycle"].get<int>());
+  EXPECT_GE(adaptive["damping"]["cycles_used"][0].get<int>(),
+            adaptive["damping"]["cycle_series"]["stationary_from_cycle"].get<int>());
 
   // A bed shaken below 1 g rests on the floor: stopped once 8 cycles show it, psi a bound.
-  ASSERT_EQ(run("run " + (dir / "rest.toml").string() + " --out " + (dir / "rest").string() + cache +
-                " --set drive.frequency_hz=20.0").code,
-            0);
+  ASSERT_EQ(
+      run("run " + (dir / "rest.toml").string() + " --out " + (dir / "rest").string() + cache + " --set drive.frequency_hz=20.0")
+          .code,
+      0);
   const auto rest = read_json(dir / "rest" / "summary.json");
   EXPECT_EQ(rest["run_control"]["stop_reason"], "solid");
   EXPECT_EQ(rest["run_control"]["cycles_run"], 12);
@@ -355,7 +359,9 @@ TEST(Cli, AnAdaptiveRunKilledAnywhereResumesToTheSameStop) {
     const fs::path out = dir / ("killed" + std::to_string(delay_ms));
     std::vector<std::string> args = {scene, "--out", out.string(), "--checkpoint-every", "0.1"};
     args.insert(args.end(), common.begin(), common.end());
-    if (!run_killed(args, [&] { return fs::exists(out / "checkpoint.bin"); }, delay_ms)) continue;  // it finished first
+    if (!run_killed(
+            args, [&] { return fs::exists(out / "checkpoint.bin"); }, delay_ms))
+      continue;  // it finished first
     ASSERT_EQ(run("run --resume " + out.string() + " --quiet").code, 0) << delay_ms;
     ++resumed;
     const auto b = read_json(out / "summary.json");

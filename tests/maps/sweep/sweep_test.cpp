@@ -46,8 +46,10 @@ std::string csv_without_times(const fs::path& p) {
   auto fields = [](const std::string& l) {
     std::vector<std::string> f(1);
     for (char c : l)
-      if (c == ',') f.emplace_back();
-      else f.back().push_back(c);
+      if (c == ',')
+        f.emplace_back();
+      else
+        f.back().push_back(c);
     return f;
   };
   std::size_t wall = std::string::npos;  // wall_s: the only column allowed to differ
@@ -191,8 +193,10 @@ TEST(Sweep, ReplicasRunOnEveryPointHereAndOverMpiRanksAndArePooled) {
   auto fields = [](const std::string& l) {
     std::vector<std::string> f(1);
     for (char c : l)
-      if (c == ',') f.emplace_back();
-      else f.back().push_back(c);
+      if (c == ',')
+        f.emplace_back();
+      else
+        f.back().push_back(c);
     return f;
   };
   const auto names = fields(header), values = fields(row);
