@@ -161,8 +161,8 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
     if (opt.progress && (step & 1023) == 0 && seconds_since(last_report) > 1.0) {
       last_report = Clock::now();
       const double w = seconds_since(t_drive);
-      opt.progress({"driving", sys.t_s, d.n_steps * d.dt, wall_before_s + seconds_since(wall_t0), drive_wall_before_s + w,
-                    w > 0 ? sys.p.n * double(step - resumed_at) / w : 0});
+      opt.progress({"driving", sys.t_s - d.t_start, d.n_steps * d.dt, wall_before_s + seconds_since(wall_t0),
+                    drive_wall_before_s + w, w > 0 ? sys.p.n * double(step - resumed_at) / w : 0});
     }
     if (file && opt.checkpoint_every_s > 0 && (step & 255) == 0 && seconds_since(last_checkpoint) > opt.checkpoint_every_s) {
       last_checkpoint = Clock::now();

@@ -16,10 +16,10 @@ namespace rheomap {
 extern const char* const kVersion;
 
 struct RunProgress {
-  std::string stage;  // "settling" or "driving"
-  double t_s = 0, t_end_s = 0;
-  double wall_s = 0;        // since the run started
-  double stage_wall_s = 0;  // since this stage started
+  std::string stage;            // "settling" or "driving"
+  double t_s = 0, t_end_s = 0;  // settling: simulated time; driving: since the drive started, of the run's (current) end
+  double wall_s = 0;            // since the run started
+  double stage_wall_s = 0;      // since this stage started
   double particle_steps_per_s = 0;
   // Settling: the bed's mean kinetic energy a sphere over m g d, the ratio that counts as rest, and
   // the time before which it does not count.
