@@ -26,7 +26,8 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
     if (d.psi && d.resting)
       std::printf("\n  psi %s (the bed rests on the floor)", psi_text(d).c_str());
     else if (d.psi)
-      std::printf("\n  psi = %s (95 %%), eta = %.3g", psi_text(d).c_str(), *d.loss_factor);
+      std::printf("\n  psi = %s (%s), eta = %.3g", psi_text(d).c_str(), d.psi_half_width ? "95 %" : "no interval",
+                  *d.loss_factor);
     if (cs.psi && cs.psi_half_width)
       std::printf(" over cycles %d-%d (%s, period %d, %d batches, %.0f effective cycles)%s", cs.stationary_from_cycle,
                   cs.cycles - 1,
