@@ -12,16 +12,6 @@
 namespace rheomap {
 namespace {
 
-MeanSpread mean_spread(const std::vector<double>& v) {
-  MeanSpread m;
-  m.cycles = static_cast<int>(v.size());
-  if (v.empty()) return m;
-  for (double x : v) m.mean += x / v.size();
-  for (double x : v) m.spread += (x - m.mean) * (x - m.mean);
-  m.spread = v.size() > 1 ? std::sqrt(m.spread / (v.size() - 1)) : 0.0;
-  return m;
-}
-
 // Two sets of cycles and whether their means differ by more than 3 standard errors of the difference.
 struct Comparison {
   MeanSpread a, b;
@@ -58,6 +48,16 @@ std::vector<CycleRecord> cycle_records(const RunReader& run) {
 }
 
 }  // namespace
+
+MeanSpread mean_spread(const std::vector<double>& v) {
+  MeanSpread m;
+  m.cycles = static_cast<int>(v.size());
+  if (v.empty()) return m;
+  for (double x : v) m.mean += x / v.size();
+  for (double x : v) m.spread += (x - m.mean) * (x - m.mean);
+  m.spread = v.size() > 1 ? std::sqrt(m.spread / (v.size() - 1)) : 0.0;
+  return m;
+}
 
 void first_harmonic(const std::vector<double>& t, const std::vector<double>& f, double omega, double& c0, double& R,
                     double& theta) {

@@ -13,6 +13,7 @@ struct MeanSpread {
   double mean = 0, spread = 0;  // spread: standard deviation over cycles
   int cycles = 0;
 };
+MeanSpread mean_spread(const std::vector<double>& v);  // spread 0 for fewer than two values
 
 struct DampingMeasures {
   MeanSpread dissipated_per_cycle_J;  // work of the walls per cycle

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "maps/analysis/damping.hpp"
 #include "maps/analysis/json_file.hpp"
 #include "maps/analysis/phase.hpp"
 #include "maps/analysis/run_summary.hpp"
@@ -16,11 +17,8 @@ using nlohmann::json;
 
 namespace {
 void mean_and_spread(const std::vector<double>& x, double& mean, double& spread) {
-  mean = 0, spread = 0;
-  if (x.empty()) return;
-  for (double v : x) mean += v / static_cast<double>(x.size());
-  for (double v : x) spread += (v - mean) * (v - mean);
-  spread = x.size() > 1 ? std::sqrt(spread / static_cast<double>(x.size() - 1)) : 0.0;
+  const MeanSpread m = rheomap::mean_spread(x);
+  mean = m.mean, spread = m.spread;
 }
 
 ReplicaPool::State state_of(std::string name, const std::vector<double>& psi, std::size_t total) {

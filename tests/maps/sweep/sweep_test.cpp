@@ -40,21 +40,23 @@ fs::path make_sweep(const std::string& name, const std::string& grid, const std:
 const std::string kGrid =
     "\"drive.amplitude_m\" = { linspace = [0.0003, 0.002, 3] }\n\"drive.frequency_hz\" = [20.0, 40.0, 60.0]\n";
 
+// A CSV line's fields (no quoted commas in sweep.csv).
+std::vector<std::string> csv_fields(const std::string& l) {
+  std::vector<std::string> f(1);
+  for (char c : l)
+    if (c == ',')
+      f.emplace_back();
+    else
+      f.back().push_back(c);
+  return f;
+}
+
 std::string csv_without_times(const fs::path& p) {
   std::ifstream in(p);
   std::string line, out;
-  auto fields = [](const std::string& l) {
-    std::vector<std::string> f(1);
-    for (char c : l)
-      if (c == ',')
-        f.emplace_back();
-      else
-        f.back().push_back(c);
-    return f;
-  };
   std::size_t wall = std::string::npos;  // wall_s: the only column allowed to differ
   while (std::getline(in, line)) {
-    const auto f = fields(line);
+    const auto f = csv_fields(line);
     if (wall == std::string::npos)
       for (std::size_t k = 0; k < f.size(); ++k)
         if (f[k] == "wall_s") wall = k;
@@ -190,16 +192,7 @@ TEST(Sweep, ReplicasRunOnEveryPointHereAndOverMpiRanksAndArePooled) {
   std::ifstream in(dir / "threads" / "sweep.csv");
   std::string header, row;
   std::getline(in, header), std::getline(in, row);
-  auto fields = [](const std::string& l) {
-    std::vector<std::string> f(1);
-    for (char c : l)
-      if (c == ',')
-        f.emplace_back();
-      else
-        f.back().push_back(c);
-    return f;
-  };
-  const auto names = fields(header), values = fields(row);
+  const auto names = csv_fields(header), values = csv_fields(row);
   ASSERT_EQ(names.size(), values.size());
   for (std::size_t k = 0; k < names.size(); ++k)
     if (names[k] == "replicas") {
