@@ -4,6 +4,7 @@
 
 #include "maps/analysis/fields_file.hpp"
 #include "sim/h5.hpp"
+#include "sim/run_control.hpp"
 #include "sim/run_file.hpp"
 
 namespace rheomap {
@@ -22,6 +23,7 @@ RunAnalysis analyse_run_folder(const std::filesystem::path& dir, const std::vect
   summary = std::move(*read);
   RunAnalysis a;
   AnalysisOptions opt;
+  if (summary.stop_reason() == stop_reason_name(StopReason::Converged)) opt.judged_cycles = summary.judged_at_cycle();
   try {
     const RunReader run(run_file_path(dir).string());
     a = analyse_run(run, opt);

@@ -75,7 +75,7 @@ void first_harmonic(const std::vector<double>& t, const std::vector<double>& f, 
   theta = std::atan2(c(1), c(2));  // a cos + b sin = R sin(wt + theta), tan theta = a / b
 }
 
-DampingMeasures damping_measures(const RunReader& run) {
+DampingMeasures damping_measures(const RunReader& run, int judged_cycles) {
   DampingMeasures d;
   const Scene& s = run.scene();
   const auto work = run.cycles("wall_work_J");
@@ -100,7 +100,10 @@ DampingMeasures damping_measures(const RunReader& run) {
 
   const double omega = drive::omega_rad_s(s.drive.frequency_hz), A = s.drive.driven() ? s.drive.amplitude_m : 0.0;
   d.reference_energy_J = drive::reference_energy_J(run.total_mass_kg(), A, s.drive.frequency_hz);
-  d.series = cycle_series(work, d.reference_energy_J);
+  // A converged stop is judged on the cycles it stopped on: the recorded ones after it would
+  // otherwise move the cut, the batch length or the trend test that the stop already passed.
+  d.judged_cycles = judged_cycles > 0 && judged_cycles < total ? judged_cycles : total;
+  d.series = cycle_series({work.begin(), work.begin() + d.judged_cycles}, d.reference_energy_J);
   // Resting over the 8 cycles before the recorded ones (where run control stopped it) or the last 8.
   const std::vector<CycleRecord> books = cycle_records(run);
   const std::vector<CycleRecord> before_recording(books.begin(),
@@ -115,12 +118,28 @@ DampingMeasures damping_measures(const RunReader& run) {
     d.psi = work_J / d.reference_energy_J;
     d.psi_half_width = d.series.psi_half_width;
     d.resting = rested && *d.psi < d.psi_floor;
+    if (d.judged_cycles < total && windowed) {
+      // The recorded cycles after a converged stop check it: outside psi's interval by more than
+      // their own 3 standard errors (cycles taken as independent), the bed changed after the stop.
+      d.recorded_psi = d.dissipated_per_cycle_J.mean / d.reference_energy_J;
+      const double three_se = 3 * d.dissipated_per_cycle_J.spread / std::sqrt(static_cast<double>(used)) / d.reference_energy_J;
+      d.drift_after_stop = std::fabs(*d.recorded_psi - *d.psi) > *d.psi_half_width + three_se;
+    }
     d.loss_factor = *d.psi / (2 * std::numbers::pi);
     d.equivalent_viscous_damping_N_s_m = work_J / (std::numbers::pi * omega * A * A);
   }
   if (!d.series.psi_half_width && d.reference_energy_J > 0)
     d.warnings.push_back("psi has no interval: fewer than 4 batches of whole periods after the warm-up cut (cycle " +
                          std::to_string(d.series.stationary_from_cycle) + "); simulate more cycles");
+  if (d.drift_after_stop) {
+    const double change = std::fabs(*d.recorded_psi - *d.psi), tolerance = psi_tolerance(s.run_control, *d.psi);
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "the recorded cycles give psi %.4g, outside the interval of the converged psi: the bed still changes "
+                  "(by %.3g, %s the tolerance %.3g; raise run_control.min_stationary_cycles for a longer window)",
+                  *d.recorded_psi, change, change > tolerance ? "beyond" : "within", tolerance);
+    d.warnings.push_back(buf);
+  }
   if (d.first_cycle < d.series.stationary_from_cycle)
     d.warnings.push_back("the recorded cycles begin at cycle " + std::to_string(d.first_cycle) +
                          ", before the stationary window (cycle " + std::to_string(d.series.stationary_from_cycle) +

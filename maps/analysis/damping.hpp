@@ -21,10 +21,14 @@ struct DampingMeasures {
   double channels_vs_work = 0;        // |channels - work| / work over the cycles used
   double reference_energy_J = 0;      // 1/2 M (A omega)^2
   // psi over the stationary window (the recorded cycles where it has no interval), its 95 %
-  // half-width; undefined when E_ref = 0 (no drive).
+  // half-width; undefined when E_ref = 0 (no drive). A run that run control stopped as converged is
+  // judged on the cycles it stopped on; its recorded cycles then check psi (recorded_psi).
   std::optional<double> psi, psi_half_width, loss_factor;
-  bool resting = false;  // a bed resting on the floor: psi is reported as the bound < psi_floor
-  double psi_floor = 0;  // run_control.psi_floor
+  int judged_cycles = 0;               // cycles the series was judged on (all, but for a converged stop)
+  std::optional<double> recorded_psi;  // the recorded cycles' psi, beside a converged stop's
+  bool drift_after_stop = false;       // it departs from psi beyond the tolerance and 3 standard errors
+  bool resting = false;                // a bed resting on the floor: psi is reported as the bound < psi_floor
+  double psi_floor = 0;                // run_control.psi_floor
   double equivalent_viscous_damping_N_s_m = 0;
   MeanSpread apparent_mass_kg, phase_lag_rad;  // first harmonic of the total wall force, per cycle
   bool steady = false;
@@ -36,7 +40,9 @@ struct DampingMeasures {
   std::vector<std::string> warnings;
 };
 
-DampingMeasures damping_measures(const RunReader& run);
+// judged_cycles > 0: the run stopped converged after that many cycles (summary.json's
+// run_control.judged_at_cycle); psi and its interval are then those of the first judged_cycles.
+DampingMeasures damping_measures(const RunReader& run, int judged_cycles = 0);
 
 // psi as a reader should see it: "< 0.005" for a resting bed, "0.234 +- 0.005" with its interval
 // (to the interval's digits), the value alone without one, "undefined" without a drive.

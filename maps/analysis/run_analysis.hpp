@@ -16,6 +16,7 @@ struct AnalysisOptions {
   double kernel_width_over_d = 0.5;
   double cell_over_d = 0.5;
   int phase_bins = 8;
+  int judged_cycles = 0;  // a converged stop's cycles (damping_measures): psi is judged on them
 };
 
 struct RunAnalysis {

@@ -157,6 +157,7 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
                       {"stop_reason", stop_reason_name(r.stop)},
                       {"judged_at_cycle", r.judged_at_cycle >= 0 ? json(r.judged_at_cycle) : json(nullptr)}};
   j["warnings"] = warnings;
+  j["run_warnings"] = warnings;  // the run's own: an analysis run again replaces only its part
   return out;
 }
 
@@ -191,6 +192,9 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
                 {"half_width_95", d.psi_half_width ? json(*d.psi_half_width) : json(nullptr)},
                 {"upper_bound", d.resting ? json(d.psi_floor) : json(nullptr)},
                 {"resting_bed", d.resting},
+                {"judged_cycles", d.judged_cycles},
+                {"recorded_cycles_value", d.recorded_psi ? json(*d.recorded_psi) : json(nullptr)},
+                {"drift_after_stop", d.drift_after_stop},
                 {"reported", psi_text(d)}};
   } else {
     j["specific_damping_capacity"] = nullptr;
@@ -223,8 +227,10 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
   j["order_parameters"] = json::object();
   for (const auto& [name, value] : named_order_parameters(o)) j["order_parameters"][name] = value;
   if (!fields.empty()) j["fields"] = fields;
-  auto warnings = j.value("warnings", json::array());
-  for (const auto& w : d.warnings) warnings.push_back(w);
+  // The run's warnings and this analysis's (a summary from before run_warnings: those not repeated).
+  auto warnings = j.value("run_warnings", j.value("warnings", json::array()));
+  for (const auto& w : d.warnings)
+    if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
   j["warnings"] = warnings;
   if (!j.contains("active")) j["active"] = json::array();
   if (std::find(j["active"].begin(), j["active"].end(), "analysis") == j["active"].end()) j["active"].push_back("analysis");
@@ -270,6 +276,11 @@ std::string RunSummary::stop_reason() const {
 int RunSummary::cycles_run() const {
   if (!j_.contains("run_control") || !j_["run_control"].is_object()) return 0;
   return j_["run_control"].value("cycles_run", 0);
+}
+int RunSummary::judged_at_cycle() const {
+  if (!j_.contains("run_control") || !j_["run_control"].is_object()) return 0;
+  const json& c = j_["run_control"];
+  return c.contains("judged_at_cycle") && c["judged_at_cycle"].is_number_integer() ? c["judged_at_cycle"].get<int>() : 0;
 }
 std::optional<double> RunSummary::loss_factor() const { return number("loss_factor"); }
 std::optional<double> RunSummary::dissipated_per_cycle_J() const { return number("dissipated_per_cycle_J"); }

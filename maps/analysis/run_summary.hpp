@@ -42,6 +42,7 @@ class RunSummary {
   std::string psi_reported() const;               // "< 0.005", "0.234 +- 0.005" (empty before the analysis)
   std::string stop_reason() const;                // run_control's: fixed, converged, solid, maximum
   int cycles_run() const;
+  int judged_at_cycle() const;  // the cycles run control had when it stopped (0: it did not)
   // The order parameters that decided the label (summary.json's order_parameters), by name.
   static const std::vector<std::string>& order_parameter_names();
   std::optional<double> order_parameter(const std::string& name) const;

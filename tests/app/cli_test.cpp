@@ -264,7 +264,20 @@ TEST(Cli, RunControlStopsOnceKnownWithTheLongRunsPsiInsideAndARestingBedAsABound
   EXPECT_LT(ran, 150) << "a gas-like bed of 60 spheres is known to 5 % well before 200 cycles";
   const double psi = adaptive["psi"]["value"], hw = adaptive["psi"]["half_width_95"];
   const double psi_long = fixed["psi"]["value"], hw_long = fixed["psi"]["half_width_95"];
-  EXPECT_LE(hw, 0.05 * psi * 1.5) << "the interval at the stop, widened by the recorded cycles at most a little";
+  // psi is the one the run stopped on: judged on the cycles before the recorded ones, to the tolerance.
+  EXPECT_EQ(adaptive["psi"]["judged_cycles"], judged);
+  EXPECT_EQ(adaptive["damping"]["cycle_series"]["cycles"], judged);
+  EXPECT_LE(hw, std::max(0.05 * psi, 0.005));
+  // The recorded cycles check it, and say so when they fall outside.
+  const double recorded = adaptive["psi"]["recorded_cycles_value"];
+  EXPECT_EQ(adaptive["psi"]["drift_after_stop"].get<bool>(),
+            std::fabs(recorded - psi) > hw + 3 * adaptive["damping"]["dissipated_per_cycle_J"]["spread"].get<double>() /
+                                                 std::sqrt(2.0) / adaptive["damping"]["reference_energy_J"].get<double>());
+  // Analysed again, the summary is the same: the analysis's warnings replaced, not repeated.
+  ASSERT_EQ(run("analyze " + (dir / "adaptive").string()).code, 0);
+  const auto again = read_json(dir / "adaptive" / "summary.json");
+  EXPECT_EQ(again["psi"], adaptive["psi"]);
+  EXPECT_EQ(again["warnings"], adaptive["warnings"]);
   EXPECT_LE(std::fabs(psi - psi_long), std::hypot(hw, hw_long)) << psi << " +- " << hw << " vs " << psi_long << " +- " << hw_long;
   // The frames lie in the stationary window of psi.
   EXPECT_GE(adaptive["damping"]["cycles_used"][0].get<int>(),

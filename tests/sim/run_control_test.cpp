@@ -58,14 +58,12 @@ TEST(RunControl, ANoisyBedStopsOnceItsIntervalReachesTheToleranceWithTheTruthIns
     const CycleSeries at_stop = cycle_series(w, kRef);
     ASSERT_TRUE(at_stop.psi && at_stop.psi_half_width);
     EXPECT_LE(*at_stop.psi_half_width, rc.tolerance * *at_stop.psi);
-    // The run then records drive.record_cycles more (8 here) and reports psi over them all.
-    for (int i = n; i < n + 8; ++i) w.push_back(all[i].wall_work_J);
-    const CycleSeries reported = cycle_series(w, kRef);
-    covered += std::fabs(*reported.psi - 0.25) <= *reported.psi_half_width;
+    // The interval the run stopped on is the one it reports (the recorded cycles only check it).
+    covered += std::fabs(*at_stop.psi - 0.25) <= *at_stop.psi_half_width;
   }
   EXPECT_EQ(stopped, beds) << "a stationary bed with 10 % noise is known to 3 % within 400 cycles";
   // Stopping when the interval first fits favours short, lucky intervals (optional stopping): the
-  // coverage falls below the 95 % of a fixed-length run (89 % measured with this seed).
+  // coverage falls below the 95 % of a fixed-length run (86 % measured with this seed).
   EXPECT_GE(covered, 0.85 * beds) << covered << " of " << beds;
 }
 
