@@ -29,6 +29,7 @@ rheomap_renders(render_test)
 
 rheomap_test(maps/analysis/cg_test rheomap_analysis)
 rheomap_test(maps/analysis/analysis_test rheomap_analysis)
+rheomap_test(maps/analysis/body_order_test rheomap_analysis)
 rheomap_test(maps/analysis/accuracy_test rheomap_analysis rheomap_render)
 rheomap_renders(accuracy_test)
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "maps/analysis/analysis_request.hpp"
+#include "maps/analysis/body_order.hpp"
 #include "maps/analysis/roll_modes.hpp"
 #include "maps/analysis/surface_waves.hpp"
 #include "sim/drive.hpp"
@@ -73,10 +74,11 @@ std::vector<double> surface_heights(const RunFrame& f, std::size_t particles, do
   return h;
 }
 
-// The packing-fraction profile phi(z): its peak from the time average; how close the cluster comes
-// to the floor (and the lid) from the bins over the period, because a bouncing bed's time average
-// also floats while the bed itself touches down once a cycle (or once in two). A Leidenfrost
-// cluster floats at every phase.
+// The packing-fraction profile phi(z): its peak from the time average; its lowest height from the
+// bins over the period, because a bouncing bed's time average also floats while the bed itself
+// touches down once a cycle (or once in two). A Leidenfrost cluster floats at every phase. And the
+// granular temperature's trend towards the lid: a gas heated by the lid is hotter there than in the
+// cluster, one that only rises from the floor cools on its way up.
 void profile_order(const cg::PlaneCells& cells, const cg::Fields& time_averaged, const std::vector<cg::FieldSums>& period_bins,
                    double d, double box_z_m, OrderParameters& o) {
   const auto profile = cg::profile_over_x(cells, time_averaged.packing_fraction);
@@ -84,15 +86,7 @@ void profile_order(const cg::PlaneCells& cells, const cg::Fields& time_averaged,
   for (int k = 0; k < cells.nz; ++k)
     if (profile[k] > profile[kmax]) kmax = k;
   o.phi_max = profile[kmax];
-  auto layer = [&](const std::vector<double>& prof, bool at_floor) {
-    double sum = 0;
-    int n = 0;
-    for (int k = 0; k < cells.nz; ++k)
-      if (at_floor ? cells.z_m(k) < d : cells.z_m(k) > box_z_m - d) sum += prof[k], ++n;
-    return n ? sum / n : 0.0;
-  };
   o.z_at_max_over_d = cells.z_m(kmax) / d;
-  o.phi_floor = o.phi_lid = 0;
   for (const auto& sums : period_bins) {
     if (sums.frames == 0) continue;  // a bin the recording did not reach
     const auto prof = cg::profile_over_x(cells, cg::fields_from(cells, sums).packing_fraction);
@@ -101,9 +95,15 @@ void profile_order(const cg::PlaneCells& cells, const cg::Fields& time_averaged,
     for (int k = 0; k < cells.nz; ++k)
       if (prof[k] > prof[kb]) kb = k;
     o.z_at_max_over_d = std::min(o.z_at_max_over_d, cells.z_m(kb) / d);
-    o.phi_floor = std::max(o.phi_floor, layer(prof, true));
-    o.phi_lid = std::max(o.phi_lid, layer(prof, false));
   }
+  const auto temperature = cg::profile_over_x(cells, time_averaged.temperature_m2_s2, &time_averaged.density_kg_m3);
+  const auto density = cg::profile_over_x(cells, time_averaged.density_kg_m3);
+  double lid_t = 0, lid_w = 0;
+  for (int k = 0; k < cells.nz; ++k)
+    if (cells.z_m(k) > box_z_m - d && !std::isnan(temperature[k]) && density[k] > 0)
+      lid_t += temperature[k] * density[k], lid_w += density[k];
+  const double peak_t = temperature[kmax];
+  o.lid_temperature_ratio = lid_w > 0 && peak_t > 0 ? lid_t / lid_w / peak_t : 0.0;
 }
 
 // Rolls: horizontal Fourier modes of the mean vertical velocity in the dense rows, against the
@@ -150,6 +150,14 @@ void roll_order(const cg::PlaneCells& cells, const RunAnalysis& a, const std::ve
       if (bulk_row[k] && !std::isnan(t)) temp += t * w, wsum += w;
     }
   const RollEstimate rolls = roll_estimate(parts);
+  // Persistent rolls are the same pattern in both halves of the recording; noise is not.
+  std::array<std::complex<double>, 5> first{}, second{};
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    for (int q = 1; q <= 4; ++q) (2 * p < parts.size() ? first : second)[q] += parts[p][q];
+  double cross = 0, n1 = 0, n2 = 0;
+  for (int q = 1; q <= 4; ++q)
+    cross += std::real(first[q] * std::conj(second[q])), n1 += std::norm(first[q]), n2 += std::norm(second[q]);
+  o.convection_persistence = n1 > 0 && n2 > 0 ? cross / std::sqrt(n1 * n2) : 0.0;
   const double thermal = wsum > 0 && temp > 0 ? std::sqrt(temp / wsum) : 0.0;
   o.convection = thermal > 0 ? rolls.amplitude_m_s / thermal : 0.0;
   o.convection_noise = thermal > 0 ? rolls.noise_m_s / thermal : 0.0;
@@ -163,7 +171,9 @@ void flight_and_lid(const RunReader& run, const DampingMeasures& damping, double
   const double M = run.total_mass_kg(), period = 1.0 / s.drive.frequency_hz;
   const double t0 = run.drive_start_s() + damping.first_cycle * period,
                t1 = run.drive_start_s() + (damping.last_cycle + 1) * period;
+  const auto work = run.energy("wall_work_by_wall_J");  // samples x 6, cumulative
   int off = 0, samples = 0;
+  double lid_work = 0, wall_work = 0;
   std::vector<double> lid_per_cycle(damping.last_cycle - damping.first_cycle + 1, 0.0);
   for (std::size_t k = 1; k < t.size(); ++k) {
     const double tm = 0.5 * (t[k] + t[k - 1]);
@@ -174,7 +184,19 @@ void flight_and_lid(const RunReader& run, const DampingMeasures& damping, double
     ++samples;
     const int c = std::min(static_cast<int>((tm - t0) / period), static_cast<int>(lid_per_cycle.size()) - 1);
     lid_per_cycle[c] += std::fabs(imp[(k * kWalls + kLidWall) * 3 + 2] - imp[((k - 1) * kWalls + kLidWall) * 3 + 2]);
+    for (int w = 0; w < kWalls; ++w) {
+      const double dw = work[k * kWalls + w] - work[(k - 1) * kWalls + w];
+      wall_work += dw;
+      if (w == kLidWall) lid_work += dw;
+    }
   }
+  // The lid's impulse against the impulse that would stop the bed at the box's peak speed: a slab
+  // that strikes the lid takes ~1 of it, a gas tail ~0.01.
+  const double m_a_omega = M * s.drive.amplitude_m * drive::omega_rad_s(s.drive.frequency_hz);
+  double lid_sum = 0;
+  for (double x : lid_per_cycle) lid_sum += x;
+  o.lid_impulse = m_a_omega > 0 && !lid_per_cycle.empty() ? lid_sum / lid_per_cycle.size() / m_a_omega : 0.0;
+  o.lid_power_share = std::fabs(wall_work) > 0 ? lid_work / wall_work : 0.0;
   o.flight_fraction = samples ? static_cast<double>(off) / samples : 0;
   int lid_cycles = 0;
   for (double x : lid_per_cycle) lid_cycles += x > 0.01 * M * g * period;
@@ -203,7 +225,9 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   // lands every second cycle is over a dilute floor in every bin of one cycle's phase. Two cycles
   // only where the wall work says so: the bins' noise doubles, and a floating cluster's floor
   // layer sits near the threshold.
-  const int period_cycles = a.damping.period_two ? 2 : 1;
+  const int period_cycles = std::max(a.damping.series.period_cycles, a.damping.period_two ? 2 : 1);
+  BodyOrderSums body(run.radius_m(), s.container.size_m.z, s.container.size_m.x * s.container.size_m.y,
+                     period_cycles * opt.phase_bins);
   std::vector<cg::FieldSums> period_bins(static_cast<std::size_t>(period_cycles) * opt.phase_bins, bins[0]);
   const double omega = drive::omega_rad_s(s.drive.frequency_hz);
   const double rho = s.material(s.particles.material).density_kg_m3;
@@ -221,7 +245,9 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
     bins[b].add(one);
     part_bins[std::min<std::size_t>(kParts - 1, kParts * k / run.frames())][b].add(one);
     const double period_phase = std::fmod(omega * f.t_s, 2 * std::numbers::pi * period_cycles) / period_cycles;
-    period_bins[phase_bin(period_phase, period_cycles * opt.phase_bins, period_cycles * run.frames_per_cycle())].add(one);
+    const int period_bin = phase_bin(period_phase, period_cycles * opt.phase_bins, period_cycles * run.frames_per_cycle());
+    period_bins[period_bin].add(one);
+    body.add(f, period_bin);
     surface.push_back(surface_heights(f, run.particles(), s.container.size_m.x, hx));
   }
   a.time_averaged = cg::fields_from(cells, all);
@@ -235,6 +261,10 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   o.box_height_over_d = s.container.size_m.z / d;
   o.undulation_over_d = wave_amplitude(std::move(surface)) / d;
   profile_order(cells, a.time_averaged, period_bins, d, s.container.size_m.z, o);
+  o.period_cycles = period_cycles;
+  o.collective_motion = body.collective_motion();
+  o.phi_floor = body.floor_layer_phi();
+  o.phi_lid = body.lid_layer_phi();
   roll_order(cells, a, part_bins, d, opt, o);
   flight_and_lid(run, a.damping, g, o);
   a.phase = classify_phase(o);

@@ -30,8 +30,14 @@ std::vector<std::pair<std::string, double>> named_order_parameters(const OrderPa
           {"z_at_max_over_d", o.z_at_max_over_d},
           {"phi_floor", o.phi_floor},
           {"phi_lid", o.phi_lid},
+          {"period_cycles", o.period_cycles},
+          {"collective_motion", o.collective_motion},
+          {"lid_impulse", o.lid_impulse},
+          {"lid_power_share", o.lid_power_share},
+          {"lid_temperature_ratio", o.lid_temperature_ratio},
           {"convection", o.convection},
           {"convection_noise", o.convection_noise},
+          {"convection_persistence", o.convection_persistence},
           {"undulation_over_d", o.undulation_over_d}};
 }
 
@@ -224,6 +230,7 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
   j["damping"]["phase_lag_rad"] = mean_spread(d.phase_lag_rad);
   const OrderParameters& o = a.order;
   j["phase"] = phase_name(a.phase);
+  j["lid_contact"] = strikes_lid(o);  // a bed thrown against the lid (a bouncing bed still)
   j["order_parameters"] = json::object();
   for (const auto& [name, value] : named_order_parameters(o)) j["order_parameters"][name] = value;
   if (!fields.empty()) j["fields"] = fields;

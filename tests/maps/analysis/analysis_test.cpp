@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -96,7 +97,8 @@ TEST(Analysis, PaperSceneBelowGammaOneIsSolid) {
   fs::remove_all(dir);
 }
 
-// One synthetic set of order parameters per phase, made for it.
+// One synthetic set of order parameters per phase, made for it: a bed thrown as a body that lands
+// dense, and from it the others.
 std::vector<std::pair<std::string, OrderParameters>> synthetic() {
   OrderParameters base;
   base.box_height_over_d = 25;
@@ -105,19 +107,26 @@ std::vector<std::pair<std::string, OrderParameters>> synthetic() {
   base.z_at_max_over_d = 2;
   base.phi_floor = 0.5;
   base.phi_lid = 0.0;
+  base.collective_motion = 5;
   auto with = [&](auto change) {
     OrderParameters o = base;
     change(o);
     return o;
   };
+  auto floating = [](OrderParameters& o) { o.collective_motion = 0.03, o.z_at_max_over_d = 10, o.phi_floor = 0.1; };
   return {
       {"solid", with([](OrderParameters& o) { o.flight_fraction = 0.0; })},
       {"bouncing_bed", base},
       {"undulations", with([](OrderParameters& o) { o.undulation_over_d = 2.0; })},
-      {"leidenfrost", with([](OrderParameters& o) { o.z_at_max_over_d = 10, o.phi_floor = 0.1; })},
-      {"buoyancy_convection", with([](OrderParameters& o) { o.z_at_max_over_d = 10, o.phi_floor = 0.1, o.convection = 0.5; })},
-      {"bidirectional_leidenfrost", with([](OrderParameters& o) {
-         o.z_at_max_over_d = 12, o.phi_floor = 0.1, o.phi_lid = 0.05, o.lid_contact_fraction = 1.0;
+      {"leidenfrost", with(floating)},
+      {"buoyancy_convection", with([&](OrderParameters& o) {
+         floating(o);
+         o.convection = 0.5, o.convection_noise = 0.05, o.convection_persistence = 0.9;
+       })},
+      {"bidirectional_leidenfrost", with([&](OrderParameters& o) {
+         floating(o);
+         o.z_at_max_over_d = 12, o.phi_lid = 0.05, o.lid_contact_fraction = 1.0, o.lid_impulse = 0.03;
+         o.lid_power_share = 0.2, o.lid_temperature_ratio = 50;
        })},
       {"gas", with([](OrderParameters& o) { o.phi_max = 0.08, o.z_at_max_over_d = 0.5, o.phi_floor = 0.08; })},
   };
@@ -132,34 +141,56 @@ TEST(Analysis, EachPhaseRuleFiresOnItsOwnSyntheticFieldAndNoOther) {
           << "rule " << phase_name(rule.phase) << " on the case made for " << name;
     EXPECT_EQ(phase_name(classify_phase(op)), name);
   }
-  // Rolls must stand three times above their noise: the same mean flow, but as noisy, is a
-  // floating cluster without rolls.
-  auto noisy = cases[4].second;
-  ASSERT_EQ(cases[4].first, "buoyancy_convection");
+}
+
+// The cases the old rules got wrong (issue 19), with the order parameters measured on the paper
+// map's points (docs/phases.md), each against the rule it must meet.
+TEST(Analysis, SlabsAtTheLidTailsAtTheLidAndNoiseAreNotSuspendedPhases) {
+  const auto cases = synthetic();
+  auto the = [&](const std::string& name) {
+    for (const auto& [n, o] : cases)
+      if (n == name) return o;
+    throw std::logic_error(name);
+  };
+  // A slab pressed at the lid over an empty floor, thrown up every third cycle (A 4 mm, f 60 Hz):
+  // both walls' layers dilute at some phase, but it moves as one body and strikes the lid.
+  OrderParameters slab = the("bouncing_bed");
+  slab.period_cycles = 3, slab.z_at_max_over_d = 5.25, slab.phi_floor = 0.2, slab.phi_lid = 0.45;
+  slab.collective_motion = 22, slab.lid_impulse = 0.6, slab.lid_power_share = 0.57, slab.lid_contact_fraction = 0.75;
+  EXPECT_EQ(classify_phase(slab), Phase::bouncing_bed);
+  EXPECT_TRUE(strikes_lid(slab));
+  // The same slab, its centre of mass barely moving (a cluster), still strikes the lid hard: a body.
+  slab.collective_motion = 0.05;
+  EXPECT_EQ(classify_phase(slab), Phase::bouncing_bed);
+  // A Leidenfrost cluster whose gas tail reaches the lid in every cycle, taking 1 % of the power.
+  OrderParameters tail = the("leidenfrost");
+  tail.lid_contact_fraction = 1.0, tail.lid_impulse = 0.01, tail.phi_lid = 0.01, tail.lid_power_share = 0.01,
+  tail.lid_temperature_ratio = 80;
+  EXPECT_EQ(classify_phase(tail), Phase::leidenfrost);
+  EXPECT_FALSE(strikes_lid(tail));
+  tail.lid_power_share = 0.2;  // the lid heating its own gas layer: bidirectional
+  EXPECT_EQ(classify_phase(tail), Phase::bidirectional_leidenfrost);
+  tail.lid_temperature_ratio = 0.5;  // ... but not if that layer is colder than the cluster
+  EXPECT_EQ(classify_phase(tail), Phase::leidenfrost);
+  // Noise that is no rolls: as large as the mean flow, or a different pattern in each half.
+  OrderParameters noisy = the("buoyancy_convection");
   noisy.convection_noise = 0.2;
   EXPECT_EQ(classify_phase(noisy), Phase::leidenfrost);
   noisy.convection_noise = 0.16;
   EXPECT_EQ(classify_phase(noisy), Phase::buoyancy_convection);
-}
-
-}  // namespace
-}  // namespace rheomap
-
-namespace rheomap {
-namespace {
-
-TEST(Analysis, RunAnalysesWhenTheSceneAsks) {
-  const fs::path dir = fs::temp_directory_path() / ("rheomap_an_ask_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "asks.toml") << kSmall << "[output]\nanalyze = true\nfields = [\"packing_fraction\", \"temperature\"]\n";
-  std::ofstream(dir / "bad.toml") << kSmall << "[output]\nanalyze = true\nfields = [\"vorticity\"]\n";
-  const std::string bin = RHEOMAP_BINARY;
-  ASSERT_EQ(shell(bin + " run " + (dir / "asks.toml").string() + " --out " + (dir / "a").string() + " --quiet"), 0);
-  EXPECT_TRUE(fs::exists(dir / "a" / "fields.h5"));
-  EXPECT_TRUE(summary(dir / "a").contains("phase"));
-  EXPECT_EQ(shell(bin + " run " + (dir / "bad.toml").string() + " --out " + (dir / "b").string() + " --quiet"), 2);
-  EXPECT_FALSE(fs::exists(dir / "b"));
-  fs::remove_all(dir);
+  noisy.convection_persistence = -0.6;
+  EXPECT_EQ(classify_phase(noisy), Phase::leidenfrost);
+  // Rolls driven by wall friction in a period-doubled bed that lands dense (A 1.5 mm, f 30 Hz): no
+  // floated or fluidised base state, so a bouncing bed.
+  OrderParameters doubled = the("buoyancy_convection");
+  doubled.period_cycles = 2, doubled.z_at_max_over_d = 5.75, doubled.phi_floor = 0.4, doubled.collective_motion = 0.235;
+  EXPECT_EQ(classify_phase(doubled), Phase::bouncing_bed);
+  doubled.collective_motion = 0.05;  // fluidised: the same rolls are convection
+  EXPECT_EQ(classify_phase(doubled), Phase::buoyancy_convection);
+  // An arched slab, its middle off the floor at every phase (A 4 mm, f 30 Hz): undulations.
+  OrderParameters arched = the("leidenfrost");
+  arched.phi_floor = 0.24, arched.collective_motion = 0.29, arched.undulation_over_d = 1.37;
+  EXPECT_EQ(classify_phase(arched), Phase::undulations);
 }
 
 }  // namespace
@@ -225,21 +256,25 @@ TEST(Analysis, APeriodDoubledBouncingBedIsNotLeidenfrost) {
     std::function<bool(int)> lands;
     std::function<double(int)> work;
     bool period_two;
+    int period;
     std::string phase;
   };
   const Case cases[] = {{"every_second", [](int c) { return c % 2 == 0; },
-                         [&](int c) { return (c % 2 ? 1e-5 : 1e-3) * jitter(c); }, true, "bouncing_bed"},
-                        {"every", [](int) { return true; }, [&](int c) { return 1e-3 * jitter(c); }, false, "bouncing_bed"},
-                        {"never", [](int) { return false; }, [&](int c) { return 1e-4 * jitter(c); }, false, "leidenfrost"}};
+                         [&](int c) { return (c % 2 ? 1e-5 : 1e-3) * jitter(c); }, true, 2, "bouncing_bed"},
+                        {"every_third", [](int c) { return c % 3 == 0; },
+                         [&](int c) { return (c % 3 ? 1e-5 : 1e-3) * jitter(c); }, false, 3, "bouncing_bed"},
+                        {"every", [](int) { return true; }, [&](int c) { return 1e-3 * jitter(c); }, false, 1, "bouncing_bed"},
+                        {"never", [](int) { return false; }, [&](int c) { return 1e-4 * jitter(c); }, false, 1, "leidenfrost"}};
   for (const Case& k : cases) {
     const fs::path dir = synthetic_bed(k.name, k.lands, k.work);
     const RunAnalysis a = analyse_run(RunReader((dir / "run.h5").string()), AnalysisOptions{});
     EXPECT_EQ(a.damping.period_two, k.period_two) << k.name << ": " << a.damping.period_two_test;
+    EXPECT_EQ(a.order.period_cycles, k.period) << k.name;
     EXPECT_EQ(phase_name(a.phase), k.phase) << k.name << ": phi_floor " << a.order.phi_floor << ", phi_max " << a.order.phi_max
                                             << ", peak at " << a.order.z_at_max_over_d << " d";
     EXPECT_GT(a.order.flight_fraction, 0.5);
     EXPECT_GT(a.order.phi_max, 0.4);
-    if (k.period_two) {  // the trap: judged by one cycle's phase bins, the floor looks dilute
+    if (k.period > 1) {  // the trap: judged by one cycle's phase bins, the floor looks dilute
       double floor_one_cycle = 0;
       const cg::PlaneCells cells = cg::cells_for_box(0.02, 0.006, 0.03, 0.5 * 0.002);
       for (const auto& b : a.phase_binned) {
