@@ -270,6 +270,7 @@ const std::vector<std::string>& RunSummary::order_parameter_names() {
 std::optional<double> RunSummary::order_parameter(const std::string& name) const {
   return number_in(j_, "order_parameters", name);
 }
+bool RunSummary::lid_contact() const { return j_.value("lid_contact", false); }
 std::optional<double> RunSummary::psi_half_width() const { return number_in(j_, "psi", "half_width_95"); }
 std::string RunSummary::psi_reported() const {
   if (!j_.contains("psi") || !j_["psi"].is_object()) return "";

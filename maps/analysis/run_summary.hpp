@@ -36,6 +36,7 @@ class RunSummary {
   std::string status() const;  // "ok" or "failed"
   bool analysed() const;       // the analysis is there (written last: the point is done)
   std::optional<Phase> phase() const;
+  bool lid_contact() const;                       // the bed strikes the lid (phase_classifier.hpp: strikes_lid)
   std::optional<double> psi() const;              // the specific damping capacity (none without a drive)
   std::optional<double> psi_half_width() const;   // its 95 % half-width (none: no interval)
   std::optional<double> psi_upper_bound() const;  // a resting bed's: psi < this

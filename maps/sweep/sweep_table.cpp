@@ -64,7 +64,7 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
   csv << ",gamma,shaking_strength,phase,specific_damping_capacity,loss_factor,dissipated_per_cycle_J,"
          "energy_balance_residual,psi_rank,high_damping_suspended,wall_s,status,stiffness_scale,cycles,"
          "stationary_from_cycle,period_cycles,psi_stationary,psi_half_width_95,two_levels,stop_reason,psi_reported,"
-         "replicas,psi_replicas_mean,psi_replicas_half_width_95,psi_replicas_spread,states,multistable";
+         "replicas,psi_replicas_mean,psi_replicas_half_width_95,psi_replicas_spread,states,multistable,lid_contact";
   for (const auto& name : RunSummary::order_parameter_names()) csv << "," << name;
   csv << "\n";
   const std::string no_order_parameters(RunSummary::order_parameter_names().size(), ',');
@@ -77,7 +77,7 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
       else
         csv << "," << t.axes[a].text(p.values[a]);
     if (!p.summary) {
-      csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing,,,,,,,,,,,,,,," << no_order_parameters
+      csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing,,,,,,,,,,,,,,,," << no_order_parameters
           << "\n";
       continue;
     }
@@ -102,6 +102,7 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
     } else {
       csv << ",1,,,,,";
     }
+    csv << "," << (j.lid_contact() ? "yes" : "no");
     for (const auto& name : RunSummary::order_parameter_names()) csv << "," << number_text(j.order_parameter(name));
     csv << "\n";
   }

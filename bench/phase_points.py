@@ -1,0 +1,42 @@
+#!/usr/bin/env python3
+"""The order parameters that decided the labels of chosen points of a sweep, as a markdown table.
+
+python3 bench/phase_points.py runs/paper_map_rc/sweep.csv [A_mm/f_Hz ...]
+(no points: every point). Reads sweep.csv as `rheomap sweep` / `rheomap map` write it.
+"""
+import csv
+import sys
+
+COLUMNS = [("phase", "phase"), ("lid_contact", "lid"), ("psi_reported", "psi"), ("stop_reason", "stop"),
+           ("period_cycles", "P"), ("flight_fraction", "flight"), ("phi_max", "phi max"),
+           ("phi_floor", "phi floor"), ("phi_lid", "phi lid"), ("z_at_max_over_d", "z max [d]"),
+           ("collective_motion", "CM / fluct."), ("lid_impulse", "lid J / MAw"),
+           ("lid_power_share", "lid work share"), ("lid_temperature_ratio", "T lid / T peak"),
+           ("convection", "rolls"), ("convection_noise", "noise"), ("convection_persistence", "halves corr."),
+           ("undulation_over_d", "waves [d]")]
+
+
+def number(text):
+    try:
+        v = float(text)
+    except ValueError:
+        return text
+    return f"{v:.3g}"
+
+
+def main():
+    rows = list(csv.DictReader(open(sys.argv[1])))
+    wanted = [tuple(float(x) for x in p.split("/")) for p in sys.argv[2:]]
+    print("| A [mm] | f [Hz] | S | " + " | ".join(h for _, h in COLUMNS) + " |")
+    print("|---" * (len(COLUMNS) + 3) + "|")
+    for r in rows:
+        a_mm, f_hz = 1000 * float(r["drive.amplitude_m"]), float(r["drive.frequency_hz"])
+        if wanted and not any(abs(a_mm - a) < 1e-6 and abs(f_hz - f) < 1e-6 for a, f in wanted):
+            continue
+        cells = [f"{a_mm:g}", f"{f_hz:g}", number(r["shaking_strength"])]
+        cells += [number(r[c]) if r[c] else "-" for c, _ in COLUMNS]
+        print("| " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    main()
