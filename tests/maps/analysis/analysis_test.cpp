@@ -201,47 +201,90 @@ namespace {
 
 // Frames sit exactly on unshifted bins' edges (at 8 or 16 per cycle into 8 bins); rounding either
 // way must not put two frames of a cycle in one bin and none in the next.
-// A synthetic run.h5: a slab of 90 spheres (3 simple-cubic layers, phi 0.52) that hangs at 8 d
-// and, in the cycles `lands` picks, sits on the floor for 3 of the 4 frames of one drive-phase
-// bin; the walls take `work(c)` in cycle c. No floor force at all, so the bed counts as in flight.
-fs::path synthetic_bed(const std::string& name, const std::function<bool(int)>& lands, const std::function<double(int)>& work) {
+// A synthetic run.h5: a slab of 90 spheres (3 simple-cubic layers, phi 0.52) in a 20 x 6 x 30 mm
+// box shaken at A = 2 mm, f = 30 Hz, for 16 recorded cycles of 32 frames; the slab's base at
+// `base_m(c, j)` above the floor in frame j of cycle c, its spheres moving at `velocity(k, c, j)`;
+// `at_lid` spheres of the top layer sit under the lid instead; the walls take `work(c)` in cycle
+// c, the lid `lid_share` of it, and the lid's impulse per cycle is `lid_impulse` M A omega. No
+// floor force at all, so the bed counts as in flight.
+struct SyntheticBed {
+  std::function<double(int, int)> base_m = [](int, int) { return 0.016; };
+  std::function<Vec3(int, int, int)> velocity = [](int, int, int) { return Vec3{}; };
+  std::function<double(int)> work = [](int) { return 1e-4; };
+  int at_lid = 0;
+  double lid_share = 0, lid_impulse = 0;
+};
+constexpr double kSynthA = 0.002, kSynthF = 30, kSynthR = 0.001, kSynthH = 0.03;
+constexpr int kSynthFpc = 32;
+
+fs::path synthetic_run(const std::string& name, const SyntheticBed& bed) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_an_" + name + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const double f_hz = 30, A = 0.002, r = 0.001, omega = 2 * std::numbers::pi * f_hz;
-  const int cycles = 16, fpc = 32, samples = 64;
+  const double omega = 2 * std::numbers::pi * kSynthF, r = kSynthR;
+  const int cycles = 16, samples = 64;
   RunFileHeader h;
   h.scene_text =
       "[container]\nsize_m = [0.02, 0.006, 0.03]\n[drive]\namplitude_m = 0.002\nfrequency_hz = 30.0\ncycles = 16\n"
       "record_cycles = 16\n[particles]\ncount = 90\ndiameter_m = 0.002\n[output]\nframes_per_cycle = 32\n";
-  h.amplitude_m = A, h.frequency_hz = f_hz, h.frames_per_cycle = fpc, h.dt_s = 1e-6;
+  h.amplitude_m = kSynthA, h.frequency_hz = kSynthF, h.frames_per_cycle = kSynthFpc, h.dt_s = 1e-6;
   h.radius_m.assign(90, r);
+  const double mass = 90 * 7800 * 4.0 / 3.0 * std::numbers::pi * r * r * r;  // the scene's default material
   {
     RunFileWriter w((dir / "run.h5").string(), h);
+    EnergySample e{};
     for (int c = 0; c < cycles; ++c) {
-      int landed = 0;
-      for (int j = 0; j < fpc; ++j) {
-        const double t = (c + (j + 1.0) / fpc) / f_hz, zb = A * std::sin(omega * t);
-        const bool down = lands(c) && phase_bin(std::fmod(omega * t, 2 * std::numbers::pi), 8, fpc) == 2 && landed++ < 3;
-        std::vector<float> pos, vel(90 * 3, 0.0f);
+      for (int j = 0; j < kSynthFpc; ++j) {
+        const double t = (c + (j + 1.0) / kSynthFpc) / kSynthF, zb = kSynthA * std::sin(omega * t);
+        std::vector<float> pos, vel;
         for (int k = 0; k < 90; ++k) {
           const int ix = k % 10, iy = (k / 10) % 3, iz = k / 30;
+          const bool lid = k >= 90 - bed.at_lid;
           pos.push_back(static_cast<float>(r + 2 * r * ix));
           pos.push_back(static_cast<float>(r + 2 * r * iy));
-          pos.push_back(static_cast<float>(zb + (down ? 0 : 16 * r) + r + 2 * r * iz));
+          pos.push_back(static_cast<float>(zb + (lid ? kSynthH - r : bed.base_m(c, j) + r + 2 * r * iz)));
+          const Vec3 v = bed.velocity(k, c, j);
+          vel.insert(vel.end(), {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
         }
-        w.append_frame(t, zb, A * omega * std::cos(omega * t), pos, vel, {});
+        w.append_frame(t, zb, kSynthA * omega * std::cos(omega * t), pos, vel, {});
       }
       for (int k = 0; k < samples; ++k) {
-        EnergySample e{};
-        e.t_s = (c + k / double(samples)) / f_hz;
+        e.t_s = (c + k / double(samples)) / kSynthF;
         w.append_energy(e);
+        // Cumulative books, spread evenly over the cycle.
+        const double dw = bed.work(c) / samples;
+        e.ledger.wall_work_J += dw;
+        e.ledger.wall_work_by_wall_J[kLidWall] += bed.lid_share * dw;
+        e.ledger.wall_work_by_wall_J[kFloorWall] += (1 - bed.lid_share) * dw;
+        e.ledger.wall_impulse_Ns[kLidWall].z -= bed.lid_impulse * mass * kSynthA * omega / samples;
       }
       CycleRecord rec;
-      rec.index = c, rec.t_start_s = c / f_hz, rec.wall_work_J = work(c);
+      rec.index = c, rec.t_start_s = c / kSynthF, rec.wall_work_J = bed.work(c);
       w.append_cycle(rec);
     }
+    e.t_s = cycles / kSynthF;  // the last cycle's close, as a run writes it
+    w.append_energy(e);
   }
   return dir;
+}
+
+// The slab lands (its base on the floor) in the cycles `lands` picks, for 3 of the 4 frames of
+// one drive-phase bin; otherwise it hangs at 8 d.
+fs::path synthetic_bed(const std::string& name, const std::function<bool(int)>& lands, const std::function<double(int)>& work) {
+  SyntheticBed bed;
+  bed.work = work;
+  bed.base_m = [lands](int c, int j) {
+    const double t = (c + (j + 1.0) / kSynthFpc) / kSynthF;
+    int landed = 0;  // frames of this cycle already down in bin 2
+    for (int q = 0; q < j; ++q) {
+      const double tq = (c + (q + 1.0) / kSynthFpc) / kSynthF;
+      landed += phase_bin(std::fmod(2 * std::numbers::pi * kSynthF * tq, 2 * std::numbers::pi), 8, kSynthFpc) == 2;
+    }
+    const bool down = lands(c) &&
+                      phase_bin(std::fmod(2 * std::numbers::pi * kSynthF * t, 2 * std::numbers::pi), 8, kSynthFpc) == 2 &&
+                      landed < 3;
+    return down ? 0.0 : 0.016;
+  };
+  return synthetic_run(name, bed);
 }
 
 // Period doubling: a bed that lands only every second cycle is over a dilute floor in every bin
@@ -288,6 +331,54 @@ TEST(Analysis, APeriodDoubledBouncingBedIsNotLeidenfrost) {
       EXPECT_LE(floor_one_cycle, 0.5 * a.order.phi_max);
       EXPECT_GT(a.order.phi_floor, 0.5 * a.order.phi_max);
     }
+    fs::remove_all(dir);
+  }
+}
+
+// A dense slab pressed at the lid over an empty floor, thrown there as one piece: both walls'
+// layers read dilute at some phase and the old rules floated it; it is a bouncing bed striking the lid.
+TEST(Analysis, ASlabThrownAtTheLidIsABouncingBedThatStrikesIt) {
+  SyntheticBed bed;
+  bed.base_m = [](int, int j) { return j < 24 ? kSynthH - 6 * kSynthR : 0.010; };  // at the lid, then falling
+  bed.velocity = [](int k, int c, int j) {
+    std::mt19937 rng(static_cast<unsigned>(k * 7919 + c * 104729 + j));
+    std::normal_distribution<double> jitter(0.0, 0.02);
+    return Vec3{jitter(rng), jitter(rng), (j < 24 ? 0.1 : -0.8) + jitter(rng)};
+  };
+  bed.lid_share = 0.5, bed.lid_impulse = 0.5;
+  const fs::path dir = synthetic_run("slab_at_lid", bed);
+  const RunAnalysis a = analyse_run(RunReader((dir / "run.h5").string()), AnalysisOptions{});
+  EXPECT_NEAR(a.order.lid_impulse, 0.5, 1e-6);
+  EXPECT_NEAR(a.order.lid_power_share, 0.5, 1e-9);
+  EXPECT_LE(a.order.phi_floor, 0.5 * a.order.phi_max) << "the trap: an empty floor at every phase";
+  EXPECT_GT(a.order.collective_motion, 1.0);
+  EXPECT_EQ(phase_name(a.phase), "bouncing_bed");
+  EXPECT_TRUE(strikes_lid(a.order));
+  fs::remove_all(dir);
+}
+
+// A Leidenfrost cluster (8 d up, its spheres agitated about a still centre of mass) whose gas tail
+// reaches the lid: three fast spheres there, 1 % of the lid's share of the work. Leidenfrost; the
+// same with the lid doing a fifth of the work on a hot layer of its own is bidirectional.
+TEST(Analysis, ALeidenfrostTailAtTheLidIsNotBidirectionalUntilTheLidDrivesIt) {
+  SyntheticBed bed;
+  bed.at_lid = 3;
+  bed.velocity = [](int k, int c, int j) {
+    std::mt19937 rng(static_cast<unsigned>(k * 7919 + c * 104729 + j));
+    std::normal_distribution<double> thermal(0.0, k >= 87 ? 1.0 : 0.3);
+    return Vec3{thermal(rng), thermal(rng), thermal(rng)};
+  };
+  bed.lid_share = 0.01, bed.lid_impulse = 0.01;
+  for (const auto& [share, phase] : {std::pair{0.01, "leidenfrost"}, std::pair{0.2, "bidirectional_leidenfrost"}}) {
+    bed.lid_share = share;
+    const fs::path dir = synthetic_run("tail_at_lid", bed);
+    const RunAnalysis a = analyse_run(RunReader((dir / "run.h5").string()), AnalysisOptions{});
+    EXPECT_LT(a.order.collective_motion, 0.1);
+    EXPECT_EQ(a.order.lid_contact_fraction, 1.0) << "the old rule's 'gas under the lid' held";
+    EXPECT_GT(a.order.lid_temperature_ratio, 1.0);
+    EXPECT_LE(a.order.phi_lid, 0.5 * a.order.phi_max);
+    EXPECT_EQ(phase_name(a.phase), phase) << "lid share " << share;
+    EXPECT_FALSE(strikes_lid(a.order));
     fs::remove_all(dir);
   }
 }
