@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 namespace rheomap {
@@ -13,8 +14,9 @@ double sphere_slab_volume_m3(double r, double c, double a, double b) {
   return std::numbers::pi * (F(hi) - F(lo));
 }
 
-BodyOrderSums::BodyOrderSums(const std::vector<double>& radius_m, double height_m, double floor_area_m2, int bins)
-    : radius_(radius_m), height_m_(height_m), area_m2_(floor_area_m2) {
+BodyOrderSums::BodyOrderSums(const std::vector<double>& radius_m, double length_m, double height_m, double floor_area_m2,
+                             int bins)
+    : radius_(radius_m), length_m_(length_m), height_m_(height_m), area_m2_(floor_area_m2) {
   mass_.resize(radius_.size());
   double dsum = 0;
   for (std::size_t k = 0; k < radius_.size(); ++k) {
@@ -41,6 +43,26 @@ void BodyOrderSums::add(const RunFrame& f, int bin) {
     if (z < d_m_ + radius_[k]) floor_v += sphere_slab_volume_m3(radius_[k], z, 0, d_m_);
     if (z > height_m_ - d_m_ - radius_[k]) lid_v += sphere_slab_volume_m3(radius_[k], z, height_m_ - d_m_, height_m_);
   }
+  // The columns' mean vertical velocities and their largest mode along x.
+  const int nc = std::max(4, static_cast<int>(length_m_ / (2 * d_m_)));
+  std::vector<double> pz_col(nc, 0.0), m_col(nc, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int i = std::clamp(static_cast<int>(f.position[3 * k] / length_m_ * nc), 0, nc - 1);
+    pz_col[i] += mass_[k] * f.velocity[3 * k + 2], m_col[i] += mass_[k];
+  }
+  double mean = 0;
+  int filled = 0;
+  for (int i = 0; i < nc; ++i)
+    if (m_col[i] > 0) mean += pz_col[i] / m_col[i], ++filled;
+  mean = filled ? mean / filled : 0.0;
+  double largest = 0;
+  for (int q = 1; q <= 4; ++q) {
+    std::complex<double> a = 0;
+    for (int i = 0; i < nc; ++i)
+      if (m_col[i] > 0) a += (pz_col[i] / m_col[i] - mean) * std::polar(1.0, -2 * std::numbers::pi * q * (i + 0.5) / nc);
+    largest = std::max(largest, 2 * std::abs(a) / nc);
+  }
+  wave2_ += largest * largest, ++frames_;
   const double layer_m3 = area_m2_ * d_m_;
   floor_.sum[bin] += floor_v / layer_m3, ++floor_.frames[bin];
   lid_.sum[bin] += lid_v / layer_m3, ++lid_.frames[bin];

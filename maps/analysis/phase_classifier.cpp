@@ -16,9 +16,10 @@ constexpr double kConvection = 0.2;     // mean-flow modes at a fifth of the the
 constexpr double kSignalToNoise = 3.0;  // ... three times their noise: not a chance pattern
 constexpr double kPersistence = 0.5;    // ... and the same pattern in both halves of the recording
 constexpr double kUndulation = 1.0;     // surface modes of a diameter or more: waves
+constexpr double kColumnWave = 0.4;     // ... or columns moving against each other at 0.4 A omega
 
 bool moving(const OrderParameters& o) { return o.flight_fraction >= kFlightSolid && o.phi_max >= kDilute; }
-bool waves(const OrderParameters& o) { return moving(o) && o.undulation_over_d >= kUndulation; }
+bool waves(const OrderParameters& o) { return moving(o) && (o.undulation_over_d >= kUndulation || o.column_wave >= kColumnWave); }
 bool body(const OrderParameters& o) { return o.collective_motion >= kBody || o.lid_impulse >= kLidStrike; }
 bool floated(const OrderParameters& o) { return o.phi_floor <= kFloatRatio * o.phi_max && o.z_at_max_over_d >= kFloatHeight; }
 bool fluid(const OrderParameters& o) { return moving(o) && !waves(o) && !body(o); }
@@ -40,7 +41,9 @@ const std::vector<PhaseRule>& phase_rules() {
        "the floor carries the bed nearly all the time: flight fraction < 0.02"},
       {Phase::gas, [](const OrderParameters& o) { return o.flight_fraction >= kFlightSolid && o.phi_max < kDilute; },
        "no dense region anywhere: peak of phi(z) < 0.15"},
-      {Phase::undulations, waves, "a dense bed that leaves the floor with surface-height modes >= 1 d (an arched slab too)"},
+      {Phase::undulations, waves,
+       "a dense bed that leaves the floor with surface-height modes >= 1 d (an arched slab too), or whose columns move "
+       "against each other at >= 0.4 A omega (a standing wave whose halves land in turn)"},
       {Phase::bouncing_bed,
        [](const OrderParameters& o) { return moving(o) && !waves(o) && (body(o) || (!floated(o) && !rolls(o))); },
        "a dense bed thrown as one body (its centre of mass carries >= 1 x the fluctuations' kinetic energy, or it "

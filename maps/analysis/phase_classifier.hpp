@@ -27,6 +27,7 @@ struct OrderParameters {
   double convection_noise = 0;        // its noise, from the scatter of the recording's four quarters
   double convection_persistence = 0;  // correlation of the two halves' roll modes (1: the same rolls)
   double undulation_over_d = 0;       // surface-height modes along x, time-averaged amplitude / d
+  double column_wave = 0;             // columns' vertical velocities against each other (largest mode) / (A omega)
 };
 
 struct PhaseRule {

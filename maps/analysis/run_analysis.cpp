@@ -226,7 +226,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   // only where the wall work says so: the bins' noise doubles, and a floating cluster's floor
   // layer sits near the threshold.
   const int period_cycles = std::max(a.damping.series.period_cycles, a.damping.period_two ? 2 : 1);
-  BodyOrderSums body(run.radius_m(), s.container.size_m.z, s.container.size_m.x * s.container.size_m.y,
+  BodyOrderSums body(run.radius_m(), s.container.size_m.x, s.container.size_m.z, s.container.size_m.x * s.container.size_m.y,
                      period_cycles * opt.phase_bins);
   std::vector<cg::FieldSums> period_bins(static_cast<std::size_t>(period_cycles) * opt.phase_bins, bins[0]);
   const double omega = drive::omega_rad_s(s.drive.frequency_hz);
@@ -263,6 +263,8 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   profile_order(cells, a.time_averaged, period_bins, d, s.container.size_m.z, o);
   o.period_cycles = period_cycles;
   o.collective_motion = body.collective_motion();
+  const double box_speed_m_s = s.drive.amplitude_m * drive::omega_rad_s(s.drive.frequency_hz);
+  o.column_wave = box_speed_m_s > 0 ? body.column_wave_m_s() / box_speed_m_s : 0.0;
   o.phi_floor = body.floor_layer_phi();
   o.phi_lid = body.lid_layer_phi();
   roll_order(cells, a, part_bins, d, opt, o);

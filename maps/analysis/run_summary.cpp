@@ -38,7 +38,8 @@ std::vector<std::pair<std::string, double>> named_order_parameters(const OrderPa
           {"convection", o.convection},
           {"convection_noise", o.convection_noise},
           {"convection_persistence", o.convection_persistence},
-          {"undulation_over_d", o.undulation_over_d}};
+          {"undulation_over_d", o.undulation_over_d},
+          {"column_wave", o.column_wave}};
 }
 
 // Which stiffness the run is in, against what the accuracy study validated (docs/validation.md): the

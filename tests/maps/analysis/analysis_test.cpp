@@ -187,6 +187,10 @@ TEST(Analysis, SlabsAtTheLidTailsAtTheLidAndNoiseAreNotSuspendedPhases) {
   EXPECT_EQ(classify_phase(doubled), Phase::bouncing_bed);
   doubled.collective_motion = 0.05;  // fluidised: the same rolls are convection
   EXPECT_EQ(classify_phase(doubled), Phase::buoyancy_convection);
+  // Halves that land in turn, a flat surface about its mean shape (A 1.5 mm, f 30 Hz): undulations.
+  OrderParameters standing = doubled;
+  standing.collective_motion = 0.235, standing.undulation_over_d = 0.71, standing.column_wave = 0.57;
+  EXPECT_EQ(classify_phase(standing), Phase::undulations);
   // An arched slab, its middle off the floor at every phase (A 4 mm, f 30 Hz): undulations.
   OrderParameters arched = the("leidenfrost");
   arched.phi_floor = 0.24, arched.collective_motion = 0.29, arched.undulation_over_d = 1.37;

@@ -40,21 +40,31 @@ TEST(BodyOrder, ASphereInASlabHasTheVolumeOfItsSegment) {
 TEST(BodyOrder, ABodyMovesAsOneAGasDoesNot) {
   std::vector<double> radius(30, kR);
   // The layer thrown up as one piece, a little jitter on each sphere: the centre of mass carries it all.
-  BodyOrderSums body(radius, kLz, kLx * kLy, 1);
+  BodyOrderSums body(radius, kLx, kLz, kLx * kLy, 1);
   std::mt19937_64 rng(3);
   std::normal_distribution<double> jitter(0.0, 0.01);
   for (int j = 0; j < 10; ++j) body.add(layer(0.005, [&](int) { return Vec3{jitter(rng), jitter(rng), 0.3 + jitter(rng)}; }), 0);
   EXPECT_GT(body.collective_motion(), 100);
   // The same spheres flying every way at 0.3 m/s with no common motion: a gas.
-  BodyOrderSums gas(radius, kLz, kLx * kLy, 1);
+  BodyOrderSums gas(radius, kLx, kLz, kLx * kLy, 1);
   std::normal_distribution<double> thermal(0.0, 0.3);
   for (int j = 0; j < 10; ++j) gas.add(layer(0.005, [&](int) { return Vec3{thermal(rng), thermal(rng), thermal(rng)}; }), 0);
   EXPECT_LT(gas.collective_motion(), 0.1);
+  // Flat: every column moves alike; the gas's columns average its agitation out.
+  EXPECT_LT(body.column_wave_m_s(), 0.01);
+  EXPECT_LT(gas.column_wave_m_s(), 0.3);
+  // A standing wave: the left half rises at 0.5 m/s while the right half falls.
+  BodyOrderSums wave(radius, kLx, kLz, kLx * kLy, 1);
+  wave.add(layer(0.005, [](int k) { return Vec3{0, 0, k % 10 < 5 ? 0.5 : -0.5}; }), 0);
+  // A square wave of +-0.5 over 5 columns (the middle one holds both halves): its first mode is
+  // 0.5 x 4/pi in the limit of many columns, 0.707 here; of the order of the halves' speed.
+  EXPECT_GT(wave.column_wave_m_s(), 0.5);
+  EXPECT_LT(wave.column_wave_m_s(), 1.0);
 }
 
 TEST(BodyOrder, TheFloorLayerIsDenseInTheBinWhereTheBedLands) {
   std::vector<double> radius(30, kR);
-  BodyOrderSums s(radius, kLz, kLx * kLy, 4);
+  BodyOrderSums s(radius, kLx, kLz, kLx * kLy, 4);
   const auto still = [](int) { return Vec3{}; };
   // On the floor in bin 0, 8 d up in bins 1-3, at the lid in bin 3's second frame.
   s.add(layer(0.0, still), 0);
