@@ -4,11 +4,42 @@
 
 #include "maps/figures/sweep_pictures.hpp"
 #include "render/headless_context.hpp"
+#include "render/image.hpp"
 #include "render/snapshot.hpp"
 #include "sim/run_reader.hpp"
 
 namespace rheomap {
 namespace fs = std::filesystem;
+
+namespace {
+
+// A point's last frame, drawn from its run.h5; kept beside it as montage_tile.png so that the
+// montage can be redrawn where the run files were removed to save space (a map copied home without
+// them, a sweep carried between machines). The border, which shows the phase, is drawn afresh.
+render::Image point_tile(render::HeadlessContext& ctx, const fs::path& point_dir, int tw, int th) {
+  const fs::path run_file = point_dir / "run.h5", tile = point_dir / "montage_tile.png";
+  if (!fs::exists(run_file)) {
+    if (!fs::exists(tile)) return {};
+    render::Image img = render::read_png(tile.string());
+    return img.width == tw && img.height == th ? img : render::Image{};
+  }
+  const RunReader run(run_file.string());
+  if (run.frames() == 0) return {};
+  const Scene& sc = run.scene();
+  render::SnapshotStyle st;
+  st.box_width_m = sc.container.size_m.x;
+  st.box_height_m = sc.container.size_m.z;
+  st.travel_m = sc.drive.driven() ? sc.drive.amplitude_m : 0.0;
+  render::SnapshotRenderer draw(ctx, st);
+  const RunFrame f = run.frame(run.frames() - 1);
+  std::vector<float> x(run.particles()), z(run.particles()), r(run.radius_m().begin(), run.radius_m().end());
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] = f.position[3 * k], z[k] = f.position[3 * k + 2];
+  render::Image img = draw.draw(x, z, r, {}, f.box_z_m, "");
+  render::write_png(img, tile.string());
+  return img;
+}
+
+}  // namespace
 
 render::Image montage_picture(const fs::path& dir, const SweepTable& t, const SweepPlane& p, const std::string& title) {
   const int nx = p.nx, nz = p.nz;
@@ -19,20 +50,8 @@ render::Image montage_picture(const fs::path& dir, const SweepTable& t, const Sw
     for (std::size_t cell = 0; cell < p.point.size(); ++cell) {
       if (p.point[cell] < 0) continue;
       const auto& q = t.points[p.point[cell]];
-      const fs::path run_file = dir / q.folder / "run.h5";
-      if (!fs::exists(run_file)) continue;
-      const RunReader run(run_file.string());
-      if (run.frames() == 0) continue;
-      const Scene& sc = run.scene();
-      render::SnapshotStyle st;
-      st.box_width_m = sc.container.size_m.x;
-      st.box_height_m = sc.container.size_m.z;
-      st.travel_m = sc.drive.driven() ? sc.drive.amplitude_m : 0.0;
-      render::SnapshotRenderer draw(ctx, st);
-      const RunFrame f = run.frame(run.frames() - 1);
-      std::vector<float> x(run.particles()), z(run.particles()), r(run.radius_m().begin(), run.radius_m().end());
-      for (std::size_t k = 0; k < x.size(); ++k) x[k] = f.position[3 * k], z[k] = f.position[3 * k + 2];
-      render::Image img = draw.draw(x, z, r, {}, f.box_z_m, "");
+      render::Image img = point_tile(ctx, dir / q.folder, tw, th);
+      if (img.rgb.empty()) continue;
       const int c = map_category(q);
       const render::Rgb frame = c >= 0 ? category_colours()[c].second : render::Rgb{255, 255, 255};
       for (int y = 0; y < th; ++y)

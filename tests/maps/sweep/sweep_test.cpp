@@ -129,6 +129,14 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
   fs::remove(dir / "out" / "sweep.csv");
   ASSERT_EQ(shell(bin + " map " + (dir / "out").string() + " --quiet"), 0);
   EXPECT_EQ(csv_without_times(dir / "out" / "sweep.csv"), before);
+  // Without the run files (removed to save space) the montage comes from the tiles kept beside them.
+  const auto whole = rheomap::render::read_png((dir / "out" / "montage.png").string());
+  for (const auto& p : sweep["points"]) {
+    EXPECT_TRUE(fs::exists(dir / "out" / p["folder"].get<std::string>() / "montage_tile.png")) << p["folder"];
+    fs::remove(dir / "out" / p["folder"].get<std::string>() / "run.h5");
+  }
+  ASSERT_EQ(shell(bin + " map " + (dir / "out").string() + " --quiet"), 0);
+  EXPECT_EQ(rheomap::render::read_png((dir / "out" / "montage.png").string()).rgb, whole.rgb);
   fs::remove_all(dir);
 }
 
