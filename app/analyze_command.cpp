@@ -8,7 +8,7 @@
 
 namespace rheomap {
 
-int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fields, bool quiet) {
+int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fields, bool quiet, OrderParameters* order) {
   RunSummary summary;
   RunAnalysis a;
   try {
@@ -17,6 +17,7 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
     std::fprintf(stderr, "rheomap analyze: %s\n", e.what());
     return 2;
   }
+  if (order) *order = a.order;
   if (!quiet) {
     const DampingMeasures& d = a.damping;
     std::printf("%s: phase %s; dissipated %.4g +- %.2g J per cycle (cycles %d-%d, %s)", dir.c_str(), phase_name(a.phase).c_str(),

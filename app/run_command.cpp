@@ -9,12 +9,14 @@
 #include "app/progress.hpp"
 #include "app/replicas.hpp"
 #include "maps/analysis/analysis_request.hpp"
+#include "maps/analysis/phase_classifier.hpp"
 #include "maps/analysis/run_summary.hpp"
 #include "maps/figures/run_pictures.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/h5.hpp"
 #include "sim/run.hpp"
 #include "sim/run_file.hpp"
+#include "sim/run_reader.hpp"
 
 namespace rheomap {
 namespace {
@@ -30,10 +32,12 @@ struct RunArgs {
 };
 
 // The scene a checkpointed run was started with: its file's text and overrides, as run.h5 holds them.
-// `finished`: the run itself is over (its summary written), which only a replica set may resume.
-Scene scene_of_run(const std::string& dir, RunFileScene& given, bool& finished) {
+// `finished`: the run itself is over (its summary written), which only a replica set may resume;
+// `ended`: its driving is over but it kept its final state for its analysis to decide on.
+Scene scene_of_run(const std::string& dir, RunFileScene& given, bool& finished, bool& ended) {
   namespace fs = std::filesystem;
-  finished = fs::exists(RunSummary::in(dir));
+  ended = fs::exists(RunSummary::in(dir)) && fs::exists(checkpoint_path(dir));
+  finished = fs::exists(RunSummary::in(dir)) && !ended;
   try {
     given = read_run_file_scene(run_file_path(dir).string());
   } catch (const h5::Error& e) {
@@ -52,18 +56,73 @@ int replicas_after(const RunArgs& a, const Scene& scene, const std::string& scen
   return run_replicas(scene, scene_path, overrides, a.out, a.no_cache ? "" : a.cache_dir, a.quiet);
 }
 
+// Drive the scene (or resume it), write summary.json and print what the run did; `recorded`: the
+// cycles its frames cover. Returns the exit code.
+int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs& a, int& recorded) {
+  ProgressLine progress(a.quiet);
+  RunOptions o = opt;
+  o.progress = [&](const RunProgress& p) { progress.update(p); };
+  RunResult r;
+  try {
+    r = run_scene(scene, o);
+  } catch (const SceneError& e) {
+    progress.finish();
+    std::fprintf(stderr, "rheomap run: %s\n", e.what());
+    return 2;
+  } catch (const CheckpointError& e) {
+    progress.finish();
+    std::fprintf(stderr, "rheomap run: %s\n", e.what());
+    return 2;
+  } catch (const h5::Error& e) {
+    progress.finish();
+    std::fprintf(stderr, "rheomap run: %s\n", e.what());
+    return 3;
+  }
+  progress.finish();
+  recorded = static_cast<int>(r.frames / scene.recording.frames_per_cycle);
+  const RunSummary summary = RunSummary::of_run(scene, r);
+  summary.write(RunSummary::in(a.out));
+  if (!a.quiet) {
+    std::printf("%s: %s, A = %.3g mm, f = %.3g Hz, Gamma = %.3g, S = %.3g\n", a.out.c_str(), r.status.c_str(),
+                scene.drive.amplitude_m * 1e3, scene.drive.frequency_hz, summary.gamma().value_or(0.0),
+                summary.shaking_strength().value_or(0.0));
+    std::printf(
+        "  %zu spheres, stiffness scale %.3g (%s), dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, "
+        "%.1f s wall\n",
+        r.particles, scene.numerics.stiffness_scale, scene.numerics.stiffness_automatic ? "automatic" : "set", r.time_step.dt_s,
+        r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s, r.wall_s);
+    std::printf(
+        "  dissipated per recorded cycle %.4g J; ledger residual %.2e; largest overlap %.3g %% of d "
+        "(Hertz predicts %.3g %%)\n",
+        r.dissipated_per_cycle_J, r.energy_balance_residual, 100 * r.max_overlap_over_d, 100 * r.hertz_overlap_over_d);
+    std::printf("  %zu of at most %d cycles (run_control %s: %s", r.cycles.size(), scene.drive.cycles,
+                scene.run_control.mode.c_str(), stop_reason_name(r.stop));
+    if (r.judged_at_cycle >= 0 && static_cast<int>(r.cycles.size()) == r.judged_at_cycle + recorded)
+      std::printf(" after cycle %d, then %d recorded", r.judged_at_cycle, recorded);
+    else if (r.judged_at_cycle >= 0)
+      std::printf(" after cycle %d, inside the last %d recorded", r.judged_at_cycle, recorded);
+    std::printf(")\n");
+    for (const auto& w : summary.warnings()) std::printf("  warning: %s\n", w.c_str());
+  }
+  if (r.status != "ok") {
+    std::fprintf(stderr, "rheomap run: failed: %s\n", r.error.c_str());
+    return 3;
+  }
+  return 0;
+}
+
 int run_command(RunArgs a) {
   Scene scene;
   std::string scene_path = a.scene;
   std::vector<std::string> overrides = a.set;
-  bool finished = false;
+  bool finished = false, ended = false;
   try {
     if (!a.resume.empty()) {
       if (!a.scene.empty() || !a.set.empty() || !a.out.empty())
         throw SceneError("--resume DIR continues the run in DIR with its own scene: give no scene, --set or --out");
       a.out = a.resume;
       RunFileScene given;
-      scene = scene_of_run(a.out, given, finished);
+      scene = scene_of_run(a.out, given, finished, ended);
       scene_path = given.source, overrides = given.overrides;
     } else {
       if (a.scene.empty() || a.out.empty()) throw SceneError("a scene and --out DIR are needed (or --resume DIR)");
@@ -92,57 +151,40 @@ int run_command(RunArgs a) {
                                                       ? static_cast<std::size_t>(scene.particles.count)
                                                       : scene.particles.explicit_particles.size());
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
-  ProgressLine progress(a.quiet);
-  opt.progress = [&](const RunProgress& p) { progress.update(p); };
-  RunResult r;
-  try {
-    r = run_scene(scene, opt);
-  } catch (const SceneError& e) {
-    progress.finish();
-    std::fprintf(stderr, "rheomap run: %s\n", e.what());
-    return 2;
-  } catch (const CheckpointError& e) {
-    progress.finish();
-    std::fprintf(stderr, "rheomap run: %s\n", e.what());
-    return 2;
-  } catch (const h5::Error& e) {
-    progress.finish();
-    std::fprintf(stderr, "rheomap run: %s\n", e.what());
-    return 3;
-  }
-  progress.finish();
-  const RunSummary summary = RunSummary::of_run(scene, r);
-  summary.write(RunSummary::in(a.out));
-  if (!a.quiet) {
-    std::printf("%s: %s, A = %.3g mm, f = %.3g Hz, Gamma = %.3g, S = %.3g\n", a.out.c_str(), r.status.c_str(),
-                scene.drive.amplitude_m * 1e3, scene.drive.frequency_hz, summary.gamma().value_or(0.0),
-                summary.shaking_strength().value_or(0.0));
-    std::printf(
-        "  %zu spheres, stiffness scale %.3g (%s), dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, "
-        "%.1f s wall\n",
-        r.particles, scene.numerics.stiffness_scale, scene.numerics.stiffness_automatic ? "automatic" : "set", r.time_step.dt_s,
-        r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s, r.wall_s);
-    std::printf(
-        "  dissipated per recorded cycle %.4g J; ledger residual %.2e; largest overlap %.3g %% of d "
-        "(Hertz predicts %.3g %%)\n",
-        r.dissipated_per_cycle_J, r.energy_balance_residual, 100 * r.max_overlap_over_d, 100 * r.hertz_overlap_over_d);
-    std::printf("  %zu of at most %d cycles (run_control %s: %s", r.cycles.size(), scene.drive.cycles,
-                scene.run_control.mode.c_str(), stop_reason_name(r.stop));
-    if (r.judged_at_cycle >= 0 && static_cast<int>(r.cycles.size()) == r.judged_at_cycle + scene.drive.record_cycles)
-      std::printf(" after cycle %d, then %d recorded", r.judged_at_cycle, scene.drive.record_cycles);
-    else if (r.judged_at_cycle >= 0)
-      std::printf(" after cycle %d, inside the last %d recorded", r.judged_at_cycle, scene.drive.record_cycles);
-    std::printf(")\n");
-    for (const auto& w : summary.warnings()) std::printf("  warning: %s\n", w.c_str());
-  }
-  if (r.status != "ok") {
-    std::fprintf(stderr, "rheomap run: failed: %s\n", r.error.c_str());
-    return 3;
+  // The final state is kept until the analysis has said whether the recording must go on.
+  const bool may_lengthen = analysis.analyze && scene.run_control.roll_check_cycles > 0 && scene.drive.record_cycles > 0;
+  opt.keep_final_checkpoint = may_lengthen;
+  const std::string checkpoint = checkpoint_path(a.out).string();
+  int recorded = scene.drive.record_cycles;
+  // Killed after its driving ended, before its analysis had decided: not driven again.
+  if (!ended) {
+    if (const int code = drive_and_summarise(scene, opt, a, recorded); code != 0) return code;
+  } else {
+    try {
+      recorded = RunReader(run_file_path(a.out).string()).recorded_cycles();
+    } catch (const h5::Error& e) {
+      std::fprintf(stderr, "rheomap run: %s\n", e.what());
+      return 2;
+    }
   }
   if (analysis.analyze || scene.run_control.replicas > 1) {  // the replicas are pooled by their analyses
-    const int code = analyze_run_dir(a.out, analysis.fields, a.quiet);
-    if (code != 0) return code;
+    OrderParameters order;
+    if (const int code = analyze_run_dir(a.out, analysis.fields, a.quiet, &order); code != 0) return code;
+    // Once: a lengthened recording is not lengthened again.
+    if (may_lengthen && recorded <= scene.drive.record_cycles && rolls_suspected(order)) {
+      if (!a.quiet)
+        std::printf("  rolls suspected (convection %.3g, noise %.3g, persistence %.3g): %d cycles more recorded\n",
+                    order.convection, order.convection_noise, order.convection_persistence,
+                    scene.run_control.roll_check_cycles);
+      RunOptions longer = opt;
+      longer.resume = true;
+      longer.recording_extension_cycles = scene.run_control.roll_check_cycles;
+      longer.keep_final_checkpoint = false;
+      if (const int code = drive_and_summarise(scene, longer, a, recorded); code != 0) return code;
+      if (const int code = analyze_run_dir(a.out, analysis.fields, a.quiet); code != 0) return code;
+    }
   }
+  std::filesystem::remove(checkpoint);  // nothing more to record
   if (const int code = replicas_after(a, scene, scene_path, overrides); code != 0) return code;
   // Pictures only when asked for, and only what the scene's [output] names.
   if (a.render && (pictures.snapshot || pictures.movie)) {

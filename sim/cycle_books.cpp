@@ -42,11 +42,11 @@ void close_cycle(System& sys, const DriveSchedule& d, double weight_N, DriveLoop
   loop.next_cycle = d.step_at(d.t_start + ++loop.cycle * d.period + d.period);
 }
 
-double mean_recorded_wall_work_J(const std::vector<CycleRecord>& cycles, const DriveSpec& drive) {
+double mean_recorded_wall_work_J(const std::vector<CycleRecord>& cycles, int recorded_cycles) {
   double w = 0;
   int nc = 0;
   for (const auto& c : cycles)
-    if (c.index >= static_cast<int>(cycles.size()) - drive.record_cycles) {
+    if (c.index >= static_cast<int>(cycles.size()) - recorded_cycles) {
       w += c.wall_work_J;
       ++nc;
     }

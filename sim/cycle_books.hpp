@@ -13,6 +13,6 @@ namespace rheomap {
 void close_cycle(System& sys, const DriveSchedule& d, double weight_N, DriveLoop& loop, RunResult& r, RunFileWriter* file);
 
 // The mean wall work of the recorded cycles: the dissipation per cycle the summary reports.
-double mean_recorded_wall_work_J(const std::vector<CycleRecord>& cycles, const DriveSpec& drive);
+double mean_recorded_wall_work_J(const std::vector<CycleRecord>& cycles, int recorded_cycles);
 
 }  // namespace rheomap

@@ -61,4 +61,18 @@ struct DriveLoop {
   double wall_s = 0, drive_wall_s = 0;  // spent up to this point
 };
 
+// The timetable of a run resumed where `loop` stands, ending at loop.end_cycle. Once frames are
+// recorded, the recording starts where they did: a recording lengthened after the run (rolls
+// suspected, app/run_command.cpp) holds more cycles than drive.record_cycles.
+inline DriveSchedule resumed_schedule(const Scene& s, double dt, const DriveLoop& loop) {
+  DriveSchedule d = make_schedule(s, dt, loop.end_cycle);
+  if (loop.frame_times.empty()) return d;
+  const int fpc = s.recording.frames_per_cycle;
+  // The first frame closes the first recorded cycle's first 1/fpc (to a step).
+  const long first_cycle = std::lround((loop.frame_times.front() - d.t_start) / d.period - 1.0 / fpc);
+  d.record_start = d.t_start + first_cycle * d.period;
+  d.frames_total = static_cast<long>(loop.end_cycle - first_cycle) * fpc;
+  return d;
+}
+
 }  // namespace rheomap

@@ -114,7 +114,10 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
 
   DriveLoop loop;
   System sys = opt.resume ? read_checkpoint(checkpoint, s, d.dt, loop, r) : settled_system(s, opt, d, loop, r, wall_t0);
-  if (opt.resume) d = make_schedule(s, d.dt, loop.end_cycle);  // where run control had set the end
+  if (opt.resume) {
+    loop.end_cycle += opt.recording_extension_cycles;  // the recording goes on from the run's end
+    d = resumed_schedule(s, d.dt, loop);                // where run control had set the end
+  }
   r.threads = sys.threads;
   sys.box.amplitude_m = s.drive.amplitude_m;  // a resumed System's drive (a fresh one was lifted with it)
   sys.box.frequency_hz = s.drive.frequency_hz;
@@ -134,7 +137,8 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   const long resumed_at = loop.step;
   const double wall_before_s = loop.wall_s, drive_wall_before_s = loop.drive_wall_s;
 
-  for (long step = loop.step; step <= d.n_steps; ++step) {
+  long step = loop.step;
+  for (; step <= d.n_steps; ++step) {
     sys.forces_and_kick();
     if (const std::string stop = overlap_failure(s, sys); !stop.empty()) {
       r.status = "failed", r.error = stop;
@@ -190,8 +194,19 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
 
   if (file) {
     file->flush();
+    if (opt.keep_final_checkpoint && r.status == "ok") {
+      // The state a step later, as a checkpoint written while driving holds it.
+      sys.drift();
+      DriveLoop at = loop;
+      at.step = step + 1;
+      at.rows = file->rows();
+      at.wall_s = r.wall_s;
+      at.drive_wall_s = r.drive_wall_s;
+      write_checkpoint(checkpoint, s, sys, at, r);
+    } else {
+      std::filesystem::remove(checkpoint);  // the run is over: nothing to resume
+    }
     file.reset();
-    std::filesystem::remove(checkpoint);  // the run is over: nothing to resume
     write_xdmf(xdmf_path(opt.out_dir).string(), run_file_path("").string(), loop.frame_times, sys.p.n, sys.terms.rotation());
   }
   return r;

@@ -23,6 +23,8 @@ class RunReader {
   const std::vector<double>& radius_m() const { return radius_; }
   const Scene& scene() const { return scene_; }
   int frames_per_cycle() const { return frames_per_cycle_; }
+  // The cycles the frames cover: drive.record_cycles, or more where the recording was lengthened.
+  int recorded_cycles() const { return frames_per_cycle_ > 0 ? static_cast<int>(frames() / frames_per_cycle_) : 0; }
   // The drive cycle a frame closes (frames sit at the ends of the 1/frames_per_cycle steps).
   int cycle_of_frame(std::size_t index) const;
   RunFrame frame(std::size_t index) const;

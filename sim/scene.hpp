@@ -95,6 +95,7 @@ struct RunControlSpec {
   int min_stationary_cycles = 20;    // before the interval is believed
   int replicas = 1;                  // independent beds of the point (insertion seeds seed, seed + 1, ...)
   std::string replicate = "always";  // or "multistable": the others only where the first switches level
+  int roll_check_cycles = 24;        // recorded in addition where the analysis suspects rolls
 
   bool adaptive() const { return mode == "adaptive"; }
 };

@@ -162,6 +162,10 @@ const std::vector<KeySpec>& scene_keys() {
        "between two levels.",
        key_field<&Scene::run_control, &Rc::replicate>,
        {"always", "multistable"}},
+      {"run_control.roll_check_cycles", K::Integer, "", "", 0, 1e6, false, false,
+       "Cycles recorded in addition, once, where the run's analysis finds a mean flow of roll size over a floated or "
+       "fluidised bed that its recording is too short to confirm or reject (output.analyze); 0: never.",
+       key_field<&Scene::run_control, &Rc::roll_check_cycles>},
       {"output.frames_per_cycle", K::Integer, "", "", 1, 10000, false, false, "Particle frames written per recorded drive cycle.",
        key_field<&Scene::recording, &R::frames_per_cycle>},
       {request_keys::kAnalyze, K::Boolean, "", "false", 0, 0, false, false,

@@ -88,7 +88,7 @@ DampingMeasures damping_measures(const RunReader& run, int judged_cycles) {
   // The recorded cycles; a whole number of 4 of them when there are at least 4, because
   // period-doubled bouncing beds alternate hard and soft impacts (shared/notes/peer-baselines.md).
   const int total = static_cast<int>(work.size());
-  int used = std::min(s.drive.record_cycles, total);
+  int used = std::min(run.recorded_cycles(), total);
   if (used >= 4) used -= used % 4;
   d.first_cycle = total - used;
   d.last_cycle = total - 1;
@@ -107,7 +107,7 @@ DampingMeasures damping_measures(const RunReader& run, int judged_cycles) {
   // Resting over the 8 cycles before the recorded ones (where run control stopped it) or the last 8.
   const std::vector<CycleRecord> books = cycle_records(run);
   const std::vector<CycleRecord> before_recording(books.begin(),
-                                                  books.end() - std::min<long>(s.drive.record_cycles, books.size()));
+                                                  books.end() - std::min<long>(run.recorded_cycles(), books.size()));
   const bool rested = resting_bed(books, d.reference_energy_J, s.run_control.psi_floor) ||
                       resting_bed(before_recording, d.reference_energy_J, s.run_control.psi_floor);
   d.psi_floor = s.run_control.psi_floor;

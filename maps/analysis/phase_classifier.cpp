@@ -35,6 +35,10 @@ bool gas_under_lid(const OrderParameters& o) {
 
 bool strikes_lid(const OrderParameters& o) { return moving(o) && o.lid_impulse >= kLidStrike; }
 
+bool rolls_suspected(const OrderParameters& o) {
+  return fluid(o) && (floated(o) || o.collective_motion < kFluidised) && o.convection >= kConvection && !rolls(o);
+}
+
 const std::vector<PhaseRule>& phase_rules() {
   static const std::vector<PhaseRule> rules = {
       {Phase::solid, [](const OrderParameters& o) { return o.flight_fraction < kFlightSolid; },

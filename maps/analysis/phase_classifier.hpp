@@ -40,5 +40,8 @@ const std::vector<PhaseRule>& phase_rules();
 Phase classify_phase(const OrderParameters& op);  // the one phase whose rule holds
 // A bed (not a gas) that strikes the lid: its impulse there per cycle >= 0.1 M A omega.
 bool strikes_lid(const OrderParameters& op);
+// A mean flow of roll size over a base state that can convect, which the recording is too short to
+// confirm (three standard errors, the same rolls in both halves) or reject: worth recording longer.
+bool rolls_suspected(const OrderParameters& op);
 
 }  // namespace rheomap

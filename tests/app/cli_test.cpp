@@ -258,6 +258,11 @@ TEST(Cli, RunControlStopsOnceKnownWithTheLongRunsPsiInsideAndARestingBedAsABound
   const auto adaptive = read_json(dir / "adaptive" / "summary.json"), fixed = read_json(dir / "fixed" / "summary.json");
   EXPECT_EQ(adaptive["run_control"]["stop_reason"], "converged");
   EXPECT_EQ(fixed["run_control"]["stop_reason"], "fixed");
+  // The final state kept for the analysis to decide on a longer recording is gone once it has.
+  for (const char* run : {"adaptive", "fixed"}) {
+    EXPECT_FALSE(fs::exists(dir / run / "checkpoint.bin")) << run;
+    EXPECT_EQ(read_json(dir / run / "summary.json")["run_control"]["recorded_cycles"], 2) << run;
+  }
   EXPECT_EQ(fixed["run_control"]["cycles_run"], 200);
   const int judged = adaptive["run_control"]["judged_at_cycle"], ran = adaptive["run_control"]["cycles_run"];
   EXPECT_EQ(ran, judged + 2) << "then the recorded cycles";

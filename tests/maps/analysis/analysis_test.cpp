@@ -197,6 +197,31 @@ TEST(Analysis, SlabsAtTheLidTailsAtTheLidAndNoiseAreNotSuspendedPhases) {
   EXPECT_EQ(classify_phase(arched), Phase::undulations);
 }
 
+TEST(Analysis, RollsTooNoisyOrUnsettledToCallAreSuspectedOnlyOverABaseThatCanConvect) {
+  const auto cases = synthetic();
+  auto the = [&](const std::string& name) {
+    for (const auto& [n, o] : cases)
+      if (n == name) return o;
+    throw std::logic_error(name);
+  };
+  OrderParameters o = the("buoyancy_convection");
+  EXPECT_FALSE(rolls_suspected(o)) << "rolls already called need no longer recording";
+  o.convection_noise = 0.2;  // the mean flow within three of its standard errors
+  EXPECT_EQ(classify_phase(o), Phase::leidenfrost);
+  EXPECT_TRUE(rolls_suspected(o));
+  o.convection_noise = 0.05, o.convection_persistence = 0.2;  // halves not yet the same pattern
+  EXPECT_TRUE(rolls_suspected(o));
+  o.convection = 0.1;  // a mean flow below roll size: nothing to confirm
+  EXPECT_FALSE(rolls_suspected(o));
+  // A flow over a bed that lands dense, or a body: no base state for buoyancy convection.
+  OrderParameters landing = the("bouncing_bed");
+  landing.convection = 0.4, landing.convection_noise = 0.2;
+  EXPECT_FALSE(rolls_suspected(landing));
+  for (const auto& [name, c] : cases)
+    if (name != "leidenfrost" && name != "bidirectional_leidenfrost" && name != "buoyancy_convection")
+      EXPECT_FALSE(rolls_suspected(c)) << name;
+}
+
 }  // namespace
 }  // namespace rheomap
 
