@@ -3,6 +3,8 @@
 
 python3 bench/phase_points.py runs/paper_map_rc/sweep.csv [A_mm/f_Hz ...]
 (no points: every point). Reads sweep.csv as `rheomap sweep` / `rheomap map` write it.
+python3 bench/phase_points.py SWEEP.csv --ranges: each order parameter's range over the points of
+each phase (bouncing beds that strike the lid apart), the measured margins docs/phases.md quotes.
 """
 import csv
 import sys
@@ -13,7 +15,7 @@ COLUMNS = [("phase", "phase"), ("lid_contact", "lid"), ("psi_reported", "psi"), 
            ("collective_motion", "CM / fluct."), ("lid_impulse", "lid J / MAw"),
            ("lid_power_share", "lid work share"), ("lid_temperature_ratio", "T lid / T peak"),
            ("convection", "rolls"), ("convection_noise", "noise"), ("convection_persistence", "halves corr."),
-           ("undulation_over_d", "waves [d]")]
+           ("undulation_over_d", "waves [d]"), ("column_wave", "column wave")]
 
 
 def number(text):
@@ -24,8 +26,28 @@ def number(text):
     return f"{v:.3g}"
 
 
+def ranges(rows):
+    groups = {}
+    for r in rows:
+        if not r.get("phase"):
+            continue
+        name = r["phase"] + (" (lid_contact)" if r.get("lid_contact") in ("1", "true") else "")
+        groups.setdefault(name, []).append(r)
+    print("| phase | points | " + " | ".join(h for c, h in COLUMNS[4:]) + " |")
+    print("|---" * (len(COLUMNS) - 2) + "|")
+    for name in sorted(groups):
+        cells = [name, str(len(groups[name]))]
+        for c, _ in COLUMNS[4:]:
+            values = [float(r[c]) for r in groups[name] if r.get(c) not in (None, "")]
+            cells.append(f"{number(str(min(values)))}-{number(str(max(values)))}" if values else "-")
+        print("| " + " | ".join(cells) + " |")
+
+
 def main():
     rows = list(csv.DictReader(open(sys.argv[1])))
+    if sys.argv[2:] == ["--ranges"]:
+        ranges(rows)
+        return
     wanted = [tuple(float(x) for x in p.split("/")) for p in sys.argv[2:]]
     print("| A [mm] | f [Hz] | S | " + " | ".join(h for _, h in COLUMNS) + " |")
     print("|---" * (len(COLUMNS) + 3) + "|")
