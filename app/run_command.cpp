@@ -102,6 +102,9 @@ int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs
     else if (r.judged_at_cycle >= 0)
       std::printf(" after cycle %d, inside the last %d recorded", r.judged_at_cycle, recorded);
     std::printf(")\n");
+    if (recorded > scene.drive.record_cycles)
+      std::printf("  recording lengthened to %d cycles where rolls were suspected (run_control.roll_check_cycles)\n",
+                  recorded);
     for (const auto& w : summary.warnings()) std::printf("  warning: %s\n", w.c_str());
   }
   if (r.status != "ok") {
@@ -167,21 +170,27 @@ int run_command(RunArgs a) {
       return 2;
     }
   }
+  // A run whose analysis fails is not lengthened: its final state goes.
+  auto analysed = [&](OrderParameters* order) {
+    const int code = analyze_run_dir(a.out, analysis.fields, a.quiet, order);
+    if (code != 0) std::filesystem::remove(checkpoint);
+    return code;
+  };
   if (analysis.analyze || scene.run_control.replicas > 1) {  // the replicas are pooled by their analyses
     OrderParameters order;
-    if (const int code = analyze_run_dir(a.out, analysis.fields, a.quiet, &order); code != 0) return code;
+    if (const int code = analysed(&order); code != 0) return code;
     // Once: a lengthened recording is not lengthened again.
     if (may_lengthen && recorded <= scene.drive.record_cycles && rolls_suspected(order)) {
       if (!a.quiet)
         std::printf("  rolls suspected (convection %.3g, noise %.3g, persistence %.3g): %d cycles more recorded\n",
                     order.convection, order.convection_noise, order.convection_persistence,
                     scene.run_control.roll_check_cycles);
+      // Its final state kept too, until its own analysis is written (a kill before that resumes there).
       RunOptions longer = opt;
       longer.resume = true;
       longer.recording_extension_cycles = scene.run_control.roll_check_cycles;
-      longer.keep_final_checkpoint = false;
       if (const int code = drive_and_summarise(scene, longer, a, recorded); code != 0) return code;
-      if (const int code = analyze_run_dir(a.out, analysis.fields, a.quiet); code != 0) return code;
+      if (const int code = analysed(nullptr); code != 0) return code;
     }
   }
   std::filesystem::remove(checkpoint);  // nothing more to record
@@ -212,7 +221,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--resume", args->resume,
                   "Continue the killed run in DIR from its last checkpoint (same result as never stopping)");
   cmd->add_option("--checkpoint-every", args->checkpoint_every_s,
-                  "Seconds of wall time between checkpoints (DIR/checkpoint.bin, removed when the run ends); 0: none")
+                  "Seconds of wall time between checkpoints (DIR/checkpoint.bin, removed when the run and its analysis "
+                  "are done); 0: none")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", args->threads,
                   "Threads for the force loop (default 0: every core this process may use from 10 000 spheres on, "

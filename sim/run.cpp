@@ -195,14 +195,17 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   if (file) {
     file->flush();
     if (opt.keep_final_checkpoint && r.status == "ok") {
-      // The state a step later, as a checkpoint written while driving holds it.
-      sys.drift();
-      DriveLoop at = loop;
-      at.step = step + 1;
-      at.rows = file->rows();
-      at.wall_s = r.wall_s;
-      at.drive_wall_s = r.drive_wall_s;
-      write_checkpoint(checkpoint, s, sys, at, r);
+      // The state a step later, as a checkpoint written while driving holds it; a resumed run that
+      // had nothing left to drive keeps the final checkpoint it was resumed from.
+      if (resumed_at <= d.n_steps) {
+        sys.drift();
+        DriveLoop at = loop;
+        at.step = step + 1;
+        at.rows = file->rows();
+        at.wall_s = r.wall_s;
+        at.drive_wall_s = r.drive_wall_s;
+        write_checkpoint(checkpoint, s, sys, at, r);
+      }
     } else {
       std::filesystem::remove(checkpoint);  // the run is over: nothing to resume
     }

@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 
 bool point_done(const fs::path& dir) {
   const auto s = RunSummary::read(RunSummary::in(dir));
-  return s && (s->analysed() || s->failed());
+  // A checkpoint beside an analysed run: its analysis may still lengthen the recording.
+  return s && (s->analysed() || s->failed()) && !fs::exists(checkpoint_path(dir));
 }
 
 std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& points, const fs::path& out) {

@@ -1,6 +1,8 @@
 // A finished run keeps its final state and records more cycles on request (where its analysis
 // suspects rolls): the lengthened run is the run that had recorded that long from the start.
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <unistd.h>
 
@@ -38,7 +40,19 @@ TEST(RecordingExtension, ALengthenedRecordingEqualsOneThatLongFromTheStart) {
   ASSERT_TRUE(fs::exists(checkpoint_path(opt.out_dir))) << "the final state is kept";
   EXPECT_EQ(RunReader(run_file_path(opt.out_dir).string()).recorded_cycles(), 2);
 
+  // Killed after the run ended, before its summary: resumed with nothing to drive, it keeps the
+  // final state as it was (not a step further on).
+  auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  };
+  const std::string kept = bytes(checkpoint_path(opt.out_dir));
   opt.resume = true;
+  const RunResult again = run_scene(short_scene, opt);
+  ASSERT_EQ(again.status, "ok") << again.error;
+  EXPECT_EQ(again.cycles.size(), 6u);
+  EXPECT_EQ(bytes(checkpoint_path(opt.out_dir)), kept);
+
   opt.keep_final_checkpoint = false;
   opt.recording_extension_cycles = 3;
   const RunResult lengthened = run_scene(short_scene, opt);
