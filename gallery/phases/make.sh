@@ -3,11 +3,12 @@
 # that decided its label (docs/phases.md). The runs are points of the paper map, so they are the
 # map's own; the gas point is the paper's box with 200 of its spheres (the full bed stays dense).
 #
-#   build/rheomap sweep gallery/sweeps/paper.toml --out runs/paper_map   # the map (hours on 2 cores)
-#   gallery/phases/make.sh runs/paper_map [build/rheomap]
+#   build/rheomap sweep gallery/sweeps/paper.toml --out gallery/sweeps/paper   # the map (hours on 2 cores)
+#   gallery/phases/make.sh gallery/sweeps/paper [build/rheomap]
 #
 # Each point is analysed again with the binary given (its label by today's rules) and drawn with
-# `rheomap render --snapshot --fields --size 640x360`.
+# `rheomap render --snapshot --fields --size 640x360`; a point whose run.h5 the map folder no longer
+# holds is run again as the sweep ran it (the same scene and overrides: the same run).
 set -euo pipefail
 map=${1:?usage: gallery/phases/make.sh MAP_DIR [RHEOMAP]}
 bin=${2:-build/rheomap}
@@ -46,10 +47,30 @@ names=()
 for entry in "${points[@]}"; do
   read -r name a f <<<"$entry"
   src="$map/$(folder_of "$a" "$f")"
-  # A copy that reads the map's run.h5: the map's folder keeps its own summary and pictures.
-  mkdir -p "$work/$name"
-  cp "$src/summary.json" "$work/$name/"
-  ln -s "$(cd "$src" && pwd)/run.h5" "$work/$name/run.h5"
+  if [[ -f "$src/run.h5" ]]; then
+    # A copy that reads the map's run.h5: the map's folder keeps its own summary and pictures.
+    mkdir -p "$work/$name"
+    cp "$src/summary.json" "$work/$name/"
+    ln -s "$(cd "$src" && pwd)/run.h5" "$work/$name/run.h5"
+  else
+    # A map kept without its run files (gallery/sweeps/paper): the point again, as the sweep ran it.
+    mapfile -t sets < <(python3 -c 'import json, sys; [print(x) for x in json.load(open(sys.argv[1]))["set"]]' "$map/sweep.json")
+    args=()
+    for kv in "${sets[@]}"; do args+=(--set "$kv"); done
+    # The point's own values to the last digit (a linspace's 3 mm is 0.0030000000000000005).
+    mapfile -t values < <(python3 - "$map/sweep.json" "$(basename "$src")" <<'EOF'
+import json, sys
+sweep = json.load(open(sys.argv[1]))
+keys = [x["key"] for x in sweep["axes"]]
+point = next(p for p in sweep["points"] if p["folder"] == sys.argv[2])
+for k, v in zip(keys, point["values"]):
+    print(f"{k}={v!r}")
+EOF
+    )
+    for kv in "${values[@]}"; do args+=(--set "$kv"); done
+    "$bin" run "$root/gallery/scenes/paper.toml" --out "$work/$name" --quiet --threads 1 --set output.analyze=true \
+      "${args[@]}" --set run_control.replicas=1
+  fi
   names+=("$name")
 done
 # The gas: 200 spheres of the paper's bed at A = 5 mm, f = 60 Hz.
@@ -66,14 +87,20 @@ for name in "${names[@]}"; do
   cp "$work/$name/fields/packing_fraction_by_phase.png" "$here/${name}_by_phase.png"
 done
 
-python3 - "$work" "${names[@]}" >"$here/README.md" <<'EOF'
-import json, sys
-work, names = sys.argv[1], sys.argv[2:]
+python3 - "$work" "$map" "${names[@]}" >"$here/README.md" <<'EOF'
+import collections, csv, json, os, sys
+work, map_dir, names = sys.argv[1], sys.argv[2], sys.argv[3:]
 print("# Phases of the paper scene, one run each\n")
 print("Made by `gallery/phases/make.sh MAP_DIR` from the points of the paper map (gallery/sweeps/paper.toml:")
 print("run control, at most 80 cycles, 8 recorded at 16 frames a cycle) and one run of 200 spheres for the")
 print("gas; analysed and drawn with the landed code. The rules and what the numbers mean: docs/phases.md.")
-print("No run of the paper's plane is labelled buoyancy_convection (docs/phases.md says where it was looked for).\n")
+table = os.path.join(map_dir, "sweep.csv")
+if os.path.exists(table):
+    count = collections.Counter(r["phase"] for r in csv.DictReader(open(table)) if r.get("phase"))
+    print("The map's points by phase: " + ", ".join(f"{p} {n}" for p, n in sorted(count.items())) + "; where a phase")
+    print("missing from it was looked for: docs/phases.md.\n")
+else:
+    print()
 cols = [("flight_fraction", "flight"), ("phi_floor", "phi floor"), ("phi_max", "phi peak"), ("period_cycles", "period"),
         ("collective_motion", "CM / fluct."), ("lid_impulse", "lid J / MAw"), ("lid_power_share", "lid work"),
         ("convection", "rolls"), ("convection_persistence", "halves corr."), ("undulation_over_d", "waves [d]")]
