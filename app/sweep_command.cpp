@@ -12,6 +12,7 @@ namespace {
 
 struct SweepArgs {
   std::string sweep, out, cache_dir;
+  std::vector<std::string> points;
   int jobs = 0;
   bool quiet = false, list = false;
 };
@@ -38,7 +39,9 @@ int sweep_command(const SweepArgs& a) {
     return 0;
   }
   bool report = true;
-  const int code = run_sweep(spec, a.out, sweep_run_options(a.cache_dir, a.jobs, a.quiet), report);
+  SweepRunOptions run = sweep_run_options(a.cache_dir, a.jobs, a.quiet);
+  run.only = a.points;
+  const int code = run_sweep(spec, a.out, run, report);
   if (!report || code == 2) return code;
   const int maps = write_maps(a.out, a.quiet);
   return code ? code : maps;
@@ -55,6 +58,10 @@ void add_sweep_commands(CLI::App& app) {
   cmd->add_flag("--list", a->list, "Check every point's scene and list the points; run nothing");
   cmd->add_option("--jobs", a->jobs, "Points run at once (default: one per core; under mpirun one per rank)");
   cmd->add_option("--cache-dir", a->cache_dir, "Where settled fills are cached");
+  cmd->add_option("--points", a->points,
+                  "Run only these points (folders as --list names them, comma-separated) and their replicas, "
+                  "first; a later sweep into the same folder runs the others")
+      ->delimiter(',');
   cmd->add_flag("--quiet", a->quiet, "No progress lines");
   cmd->callback([a] { set_exit_code(sweep_command(*a)); });
   auto dir = std::make_shared<std::string>();

@@ -71,7 +71,17 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
   int failed = 0;
   // Two rounds: the points with the replicas that always run, then the replicas of the points whose
   // own run switches level.
-  const std::vector<SweepPoint> first = first_round(spec.points), candidates = multistable_candidates(spec.points);
+  std::vector<SweepPoint> chosen = spec.points;
+  if (!a.only.empty()) {
+    for (const auto& name : a.only)
+      if (std::none_of(spec.points.begin(), spec.points.end(), [&](const SweepPoint& p) { return p.folder == name; })) {
+        std::fprintf(stderr, "rheomap sweep: --points: %s is no point of this sweep (rheomap sweep --list names them)\n",
+                     name.c_str());
+        return 2;
+      }
+    std::erase_if(chosen, [&](const SweepPoint& p) { return std::find(a.only.begin(), a.only.end(), p.folder) == a.only.end(); });
+  }
+  const std::vector<SweepPoint> first = first_round(chosen), candidates = multistable_candidates(chosen);
   if (mpi) {
     int rank = 0;
     failed = run_points_over_mpi(

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "maps/sweep/sweep_pool.hpp"
 #include "maps/sweep/sweep_spec.hpp"
@@ -14,6 +15,8 @@ struct SweepRunOptions {
   std::string cache_dir;  // settled fills
   int jobs = 0;           // 0: one per core (one per rank under mpirun)
   PointLauncher launch;   // how a point's run starts
+  // Only these points (folders, as --list prints them) and their replicas; empty: every point.
+  std::vector<std::string> only;
   // After each finished point; `earlier`: the points done before this call (may be empty).
   std::function<void(const SweepProgress&, std::size_t earlier)> progress;
 };

@@ -7,6 +7,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -278,6 +279,33 @@ TEST(Sweep, AFolderResumesOnlyTheSweepItHolds) {
       << "base = \"small.toml\"\n[grid]\n\"drive.amplitude_m\" = [0.002]\n[set]\n\"output.frames_per_cycle\" = 8\n";
   EXPECT_EQ(shell(bin + " sweep " + (dir / "other.toml").string() + out), 2);  // p000 would be the other A's
   EXPECT_EQ(fs::last_write_time(dir / "out" / "p000" / "summary.json"), first);
+  fs::remove_all(dir);
+}
+
+// --points runs the chosen points first; the plain sweep after it runs the others and keeps them.
+TEST(Sweep, ChosenPointsRunFirstAndTheRestLater) {
+  const fs::path dir = make_sweep("chosen", kGrid);
+  const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(),
+                    out = " --out " + (dir / "out").string() + " --cache-dir " + (dir / "cache").string() + " --quiet";
+  EXPECT_EQ(shell("(" + bin + " sweep " + sweep + out + " --points p000,p999 2> " + (dir / "err").string() + ")"), 2);
+  std::ifstream err(dir / "err");
+  const std::string message{std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>()};
+  EXPECT_NE(message.find("p999"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(dir / "out" / "p000" / "summary.json")) << "bad input runs nothing";
+
+  ASSERT_EQ(shell(bin + " sweep " + sweep + out + " --points p004,p008"), 0);
+  int run = 0;
+  for (const auto& e : fs::directory_iterator(dir / "out"))
+    if (e.is_directory()) {
+      const bool chosen = e.path().filename() == "p004" || e.path().filename() == "p008";
+      EXPECT_EQ(fs::exists(e.path() / "summary.json"), chosen) << e.path();
+      run += chosen;
+    }
+  EXPECT_EQ(run, 2);
+  const auto kept = fs::last_write_time(dir / "out" / "p004" / "summary.json");
+  ASSERT_EQ(shell(bin + " sweep " + sweep + out), 0);
+  for (int k = 0; k < 9; ++k) EXPECT_TRUE(fs::exists(dir / "out" / ("p00" + std::to_string(k)) / "summary.json")) << k;
+  EXPECT_EQ(fs::last_write_time(dir / "out" / "p004" / "summary.json"), kept);
   fs::remove_all(dir);
 }
 
