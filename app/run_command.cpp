@@ -191,6 +191,10 @@ int run_command(RunArgs a) {
       longer.recording_extension_cycles = scene.run_control.roll_check_cycles;
       if (const int code = drive_and_summarise(scene, longer, a, recorded); code != 0) return code;
       if (const int code = analysed(nullptr); code != 0) return code;
+      if (auto s = RunSummary::read(RunSummary::in(a.out))) {
+        s->add_lengthening(order, scene.drive.record_cycles);
+        s->write(RunSummary::in(a.out));
+      }
     }
   }
   std::filesystem::remove(checkpoint);  // nothing more to record

@@ -16,6 +16,7 @@
 namespace rheomap {
 
 struct RunAnalysis;
+struct OrderParameters;
 
 class RunSummary {
  public:
@@ -30,6 +31,9 @@ class RunSummary {
 
   // Adds (or replaces) the analysis; `fields`: the fields asked for, listed as such.
   void add_analysis(const RunAnalysis& a, const std::vector<std::string>& fields);
+  // Why the recording was lengthened: the mean flow the shorter one suspected, and its length
+  // (run_control.lengthened_for).
+  void add_lengthening(const OrderParameters& before, int recorded_cycles_before);
 
   bool failed() const;  // the run stopped on an error
   std::string error() const;

@@ -16,6 +16,7 @@
 #include "maps/analysis/phase_classifier.hpp"
 #include "maps/analysis/roll_modes.hpp"
 #include "maps/analysis/run_analysis.hpp"
+#include "maps/analysis/run_summary.hpp"
 #include "maps/analysis/surface_waves.hpp"
 #include "sim/run.hpp"
 #include "sim/run_file.hpp"
@@ -195,6 +196,24 @@ TEST(Analysis, SlabsAtTheLidTailsAtTheLidAndNoiseAreNotSuspendedPhases) {
   OrderParameters arched = the("leidenfrost");
   arched.phi_floor = 0.24, arched.collective_motion = 0.29, arched.undulation_over_d = 1.37;
   EXPECT_EQ(classify_phase(arched), Phase::undulations);
+}
+
+TEST(Analysis, ALengthenedRecordingSaysWhatTheShorterOneSuspected) {
+  const Scene sc = load_scene_text("[drive]\namplitude_m = 0.001\nfrequency_hz = 40.0\n", "test.toml");
+  RunSummary summary = RunSummary::of_run(sc, RunResult{});
+  OrderParameters before;
+  before.convection = 0.31, before.convection_noise = 0.12, before.convection_persistence = 0.2;
+  summary.add_lengthening(before, 8);
+  const fs::path file = fs::temp_directory_path() / ("rheomap_lengthened_" + std::to_string(::getpid()) + ".json");
+  summary.write(file);
+  std::ifstream in(file);
+  const auto j = nlohmann::json::parse(in)["run_control"]["lengthened_for"];
+  EXPECT_EQ(j["reason"], "rolls suspected");
+  EXPECT_EQ(j["recorded_cycles"], 8);
+  EXPECT_DOUBLE_EQ(j["convection"].get<double>(), 0.31);
+  EXPECT_DOUBLE_EQ(j["convection_noise"].get<double>(), 0.12);
+  EXPECT_DOUBLE_EQ(j["convection_persistence"].get<double>(), 0.2);
+  fs::remove(file);
 }
 
 TEST(Analysis, RollsTooNoisyOrUnsettledToCallAreSuspectedOnlyOverABaseThatCanConvect) {
