@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;  // --help is 0; any other misuse of the command line is 1
+  } catch (const std::exception& e) {
+    // What a command did not expect (a file it cannot write): said, never an abort.
+    std::fprintf(stderr, "rheomap: %s\n", e.what());
+    return 3;
   }
   return rheomap::exit_code();
 }

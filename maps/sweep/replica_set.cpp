@@ -47,8 +47,8 @@ std::vector<int> multistable_wanted(const std::vector<SweepPoint>& candidates, c
 }
 
 void pool_replicas(const std::vector<SweepPoint>& points, const fs::path& out) {
-  for (const auto& p : points)
-    if (p.replicas > 1) ReplicaPool::of(out / p.folder, p.replicas).write(out / p.folder);
+  for (const auto& p : points)  // a point not run yet (a sweep of chosen points) has nothing to pool
+    if (p.replicas > 1 && fs::exists(out / p.folder)) ReplicaPool::of(out / p.folder, p.replicas).write(out / p.folder);
 }
 
 }  // namespace rheomap

@@ -108,7 +108,7 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
       return 3;
     }
   }
-  pool_replicas(spec.points, out);
+  pool_replicas(chosen, out);
   if (failed > 0) std::fprintf(stderr, "rheomap sweep: %d point(s) failed (see their folders)\n", failed);
   return failed ? 3 : 0;
 }

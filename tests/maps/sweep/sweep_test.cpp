@@ -284,7 +284,8 @@ TEST(Sweep, AFolderResumesOnlyTheSweepItHolds) {
 
 // --points runs the chosen points first; the plain sweep after it runs the others and keeps them.
 TEST(Sweep, ChosenPointsRunFirstAndTheRestLater) {
-  const fs::path dir = make_sweep("chosen", kGrid);
+  // With replicas asked where a point is multistable: the points not chosen have none to pool.
+  const fs::path dir = make_sweep("chosen", kGrid, "\"run_control.replicas\" = 2\n\"run_control.replicate\" = \"multistable\"\n");
   const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(),
                     out = " --out " + (dir / "out").string() + " --cache-dir " + (dir / "cache").string() + " --quiet";
   EXPECT_EQ(shell("(" + bin + " sweep " + sweep + out + " --points p000,p999 2> " + (dir / "err").string() + ")"), 2);
