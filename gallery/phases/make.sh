@@ -101,10 +101,15 @@ if os.path.exists(table):
     print("missing from it was looked for: docs/phases.md.\n")
 else:
     print()
-cols = [("flight_fraction", "flight"), ("phi_floor", "phi floor"), ("phi_max", "phi peak"), ("period_cycles", "period"),
-        ("collective_motion", "CM / fluct."), ("lid_impulse", "lid J / MAw"), ("lid_power_share", "lid work"),
-        ("convection", "rolls"), ("convection_persistence", "halves corr."), ("undulation_over_d", "waves [d]")]
-print("| run | A [mm] | f [Hz] | Gamma | S | phase | lid contact | psi | " + " | ".join(h for _, h in cols) + " | pictures |")
+cols = [("flight_fraction", "flight"), ("phi_floor", "phi floor"), ("phi_max", "phi peak"), ("z_at_max_over_d", "z peak [d]"),
+        ("period_cycles", "period"), ("collective_motion", "CM / fluct."), ("lid_impulse", "lid J / MAw"),
+        ("lid_power_share", "lid work"), ("lid_temperature_ratio", "T lid / T peak"), ("convection", "rolls"),
+        ("convection_noise", "noise"), ("convection_persistence", "halves corr."), ("undulation_over_d", "waves [d]"),
+        ("column_wave", "column wave")]
+print("`phi floor` is the densest the floor layer gets in any phase bin of the period, `phi peak` the")
+print("time-averaged profile's peak: a bed that lands dense can read more in the first than in the second.")
+print("`slab at lid`: a bed (not a gas) whose impulse on the lid per cycle is at least 0.1 M A omega.\n")
+print("| run | A [mm] | f [Hz] | Gamma | S | phase | slab at lid | psi | " + " | ".join(h for _, h in cols) + " | pictures |")
 print("|---" * (len(cols) + 9) + "|")
 for n in names:
     j = json.load(open(f"{work}/{n}/summary.json"))
@@ -115,5 +120,10 @@ for n in names:
              f"**{j['phase']}**", "yes" if j.get("lid_contact") else "no", j["psi"]["reported"]]
     cells += [f"{o[k]:.3g}" for k, _ in cols]
     print("| " + " | ".join(cells) + " | " + pics + " |")
+longer = [n for n in names if json.load(open(f"{work}/{n}/summary.json"))["order_parameters"]["period_cycles"] > 1]
+if longer:
+    print(f"\nThe `by phase` pictures bin one drive cycle. {', '.join(longer)} repeat only over several cycles")
+    print("(`period`): there each bin mixes different cycles' states and the picture smears what the label")
+    print("read, whose bins span the whole period (docs/phases.md).")
 EOF
 echo "gallery/phases: ${#names[@]} runs drawn"
