@@ -31,7 +31,7 @@ def ranges(rows):
     for r in rows:
         if not r.get("phase"):
             continue
-        name = r["phase"] + (" (lid_contact)" if r.get("lid_contact") in ("1", "true") else "")
+        name = r["phase"] + (" (lid_contact)" if r.get("lid_contact") in ("1", "true", "yes") else "")
         groups.setdefault(name, []).append(r)
     print("| phase | points | " + " | ".join(h for c, h in COLUMNS[4:]) + " |")
     print("|---" * (len(COLUMNS) - 2) + "|")
