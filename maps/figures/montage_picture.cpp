@@ -75,14 +75,7 @@ render::Image montage_picture(const fs::path& dir, const SweepTable& t, const Sw
       view.add_image({i * cw + 0.05, k * ch + 0.05, i * cw + 1.65, k * ch + 0.95}, thumbs[cell]);
       const auto& q = t.points[p.point[cell]];
       if (!q.has_psi()) continue;
-      char b[48];
-      // A resting bed's psi is a bound ("< 0.005"), not a number to two places.
-      const std::string reported = q.summary ? q.summary->psi_reported() : "";
-      if (!reported.empty() && reported.front() == '<')
-        std::snprintf(b, sizeof b, "psi %s", reported.c_str());
-      else
-        std::snprintf(b, sizeof b, "psi %.2f", q.psi);
-      view.add_text(b, static_cast<int>(view.px_x(i * cw + 0.15)), static_cast<int>(view.px_y(k * ch + 0.8)), font, {20, 20, 20});
+      view.add_text(psi_label(q), static_cast<int>(view.px_x(i * cw + 0.15)), static_cast<int>(view.px_y(k * ch + 0.8)), font, {20, 20, 20});
     }
   label_plane(view, t, p, cw, ch, font);
   view.add_text(title, 150, H - 50, 20, {20, 20, 20});

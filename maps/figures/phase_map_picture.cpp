@@ -124,9 +124,7 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
     for (int i = 0; i < p.nx; ++i) {
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
       if (q < 0 || !t.points[q].has_psi()) continue;
-      char b[32];
-      std::snprintf(b, sizeof b, "psi %.2f", t.points[q].psi);
-      view.add_text(b, static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - font / 2, font,
+      view.add_text(psi_label(t.points[q]), static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - font / 2, font,
                     {255, 255, 255}, 1);
     }
   if (t.axes[p.ax].key == "drive.amplitude_m" && t.axes[p.az].key == "drive.frequency_hz") add_gamma_lines(view, t, p, font - 2);

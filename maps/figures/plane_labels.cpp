@@ -1,6 +1,7 @@
 #include "maps/figures/plane_labels.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace rheomap {
 namespace {
@@ -32,6 +33,14 @@ int map_category(const SweepTable::Point& p) {
   if (p.failed) return static_cast<int>(kPhases.size());
   if (!p.phase) return -1;
   return static_cast<int>(std::find(kPhases.begin(), kPhases.end(), *p.phase) - kPhases.begin());
+}
+
+std::string psi_label(const SweepTable::Point& p) {
+  const std::string reported = p.summary ? p.summary->psi_reported() : "";
+  if (!reported.empty() && reported.front() == '<') return "psi " + reported;
+  char b[32];
+  std::snprintf(b, sizeof b, "psi %.2f", p.psi);
+  return b;
 }
 
 std::string axis_title(const std::string& key) {

@@ -18,6 +18,9 @@ int map_category(const SweepTable::Point& p);
 
 std::string axis_title(const std::string& key);  // "A [mm]", "f [Hz]", "Gamma", ... or the key
 
+// A point's psi as the maps print it: "psi 0.48", or a resting bed's bound "psi < 0.005".
+std::string psi_label(const SweepTable::Point& p);
+
 // Under each column and beside each row of the plane's cells (cell (i, k) spans [i cw, (i+1) cw) x
 // [k ch, (k+1) ch) in the view): the axis values, and the axes' titles.
 // inset: the frame's margin inside the cells' extent, in cells (the damping contour's frame ends at
