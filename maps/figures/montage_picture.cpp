@@ -50,6 +50,7 @@ render::Image montage_picture(const fs::path& dir, const SweepTable& t, const Sw
     for (std::size_t cell = 0; cell < p.point.size(); ++cell) {
       if (p.point[cell] < 0) continue;
       const auto& q = t.points[p.point[cell]];
+      if (!q.summary) continue;  // not run, or still running: its run.h5 may be half written
       render::Image img = point_tile(ctx, dir / q.folder, tw, th);
       if (img.rgb.empty()) continue;
       const int c = map_category(q);

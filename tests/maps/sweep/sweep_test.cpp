@@ -138,6 +138,10 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
   }
   ASSERT_EQ(shell(bin + " map " + (dir / "out").string() + " --quiet"), 0);
   EXPECT_EQ(rheomap::render::read_png((dir / "out" / "montage.png").string()).rgb, whole.rgb);
+  // A point still running (no summary yet, its run.h5 half written) is left out, not an error.
+  fs::remove(dir / "out" / "p004" / "summary.json");
+  std::ofstream(dir / "out" / "p004" / "run.h5") << "half written";
+  EXPECT_EQ(shell(bin + " map " + (dir / "out").string() + " --quiet"), 0);
   fs::remove_all(dir);
 }
 
