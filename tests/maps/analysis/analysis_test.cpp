@@ -133,6 +133,13 @@ std::vector<std::pair<std::string, OrderParameters>> synthetic() {
   };
 }
 
+// The synthetic case of one phase, by name.
+OrderParameters the(const std::string& name) {
+  for (const auto& [n, o] : synthetic())
+    if (n == name) return o;
+  throw std::logic_error(name);
+}
+
 TEST(Analysis, EachPhaseRuleFiresOnItsOwnSyntheticFieldAndNoOther) {
   const auto cases = synthetic();
   ASSERT_EQ(cases.size(), phase_rules().size());
@@ -147,12 +154,6 @@ TEST(Analysis, EachPhaseRuleFiresOnItsOwnSyntheticFieldAndNoOther) {
 // The cases the old rules got wrong (issue 19), with the order parameters measured on the paper
 // map's points (docs/phases.md), each against the rule it must meet.
 TEST(Analysis, SlabsAtTheLidTailsAtTheLidAndNoiseAreNotSuspendedPhases) {
-  const auto cases = synthetic();
-  auto the = [&](const std::string& name) {
-    for (const auto& [n, o] : cases)
-      if (n == name) return o;
-    throw std::logic_error(name);
-  };
   // A slab pressed at the lid over an empty floor, thrown up every third cycle (A 4 mm, f 60 Hz):
   // both walls' layers dilute at some phase, but it moves as one body and strikes the lid.
   OrderParameters slab = the("bouncing_bed");
@@ -218,11 +219,6 @@ TEST(Analysis, ALengthenedRecordingSaysWhatTheShorterOneSuspected) {
 
 TEST(Analysis, RollsTooNoisyOrUnsettledToCallAreSuspectedOnlyOverABaseThatCanConvect) {
   const auto cases = synthetic();
-  auto the = [&](const std::string& name) {
-    for (const auto& [n, o] : cases)
-      if (n == name) return o;
-    throw std::logic_error(name);
-  };
   OrderParameters o = the("buoyancy_convection");
   EXPECT_FALSE(rolls_suspected(o)) << "rolls already called need no longer recording";
   o.convection_noise = 0.2;  // the mean flow within three of its standard errors
