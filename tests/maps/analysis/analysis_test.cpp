@@ -233,8 +233,9 @@ TEST(Analysis, RollsTooNoisyOrUnsettledToCallAreSuspectedOnlyOverABaseThatCanCon
   landing.convection = 0.4, landing.convection_noise = 0.2;
   EXPECT_FALSE(rolls_suspected(landing));
   for (const auto& [name, c] : cases)
-    if (name != "leidenfrost" && name != "bidirectional_leidenfrost" && name != "buoyancy_convection")
+    if (name != "leidenfrost" && name != "bidirectional_leidenfrost" && name != "buoyancy_convection") {
       EXPECT_FALSE(rolls_suspected(c)) << name;
+    }
 }
 
 }  // namespace
