@@ -79,7 +79,7 @@ int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs
     return 3;
   }
   progress.finish();
-  recorded = static_cast<int>(r.frames / scene.recording.frames_per_cycle);
+  recorded = r.recorded_cycles;
   const RunSummary summary = RunSummary::of_run(scene, r);
   summary.write(RunSummary::in(a.out));
   if (!a.quiet) {

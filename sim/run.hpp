@@ -71,6 +71,7 @@ struct RunResult {
   std::vector<std::string> active;
   double total_mass_kg = 0;
   long frames = 0;
+  int recorded_cycles = 0;  // the cycles the frames cover (more than drive.record_cycles where lengthened)
   long neighbour_list_builds = 0;
   int threads = 1;
 };

@@ -19,10 +19,9 @@ void finish_result(const Scene& s, const System& sys, double lift_one_diameter_J
   r.energy_balance_residual =
       balance_residual(r.stored_start, r.stored_end, r.totals, std::max(r.max_kinetic_J, lift_one_diameter_J));
   r.frames = frames;
-  // The recorded cycles: the frames' (a recording lengthened where rolls were suspected holds more),
-  // for a failed run the ones it was to record.
-  const int recorded = r.status == "ok" ? static_cast<int>(frames / s.recording.frames_per_cycle) : s.drive.record_cycles;
-  r.dissipated_per_cycle_J = mean_recorded_wall_work_J(r.cycles, recorded);
+  r.recorded_cycles = static_cast<int>(frames / s.recording.frames_per_cycle);
+  // A failed run's mean over the cycles it was to record.
+  r.dissipated_per_cycle_J = mean_recorded_wall_work_J(r.cycles, r.status == "ok" ? r.recorded_cycles : s.drive.record_cycles);
 
   // Hertz's largest overlap at the largest impact speeds seen, scaled and real moduli.
   // Each kind of contact at its own largest impact speed (a binary-impact check, strict) ...

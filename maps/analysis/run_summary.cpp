@@ -161,7 +161,7 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
                       {"min_stationary_cycles", s.run_control.min_stationary_cycles},
                       {"max_cycles", s.drive.cycles},
                       {"cycles_run", r.cycles.size()},
-                      {"recorded_cycles", s.recording.frames_per_cycle > 0 ? r.frames / s.recording.frames_per_cycle : 0},
+                      {"recorded_cycles", r.recorded_cycles},
                       {"roll_check_cycles", s.run_control.roll_check_cycles},
                       {"stop_reason", stop_reason_name(r.stop)},
                       {"judged_at_cycle", r.judged_at_cycle >= 0 ? json(r.judged_at_cycle) : json(nullptr)}};
