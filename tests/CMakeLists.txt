@@ -34,6 +34,7 @@ rheomap_test(maps/analysis/body_order_test rheomap_analysis)
 rheomap_test(maps/analysis/accuracy_test rheomap_analysis rheomap_render)
 rheomap_renders(accuracy_test)
 
+rheomap_test(maps/sweep/refined_plane_test rheomap_sweep)
 rheomap_test(maps/sweep/sweep_test rheomap_sweep rheomap_render)
 rheomap_renders(sweep_test)
 
