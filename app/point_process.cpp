@@ -42,8 +42,10 @@ pid_t start_point_process(const PointJob& job) {
 
 void print_sweep_progress(const SweepProgress& p, std::size_t earlier) {
   const double eta = p.eta_s();
-  std::fprintf(stderr, "sweep: %zu done (%zu earlier), %zu running, %zu left, %s elapsed, ETA %s%s\n", p.done,
-               p.earlier + earlier, p.running, p.left, format_duration(p.elapsed_s).c_str(),
+  // A refined map knows only the points its plan asks for so far: what is left is a lower bound.
+  const char* at_least = p.open_ended ? ">= " : "";
+  std::fprintf(stderr, "sweep: %zu done (%zu earlier), %zu running, %s%zu left, %s elapsed, ETA %s%s%s\n", p.done,
+               p.earlier + earlier, p.running, at_least, p.left, format_duration(p.elapsed_s).c_str(), at_least,
                p.done ? format_duration(eta).c_str() : "?",
                p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "");
 }

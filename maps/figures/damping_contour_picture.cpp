@@ -51,6 +51,13 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
         view.add_polyline({cut(i, x0, x1), cut(i + 1.0, x0, x1)}, {k + 1.0, k + 1.0}, {255, 255, 255}, 5);
     }
   view.add_rectangle({x0, z0, x1, z1}, {40, 40, 40}, 1.5);
+  if (t.refined) {  // a refined map's bands are interpolated between the points it ran: mark them
+    for (int k = 0; k < nz; ++k)
+      for (int i = 0; i < nx; ++i)
+        if (const int q = p.point[static_cast<std::size_t>(k) * nx + i]; q >= 0 && t.points[q].summary)
+          view.add_filled_rectangle({i + 0.47, k + 0.47, i + 0.53, k + 0.53}, {20, 20, 20});
+    view.add_text("dots: the points run (refined map)", W - 300, 120, font, {20, 20, 20}, 0);
+  }
   label_plane(view, t, p, 1.0, 1.0, font, 0.5);
   view.add_colour_bar(render::ColourMap::Sequential, levels.front(), levels.back(), "psi [-]", {W - 300, 160, W - 220, H - 140});
   view.add_text(title, 150, H - 50, 20, {20, 20, 20});

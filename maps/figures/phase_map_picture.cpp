@@ -101,19 +101,27 @@ void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPl
 }  // namespace
 
 render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const std::string& title) {
+  // A refined map's inferred cells take their phase's colour paled towards white: categories
+  // K .. 2K-1 of the palette.
+  const int K = static_cast<int>(category_colours().size());
   std::vector<int> cat(p.point.size(), -1);
   std::vector<char> used(category_colours().size(), 0);
   std::vector<render::Rgb> palette;
   for (const auto& [name, c] : category_colours()) palette.push_back(c);
+  for (const auto& [name, c] : category_colours()) palette.push_back(pale(c));
+  bool any_inferred = false;
   for (std::size_t c = 0; c < cat.size(); ++c)
     if (p.point[c] >= 0) {
-      cat[c] = map_category(t.points[p.point[c]]);
+      const SweepTable::Point& q = t.points[p.point[c]];
+      cat[c] = map_category(q);
       if (cat[c] >= 0) used[cat[c]] = 1;
+      if (cat[c] >= 0 && q.inferred) cat[c] += K, any_inferred = true;
     }
   std::vector<std::string> names;
   std::vector<render::Rgb> legend;
   for (std::size_t k = 0; k < used.size(); ++k)
     if (used[k]) names.push_back(category_colours()[k].first), legend.push_back(palette[k]);
+  if (any_inferred) names.push_back("pale: inferred, not run"), legend.push_back(pale(render::Rgb{120, 120, 120}));
   const int W = 1280, H = 800;
   render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
   render::PlaneView view(ctx, {0, 0, double(p.nx), double(p.nz)}, {150, 110, W - 330, H - 90});
@@ -124,8 +132,9 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
     for (int i = 0; i < p.nx; ++i) {
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
       if (q < 0 || !t.points[q].has_psi()) continue;
+      const render::Rgb ink = t.points[q].inferred ? render::Rgb{30, 30, 30} : render::Rgb{255, 255, 255};
       view.add_text(psi_label(t.points[q]), static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - font / 2, font,
-                    {255, 255, 255}, 1);
+                    ink, 1);
     }
   if (t.axes[p.ax].key == "drive.amplitude_m" && t.axes[p.az].key == "drive.frequency_hz") add_gamma_lines(view, t, p, font - 2);
   label_plane(view, t, p, 1.0, 1.0, font);

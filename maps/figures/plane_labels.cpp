@@ -39,8 +39,13 @@ std::string psi_label(const SweepTable::Point& p) {
   const std::string reported = p.summary ? p.summary->psi_reported() : "";
   if (!reported.empty() && reported.front() == '<') return "psi " + reported;
   char b[32];
-  std::snprintf(b, sizeof b, "psi %.2f", p.psi);
+  std::snprintf(b, sizeof b, p.inferred ? "psi ~%.2f" : "psi %.2f", p.psi);  // ~: interpolated, not run
   return b;
+}
+
+render::Rgb pale(render::Rgb c) {
+  auto towards_white = [](unsigned char v) { return static_cast<unsigned char>(v + (255 - v) * 0.6); };
+  return {towards_white(c.r), towards_white(c.g), towards_white(c.b)};
 }
 
 std::string axis_title(const std::string& key) {

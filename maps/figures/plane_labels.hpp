@@ -20,6 +20,8 @@ std::string axis_title(const std::string& key);  // "A [mm]", "f [Hz]", "Gamma",
 
 // A point's psi as the maps print it: "psi 0.48", or a resting bed's bound "psi < 0.005".
 std::string psi_label(const SweepTable::Point& p);
+// A colour paled towards white: a refined map's inferred cells.
+render::Rgb pale(render::Rgb c);
 
 // Under each column and beside each row of the plane's cells (cell (i, k) spans [i cw, (i+1) cw) x
 // [k ch, (k+1) ch) in the view): the axis values, and the axes' titles.

@@ -16,6 +16,10 @@ nlohmann::json to_json(const SweepManifest& m) {
     if (!ax.labels.empty()) sj["axes"].back()["labels"] = ax.labels;
   }
   for (const auto& p : m.points) sj["points"].push_back({{"index", p.index}, {"folder", p.folder}, {"values", p.values}});
+  if (m.refine)
+    sj["refine"] = {{"coarse", {m.refine->coarse_a, m.refine->coarse_b}},
+                    {"psi_tolerance", m.refine->psi_tolerance},
+                    {"psi_floor", m.refine->psi_floor}};
   return sj;
 }
 
@@ -27,6 +31,7 @@ SweepManifest SweepManifest::of(const SweepSpec& spec) {
   m.set = spec.set;
   for (const auto& ax : spec.axes) m.axes.push_back({ax.key, ax.values, ax.labels});
   for (const auto& p : spec.points) m.points.push_back({p.index, p.folder, p.values});
+  m.refine = spec.refine;
   return m;
 }
 
@@ -43,6 +48,15 @@ std::optional<SweepManifest> SweepManifest::read(const std::filesystem::path& di
     for (const auto& p : sj->at("points"))
       m.points.push_back(
           {p.at("index").get<int>(), p.at("folder").get<std::string>(), p.at("values").get<std::vector<double>>()});
+    if (sj->contains("refine")) {
+      const auto& r = sj->at("refine");
+      RefineSettings rs;
+      rs.coarse_a = r.at("coarse").at(0).get<int>();
+      rs.coarse_b = r.at("coarse").at(1).get<int>();
+      rs.psi_tolerance = r.at("psi_tolerance").get<double>();
+      rs.psi_floor = r.at("psi_floor").get<double>();
+      m.refine = rs;
+    }
     return m;
   } catch (const std::exception& e) {
     throw std::runtime_error(in(dir).string() + ": unreadable: " + e.what());

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "maps/analysis/run_summary.hpp"
 #include "sim/checkpoint.hpp"
@@ -63,6 +64,55 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
     if (!fill_slots()) return -1;
     pr.running = running.size();
     pr.left = todo.size() - next;
+    pr.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (opts.progress) opts.progress(pr);
+  }
+  return static_cast<int>(pr.failed);
+}
+
+int run_points_as_offered(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
+                          const PoolOptions& opts) {
+  std::map<pid_t, SweepPoint> running;
+  std::set<std::string> started;
+  std::vector<SweepPoint> waiting;  // offered, not yet started: the dearest first
+  SweepProgress pr;
+  pr.open_ended = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto ask = [&] {
+    waiting.clear();
+    for (auto& p : offer())
+      if (!started.count(p.folder)) waiting.push_back(std::move(p));
+    std::stable_sort(waiting.begin(), waiting.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.cost > b.cost; });
+  };
+  auto fill_slots = [&] {
+    while (running.size() < static_cast<std::size_t>(opts.jobs) && !waiting.empty()) {
+      const pid_t pid = start_point(spec, waiting.front(), opts);
+      if (pid < 0) return false;
+      started.insert(waiting.front().folder);
+      running.emplace(pid, waiting.front());
+      waiting.erase(waiting.begin());
+    }
+    return true;
+  };
+  ask();
+  if (!fill_slots()) return -1;
+  while (!running.empty()) {
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    pr.cost_done += it->second.cost;
+    running.erase(it);
+    ++pr.done;
+    if (!exited_ok(status)) ++pr.failed;
+    ask();
+    if (!fill_slots()) return -1;
+    pr.running = running.size();
+    pr.left = waiting.size();
+    pr.cost_total = pr.cost_done;
+    for (const auto& [id, p] : running) pr.cost_total += p.cost;
+    for (const auto& p : waiting) pr.cost_total += p.cost;
     pr.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (opts.progress) opts.progress(pr);
   }

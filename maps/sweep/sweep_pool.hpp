@@ -18,6 +18,7 @@ struct SweepProgress {
   std::size_t done = 0, earlier = 0, running = 0, left = 0, failed = 0;
   double elapsed_s = 0;
   double cost_done = 0, cost_total = 0;  // SweepPoint::cost of the points finished / to run here
+  bool open_ended = false;               // a refined map: more points may be asked for than `left` says
 
   // Progress at the start of running `todo`.
   static SweepProgress of(const std::vector<const SweepPoint*>& todo) {
@@ -68,6 +69,13 @@ bool exited_ok(int wait_status);
 
 // Runs `todo` here, opts.jobs at a time; returns how many failed (-1: a run could not start).
 int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint*>& todo, const PoolOptions& opts);
+
+// Runs what `offer` gives, opts.jobs at a time: it is asked at the start and whenever a point
+// finishes for the points that may start now (a refined map's plan grows as its points finish);
+// a point already started is not started again. Ends when nothing runs and nothing new is offered.
+// Returns how many failed (-1: a run could not start).
+int run_points_as_offered(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
+                          const PoolOptions& opts);
 
 // Under mpirun: true when this process is one of several MPI ranks (read from the launcher's
 // environment, so a plain run never starts MPI).

@@ -5,6 +5,7 @@
 #include <map>
 #include <thread>
 
+#include "maps/sweep/refined_sweep.hpp"
 #include "maps/sweep/replica_set.hpp"
 #include "maps/sweep/sweep_manifest.hpp"
 #include "sim/fill.hpp"
@@ -17,7 +18,7 @@ namespace {
 bool holds_another_sweep(const SweepSpec& spec, const fs::path& out) {
   try {
     const auto held = SweepManifest::read(out);
-    return held && !(*held == SweepManifest::of(spec));
+    return held && !held->same_points(SweepManifest::of(spec));
   } catch (const std::exception&) {
     return true;
   }
@@ -48,6 +49,46 @@ bool prepare(const SweepSpec& spec, const std::vector<SweepPoint>& first, const 
   return true;
 }
 
+// What a refined map may start now: the plan's points not yet run, and their replicas (every one
+// where they always replicate, those of a finished point whose run switches level otherwise).
+std::vector<SweepPoint> refined_offer(const SweepSpec& spec, const fs::path& out) {
+  const int na = static_cast<int>(spec.axes[0].values.size()), nb = static_cast<int>(spec.axes[1].values.size());
+  std::vector<std::string> folders;
+  for (const auto& p : spec.points) folders.push_back(p.folder);
+  const RefinedPlan plan = folder_plan(*spec.refine, na, nb, out, folders);
+  std::vector<SweepPoint> offer;
+  for (int k : plan.missing) offer.push_back(spec.points[k]);
+  for (int k : plan.wanted) {
+    const SweepPoint& p = spec.points[k];
+    if (p.replicas < 2) continue;
+    if (p.replicate_multistable) {
+      const auto s = RunSummary::read(RunSummary::in(out / p.folder));
+      if (!point_done(out / p.folder) || !s || !s->switches_level()) continue;
+    }
+    for (auto& r : replica_points(p))
+      if (!point_done(out / r.folder)) offer.push_back(r);
+  }
+  return offer;
+}
+
+// A refined map: the plan's points as they become wanted, on this machine.
+int run_refined_sweep(const SweepSpec& spec, const fs::path& out, const PoolOptions& opts, std::size_t& earlier) {
+  if (!prepare(spec, spec.points, out, opts.cache_dir)) return 2;
+  earlier = 0;
+  for (const auto& p : spec.points) earlier += point_done(out / p.folder);
+  const int failed = run_points_as_offered(spec, [&] { return refined_offer(spec, out); }, opts);
+  if (failed < 0) {
+    std::fprintf(stderr, "rheomap sweep: cannot start a run\n");
+    return 3;
+  }
+  std::vector<SweepPoint> run;
+  for (const auto& p : spec.points)
+    if (fs::exists(out / p.folder)) run.push_back(p);
+  pool_replicas(run, out);
+  if (failed > 0) std::fprintf(stderr, "rheomap sweep: %d point(s) failed (see their folders)\n", failed);
+  return failed ? 3 : 0;
+}
+
 }  // namespace
 
 int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions& a, bool& report_here) {
@@ -68,6 +109,17 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
   opts.progress = [&](const SweepProgress& p) {
     if (a.progress) a.progress(p, earlier);
   };
+  if (spec.refine) {
+    if (!a.only.empty()) {
+      std::fprintf(stderr, "rheomap sweep: --points: a refined map ([refine]) chooses its own points\n");
+      return 2;
+    }
+    if (mpi) {
+      std::fprintf(stderr, "rheomap sweep: a refined map ([refine]) runs on one machine (--jobs); under mpirun run the full grid\n");
+      return 2;
+    }
+    return run_refined_sweep(spec, out, opts, earlier);
+  }
   int failed = 0;
   // Two rounds: the points with the replicas that always run, then the replicas of the points whose
   // own run switches level.

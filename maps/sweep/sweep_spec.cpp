@@ -135,6 +135,46 @@ std::vector<SweepPoint> grid_points(const SweepSpec& s, const std::string& path)
   }
   return out;
 }
+int positive_int(const toml::value& v, const std::string& where) {
+  if (!v.is_integer() || v.as_integer() < 2 || v.as_integer() > 100000)
+    throw SceneError(where + ": expected a whole number of points >= 2 (both ends of the axis)");
+  return static_cast<int>(v.as_integer());
+}
+
+// [refine]: coarse = N or [N_a, N_b] (points of the first grid along the two axes), psi_tolerance
+// (relative, > 0); the floor is the base scene's run_control.psi_floor.
+RefineSettings refine_settings(const toml::value& t, const SweepSpec& s, const std::string& path) {
+  const std::string where = path + ": refine";
+  if (!t.is_table()) throw SceneError(where + ": expected a table (coarse, psi_tolerance)");
+  if (s.axes.size() != 2)
+    throw SceneError(where + ": a refined map is a plane: the grid needs exactly two axes (it has " +
+                     std::to_string(s.axes.size()) + ")");
+  for (const auto& a : s.axes) {
+    if (!a.labels.empty()) throw SceneError(where + ": grid." + a.key + ": a refined map needs numeric axes, not words");
+    if (a.values.size() < 2) throw SceneError(where + ": grid." + a.key + ": a refined axis needs at least two values");
+  }
+  RefineSettings r;
+  r.psi_floor = load_scene_file(s.base_path, s.set).run_control.psi_floor;
+  for (const auto& [k, v] : t.as_table()) {
+    if (k == "coarse") {
+      if (v.is_array()) {
+        if (v.as_array().size() != 2) throw SceneError(where + ".coarse: expected N or [N_a, N_b]");
+        r.coarse_a = positive_int(v.as_array()[0], where + ".coarse");
+        r.coarse_b = positive_int(v.as_array()[1], where + ".coarse");
+      } else {
+        r.coarse_a = r.coarse_b = positive_int(v, where + ".coarse");
+      }
+    } else if (k == "psi_tolerance") {
+      const double x = v.is_floating() ? v.as_floating() : v.is_integer() ? static_cast<double>(v.as_integer()) : -1;
+      if (!(x > 0) || !std::isfinite(x)) throw SceneError(where + ".psi_tolerance: expected a number > 0 (relative, e.g. 0.1)");
+      r.psi_tolerance = x;
+    } else {
+      throw SceneError(where + "." + k + ": unknown key (coarse, psi_tolerance)");
+    }
+  }
+  return r;
+}
+
 }  // namespace
 
 void expand_sweep(SweepSpec& s) {
@@ -194,7 +234,8 @@ SweepSpec load_sweep(const std::string& path) {
   SweepSpec s;
   s.source = path;
   for (const auto& [k, v] : root.as_table())
-    if (k != "base" && k != "grid" && k != "set") throw SceneError(path + ": " + k + ": unknown key (base, [grid], [set])");
+    if (k != "base" && k != "grid" && k != "set" && k != "refine")
+      throw SceneError(path + ": " + k + ": unknown key (base, [grid], [set], [refine])");
   if (!root.contains("base") || !root.at("base").is_string())
     throw SceneError(path + ": base: the base scene (a path) is required");
   // Absolute: the folder's sweep.json must name the same base from any working directory.
@@ -222,6 +263,7 @@ SweepSpec load_sweep(const std::string& path) {
     for (const auto& [k, v] : root.at("set").as_table()) s.set.push_back(k + "=" + format_value(v));
   }
   expand_sweep(s);
+  if (root.contains("refine")) s.refine = refine_settings(root.at("refine"), s, path);
   return s;
 }
 

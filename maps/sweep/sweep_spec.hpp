@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "maps/sweep/refined_plane.hpp"
 #include "sim/scene.hpp"
 
 namespace rheomap {
@@ -47,6 +50,9 @@ struct SweepSpec {
   std::vector<SweepAxis> axes;
   std::vector<std::string> set;    // "key=value" for every point
   std::vector<SweepPoint> points;  // the grid, the last axis varying fastest
+  // [refine]: run a plane of two numeric axes from a coarse grid, refined where it changes
+  // (maps/sweep/refined_plane.hpp); none: every point.
+  std::optional<RefineSettings> refine;
 };
 
 // Parses and checks everything a run would (every point's scene is loaded): throws SceneError

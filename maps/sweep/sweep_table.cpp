@@ -7,12 +7,36 @@
 #include <limits>
 #include <stdexcept>
 
+#include "maps/sweep/refined_sweep.hpp"
 #include "maps/sweep/sweep_manifest.hpp"
+#include "maps/sweep/sweep_pool.hpp"
 
 namespace rheomap {
 namespace fs = std::filesystem;
 
 bool SweepTable::Point::has_psi() const { return std::isfinite(psi); }
+
+namespace {
+// The points a refined map did not run read the label and psi of the cell around them.
+void infer_points(SweepTable& t, const RefineSettings& s, const fs::path& dir) {
+  t.refined = true;
+  const int na = static_cast<int>(t.axes[0].values.size()), nb = static_cast<int>(t.axes[1].values.size());
+  if (static_cast<int>(t.points.size()) != na * nb) return;
+  std::vector<PlanePoint> known;
+  for (const auto& q : t.points) known.push_back(plane_point(q.summary, q.replicas, point_done(dir / q.folder)));
+  const auto at = [&](int i, int j) { return known.at(static_cast<std::size_t>(i) * nb + j); };
+  const RefinedPlan plan = plan_refinement(na, nb, s, at);
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nb; ++j) {
+      SweepTable::Point& q = t.points[static_cast<std::size_t>(i) * nb + j];
+      if (q.summary || plan.leaf_of[static_cast<std::size_t>(i) * nb + j] < 0) continue;
+      const InferredPoint p = infer(plan, i, j, at);
+      q.inferred = true;
+      q.phase = phase_from_name(p.label);
+      q.psi = p.psi;
+    }
+}
+}  // namespace
 
 SweepTable read_sweep_table(const fs::path& dir) {
   const auto manifest = SweepManifest::read(dir);
@@ -34,6 +58,7 @@ SweepTable read_sweep_table(const fs::path& dir) {
     q.replicas = ReplicaPool::read(dir / q.folder);
     t.points.push_back(std::move(q));
   }
+  if (manifest->refine && t.axes.size() == 2) infer_points(t, *manifest->refine, dir);
   return t;
 }
 
@@ -76,8 +101,11 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
         csv << "," << p.values[a];
       else
         csv << "," << t.axes[a].text(p.values[a]);
-    if (!p.summary) {
-      csv << ",,,,,,,," << (rank[q] ? std::to_string(rank[q]) : "") << ",no,,missing,,,,,,,,,,,,,,,," << no_order_parameters
+    if (!p.summary) {  // not run: a refined map's inferred phase and psi, or nothing yet
+      csv << ",,," << (p.inferred && p.phase ? phase_name(*p.phase) : "") << ","
+          << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,," << (rank[q] ? std::to_string(rank[q]) : "")
+          << "," << (is_high_damping_suspended(p.phase) ? "yes" : "no") << ",," << (p.inferred ? "inferred" : "missing")
+          << ",,,,,,,,," << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,,,,," << no_order_parameters
           << "\n";
       continue;
     }

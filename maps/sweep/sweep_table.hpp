@@ -31,10 +31,14 @@ struct SweepTable {
     std::optional<Phase> phase;           // the label, none when not run, failed or not analysed
     std::optional<ReplicaPool> replicas;  // its replicas.json, where the point has replicas
     double psi = 0;                       // NaN when undefined or not run
+    // A refined map's point that was not run: its phase and psi are read from the cell around it
+    // (maps/sweep/refined_plane.hpp), and it has no summary.
+    bool inferred = false;
     bool has_psi() const;
   };
   std::vector<Axis> axes;
   std::vector<Point> points;
+  bool refined = false;  // a refined map ([refine]): the points not run are inferred where they can be
 
   // The points with a psi, the largest first.
   std::vector<int> ranked_by_psi() const;

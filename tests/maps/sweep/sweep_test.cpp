@@ -356,6 +356,97 @@ TEST(Sweep, EtaFollowsTheCostLeftNotThePointsLeft) {
   EXPECT_DOUBLE_EQ(p.eta_s(), 0);  // nothing finished yet: unknown
 }
 
+// A refined map runs its coarse grid, then only where the corners disagree; what it does not run
+// reads the cell around it. Against the full grid of the same plane: every point it ran is the
+// full grid's own (same seeds), every inferred label is the full grid's, and a full sweep into its
+// folder afterwards runs only the rest.
+TEST(Sweep, ARefinedMapRunsItsPlanInfersTheRestAndMatchesTheFullGrid) {
+  const std::string grid =
+      "\"drive.amplitude_m\" = { linspace = [0.0002, 0.003, 5] }\n\"drive.frequency_hz\" = { linspace = [15.0, 75.0, 5] }\n";
+  const fs::path dir = make_sweep("refined", grid, "[refine]\ncoarse = 3\n");
+  std::ofstream(dir / "full.toml") << "base = \"small.toml\"\n[grid]\n" << grid << "[set]\n\"output.frames_per_cycle\" = 8\n";
+  const std::string bin = RHEOMAP_BINARY, cache = " --cache-dir " + (dir / "cache").string() + " --jobs 2 --quiet";
+  ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "refined").string() + cache), 0);
+  ASSERT_EQ(shell(bin + " sweep " + (dir / "full.toml").string() + " --out " + (dir / "full").string() + cache), 0);
+  auto rows = [](const fs::path& csv) {
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    const auto head = csv_fields(line);
+    std::map<std::string, std::map<std::string, std::string>> out;
+    while (std::getline(in, line)) {
+      const auto f = csv_fields(line);
+      for (std::size_t k = 0; k < head.size() && k < f.size(); ++k) out[f[0]][head[k]] = f[k];
+    }
+    return out;
+  };
+  const auto refined = rows(dir / "refined" / "sweep.csv"), full = rows(dir / "full" / "sweep.csv");
+  ASSERT_EQ(refined.size(), 25u);
+  int run = 0, inferred = 0;
+  for (const auto& [point, r] : refined) {
+    const auto& f = full.at(point);
+    EXPECT_EQ(r.at("phase"), f.at("phase")) << point << " (" << r.at("status") << ")";
+    if (r.at("status") == "inferred") {
+      ++inferred;
+      EXPECT_FALSE(fs::exists(dir / "refined" / point / "summary.json")) << point;
+    } else {
+      ++run;
+      EXPECT_EQ(r.at("status"), "ok") << point;
+      EXPECT_EQ(r.at("specific_damping_capacity"), f.at("specific_damping_capacity")) << point;  // the same run
+    }
+  }
+  for (const char* corner : {"p000", "p002", "p004", "p010", "p012", "p014", "p020", "p022", "p024"})
+    EXPECT_NE(refined.at(corner).at("status"), "inferred") << corner << ": the coarse grid always runs";
+  EXPECT_GT(inferred, 0);
+  EXPECT_EQ(run + inferred, 25);
+  std::printf("refined map: %d of 25 points run, %d inferred\n", run, inferred);
+  // Inferred cells are drawn pale (the phase's colour towards white).
+  const auto img = rheomap::render::read_png((dir / "refined" / "phase_map.png").string());
+  std::size_t pale_pixels = 0;
+  for (std::size_t k = 0; k < img.rgb.size(); k += 3)
+    for (const std::array<int, 3>& c : {std::array<int, 3>{165, 200, 225}, std::array<int, 3>{201, 201, 201}})
+      pale_pixels += std::abs(img.rgb[k] - c[0]) <= 2 && std::abs(img.rgb[k + 1] - c[1]) <= 2 && std::abs(img.rgb[k + 2] - c[2]) <= 2;
+  EXPECT_GT(pale_pixels, 5000u * inferred / 2);
+  // The full grid into the refined folder: the same points, so it goes on and runs only the rest.
+  const auto kept = fs::last_write_time(dir / "refined" / "p000" / "summary.json");
+  ASSERT_EQ(shell(bin + " sweep " + (dir / "full.toml").string() + " --out " + (dir / "refined").string() + cache), 0);
+  EXPECT_EQ(fs::last_write_time(dir / "refined" / "p000" / "summary.json"), kept);
+  for (const auto& [point, r] : rows(dir / "refined" / "sweep.csv")) EXPECT_EQ(r.at("status"), "ok") << point;
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, BadRefineTablesFailNamingTheKey) {
+  const std::string bin = RHEOMAP_BINARY;
+  for (const auto& [refine, key] : std::vector<std::pair<std::string, std::string>>{
+           {"[refine]\ncoarse = 1\n", "refine.coarse"},
+           {"[refine]\ncoarse = [3, 3, 3]\n", "refine.coarse"},
+           {"[refine]\npsi_tolerance = -0.1\n", "refine.psi_tolerance"},
+           {"[refine]\ncoarser = 3\n", "refine.coarser"},
+           {"refine = 3\n", "refine"}}) {
+    const fs::path dir = make_sweep("badrefine", kGrid, refine);
+    const std::string err = (dir / "err").string();
+    EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() +
+                    " --quiet 2> " + err + ")"),
+              2)
+        << refine;
+    std::ifstream in(err);
+    const std::string message{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    EXPECT_NE(message.find(key), std::string::npos) << message;
+    EXPECT_FALSE(fs::exists(dir / "out")) << refine;
+    fs::remove_all(dir);
+  }
+  // A plane needs two axes; --points does not choose a refined map's points.
+  const fs::path one = make_sweep("badrefine1", "\"drive.amplitude_m\" = [0.001, 0.002]\n", "[refine]\ncoarse = 2\n");
+  EXPECT_EQ(shell(bin + " sweep " + (one / "sweep.toml").string() + " --out " + (one / "out").string() + " --quiet 2> /dev/null"), 2);
+  fs::remove_all(one);
+  const fs::path two = make_sweep("badrefine2", kGrid, "[refine]\ncoarse = 2\n");
+  EXPECT_EQ(shell(bin + " sweep " + (two / "sweep.toml").string() + " --out " + (two / "out").string() +
+                  " --points p000 --quiet 2> /dev/null"),
+            2);
+  EXPECT_FALSE(fs::exists(two / "out" / "p000" / "summary.json"));
+  fs::remove_all(two);
+}
+
 TEST(Sweep, BadSweepFilesFailBeforeRunningAnything) {
   const std::string bin = RHEOMAP_BINARY;
   for (const std::string& grid :
