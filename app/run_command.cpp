@@ -1,4 +1,6 @@
 // rheomap run SCENE.toml --out DIR [--set k=v ...]
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +22,14 @@
 
 namespace rheomap {
 namespace {
+// User + system seconds of this process, every thread.
+double process_cpu_s() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
 int g_exit = 0;
 
 struct RunArgs {
@@ -196,6 +206,10 @@ int run_command(RunArgs a) {
         s->write(RunSummary::in(a.out));
       }
     }
+  }
+  if (auto s = RunSummary::read(RunSummary::in(a.out))) {
+    s->set_process_cpu_s(process_cpu_s());
+    s->write(RunSummary::in(a.out));
   }
   std::filesystem::remove(checkpoint);  // nothing more to record
   if (const int code = replicas_after(a, scene, scene_path, overrides); code != 0) return code;

@@ -188,6 +188,8 @@ void RunSummary::add_lengthening(const OrderParameters& o, int recorded_cycles_b
                                          {"convection_persistence", o.convection_persistence}};
 }
 
+void RunSummary::set_process_cpu_s(double s) { j_["process_cpu_s"] = s; }
+
 void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::string>& fields) {
   json& j = j_;
   const DampingMeasures& d = a.damping;
@@ -317,6 +319,7 @@ std::optional<double> RunSummary::frequency_hz() const { return number("frequenc
 std::optional<double> RunSummary::energy_balance_residual() const { return number("energy_balance_residual"); }
 std::optional<double> RunSummary::max_overlap_over_d() const { return number("max_overlap_over_d"); }
 std::optional<double> RunSummary::wall_s() const { return number("wall_s"); }
+std::optional<double> RunSummary::process_cpu_s() const { return number("process_cpu_s"); }
 std::optional<double> RunSummary::drive_wall_s() const { return number("drive_wall_s"); }
 std::optional<double> RunSummary::dt_s() const { return number("dt_s"); }
 std::optional<double> RunSummary::total_mass_kg() const { return number("total_mass_kg"); }

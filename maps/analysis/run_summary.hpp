@@ -34,6 +34,10 @@ class RunSummary {
   // Why the recording was lengthened: the mean flow the shorter one suspected, and its length
   // (run_control.lengthened_for).
   void add_lengthening(const OrderParameters& before, int recorded_cycles_before);
+  // The CPU seconds (user + system, every thread) of the process that finished the run and its
+  // analysis: a point's cost in core-seconds, whatever else shared the cores. A run resumed from a
+  // checkpoint counts only its last process.
+  void set_process_cpu_s(double s);
 
   bool failed() const;  // the run stopped on an error
   std::string error() const;
@@ -58,6 +62,7 @@ class RunSummary {
   std::optional<double> amplitude_m() const, frequency_hz() const;
   std::optional<double> energy_balance_residual() const, max_overlap_over_d() const;
   std::optional<double> wall_s() const, drive_wall_s() const, dt_s() const, total_mass_kg() const;
+  std::optional<double> process_cpu_s() const;
   std::vector<std::string> warnings() const;
   std::optional<double> stiffness_scale() const;  // the scale the run used (automatic or set)
   // The analysis's per-cycle series (damping.cycle_series), as add_analysis wrote it: none before
