@@ -11,7 +11,7 @@ namespace rheomap {
 namespace {
 
 struct SweepArgs {
-  std::string sweep, out, cache_dir;
+  std::string sweep, out, cache_dir, reuse;
   std::vector<std::string> points;
   int jobs = 0;
   bool quiet = false, list = false;
@@ -41,6 +41,7 @@ int sweep_command(const SweepArgs& a) {
   bool report = true;
   SweepRunOptions run = sweep_run_options(a.cache_dir, a.jobs, a.quiet);
   run.only = a.points;
+  run.reuse = a.reuse;
   const int code = run_sweep(spec, a.out, run, report);
   if (!report || code == 2) return code;
   const int maps = write_maps(a.out, a.quiet);
@@ -62,6 +63,9 @@ void add_sweep_commands(CLI::App& app) {
                   "Run only these points (folders as --list names them, comma-separated) and their replicas, "
                   "first; a later sweep into the same folder runs the others")
       ->delimiter(',');
+  cmd->add_option("--reuse", a->reuse,
+                  "Another folder of this sweep (same base, set and grid, e.g. the full grid of a refined map): its "
+                  "finished points are linked in instead of run");
   cmd->add_flag("--quiet", a->quiet, "No progress lines");
   cmd->callback([a] { set_exit_code(sweep_command(*a)); });
   auto dir = std::make_shared<std::string>();

@@ -49,6 +49,31 @@ bool prepare(const SweepSpec& spec, const std::vector<SweepPoint>& first, const 
   return true;
 }
 
+// The points of `todo` finished in `from`, linked (else copied) into `out` without their checkpoint:
+// how many.
+int reuse_points(const std::vector<SweepPoint>& todo, const fs::path& out, const fs::path& from) {
+  if (from.empty()) return 0;
+  int n = 0;
+  for (const auto& p : todo) {
+    if (point_done(out / p.folder) || !point_done(from / p.folder)) continue;
+    fs::remove_all(out / p.folder);
+    fs::create_directories(out / p.folder);
+    for (const auto& e : fs::recursive_directory_iterator(from / p.folder)) {
+      const fs::path to = out / p.folder / fs::relative(e.path(), from / p.folder);
+      if (e.is_directory()) {
+        fs::create_directories(to);
+        continue;
+      }
+      if (e.path().filename() == "checkpoint.bin") continue;
+      std::error_code ec;
+      fs::create_hard_link(e.path(), to, ec);
+      if (ec) fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing);
+    }
+    ++n;
+  }
+  return n;
+}
+
 // What a refined map may start now: the plan's points not yet run, and their replicas (every one
 // where they always replicate, those of a finished point whose run switches level otherwise).
 std::vector<SweepPoint> refined_offer(const SweepSpec& spec, const fs::path& out) {
@@ -72,11 +97,25 @@ std::vector<SweepPoint> refined_offer(const SweepSpec& spec, const fs::path& out
 }
 
 // A refined map: the plan's points as they become wanted, on this machine.
-int run_refined_sweep(const SweepSpec& spec, const fs::path& out, const PoolOptions& opts, std::size_t& earlier) {
+int run_refined_sweep(const SweepSpec& spec, const fs::path& out, const PoolOptions& opts, const fs::path& reuse,
+                      std::size_t& earlier) {
   if (!prepare(spec, spec.points, out, opts.cache_dir)) return 2;
   earlier = 0;
   for (const auto& p : spec.points) earlier += point_done(out / p.folder);
-  const int failed = run_points_as_offered(spec, [&] { return refined_offer(spec, out); }, opts);
+  int reused = 0;
+  const int failed = run_points_as_offered(
+      spec,
+      [&] {
+        // Points reused change the plan: ask again until what it offers must be run.
+        for (;;) {
+          auto offer = refined_offer(spec, out);
+          const int n = reuse_points(offer, out, reuse);
+          reused += n;
+          if (n == 0) return offer;
+        }
+      },
+      opts);
+  if (reused > 0) std::fprintf(stderr, "rheomap sweep: %d point(s) taken from %s\n", reused, reuse.string().c_str());
   if (failed < 0) {
     std::fprintf(stderr, "rheomap sweep: cannot start a run\n");
     return 3;
@@ -98,6 +137,18 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
                  out.string().c_str());
     return 2;
   }
+  if (!a.reuse.empty()) {
+    std::optional<SweepManifest> there;
+    try {
+      there = SweepManifest::read(a.reuse);
+    } catch (const std::exception&) {
+    }
+    if (!there || !there->same_points(SweepManifest::of(spec))) {
+      std::fprintf(stderr, "rheomap sweep: --reuse: %s holds no folder of this sweep (its sweep.json: another base, set or grid)\n",
+                   a.reuse.string().c_str());
+      return 2;
+    }
+  }
   PoolOptions opts;
   opts.out = out;
   opts.cache_dir = a.cache_dir.empty() ? default_cache_dir() : a.cache_dir;
@@ -118,7 +169,7 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
       std::fprintf(stderr, "rheomap sweep: a refined map ([refine]) runs on one machine (--jobs); under mpirun run the full grid\n");
       return 2;
     }
-    return run_refined_sweep(spec, out, opts, earlier);
+    return run_refined_sweep(spec, out, opts, a.reuse, earlier);
   }
   int failed = 0;
   // Two rounds: the points with the replicas that always run, then the replicas of the points whose
@@ -137,7 +188,8 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
   if (mpi) {
     int rank = 0;
     failed = run_points_over_mpi(
-        spec, first, opts, [&] { return prepare(spec, first, out, opts.cache_dir); }, rank, candidates,
+        spec, first, opts, [&] { return prepare(spec, first, out, opts.cache_dir) && reuse_points(first, out, a.reuse) >= 0; },
+        rank, candidates,
         [&] { return multistable_wanted(candidates, out); });
     report_here = rank == 0;  // rank 0 reports and draws
     if (rank != 0) return 0;
@@ -150,6 +202,8 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
         round.clear();
         for (int k : multistable_wanted(candidates, out)) round.push_back(candidates[k]);
       }
+      if (const int n = reuse_points(round, out, a.reuse); n > 0)
+        std::fprintf(stderr, "rheomap sweep: %d point(s) taken from %s\n", n, a.reuse.string().c_str());
       const auto todo = points_to_run(round, out);
       earlier = round.size() - todo.size();
       const int f = run_points_locally(spec, todo, opts);

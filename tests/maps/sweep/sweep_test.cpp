@@ -407,6 +407,16 @@ TEST(Sweep, ARefinedMapRunsItsPlanInfersTheRestAndMatchesTheFullGrid) {
     for (const std::array<int, 3>& c : {std::array<int, 3>{165, 200, 225}, std::array<int, 3>{201, 201, 201}})
       pale_pixels += std::abs(img.rgb[k] - c[0]) <= 2 && std::abs(img.rgb[k + 1] - c[1]) <= 2 && std::abs(img.rgb[k + 2] - c[2]) <= 2;
   EXPECT_GT(pale_pixels, 5000u * inferred / 2);
+  // Replayed from the full grid (--reuse): the same plan, the same table, nothing run.
+  const std::string replay = (dir / "replay").string();
+  ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + replay + " --reuse " + (dir / "full").string() +
+                  cache),
+            0);
+  EXPECT_EQ(csv_without_times(dir / "replay" / "sweep.csv"), csv_without_times(dir / "refined" / "sweep.csv"));
+  EXPECT_FALSE(fs::exists(dir / "replay" / "p003" / "summary.json"));  // inferred there too
+  EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "replay2").string() + " --reuse " +
+                  (dir / "cache").string() + cache + " 2> /dev/null"),
+            2);  // not a folder of this sweep
   // The full grid into the refined folder: the same points, so it goes on and runs only the rest.
   const auto kept = fs::last_write_time(dir / "refined" / "p000" / "summary.json");
   ASSERT_EQ(shell(bin + " sweep " + (dir / "full.toml").string() + " --out " + (dir / "refined").string() + cache), 0);
