@@ -31,7 +31,7 @@ std::vector<std::string> active_parts(const Scene& s, const ActiveTerms& t) {
   if (t.rotation()) a.push_back("rotation");
   if (norm2(s.gravity_m_s2) > 0) a.push_back("gravity");
   if (s.drive.driven()) a.push_back("drive");
-  if (s.particles.fill == "random") a.push_back("settling");
+  if (s.particles.fill == "random" && s.particles.start_from.empty()) a.push_back("settling");
   return a;
 }
 
@@ -39,7 +39,7 @@ long first_frame_step(const Scene& s, const DriveSchedule& d) {
   return s.drive.record_cycles > 0 ? d.step_at(d.record_start + d.period / s.recording.frames_per_cycle) : -1;
 }
 
-// A fresh run: the settled bed (or the cached one), lifted by the drive's top dead centre.
+// A fresh run: the settled bed (or the cached one, or a warm start's), lifted by the drive's top dead centre.
 System settled_system(const Scene& s, const RunOptions& opt, const DriveSchedule& d, DriveLoop& loop, RunResult& r,
                       Clock::time_point wall_t0) {
   FillOptions fill_opt = opt.fill;
@@ -49,7 +49,8 @@ System settled_system(const Scene& s, const RunOptions& opt, const DriveSchedule
                     s.particles.settle_energy_ratio, settle_min_time_s(s)});
     };
   fill_opt.threads = opt.threads;
-  System sys = make_system(s, initial_spheres(s, fill_opt, r.fill), d.dt);
+  System sys = make_system(
+      s, s.particles.start_from.empty() ? initial_spheres(s, fill_opt, r.fill) : warm_start_spheres(s, r.warm_start), d.dt);
   sys.threads = opt.threads;
   sys.box.amplitude_m = s.drive.amplitude_m;
   sys.box.frequency_hz = s.drive.frequency_hz;
@@ -115,6 +116,7 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   DriveLoop loop;
   System sys = opt.resume ? read_checkpoint(checkpoint, s, d.dt, loop, r) : settled_system(s, opt, d, loop, r, wall_t0);
   if (opt.resume) {
+    if (!s.particles.start_from.empty()) warm_start_spheres(s, r.warm_start);  // for the summary: where it began
     loop.end_cycle += opt.recording_extension_cycles;  // the recording goes on from the run's end
     d = resumed_schedule(s, d.dt, loop);                // where run control had set the end
   }

@@ -10,6 +10,7 @@
 #include "sim/run_file.hpp"
 #include "sim/scene.hpp"
 #include "sim/time_step.hpp"
+#include "sim/warm_start.hpp"
 
 namespace rheomap {
 
@@ -47,6 +48,7 @@ struct RunResult {
   std::string error;
   TimeStep time_step;
   FillInfo fill;
+  WarmStart warm_start;  // run_file empty: the run started from the settled bed (or explicit spheres)
   long steps = 0;  // driven steps
   std::size_t particles = 0;
   double wall_s = 0;        // whole run, settling included

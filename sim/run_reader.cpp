@@ -77,6 +77,7 @@ RunFrame RunReader::frame(std::size_t k) const {
   RunFrame f;
   f.t_s = times_[k];
   f.box_z_m = box_z_[k];
+  if (h5::exists(file_, "/container/vz")) f.box_vz_m_s = h5::read_rows(file_, "/container/vz", k, 1).at(0);
   auto floats = [&](const char* set) {
     const auto d = h5::read_rows(file_, set, k, 1);
     return std::vector<float>(d.begin(), d.end());

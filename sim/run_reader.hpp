@@ -9,7 +9,7 @@
 namespace rheomap {
 
 struct RunFrame {
-  double t_s = 0, box_z_m = 0;
+  double t_s = 0, box_z_m = 0, box_vz_m_s = 0;
   std::vector<float> position, velocity, angular_velocity;  // N x 3, input order
 };
 

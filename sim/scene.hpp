@@ -49,6 +49,9 @@ struct ParticleSpec {
   std::string material = "steel";
   std::string fill = "random";
   std::uint64_t seed = 1;
+  // A warm start: a run folder (or its run.h5) whose last recorded frame, at the drive's top dead
+  // centre, this run starts from instead of the settled bed (sim/warm_start.hpp). Empty: none.
+  std::string start_from;
   std::vector<ExplicitParticle> explicit_particles;
   double settle_energy_ratio = 1e-4;  // settled when E_kin per particle < ratio * m g d
   double settle_max_s = 5.0;

@@ -1,6 +1,7 @@
 // TOML -> Scene: overrides, unknown-key and type checks, ranges, cross-checks.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <numbers>
@@ -397,6 +398,12 @@ Scene build_scene(const toml::value& root, const std::string& source) {
   c.wall.rolling_friction = num("contact.wall.rolling_friction", c.pair.rolling_friction);
 
   check_geometry(L, s);
+  if (!s.particles.start_from.empty()) {
+    const std::filesystem::path from = s.particles.start_from;
+    if (!std::filesystem::exists(from) && !std::filesystem::exists(from / "run.h5"))
+      L.fail("particles.start_from", "no such run folder or run file: " + s.particles.start_from);
+    if (s.particles.fill == "explicit") L.fail("particles.start_from", "given with particles.fill = \"explicit\": one start only");
+  }
   resolve_stiffness(L, s);
   std::ostringstream text;
   text << root;

@@ -59,6 +59,11 @@ const std::vector<KeySpec>& scene_keys() {
        "gravity (cached); \"explicit\": the [[particles.explicit]] list, used as given.",
        key_field<&Scene::particles, &P::fill>,
        {"random", "explicit"}},
+      {"particles.start_from", K::String, "", "", 0, 0, false, false,
+       "A warm start: a run folder (or its run.h5, relative to the working directory) of the same spheres whose last "
+       "recorded frame (at the drive's top dead centre) this run starts from, positions and velocities relative to the "
+       "box, instead of settling; \"\": the settled bed.",
+       key_field<&Scene::particles, &P::start_from>},
       {"particles.seed", K::Integer, "", "", 0, 9e15, false, false, "Seed of the random insertion.",
        key_field<&Scene::particles, &P::seed>},
       {"particles.settle_energy_ratio", K::Number, "", "", 0, 1, true, false,

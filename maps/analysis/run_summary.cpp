@@ -149,6 +149,16 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
                {"final_energy_ratio", r.fill.final_energy_ratio}};
   j["active"] = r.active;
   std::vector<std::string> warnings;
+  // Which state the driven run started from: the settled bed, or another run's (a warm start).
+  if (r.warm_start.run_file.empty())
+    j["start"] = {{"from", s.particles.fill == "explicit" ? "explicit spheres" : "settled bed"}};
+  else
+    j["start"] = {{"from", "run"},
+                  {"run_file", r.warm_start.run_file},
+                  {"amplitude_m", r.warm_start.amplitude_m},
+                  {"frequency_hz", r.warm_start.frequency_hz},
+                  {"frame_t_s", r.warm_start.frame_t_s},
+                  {"cycles_run", r.warm_start.cycles_run}};
   if (!r.fill.settled) warnings.push_back("the bed had not settled at particles.settle_max_s");
   const StiffnessRegime regime = stiffness_regime(s, r);
   j["stiffness"]["regime"] = regime.name;
