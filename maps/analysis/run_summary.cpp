@@ -330,6 +330,12 @@ std::optional<double> RunSummary::energy_balance_residual() const { return numbe
 std::optional<double> RunSummary::max_overlap_over_d() const { return number("max_overlap_over_d"); }
 std::optional<double> RunSummary::wall_s() const { return number("wall_s"); }
 std::optional<double> RunSummary::process_cpu_s() const { return number("process_cpu_s"); }
+std::string RunSummary::started_from() const {
+  if (!j_.contains("start") || !j_["start"].is_object()) return "settled bed";  // summaries from before warm starts
+  const auto& st = j_["start"];
+  if (st.value("from", "") == "run") return st.value("run_file", "");
+  return st.value("from", "settled bed");
+}
 std::optional<double> RunSummary::drive_wall_s() const { return number("drive_wall_s"); }
 std::optional<double> RunSummary::dt_s() const { return number("dt_s"); }
 std::optional<double> RunSummary::total_mass_kg() const { return number("total_mass_kg"); }

@@ -20,6 +20,7 @@ nlohmann::json to_json(const SweepManifest& m) {
     sj["refine"] = {{"coarse", {m.refine->coarse_a, m.refine->coarse_b}},
                     {"psi_tolerance", m.refine->psi_tolerance},
                     {"psi_floor", m.refine->psi_floor}};
+  if (m.warm_start) sj["warm_start"] = {{"along", m.warm_start->along}, {"direction", m.warm_start->up ? "up" : "down"}};
   return sj;
 }
 
@@ -32,6 +33,7 @@ SweepManifest SweepManifest::of(const SweepSpec& spec) {
   for (const auto& ax : spec.axes) m.axes.push_back({ax.key, ax.values, ax.labels});
   for (const auto& p : spec.points) m.points.push_back({p.index, p.folder, p.values});
   m.refine = spec.refine;
+  m.warm_start = spec.warm_start;
   return m;
 }
 
@@ -57,6 +59,9 @@ std::optional<SweepManifest> SweepManifest::read(const std::filesystem::path& di
       rs.psi_floor = r.at("psi_floor").get<double>();
       m.refine = rs;
     }
+    if (sj->contains("warm_start"))
+      m.warm_start = SweepWarmStart{sj->at("warm_start").at("along").get<std::string>(),
+                                    sj->at("warm_start").at("direction").get<std::string>() == "up"};
     return m;
   } catch (const std::exception& e) {
     throw std::runtime_error(in(dir).string() + ": unreadable: " + e.what());

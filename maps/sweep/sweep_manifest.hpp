@@ -32,16 +32,17 @@ struct SweepManifest {
   std::vector<Axis> axes;
   std::vector<Point> points;
   std::optional<RefineSettings> refine;  // a refined map's settings (none: the full grid)
+  std::optional<SweepWarmStart> warm_start;  // points started from their neighbour's end (none: cold)
 
   static SweepManifest of(const SweepSpec& spec);
   // nullopt when the folder has no sweep.json; throws std::runtime_error when it is unreadable.
   static std::optional<SweepManifest> read(const std::filesystem::path& sweep_dir);
   void write(const std::filesystem::path& sweep_dir) const;  // atomically
   bool operator==(const SweepManifest&) const = default;
-  // The same points with the same keys: a folder may go on under other refine settings (or the
-  // full grid), since every point it holds stays valid.
+  // The same points with the same keys and starts: a folder may go on under other refine settings
+  // (or the full grid), since every point it holds stays valid.
   bool same_points(const SweepManifest& o) const {
-    return base == o.base && set == o.set && axes == o.axes && points == o.points;
+    return base == o.base && set == o.set && axes == o.axes && points == o.points && warm_start == o.warm_start;
   }
 };
 

@@ -74,8 +74,19 @@ int reuse_points(const std::vector<SweepPoint>& todo, const fs::path& out, const
   return n;
 }
 
-// What a refined map may start now: the plan's points not yet run, and their replicas (every one
-// where they always replicate, those of a finished point whose run switches level otherwise).
+// The replicas of p that may start now: every one where p always replicates, where it replicates
+// when multistable only once p's own run has finished switching level; those not yet done.
+void add_replicas(const SweepPoint& p, const fs::path& out, std::vector<SweepPoint>& offer) {
+  if (p.replicas < 2) return;
+  if (p.replicate_multistable) {
+    const auto s = RunSummary::read(RunSummary::in(out / p.folder));
+    if (!point_done(out / p.folder) || !s || !s->switches_level()) return;
+  }
+  for (auto& r : replica_points(p))
+    if (!point_done(out / r.folder)) offer.push_back(r);
+}
+
+// What a refined map may start now: the plan's points not yet run, and their replicas.
 std::vector<SweepPoint> refined_offer(const SweepSpec& spec, const fs::path& out) {
   const int na = static_cast<int>(spec.axes[0].values.size()), nb = static_cast<int>(spec.axes[1].values.size());
   std::vector<std::string> folders;
@@ -83,22 +94,57 @@ std::vector<SweepPoint> refined_offer(const SweepSpec& spec, const fs::path& out
   const RefinedPlan plan = folder_plan(*spec.refine, na, nb, out, folders);
   std::vector<SweepPoint> offer;
   for (int k : plan.missing) offer.push_back(spec.points[k]);
-  for (int k : plan.wanted) {
-    const SweepPoint& p = spec.points[k];
-    if (p.replicas < 2) continue;
-    if (p.replicate_multistable) {
-      const auto s = RunSummary::read(RunSummary::in(out / p.folder));
-      if (!point_done(out / p.folder) || !s || !s->switches_level()) continue;
+  for (int k : plan.wanted) add_replicas(spec.points[k], out, offer);
+  return offer;
+}
+
+// The point a warm-started point starts from: its neighbour one step back along the axis (-1: the
+// first of its line).
+int warm_predecessor(const SweepSpec& spec, const SweepPoint& p) {
+  std::size_t stride = 1, axis = 0;
+  for (std::size_t a = spec.axes.size(); a-- > 0;) {
+    if (spec.axes[a].key == spec.warm_start->along) {
+      axis = a;
+      break;
     }
-    for (auto& r : replica_points(p))
-      if (!point_done(out / r.folder)) offer.push_back(r);
+    stride *= spec.axes[a].values.size();
+  }
+  const int n = static_cast<int>(spec.axes[axis].values.size());
+  const int i = static_cast<int>(p.index / stride % n);
+  const int step = spec.warm_start->up ? -1 : 1;
+  if (i + step < 0 || i + step >= n) return -1;
+  return p.index + step * static_cast<int>(stride);
+}
+
+// What a warm-started sweep may start now: each point whose predecessor has finished (from its final
+// state; from the settled bed where it failed), the first of each line at once; and the replicas
+// (cold: the settled beds of their own seeds).
+std::vector<SweepPoint> warm_offer(const SweepSpec& spec, const fs::path& out) {
+  std::vector<SweepPoint> offer;
+  for (const auto& p : spec.points) {
+    if (point_done(out / p.folder)) {
+      add_replicas(p, out, offer);
+      continue;
+    }
+    const int before = warm_predecessor(spec, p);
+    if (before < 0) {
+      offer.push_back(p);
+      continue;
+    }
+    const fs::path from = out / spec.points[before].folder;
+    if (!point_done(from)) continue;
+    SweepPoint q = p;
+    const auto s = RunSummary::read(RunSummary::in(from));
+    if (s && !s->failed()) q.overrides.push_back("particles.start_from=\"" + fs::absolute(from).lexically_normal().string() + "\"");
+    offer.push_back(q);
   }
   return offer;
 }
 
-// A refined map: the plan's points as they become wanted, on this machine.
-int run_refined_sweep(const SweepSpec& spec, const fs::path& out, const PoolOptions& opts, const fs::path& reuse,
-                      std::size_t& earlier) {
+// A sweep whose points start as `offer` (a refined map's plan, a warm start's lines) makes them
+// ready, on this machine.
+int run_offered_sweep(const SweepSpec& spec, const fs::path& out, const PoolOptions& opts, const fs::path& reuse,
+                      std::size_t& earlier, const std::function<std::vector<SweepPoint>()>& offer) {
   if (!prepare(spec, spec.points, out, opts.cache_dir)) return 2;
   earlier = 0;
   for (const auto& p : spec.points) earlier += point_done(out / p.folder);
@@ -106,12 +152,12 @@ int run_refined_sweep(const SweepSpec& spec, const fs::path& out, const PoolOpti
   const int failed = run_points_as_offered(
       spec,
       [&] {
-        // Points reused change the plan: ask again until what it offers must be run.
+        // Points reused change what is ready: ask again until what is offered must be run.
         for (;;) {
-          auto offer = refined_offer(spec, out);
-          const int n = reuse_points(offer, out, reuse);
+          auto ready = offer();
+          const int n = reuse_points(ready, out, reuse);
           reused += n;
-          if (n == 0) return offer;
+          if (n == 0) return ready;
         }
       },
       opts);
@@ -160,16 +206,18 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
   opts.progress = [&](const SweepProgress& p) {
     if (a.progress) a.progress(p, earlier);
   };
-  if (spec.refine) {
+  if (spec.refine || spec.warm_start) {
+    const char* what = spec.refine ? "a refined map ([refine])" : "a warm-started sweep ([warm_start])";
     if (!a.only.empty()) {
-      std::fprintf(stderr, "rheomap sweep: --points: a refined map ([refine]) chooses its own points\n");
+      std::fprintf(stderr, "rheomap sweep: --points: %s chooses the order of its points\n", what);
       return 2;
     }
     if (mpi) {
-      std::fprintf(stderr, "rheomap sweep: a refined map ([refine]) runs on one machine (--jobs); under mpirun run the full grid\n");
+      std::fprintf(stderr, "rheomap sweep: %s runs on one machine (--jobs); under mpirun run the plain grid\n", what);
       return 2;
     }
-    return run_refined_sweep(spec, out, opts, a.reuse, earlier);
+    if (spec.refine) return run_offered_sweep(spec, out, opts, a.reuse, earlier, [&] { return refined_offer(spec, out); });
+    return run_offered_sweep(spec, out, opts, a.reuse, earlier, [&] { return warm_offer(spec, out); });
   }
   int failed = 0;
   // Two rounds: the points with the replicas that always run, then the replicas of the points whose

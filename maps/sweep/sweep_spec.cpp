@@ -175,6 +175,31 @@ RefineSettings refine_settings(const toml::value& t, const SweepSpec& s, const s
   return r;
 }
 
+// [warm_start]: along = a grid axis (numeric), direction = "up" | "down".
+SweepWarmStart warm_start_settings(const toml::value& t, const SweepSpec& s, const std::string& path) {
+  const std::string where = path + ": warm_start";
+  if (!t.is_table()) throw SceneError(where + ": expected a table (along, direction)");
+  SweepWarmStart w;
+  for (const auto& [k, v] : t.as_table()) {
+    if (k == "along") {
+      if (!v.is_string()) throw SceneError(where + ".along: expected a grid axis's key");
+      w.along = v.as_string().str;
+    } else if (k == "direction") {
+      if (!v.is_string() || (v.as_string().str != "up" && v.as_string().str != "down"))
+        throw SceneError(where + ".direction: expected \"up\" or \"down\"");
+      w.up = v.as_string().str == "up";
+    } else {
+      throw SceneError(where + "." + k + ": unknown key (along, direction)");
+    }
+  }
+  const auto axis = std::find_if(s.axes.begin(), s.axes.end(), [&](const SweepAxis& a) { return a.key == w.along; });
+  if (axis == s.axes.end()) throw SceneError(where + ".along: \"" + w.along + "\" is no axis of [grid]");
+  for (const auto& p : s.points)
+    if (load_scene_file(s.base_path, p.overrides).particles.fill == "explicit")
+      throw SceneError(where + ": point " + p.folder + " has explicit spheres: a warm start needs a fill");
+  return w;
+}
+
 }  // namespace
 
 void expand_sweep(SweepSpec& s) {
@@ -234,8 +259,8 @@ SweepSpec load_sweep(const std::string& path) {
   SweepSpec s;
   s.source = path;
   for (const auto& [k, v] : root.as_table())
-    if (k != "base" && k != "grid" && k != "set" && k != "refine")
-      throw SceneError(path + ": " + k + ": unknown key (base, [grid], [set], [refine])");
+    if (k != "base" && k != "grid" && k != "set" && k != "refine" && k != "warm_start")
+      throw SceneError(path + ": " + k + ": unknown key (base, [grid], [set], [refine], [warm_start])");
   if (!root.contains("base") || !root.at("base").is_string())
     throw SceneError(path + ": base: the base scene (a path) is required");
   // Absolute: the folder's sweep.json must name the same base from any working directory.
@@ -264,6 +289,8 @@ SweepSpec load_sweep(const std::string& path) {
   }
   expand_sweep(s);
   if (root.contains("refine")) s.refine = refine_settings(root.at("refine"), s, path);
+  if (root.contains("warm_start")) s.warm_start = warm_start_settings(root.at("warm_start"), s, path);
+  if (s.refine && s.warm_start) throw SceneError(path + ": [warm_start] with [refine]: a refined map starts each point cold");
   return s;
 }
 

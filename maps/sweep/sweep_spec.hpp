@@ -44,6 +44,15 @@ double dense_step_weight(double gamma);
 // A point's folder in the sweep's: "p000", "p001", ...
 std::string point_folder(std::size_t index);
 
+// [warm_start]: each point starts from the final state of its neighbour along one axis (an
+// up-sweep from the axis's first value, a down-sweep from its last), the first of each line from
+// the settled bed: how hysteresis shows.
+struct SweepWarmStart {
+  std::string along;  // a grid axis
+  bool up = true;
+  bool operator==(const SweepWarmStart&) const = default;
+};
+
 struct SweepSpec {
   std::string source;
   std::string base_path;  // resolved against the sweep file's folder
@@ -53,6 +62,7 @@ struct SweepSpec {
   // [refine]: run a plane of two numeric axes from a coarse grid, refined where it changes
   // (maps/sweep/refined_plane.hpp); none: every point.
   std::optional<RefineSettings> refine;
+  std::optional<SweepWarmStart> warm_start;
 };
 
 // Parses and checks everything a run would (every point's scene is loaded): throws SceneError

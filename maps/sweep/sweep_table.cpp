@@ -89,7 +89,7 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
   csv << ",gamma,shaking_strength,phase,specific_damping_capacity,loss_factor,dissipated_per_cycle_J,"
          "energy_balance_residual,psi_rank,high_damping_suspended,wall_s,status,stiffness_scale,cycles,"
          "stationary_from_cycle,period_cycles,psi_stationary,psi_half_width_95,two_levels,stop_reason,psi_reported,"
-         "replicas,psi_replicas_mean,psi_replicas_half_width_95,psi_replicas_spread,states,multistable,lid_contact";
+         "replicas,psi_replicas_mean,psi_replicas_half_width_95,psi_replicas_spread,states,multistable,lid_contact,start";
   for (const auto& name : RunSummary::order_parameter_names()) csv << "," << name;
   csv << "\n";
   const std::string no_order_parameters(RunSummary::order_parameter_names().size(), ',');
@@ -105,7 +105,7 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
       csv << ",,," << (p.inferred && p.phase ? phase_name(*p.phase) : "") << ","
           << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,," << (rank[q] ? std::to_string(rank[q]) : "")
           << "," << (is_high_damping_suspended(p.phase) ? "yes" : "no") << ",," << (p.inferred ? "inferred" : "missing")
-          << ",,,,,,,,," << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,,,,," << no_order_parameters
+          << ",,,,,,,,," << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,,,,,," << no_order_parameters
           << "\n";
       continue;
     }
@@ -131,6 +131,10 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
       csv << ",1,,,,,";
     }
     csv << "," << (j.lid_contact() ? "yes" : "no");
+    // A warm start's point by its folder in the sweep (the run it began from), else the settled bed.
+    const std::string from = j.started_from();
+    const fs::path run_dir = fs::path(from).parent_path();
+    csv << "," << (from.ends_with(".h5") && fs::exists(run_dir) ? fs::relative(run_dir, dir).string() : from);
     for (const auto& name : RunSummary::order_parameter_names()) csv << "," << number_text(j.order_parameter(name));
     csv << "\n";
   }

@@ -425,6 +425,68 @@ TEST(Sweep, ARefinedMapRunsItsPlanInfersTheRestAndMatchesTheFullGrid) {
   fs::remove_all(dir);
 }
 
+// A down-sweep in f: the top of each line starts from the settled bed, every other point from the
+// final state of the point one step up in f, and says so in sweep.csv; its folder is not a cold
+// sweep's.
+TEST(Sweep, AWarmStartedSweepChainsEachLineFromItsNeighbour) {
+  const std::string grid = "\"drive.amplitude_m\" = [0.001, 0.002]\n\"drive.frequency_hz\" = [20.0, 40.0, 60.0]\n";
+  const fs::path dir = make_sweep("warm", grid, "[warm_start]\nalong = \"drive.frequency_hz\"\ndirection = \"down\"\n");
+  std::ofstream(dir / "cold.toml") << "base = \"small.toml\"\n[grid]\n" << grid << "[set]\n\"output.frames_per_cycle\" = 8\n";
+  const std::string bin = RHEOMAP_BINARY, cache = " --cache-dir " + (dir / "cache").string() + " --jobs 2 --quiet";
+  ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "warm").string() + cache), 0);
+  std::ifstream in(dir / "warm" / "sweep.csv");
+  std::string line;
+  std::getline(in, line);
+  const auto head = csv_fields(line);
+  const std::size_t start = std::find(head.begin(), head.end(), "start") - head.begin();
+  ASSERT_LT(start, head.size());
+  std::map<std::string, std::string> from;
+  while (std::getline(in, line)) {
+    const auto f = csv_fields(line);
+    from[f[0]] = f.at(start);
+  }
+  // p000..p002: A = 1 mm at f = 20, 40, 60 Hz; p003..p005: A = 2 mm.
+  const std::map<std::string, std::string> want = {{"p000", "p001"}, {"p001", "p002"}, {"p002", "settled bed"},
+                                                   {"p003", "p004"}, {"p004", "p005"}, {"p005", "settled bed"}};
+  EXPECT_EQ(from, want);
+  for (const auto& [point, before] : want) {
+    std::ifstream sj(dir / "warm" / point / "summary.json");
+    const auto j = nlohmann::json::parse(sj);
+    EXPECT_EQ(j["start"]["from"], before == "settled bed" ? "settled bed" : "run") << point;
+    if (before != "settled bed") {
+      EXPECT_EQ(fs::path(j["start"]["run_file"].get<std::string>()).parent_path().filename(), before) << point;
+      EXPECT_DOUBLE_EQ(j["start"]["frequency_hz"].get<double>(), point == "p000" || point == "p003" ? 40.0 : 60.0) << point;
+    }
+  }
+  // The cold grid is another sweep: it neither goes on in the warm folder nor reuses its points.
+  EXPECT_EQ(shell(bin + " sweep " + (dir / "cold.toml").string() + " --out " + (dir / "warm").string() + cache + " 2> /dev/null"), 2);
+  EXPECT_EQ(shell(bin + " sweep " + (dir / "cold.toml").string() + " --out " + (dir / "cold").string() + " --reuse " +
+                  (dir / "warm").string() + cache + " 2> /dev/null"),
+            2);
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, BadWarmStartTablesFailNamingTheKey) {
+  const std::string bin = RHEOMAP_BINARY;
+  for (const auto& [table, key] : std::vector<std::pair<std::string, std::string>>{
+           {"[warm_start]\nalong = \"drive.phase\"\n", "warm_start.along"},
+           {"[warm_start]\nalong = \"drive.frequency_hz\"\ndirection = \"sideways\"\n", "warm_start.direction"},
+           {"[warm_start]\nalong = \"drive.frequency_hz\"\nfrom = 1\n", "warm_start.from"},
+           {"[warm_start]\nalong = \"drive.frequency_hz\"\n[refine]\ncoarse = 2\n", "[refine]"}}) {
+    const fs::path dir = make_sweep("badwarm", kGrid, table);
+    const std::string err = (dir / "err").string();
+    EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() +
+                    " --quiet 2> " + err + ")"),
+              2)
+        << table;
+    std::ifstream e(err);
+    const std::string message{std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>()};
+    EXPECT_NE(message.find(key), std::string::npos) << message;
+    EXPECT_FALSE(fs::exists(dir / "out")) << table;
+    fs::remove_all(dir);
+  }
+}
+
 TEST(Sweep, BadRefineTablesFailNamingTheKey) {
   const std::string bin = RHEOMAP_BINARY;
   for (const auto& [refine, key] : std::vector<std::pair<std::string, std::string>>{
