@@ -4,6 +4,9 @@
 # Prints both rates in particle-steps per second (best of REPEAT=3 interleaved runs), their ratio,
 # and both codes' callgrind instructions per particle-step. How the models are matched:
 # docs/performance.md.
+# REGIME=automatic (default): rheomap's own settings (automatic stiffness and step, Perspex walls).
+# REGIME=peers: the settings LAMMPS and LIGGGHTS users run this scene with: stiffness scale 1e-3,
+# steel walls, dt = 6.8e-6 s (0.2 of the Rayleigh time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v lmp > /dev/null || { echo "needs LAMMPS: apt-get install lammps"; exit 2; }
@@ -12,11 +15,26 @@ cycles=${CYCLES:-2}        # measured cycles, after two warm-up cycles
 work=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
 
-read -r dt scale < <(build/bench/export_lammps_data gallery/scenes/paper.toml "$work/bed.data")
-# The moduli at rheomap's stiffness scale: steel E; the walls' steel-Perspex E* / 1.3 and k_t = 8 G*.
+regime=${REGIME:-automatic}
+case "$regime" in
+  automatic) keys=() ;;
+  peers) keys=(numerics.stiffness_scale=0.001 numerics.dt_s=6.8e-6 'container.wall_material="steel"') ;;
+  *) echo "REGIME is automatic or peers"; exit 2 ;;
+esac
+sets=()
+for k in "${keys[@]}"; do sets+=(--set "$k"); done
+read -r dt scale < <(build/bench/export_lammps_data gallery/scenes/paper.toml "$work/bed.data" "${sets[@]}")
+# The moduli at rheomap's stiffness scale: steel E; the walls' E / 1.3 (LAMMPS's hertz/material wall
+# is 1.3 x too stiff) and k_t = 8 G* passed explicitly: steel-Perspex E* / 1.3 and its 8 G*, or
+# steel's E / 1.3 and 8 G* = 2 E / ((2 - nu)(1 + nu)).
 E_steel=$(python3 -c "print(f'{2.0e11 * $scale:.6g}')")
-E_wall=$(python3 -c "print(f'{2.85e9 * $scale:.6g}')")
-kt_wall=$(python3 -c "print(f'{4.9e9 * $scale:.6g}')")
+if [ "$regime" = peers ]; then
+  E_wall=$(python3 -c "print(f'{2.0e11 / 1.3 * $scale:.6g}')")
+  kt_wall=$(python3 -c "print(f'{2 * 2.0e11 / (1.7 * 1.3) * $scale:.6g}')")
+else
+  E_wall=$(python3 -c "print(f'{2.85e9 * $scale:.6g}')")
+  kt_wall=$(python3 -c "print(f'{4.9e9 * $scale:.6g}')")
+fi
 steps_per_cycle=$(python3 -c "print(round(1/30/$dt))")
 warm=$((2 * steps_per_cycle))
 measured=$((cycles * steps_per_cycle))
@@ -63,8 +81,8 @@ t, steps, atoms = loops[-1]
 print(int(steps) * int(atoms) / float(t))
 PY
 )")
-  build/rheomap run gallery/scenes/paper.toml --out "$work/rheomap" --quiet --threads 1 \
-    --set drive.cycles=$((cycles + 2)) --set drive.record_cycles=1
+  build/rheomap run gallery/scenes/paper.toml --out "$work/rheomap" --quiet --threads 1 "${sets[@]}" \
+    --set drive.cycles=$((cycles + 2)) --set drive.record_cycles=1 --set 'run_control.mode="fixed"' 
   rheomap_rates+=("$(python3 -c "import json; print(json.load(open('$work/rheomap/summary.json'))['particle_steps_per_s'])")")
 done
 
@@ -76,18 +94,18 @@ lammps_input 0 "$counted" > "$work/in.count"
 valgrind --tool=callgrind --callgrind-out-file="$work/cg.lammps" --toggle-collect='LAMMPS_NS::Verlet::run(int)' \
   lmp -in "$work/in.count" -log "$work/log.count" -screen none 2> "$work/cg.lammps.log"
 valgrind --tool=callgrind --callgrind-out-file="$work/cg.rheomap" --instr-atstart=no \
-  build/bench/core_instructions "$counted" 0 > /dev/null 2> "$work/cg.rheomap.log"
+  build/bench/core_instructions "$counted" 0 "${keys[@]}" > /dev/null 2> "$work/cg.rheomap.log"
 lammps_instr=$(grep -o "Collected : [0-9]*" "$work/cg.lammps.log" | grep -o "[0-9]*$")
 rheomap_instr=$(grep -o "Collected : [0-9]*" "$work/cg.rheomap.log" | grep -o "[0-9]*$")
 
-python3 - "$dt" "$scale" "${lammps_rates[*]}" "${rheomap_rates[*]}" "$lammps_instr" "$rheomap_instr" "$counted" <<'PY'
+python3 - "$dt" "$scale" "${lammps_rates[*]}" "${rheomap_rates[*]}" "$lammps_instr" "$rheomap_instr" "$counted" "$regime" <<'PY'
 import sys
 dt, scale = float(sys.argv[1]), float(sys.argv[2])
 l = [float(x) for x in sys.argv[3].split()]
 r = [float(x) for x in sys.argv[4].split()]
 li, ri, steps = int(sys.argv[5]), int(sys.argv[6]), int(sys.argv[7])
 fmt = lambda v: " ".join(f"{x:.3e}" for x in v)
-print(f"paper scene, 2000 spheres, A = 2 mm, f = 30 Hz, dt = {dt:.4g} s, stiffness scale {scale:.4g}, one core each")
+print(f"paper scene ({sys.argv[8]} regime), 2000 spheres, A = 2 mm, f = 30 Hz, dt = {dt:.4g} s, stiffness scale {scale:.4g}, one core each")
 print(f"LAMMPS  : {max(l):.3e} particle-steps/s (best of {fmt(l)})")
 print(f"rheomap : {max(r):.3e} particle-steps/s (best of {fmt(r)})")
 print(f"ratio   : {max(r) / max(l):.2f} x LAMMPS (best against best; run by run: {' '.join(f'{b / a:.2f}' for a, b in zip(l, r))})")

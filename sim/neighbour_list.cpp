@@ -47,11 +47,10 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
   const int stride_y = by_layer ? nx : (nx >= ny ? 1 : nx * nz);
   const int stride_z = by_layer ? nx * ny : (nx >= ny ? ny : nx);
   const int ncell = nx * ny * nz;
-  std::vector<int> cell_start(ncell + 1, 0), cell_index(n);
+  std::vector<int> cell_start(ncell + 1, 0), cell_index(n), cxs(n), cys(n), czs(n);
   for (std::size_t i = 0; i < n; ++i) {
-    int cx, cy, cz;
-    cell_of(i, cx, cy, cz);
-    cell_index[i] = cz * stride_z + cy * stride_y + cx * stride_x;
+    cell_of(i, cxs[i], cys[i], czs[i]);
+    cell_index[i] = czs[i] * stride_z + cys[i] * stride_y + cxs[i] * stride_x;
     ++cell_start[cell_index[i] + 1];
   }
   for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
@@ -59,34 +58,41 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
   for (std::size_t i = 0; i < n; ++i) order[fill[cell_index[i]]++] = static_cast<int>(i);
   p.permute(order);
 
+  // Sorted by cell, a sphere's partners m > i sit later in its own cell or in the neighbour cells
+  // numbered after its own: only those are searched (half the stencil, no m > i test per pair),
+  // and each cell's list of them is made once for all its spheres.
   start.assign(n + 1, 0);
   j.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    int cx, cy, cz;
-    cell_of(i, cx, cy, cz);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int kz = cz + dz;
-      if (kz < 0 || kz >= nz) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int ky = cy + dy;
-        if (ky < 0 || ky >= ny) continue;
+  int later[13];
+  for (int c = 0; c < ncell; ++c) {
+    if (cell_start[c] == cell_start[c + 1]) continue;
+    const int first = order[cell_start[c]];  // the cell's grid coordinates, from one of its spheres
+    const int cx = cxs[first], cy = cys[first], cz = czs[first];
+    int nlater = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          const int kx = cx + dx;
-          if (kx < 0 || kx >= nx) continue;
-          const int c = kz * stride_z + ky * stride_y + kx * stride_x;
-          for (int m = cell_start[c]; m < cell_start[c + 1]; ++m) {
-            if (m <= static_cast<int>(i)) continue;
-            const double ddx = p.x[i] - p.x[m], ddy = p.y[i] - p.y[m], ddz = p.z[i] - p.z[m];
-            const double reach = p.radius[i] + p.radius[m] + skin_m;
-            if (ddx * ddx + ddy * ddy + ddz * ddz < reach * reach) j.push_back(m);
-          }
+          const int kx = cx + dx, ky = cy + dy, kz = cz + dz;
+          if (kx < 0 || kx >= nx || ky < 0 || ky >= ny || kz < 0 || kz >= nz) continue;
+          const int k = kz * stride_z + ky * stride_y + kx * stride_x;
+          if (k > c && cell_start[k] < cell_start[k + 1]) later[nlater++] = k;
         }
-      }
+    for (int q = 1; q < nlater; ++q)  // ascending, so that each row comes out sorted (a long box's order is not the loop's)
+      for (int r = q; r > 0 && later[r - 1] > later[r]; --r) std::swap(later[r - 1], later[r]);
+    for (int i = cell_start[c]; i < cell_start[c + 1]; ++i) {
+      const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + skin_m;
+      auto search = [&](int from, int to) {
+        for (int m = from; m < to; ++m) {
+          const double ddx = xi - p.x[m], ddy = yi - p.y[m], ddz = zi - p.z[m];
+          const double reach = ri + p.radius[m];
+          if (ddx * ddx + ddy * ddy + ddz * ddz < reach * reach) j.push_back(m);
+        }
+      };
+      search(i + 1, cell_start[c + 1]);
+      for (int q = 0; q < nlater; ++q) search(cell_start[later[q]], cell_start[later[q] + 1]);
+      start[i + 1] = static_cast<int>(j.size());
     }
-    start[i + 1] = static_cast<int>(j.size());
-    std::sort(j.begin() + start[i], j.end());
   }
-
   spring.assign(j.size(), TangentialSpring{});
   live.assign(j.size(), 0);
   if (!saved.empty()) {

@@ -22,19 +22,16 @@ void Particles::resize(std::size_t count) {
 }
 
 void Particles::permute(const std::vector<int>& order) {
-  std::vector<double> scratch;
   // The force accumulators are 0 here and need no permuting.
   for (auto* v : {&x,  &y,  &z,   &vx,  &vy,  &vz,  &ax,  &ay,  &az,     &wx,   &wy,       &wz,         &bx,
                   &by, &bz, &pvx, &pvy, &pvz, &pwx, &pwy, &pwz, &radius, &mass, &inv_mass, &inv_inertia})
-    apply(*v, order, scratch);
-  std::vector<int> iscratch;
-  apply(id, order, iscratch);
-  std::vector<std::uint8_t> mscratch;
-  apply(wall_touching, order, mscratch);
-  std::vector<TangentialSpring> wscratch(wall_spring.size());
+    apply(*v, order, scratch_);
+  apply(id, order, id_scratch_);
+  apply(wall_touching, order, touching_scratch_);
+  spring_scratch_.resize(wall_spring.size());
   for (std::size_t k = 0; k < order.size(); ++k)
-    for (int w = 0; w < kWalls; ++w) wscratch[k * kWalls + w] = wall_spring[order[k] * kWalls + w];
-  wall_spring.swap(wscratch);
+    for (int w = 0; w < kWalls; ++w) spring_scratch_[k * kWalls + w] = wall_spring[order[k] * kWalls + w];
+  wall_spring.swap(spring_scratch_);
 }
 
 }  // namespace rheomap

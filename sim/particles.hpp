@@ -34,6 +34,13 @@ struct Particles {
   void resize(std::size_t count);
   // Reorder every per-particle array: new slot k takes old slot order[k].
   void permute(const std::vector<int>& order);
+
+ private:
+  // permute's buffers, kept so that a re-sort (every neighbour-list build) allocates and clears nothing.
+  std::vector<double> scratch_;
+  std::vector<int> id_scratch_;
+  std::vector<std::uint8_t> touching_scratch_;
+  std::vector<TangentialSpring> spring_scratch_;
 };
 
 }  // namespace rheomap
