@@ -8,22 +8,16 @@ namespace {
 // Two layers of this many cells, a sphere each, fit a core's L2 cache (~200 B of state a sphere).
 constexpr int kCellsPerLayerInCache = 2048;
 
-std::uint64_t pair_key(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (std::uint64_t{lo} << 32) | hi;
-}
 }  // namespace
 
 void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_history) {
   const std::size_t n = p.n;
-  // Springs of touching pairs, by id, to survive the re-sort.
-  std::vector<std::pair<std::uint64_t, TangentialSpring>> saved;
-  if (keep_history) {
-    for (std::size_t i = 0; i + 1 < start.size(); ++i)
-      for (int k = start[i]; k < start[i + 1]; ++k)
-        if (spring[k].stiffness > 0) saved.emplace_back(pair_key(p.id[i], p.id[j[k]]), spring[k]);
-    std::sort(saved.begin(), saved.end(), [](auto& a, auto& b) { return a.first < b.first; });
+  // The old list and its springs, carried over below through the re-sort's permutation.
+  const bool carry = keep_history && start.size() == n + 1;
+  if (carry) {
+    old_start_.swap(start);
+    old_j_.swap(j);
+    old_spring_.swap(spring);
   }
 
   double r_max = 0;
@@ -95,12 +89,21 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
   }
   spring.assign(j.size(), TangentialSpring{});
   live.assign(j.size(), 0);
-  if (!saved.empty()) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = start[i]; k < start[i + 1]; ++k) {
-        const auto key = pair_key(p.id[i], p.id[j[k]]);
-        auto it = std::lower_bound(saved.begin(), saved.end(), key, [](auto& e, std::uint64_t v) { return e.first < v; });
-        if (it != saved.end() && it->first == key) spring[k] = it->second, live[k] = 1;
+  if (carry) {
+    // Each touching pair's spring goes to where its two spheres now sit: the new row of the one
+    // now first, scanned for the other (rows are short and sorted; no search over all springs).
+    new_slot_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) new_slot_[order[k]] = static_cast<int>(k);
+    for (std::size_t oi = 0; oi < n; ++oi)
+      for (int k = old_start_[oi]; k < old_start_[oi + 1]; ++k) {
+        if (!(old_spring_[k].stiffness > 0)) continue;
+        const int a = new_slot_[oi], b = new_slot_[old_j_[k]];
+        const int row = std::min(a, b), partner = std::max(a, b);
+        for (int q = start[row]; q < start[row + 1]; ++q)
+          if (j[q] == partner) {
+            spring[q] = old_spring_[k], live[q] = 1;
+            break;
+          }
       }
   }
 

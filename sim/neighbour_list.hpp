@@ -1,7 +1,7 @@
 #pragma once
 // Cell grid with a Verlet skin: a half pair list (j > i) in CSR form over
 // particles sorted by cell. Tangential springs live in flat arrays parallel to
-// the pair list and are carried over, by particle id, when the list is rebuilt.
+// the pair list and are carried over, through the re-sort, when the list is rebuilt.
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +25,11 @@ struct NeighbourList {
   bool stale(const Particles& p, double box_z_m) const;
   // The displacement test alone (the list must match p in size).
   bool moved_beyond_skin(const Particles& p, double box_z_m) const;
+
+ private:
+  // The last list while the next is built (its springs carried over), and each old slot's new one.
+  std::vector<int> old_start_, old_j_, new_slot_;
+  std::vector<TangentialSpring> old_spring_;
 };
 
 }  // namespace rheomap
