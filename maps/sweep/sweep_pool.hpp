@@ -77,6 +77,13 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
 int run_points_as_offered(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
                           const PoolOptions& opts);
 
+// run_points_as_offered over MPI ranks: rank 0 runs `prepare` (false stops every rank), then asks
+// `offer` whenever a point finishes and hands the ready points out, opts.jobs to itself and one to
+// each worker that asks (a worker asking while nothing is ready waits). The failures on rank 0 (-2:
+// prepare failed), 0 elsewhere.
+int run_offered_over_mpi(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
+                         const PoolOptions& opts, const std::function<bool()>& prepare, int& rank);
+
 // Under mpirun: true when this process is one of several MPI ranks (read from the launcher's
 // environment, so a plain run never starts MPI).
 bool launched_by_mpirun();

@@ -144,23 +144,31 @@ std::vector<SweepPoint> warm_offer(const SweepSpec& spec, const fs::path& out) {
 // A sweep whose points start as `offer` (a refined map's plan, a warm start's lines) makes them
 // ready, on this machine.
 int run_offered_sweep(const SweepSpec& spec, const fs::path& out, const PoolOptions& opts, const fs::path& reuse,
-                      std::size_t& earlier, const std::function<std::vector<SweepPoint>()>& offer) {
-  if (!prepare(spec, spec.points, out, opts.cache_dir)) return 2;
-  earlier = 0;
-  for (const auto& p : spec.points) earlier += point_done(out / p.folder);
+                      std::size_t& earlier, const std::function<std::vector<SweepPoint>()>& offer, bool mpi,
+                      bool& report_here) {
   int reused = 0;
-  const int failed = run_points_as_offered(
-      spec,
-      [&] {
-        // Points reused change what is ready: ask again until what is offered must be run.
-        for (;;) {
-          auto ready = offer();
-          const int n = reuse_points(ready, out, reuse);
-          reused += n;
-          if (n == 0) return ready;
-        }
-      },
-      opts);
+  const auto ready_now = [&] {
+    // Points reused change what is ready: ask again until what is offered must be run.
+    for (;;) {
+      auto ready = offer();
+      const int n = reuse_points(ready, out, reuse);
+      reused += n;
+      if (n == 0) return ready;
+    }
+  };
+  int failed = 0;
+  if (mpi) {
+    int rank = 0;
+    failed = run_offered_over_mpi(spec, ready_now, opts, [&] { return prepare(spec, spec.points, out, opts.cache_dir); }, rank);
+    report_here = rank == 0;
+    if (rank != 0) return 0;
+    if (failed == -2) return 2;
+  } else {
+    if (!prepare(spec, spec.points, out, opts.cache_dir)) return 2;
+    earlier = 0;
+    for (const auto& p : spec.points) earlier += point_done(out / p.folder);
+    failed = run_points_as_offered(spec, ready_now, opts);
+  }
   if (reused > 0) std::fprintf(stderr, "rheomap sweep: %d point(s) taken from %s\n", reused, reuse.string().c_str());
   if (failed < 0) {
     std::fprintf(stderr, "rheomap sweep: cannot start a run\n");
@@ -212,12 +220,9 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
       std::fprintf(stderr, "rheomap sweep: --points: %s chooses the order of its points\n", what);
       return 2;
     }
-    if (mpi) {
-      std::fprintf(stderr, "rheomap sweep: %s runs on one machine (--jobs); under mpirun run the plain grid\n", what);
-      return 2;
-    }
-    if (spec.refine) return run_offered_sweep(spec, out, opts, a.reuse, earlier, [&] { return refined_offer(spec, out); });
-    return run_offered_sweep(spec, out, opts, a.reuse, earlier, [&] { return warm_offer(spec, out); });
+    if (spec.refine)
+      return run_offered_sweep(spec, out, opts, a.reuse, earlier, [&] { return refined_offer(spec, out); }, mpi, report_here);
+    return run_offered_sweep(spec, out, opts, a.reuse, earlier, [&] { return warm_offer(spec, out); }, mpi, report_here);
   }
   int failed = 0;
   // Two rounds: the points with the replicas that always run, then the replicas of the points whose

@@ -407,6 +407,11 @@ TEST(Sweep, ARefinedMapRunsItsPlanInfersTheRestAndMatchesTheFullGrid) {
     for (const std::array<int, 3>& c : {std::array<int, 3>{165, 200, 225}, std::array<int, 3>{201, 201, 201}})
       pale_pixels += std::abs(img.rgb[k] - c[0]) <= 2 && std::abs(img.rgb[k + 1] - c[1]) <= 2 && std::abs(img.rgb[k + 2] - c[2]) <= 2;
   EXPECT_GT(pale_pixels, 5000u * inferred / 2);
+  // Over two MPI ranks: the same plan, the same table.
+  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + (dir / "sweep.toml").string() +
+                  " --out " + (dir / "ranks").string() + " --cache-dir " + (dir / "cache").string() + " --quiet"),
+            0);
+  EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "refined" / "sweep.csv"));
   // Replayed from the full grid (--reuse): the same plan, the same table, nothing run.
   const std::string replay = (dir / "replay").string();
   ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + replay + " --reuse " + (dir / "full").string() +
@@ -458,6 +463,11 @@ TEST(Sweep, AWarmStartedSweepChainsEachLineFromItsNeighbour) {
       EXPECT_DOUBLE_EQ(j["start"]["frequency_hz"].get<double>(), point == "p000" || point == "p003" ? 40.0 : 60.0) << point;
     }
   }
+  // Over two MPI ranks: the same chains, the same table.
+  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + (dir / "sweep.toml").string() +
+                  " --out " + (dir / "ranks").string() + " --cache-dir " + (dir / "cache").string() + " --quiet"),
+            0);
+  EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "warm" / "sweep.csv"));
   // The cold grid is another sweep: it neither goes on in the warm folder nor reuses its points.
   EXPECT_EQ(shell(bin + " sweep " + (dir / "cold.toml").string() + " --out " + (dir / "warm").string() + cache + " 2> /dev/null"), 2);
   EXPECT_EQ(shell(bin + " sweep " + (dir / "cold.toml").string() + " --out " + (dir / "cold").string() + " --reuse " +
