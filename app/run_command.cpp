@@ -113,8 +113,7 @@ int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs
       std::printf(" after cycle %d, inside the last %d recorded", r.judged_at_cycle, recorded);
     std::printf(")\n");
     if (recorded > scene.drive.record_cycles)
-      std::printf("  recording lengthened to %d cycles where rolls were suspected (run_control.roll_check_cycles)\n",
-                  recorded);
+      std::printf("  recording lengthened to %d cycles where rolls were suspected (run_control.roll_check_cycles)\n", recorded);
     for (const auto& w : summary.warnings()) std::printf("  warning: %s\n", w.c_str());
   }
   if (r.status != "ok") {
@@ -193,8 +192,7 @@ int run_command(RunArgs a) {
     if (may_lengthen && recorded <= scene.drive.record_cycles && rolls_suspected(order)) {
       if (!a.quiet)
         std::printf("  rolls suspected (convection %.3g, noise %.3g, persistence %.3g): %d cycles more recorded\n",
-                    order.convection, order.convection_noise, order.convection_persistence,
-                    scene.run_control.roll_check_cycles);
+                    order.convection, order.convection_noise, order.convection_persistence, scene.run_control.roll_check_cycles);
       // Its final state kept too, until its own analysis is written (a kill before that resumes there).
       RunOptions longer = opt;
       longer.resume = true;

@@ -117,8 +117,8 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   System sys = opt.resume ? read_checkpoint(checkpoint, s, d.dt, loop, r) : settled_system(s, opt, d, loop, r, wall_t0);
   if (opt.resume) {
     if (!s.particles.start_from.empty()) warm_start_spheres(s, r.warm_start);  // for the summary: where it began
-    loop.end_cycle += opt.recording_extension_cycles;  // the recording goes on from the run's end
-    d = resumed_schedule(s, d.dt, loop);                // where run control had set the end
+    loop.end_cycle += opt.recording_extension_cycles;                          // the recording goes on from the run's end
+    d = resumed_schedule(s, d.dt, loop);                                       // where run control had set the end
   }
   r.threads = sys.threads;
   sys.box.amplitude_m = s.drive.amplitude_m;  // a resumed System's drive (a fresh one was lifted with it)

@@ -49,7 +49,7 @@ struct RunResult {
   TimeStep time_step;
   FillInfo fill;
   WarmStart warm_start;  // run_file empty: the run started from the settled bed (or explicit spheres)
-  long steps = 0;  // driven steps
+  long steps = 0;        // driven steps
   std::size_t particles = 0;
   double wall_s = 0;        // whole run, settling included
   double drive_wall_s = 0;  // driven part

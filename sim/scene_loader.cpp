@@ -402,7 +402,8 @@ Scene build_scene(const toml::value& root, const std::string& source) {
     const std::filesystem::path from = s.particles.start_from;
     if (!std::filesystem::exists(from) && !std::filesystem::exists(from / "run.h5"))
       L.fail("particles.start_from", "no such run folder or run file: " + s.particles.start_from);
-    if (s.particles.fill == "explicit") L.fail("particles.start_from", "given with particles.fill = \"explicit\": one start only");
+    if (s.particles.fill == "explicit")
+      L.fail("particles.start_from", "given with particles.fill = \"explicit\": one start only");
   }
   resolve_stiffness(L, s);
   std::ostringstream text;

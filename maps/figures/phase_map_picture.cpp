@@ -133,8 +133,8 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
       if (q < 0 || !t.points[q].has_psi()) continue;
       const render::Rgb ink = t.points[q].inferred ? render::Rgb{30, 30, 30} : render::Rgb{255, 255, 255};
-      view.add_text(psi_label(t.points[q]), static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - font / 2, font,
-                    ink, 1);
+      view.add_text(psi_label(t.points[q]), static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - font / 2,
+                    font, ink, 1);
     }
   if (t.axes[p.ax].key == "drive.amplitude_m" && t.axes[p.az].key == "drive.frequency_hz") add_gamma_lines(view, t, p, font - 2);
   label_plane(view, t, p, 1.0, 1.0, font);

@@ -36,9 +36,15 @@ struct Planner {
       if (!usable(a0) || !usable(a1)) continue;
       std::vector<int> outer;
       for (int x = a0 - 1; x >= 0; --x)
-        if (usable(x)) { outer.push_back(x); break; }
+        if (usable(x)) {
+          outer.push_back(x);
+          break;
+        }
       for (int x = a1 + 1; x < n; ++x)
-        if (usable(x)) { outer.push_back(x); break; }
+        if (usable(x)) {
+          outer.push_back(x);
+          break;
+        }
       for (int o : outer) {
         const int x[3] = {o, a0, a1};
         double f2 = 0, var = 0;

@@ -31,7 +31,7 @@ struct SweepManifest {
   std::vector<std::string> set;
   std::vector<Axis> axes;
   std::vector<Point> points;
-  std::optional<RefineSettings> refine;  // a refined map's settings (none: the full grid)
+  std::optional<RefineSettings> refine;      // a refined map's settings (none: the full grid)
   std::optional<SweepWarmStart> warm_start;  // points started from their neighbour's end (none: cold)
 
   static SweepManifest of(const SweepSpec& spec);

@@ -87,6 +87,22 @@ void serve_as_worker(const SweepSpec& spec, const std::vector<SweepPoint>& point
     msg[0] = index, msg[1] = ok ? 1 : 0;
   }
 }
+// MPI started, rank 0's `prepare` told to every rank (false: all stop), `body` on every rank, MPI
+// finished: body's result, or -2 where prepare failed.
+int in_mpi(const std::function<bool()>& prepare, int& rank, const std::function<int(int ranks)>& body) {
+  MPI_Init(nullptr, nullptr);
+  int ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  int go = 1;
+  if (rank == 0) go = prepare() ? 1 : 0;
+  MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  const int result = go ? body(ranks) : -2;
+  MPI_Barrier(MPI_COMM_WORLD);
+  MPI_Finalize();
+  return result;
+}
+
 // An offered point travels as text: its folder, then its overrides, a line each ("": stop).
 std::string point_message(const SweepPoint& p) {
   std::string m = p.folder;
@@ -106,8 +122,8 @@ void give(int to, const std::string& m) {
 
 // Rank 0 of an offered sweep: its own opts.jobs points and one a worker at a time, each as soon as
 // `offer` has it; a worker asking while nothing is ready waits for a point to finish.
-int serve_offers_as_rank0(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
-                          const PoolOptions& opts, int ranks) {
+int serve_offers_as_rank0(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer, const PoolOptions& opts,
+                          int ranks) {
   std::map<pid_t, SweepPoint> mine;
   std::map<int, SweepPoint> at_worker;
   std::set<std::string> started;
@@ -211,62 +227,43 @@ void serve_offers_as_worker(const SweepSpec& spec, const PoolOptions& opts) {
 }
 }  // namespace
 
-int run_offered_over_mpi(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
-                         const PoolOptions& opts, const std::function<bool()>& prepare, int& rank) {
-  MPI_Init(nullptr, nullptr);
-  int ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  int go = 1;
-  if (rank == 0) go = prepare() ? 1 : 0;
-  MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  int result = go ? 0 : -2;
-  if (go) {
-    if (rank == 0)
-      result = serve_offers_as_rank0(spec, offer, opts, ranks);
-    else
-      serve_offers_as_worker(spec, opts);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
-  MPI_Finalize();
-  return result;
+int run_offered_over_mpi(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer, const PoolOptions& opts,
+                         const std::function<bool()>& prepare, int& rank) {
+  return in_mpi(prepare, rank, [&](int ranks) {
+    if (rank == 0) return serve_offers_as_rank0(spec, offer, opts, ranks);
+    serve_offers_as_worker(spec, opts);
+    return 0;
+  });
 }
 
 int run_points_over_mpi(const SweepSpec& spec, const std::vector<SweepPoint>& points, const PoolOptions& opts,
                         const std::function<bool()>& prepare, int& rank, const std::vector<SweepPoint>& candidates,
                         const std::function<std::vector<int>()>& second) {
-  MPI_Init(nullptr, nullptr);
-  int ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  int go = 1;
-  if (rank == 0) go = prepare() ? 1 : 0;
-  MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  int result = go ? 0 : -2;
-  auto serve = [&](const std::vector<SweepPoint>& round) {
-    if (rank == 0)
-      result += serve_as_rank0(spec, round, opts, ranks);
-    else
-      serve_as_worker(spec, round, opts);
-  };
-  if (go) serve(points);
-  if (go && second) {
-    // Every first-round summary is on disk: rank 0 picks, every rank builds the same list.
-    MPI_Barrier(MPI_COMM_WORLD);
-    std::vector<int> picked = rank == 0 ? second() : std::vector<int>{};
-    int n = static_cast<int>(picked.size());
-    MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    picked.resize(n);
-    if (n > 0) MPI_Bcast(picked.data(), n, MPI_INT, 0, MPI_COMM_WORLD);
-    std::vector<SweepPoint> round;
-    for (int k : picked) {
-      round.push_back(candidates.at(static_cast<std::size_t>(k)));
-      round.back().index = static_cast<int>(round.size()) - 1;
+  return in_mpi(prepare, rank, [&](int ranks) {
+    int result = 0;
+    auto serve = [&](const std::vector<SweepPoint>& round) {
+      if (rank == 0)
+        result += serve_as_rank0(spec, round, opts, ranks);
+      else
+        serve_as_worker(spec, round, opts);
+    };
+    serve(points);
+    if (second) {
+      // Every first-round summary is on disk: rank 0 picks, every rank builds the same list.
+      MPI_Barrier(MPI_COMM_WORLD);
+      std::vector<int> picked = rank == 0 ? second() : std::vector<int>{};
+      int n = static_cast<int>(picked.size());
+      MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      picked.resize(n);
+      if (n > 0) MPI_Bcast(picked.data(), n, MPI_INT, 0, MPI_COMM_WORLD);
+      std::vector<SweepPoint> round;
+      for (int k : picked) {
+        round.push_back(candidates.at(static_cast<std::size_t>(k)));
+        round.back().index = static_cast<int>(round.size()) - 1;
+      }
+      if (n > 0) serve(round);
     }
-    if (n > 0) serve(round);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
-  MPI_Finalize();
-  return result;
+    return result;
+  });
 }
 }  // namespace rheomap

@@ -70,8 +70,7 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
   return static_cast<int>(pr.failed);
 }
 
-int run_points_as_offered(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
-                          const PoolOptions& opts) {
+int run_points_as_offered(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer, const PoolOptions& opts) {
   std::map<pid_t, SweepPoint> running;
   std::set<std::string> started;
   std::vector<SweepPoint> waiting;  // offered, not yet started: the dearest first

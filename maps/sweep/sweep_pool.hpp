@@ -74,15 +74,14 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
 // finishes for the points that may start now (a refined map's plan grows as its points finish);
 // a point already started is not started again. Ends when nothing runs and nothing new is offered.
 // Returns how many failed (-1: a run could not start).
-int run_points_as_offered(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
-                          const PoolOptions& opts);
+int run_points_as_offered(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer, const PoolOptions& opts);
 
 // run_points_as_offered over MPI ranks: rank 0 runs `prepare` (false stops every rank), then asks
 // `offer` whenever a point finishes and hands the ready points out, opts.jobs to itself and one to
 // each worker that asks (a worker asking while nothing is ready waits). The failures on rank 0 (-2:
 // prepare failed), 0 elsewhere.
-int run_offered_over_mpi(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer,
-                         const PoolOptions& opts, const std::function<bool()>& prepare, int& rank);
+int run_offered_over_mpi(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer, const PoolOptions& opts,
+                         const std::function<bool()>& prepare, int& rank);
 
 // Under mpirun: true when this process is one of several MPI ranks (read from the launcher's
 // environment, so a plain run never starts MPI).

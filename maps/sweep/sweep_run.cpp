@@ -135,7 +135,8 @@ std::vector<SweepPoint> warm_offer(const SweepSpec& spec, const fs::path& out) {
     if (!point_done(from)) continue;
     SweepPoint q = p;
     const auto s = RunSummary::read(RunSummary::in(from));
-    if (s && !s->failed()) q.overrides.push_back("particles.start_from=\"" + fs::absolute(from).lexically_normal().string() + "\"");
+    if (s && !s->failed())
+      q.overrides.push_back("particles.start_from=\"" + fs::absolute(from).lexically_normal().string() + "\"");
     offer.push_back(q);
   }
   return offer;
@@ -144,8 +145,7 @@ std::vector<SweepPoint> warm_offer(const SweepSpec& spec, const fs::path& out) {
 // A sweep whose points start as `offer` (a refined map's plan, a warm start's lines) makes them
 // ready, on this machine.
 int run_offered_sweep(const SweepSpec& spec, const fs::path& out, const PoolOptions& opts, const fs::path& reuse,
-                      std::size_t& earlier, const std::function<std::vector<SweepPoint>()>& offer, bool mpi,
-                      bool& report_here) {
+                      std::size_t& earlier, const std::function<std::vector<SweepPoint>()>& offer, bool mpi, bool& report_here) {
   int reused = 0;
   const auto ready_now = [&] {
     // Points reused change what is ready: ask again until what is offered must be run.
@@ -159,7 +159,8 @@ int run_offered_sweep(const SweepSpec& spec, const fs::path& out, const PoolOpti
   int failed = 0;
   if (mpi) {
     int rank = 0;
-    failed = run_offered_over_mpi(spec, ready_now, opts, [&] { return prepare(spec, spec.points, out, opts.cache_dir); }, rank);
+    failed = run_offered_over_mpi(
+        spec, ready_now, opts, [&] { return prepare(spec, spec.points, out, opts.cache_dir); }, rank);
     report_here = rank == 0;
     if (rank != 0) return 0;
     if (failed == -2) return 2;
@@ -198,7 +199,8 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
     } catch (const std::exception&) {
     }
     if (!there || !there->same_points(SweepManifest::of(spec))) {
-      std::fprintf(stderr, "rheomap sweep: --reuse: %s holds no folder of this sweep (its sweep.json: another base, set or grid)\n",
+      std::fprintf(stderr,
+                   "rheomap sweep: --reuse: %s holds no folder of this sweep (its sweep.json: another base, set or grid)\n",
                    a.reuse.string().c_str());
       return 2;
     }
@@ -221,8 +223,10 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
       return 2;
     }
     if (spec.refine)
-      return run_offered_sweep(spec, out, opts, a.reuse, earlier, [&] { return refined_offer(spec, out); }, mpi, report_here);
-    return run_offered_sweep(spec, out, opts, a.reuse, earlier, [&] { return warm_offer(spec, out); }, mpi, report_here);
+      return run_offered_sweep(
+          spec, out, opts, a.reuse, earlier, [&] { return refined_offer(spec, out); }, mpi, report_here);
+    return run_offered_sweep(
+        spec, out, opts, a.reuse, earlier, [&] { return warm_offer(spec, out); }, mpi, report_here);
   }
   int failed = 0;
   // Two rounds: the points with the replicas that always run, then the replicas of the points whose
@@ -242,8 +246,7 @@ int run_sweep(const SweepSpec& spec, const fs::path& out, const SweepRunOptions&
     int rank = 0;
     failed = run_points_over_mpi(
         spec, first, opts, [&] { return prepare(spec, first, out, opts.cache_dir) && reuse_points(first, out, a.reuse) >= 0; },
-        rank, candidates,
-        [&] { return multistable_wanted(candidates, out); });
+        rank, candidates, [&] { return multistable_wanted(candidates, out); });
     report_here = rank == 0;  // rank 0 reports and draws
     if (rank != 0) return 0;
     if (failed == -2) return 2;

@@ -1,10 +1,9 @@
 #pragma once
 // A sweep: a base scene, a grid over scene keys, overrides for every point (docs/design.md section 5).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "maps/sweep/refined_plane.hpp"
 #include "sim/scene.hpp"

@@ -103,10 +103,9 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
         csv << "," << t.axes[a].text(p.values[a]);
     if (!p.summary) {  // not run: a refined map's inferred phase and psi, or nothing yet
       csv << ",,," << (p.inferred && p.phase ? phase_name(*p.phase) : "") << ","
-          << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,," << (rank[q] ? std::to_string(rank[q]) : "")
-          << "," << (is_high_damping_suspended(p.phase) ? "yes" : "no") << ",," << (p.inferred ? "inferred" : "missing")
-          << ",,,,,,,,," << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,,,,,," << no_order_parameters
-          << "\n";
+          << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,," << (rank[q] ? std::to_string(rank[q]) : "") << ","
+          << (is_high_damping_suspended(p.phase) ? "yes" : "no") << ",," << (p.inferred ? "inferred" : "missing") << ",,,,,,,,,"
+          << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,,,,,," << no_order_parameters << "\n";
       continue;
     }
     const RunSummary& j = *p.summary;

@@ -129,10 +129,10 @@ TEST(Cli, OnlyWhatTheSceneNeedsIsComputedAndWritten) {
     EXPECT_TRUE(rheomap::h5::exists(f, "/particles/position"));
     EXPECT_EQ(rheomap::h5::dims(f, "/particles/position")[0], 8u);  // 1 cycle x 8 frames
     EXPECT_TRUE(fs::exists(out / "run.xdmf"));
-    for (const char* key : {"amplitude_m", "frequency_hz", "gamma", "shaking_strength", "dt_s", "steps", "wall_s",
-                            "particle_steps_per_s", "energy_balance_residual", "max_overlap_over_d", "hertz_overlap_over_d",
-                            "hertz_overlap_real_over_d", "dissipated_per_cycle_J", "energy_J", "active", "version", "status",
-                            "process_cpu_s"})
+    for (const char* key :
+         {"amplitude_m", "frequency_hz", "gamma", "shaking_strength", "dt_s", "steps", "wall_s", "particle_steps_per_s",
+          "energy_balance_residual", "max_overlap_over_d", "hertz_overlap_over_d", "hertz_overlap_real_over_d",
+          "dissipated_per_cycle_J", "energy_J", "active", "version", "status", "process_cpu_s"})
       EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_GT(j["process_cpu_s"].get<double>(), 0.0);  // its cost in core-seconds, settling and analysis included
     fs::remove_all(out);

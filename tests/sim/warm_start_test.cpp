@@ -1,5 +1,7 @@
 // A warm start (particles.start_from): a run begins from another run's last frame, which closes a
 // cycle at top dead centre, instead of the settled bed; other spheres are refused.
+#include "sim/warm_start.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "sim/run.hpp"
 #include "sim/run_control.hpp"
 #include "sim/run_reader.hpp"
-#include "sim/warm_start.hpp"
 #include "tests/sim/test_support.hpp"
 
 namespace fs = std::filesystem;

@@ -3,10 +3,10 @@
 // and run few points where the plane is plain.
 #include "maps/sweep/refined_plane.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 namespace rheomap {
 namespace {
@@ -88,7 +88,7 @@ TEST(RefinedPlane, EveryPointBesideACurvedBoundaryIsRunAndNoInferredLabelIsWrong
     }
   EXPECT_EQ(wrong, 0);
   EXPECT_GT(pairs, 5);
-  EXPECT_EQ(pairs_run, pairs);  // the boundary found to the grid's own resolution
+  EXPECT_EQ(pairs_run, pairs);    // the boundary found to the grid's own resolution
   EXPECT_LT(points_run(r), 100);  // the plain regions away from the boundary are not run
   std::printf("curved boundary: %d of 100 points run in %d batches\n", points_run(r), r.batches);
 }

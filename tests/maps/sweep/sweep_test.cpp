@@ -405,7 +405,8 @@ TEST(Sweep, ARefinedMapRunsItsPlanInfersTheRestAndMatchesTheFullGrid) {
   std::size_t pale_pixels = 0;
   for (std::size_t k = 0; k < img.rgb.size(); k += 3)
     for (const std::array<int, 3>& c : {std::array<int, 3>{165, 200, 225}, std::array<int, 3>{201, 201, 201}})
-      pale_pixels += std::abs(img.rgb[k] - c[0]) <= 2 && std::abs(img.rgb[k + 1] - c[1]) <= 2 && std::abs(img.rgb[k + 2] - c[2]) <= 2;
+      pale_pixels +=
+          std::abs(img.rgb[k] - c[0]) <= 2 && std::abs(img.rgb[k + 1] - c[1]) <= 2 && std::abs(img.rgb[k + 2] - c[2]) <= 2;
   EXPECT_GT(pale_pixels, 5000u * inferred / 2);
   // Over two MPI ranks: the same plan, the same table.
   ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + (dir / "sweep.toml").string() +
@@ -414,9 +415,9 @@ TEST(Sweep, ARefinedMapRunsItsPlanInfersTheRestAndMatchesTheFullGrid) {
   EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "refined" / "sweep.csv"));
   // Replayed from the full grid (--reuse): the same plan, the same table, nothing run.
   const std::string replay = (dir / "replay").string();
-  ASSERT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + replay + " --reuse " + (dir / "full").string() +
-                  cache),
-            0);
+  ASSERT_EQ(
+      shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + replay + " --reuse " + (dir / "full").string() + cache),
+      0);
   EXPECT_EQ(csv_without_times(dir / "replay" / "sweep.csv"), csv_without_times(dir / "refined" / "sweep.csv"));
   EXPECT_FALSE(fs::exists(dir / "replay" / "p003" / "summary.json"));  // inferred there too
   EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "replay2").string() + " --reuse " +
@@ -469,7 +470,8 @@ TEST(Sweep, AWarmStartedSweepChainsEachLineFromItsNeighbour) {
             0);
   EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "warm" / "sweep.csv"));
   // The cold grid is another sweep: it neither goes on in the warm folder nor reuses its points.
-  EXPECT_EQ(shell(bin + " sweep " + (dir / "cold.toml").string() + " --out " + (dir / "warm").string() + cache + " 2> /dev/null"), 2);
+  EXPECT_EQ(shell(bin + " sweep " + (dir / "cold.toml").string() + " --out " + (dir / "warm").string() + cache + " 2> /dev/null"),
+            2);
   EXPECT_EQ(shell(bin + " sweep " + (dir / "cold.toml").string() + " --out " + (dir / "cold").string() + " --reuse " +
                   (dir / "warm").string() + cache + " 2> /dev/null"),
             2);
@@ -485,8 +487,8 @@ TEST(Sweep, BadWarmStartTablesFailNamingTheKey) {
            {"[warm_start]\nalong = \"drive.frequency_hz\"\n[refine]\ncoarse = 2\n", "[refine]"}}) {
     const fs::path dir = make_sweep("badwarm", kGrid, table);
     const std::string err = (dir / "err").string();
-    EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() +
-                    " --quiet 2> " + err + ")"),
+    EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet 2> " +
+                    err + ")"),
               2)
         << table;
     std::ifstream e(err);
@@ -499,16 +501,16 @@ TEST(Sweep, BadWarmStartTablesFailNamingTheKey) {
 
 TEST(Sweep, BadRefineTablesFailNamingTheKey) {
   const std::string bin = RHEOMAP_BINARY;
-  for (const auto& [refine, key] : std::vector<std::pair<std::string, std::string>>{
-           {"[refine]\ncoarse = 1\n", "refine.coarse"},
-           {"[refine]\ncoarse = [3, 3, 3]\n", "refine.coarse"},
-           {"[refine]\npsi_tolerance = -0.1\n", "refine.psi_tolerance"},
-           {"[refine]\ncoarser = 3\n", "refine.coarser"},
-           {"refine = 3\n", "refine"}}) {
+  for (const auto& [refine, key] :
+       std::vector<std::pair<std::string, std::string>>{{"[refine]\ncoarse = 1\n", "refine.coarse"},
+                                                        {"[refine]\ncoarse = [3, 3, 3]\n", "refine.coarse"},
+                                                        {"[refine]\npsi_tolerance = -0.1\n", "refine.psi_tolerance"},
+                                                        {"[refine]\ncoarser = 3\n", "refine.coarser"},
+                                                        {"refine = 3\n", "refine"}}) {
     const fs::path dir = make_sweep("badrefine", kGrid, refine);
     const std::string err = (dir / "err").string();
-    EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() +
-                    " --quiet 2> " + err + ")"),
+    EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet 2> " +
+                    err + ")"),
               2)
         << refine;
     std::ifstream in(err);
@@ -519,7 +521,8 @@ TEST(Sweep, BadRefineTablesFailNamingTheKey) {
   }
   // A plane needs two axes; --points does not choose a refined map's points.
   const fs::path one = make_sweep("badrefine1", "\"drive.amplitude_m\" = [0.001, 0.002]\n", "[refine]\ncoarse = 2\n");
-  EXPECT_EQ(shell(bin + " sweep " + (one / "sweep.toml").string() + " --out " + (one / "out").string() + " --quiet 2> /dev/null"), 2);
+  EXPECT_EQ(shell(bin + " sweep " + (one / "sweep.toml").string() + " --out " + (one / "out").string() + " --quiet 2> /dev/null"),
+            2);
   fs::remove_all(one);
   const fs::path two = make_sweep("badrefine2", kGrid, "[refine]\ncoarse = 2\n");
   EXPECT_EQ(shell(bin + " sweep " + (two / "sweep.toml").string() + " --out " + (two / "out").string() +
