@@ -1,6 +1,7 @@
 // Sweeps over MPI ranks: rank 0 deals the points out one at a time as ranks ask (dynamic, so a
-// slow point never holds up a rank's queue); every rank runs its points as child processes,
-// exactly as a local sweep does, so the outputs are the same.
+// slow point never holds up a rank's queue), from a fixed round or from an offer that grows as
+// points finish; every rank runs its points as child processes, exactly as a local sweep does, so
+// the outputs are the same.
 #include "maps/sweep/sweep_pool.hpp"
 
 #define OMPI_SKIP_MPICXX 1  // the C API only: no libmpi_cxx
@@ -16,77 +17,9 @@
 
 namespace rheomap {
 namespace {
-constexpr int kTagAsk = 1;   // worker -> 0: {point index just finished or -1, its exit status ok}
-constexpr int kTagGive = 2;  // 0 -> worker: a point index, or -1 for "no more"
+constexpr int kTagAsk = 1;   // worker -> 0: {1 when it has just finished a point else -1, that run's exit status ok}
+constexpr int kTagGive = 2;  // 0 -> worker: a point as text (point_message), or "" for "no more"
 
-int serve_as_rank0(const SweepSpec& spec, const std::vector<SweepPoint>& points, const PoolOptions& opts, int ranks) {
-  const auto todo = points_to_run(points, opts.out);
-  SweepProgress pr = SweepProgress::of(todo);
-  pr.earlier = points.size() - todo.size();
-  std::size_t next = 0;
-  int workers_left = ranks - 1;
-  std::map<pid_t, const SweepPoint*> mine;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto finished = [&](bool ok, double cost) {
-    ++pr.done;
-    pr.cost_done += cost;
-    if (!ok) ++pr.failed;
-    pr.left = todo.size() - next;
-    pr.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (opts.progress) opts.progress(pr);
-  };
-  while (workers_left > 0 || !mine.empty() || next < todo.size()) {
-    bool busy = false;
-    while (mine.size() < static_cast<std::size_t>(opts.jobs) && next < todo.size()) {
-      const pid_t pid = start_point(spec, *todo[next++], opts);
-      if (pid < 0) {
-        finished(false, todo[next - 1]->cost);  // counted as failed; the workers must still be told when to stop
-        continue;
-      }
-      mine[pid] = todo[next - 1];
-      ++pr.running;
-    }
-    int flag = 0;
-    MPI_Status st;
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &flag, &st);
-    if (flag) {
-      busy = true;
-      int msg[2];
-      MPI_Recv(msg, 2, MPI_INT, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (msg[0] >= 0) --pr.running, finished(msg[1] != 0, points[msg[0]].cost);
-      int give = -1;
-      if (next < todo.size())
-        give = todo[next++]->index, ++pr.running;
-      else
-        --workers_left;
-      MPI_Send(&give, 1, MPI_INT, st.MPI_SOURCE, kTagGive, MPI_COMM_WORLD);
-    }
-    int status = 0;
-    if (!mine.empty()) {
-      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-      if (pid > 0 && mine.count(pid)) {
-        const double cost = mine[pid]->cost;
-        mine.erase(pid), --pr.running, finished(exited_ok(status), cost), busy = true;
-      }
-    }
-    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return static_cast<int>(pr.failed);
-}
-
-void serve_as_worker(const SweepSpec& spec, const std::vector<SweepPoint>& points, const PoolOptions& opts) {
-  int msg[2] = {-1, 1};
-  for (;;) {
-    MPI_Send(msg, 2, MPI_INT, 0, kTagAsk, MPI_COMM_WORLD);
-    int index = -1;
-    MPI_Recv(&index, 1, MPI_INT, 0, kTagGive, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (index < 0) return;
-    const pid_t pid = start_point(spec, points.at(static_cast<std::size_t>(index)), opts);
-    int status = 0;
-    const bool ok = pid > 0 && ::waitpid(pid, &status, 0) == pid && exited_ok(status);
-    msg[0] = index, msg[1] = ok ? 1 : 0;
-  }
-}
 // MPI started, rank 0's `prepare` told to every rank (false: all stop), `body` on every rank, MPI
 // finished: body's result, or -2 where prepare failed.
 int in_mpi(const std::function<bool()>& prepare, int& rank, const std::function<int(int ranks)>& body) {
@@ -120,17 +53,19 @@ void give(int to, const std::string& m) {
   MPI_Send(m.data(), static_cast<int>(m.size()), MPI_CHAR, to, kTagGive, MPI_COMM_WORLD);
 }
 
-// Rank 0 of an offered sweep: its own opts.jobs points and one a worker at a time, each as soon as
-// `offer` has it; a worker asking while nothing is ready waits for a point to finish.
+// Rank 0: its own opts.jobs points and one a worker at a time, each as soon as `offer` has it; a
+// worker asking while nothing is ready waits for a point to finish. `open_ended`: what is offered
+// may grow as points finish (the progress line's "left" is then a lower bound).
 int serve_offers_as_rank0(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer, const PoolOptions& opts,
-                          int ranks) {
+                          int ranks, bool open_ended, std::size_t earlier) {
   std::map<pid_t, SweepPoint> mine;
   std::map<int, SweepPoint> at_worker;
   std::set<std::string> started;
   std::vector<int> idle;
   int workers_left = ranks - 1;
   SweepProgress pr;
-  pr.open_ended = true;
+  pr.open_ended = open_ended;
+  pr.earlier = earlier;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<SweepPoint> ready;
   auto ask_offer = [&] {
@@ -146,6 +81,10 @@ int serve_offers_as_rank0(const SweepSpec& spec, const std::function<std::vector
     pr.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pr.running = mine.size() + at_worker.size();
     pr.left = ready.size();
+    pr.cost_total = pr.cost_done;
+    for (const auto& [pid, p] : mine) pr.cost_total += p.cost;
+    for (const auto& [to, p] : at_worker) pr.cost_total += p.cost;
+    for (const auto& p : ready) pr.cost_total += p.cost;
     if (opts.progress) opts.progress(pr);
   };
   ask_offer();
@@ -230,7 +169,7 @@ void serve_offers_as_worker(const SweepSpec& spec, const PoolOptions& opts) {
 int run_offered_over_mpi(const SweepSpec& spec, const std::function<std::vector<SweepPoint>()>& offer, const PoolOptions& opts,
                          const std::function<bool()>& prepare, int& rank) {
   return in_mpi(prepare, rank, [&](int ranks) {
-    if (rank == 0) return serve_offers_as_rank0(spec, offer, opts, ranks);
+    if (rank == 0) return serve_offers_as_rank0(spec, offer, opts, ranks, true, 0);
     serve_offers_as_worker(spec, opts);
     return 0;
   });
@@ -241,11 +180,15 @@ int run_points_over_mpi(const SweepSpec& spec, const std::vector<SweepPoint>& po
                         const std::function<std::vector<int>()>& second) {
   return in_mpi(prepare, rank, [&](int ranks) {
     int result = 0;
+    // A round is an offer that does not grow: its points not yet done.
     auto serve = [&](const std::vector<SweepPoint>& round) {
-      if (rank == 0)
-        result += serve_as_rank0(spec, round, opts, ranks);
-      else
-        serve_as_worker(spec, round, opts);
+      if (rank != 0) return serve_offers_as_worker(spec, opts);
+      const auto todo = [&] {
+        std::vector<SweepPoint> out;
+        for (const SweepPoint* p : points_to_run(round, opts.out)) out.push_back(*p);
+        return out;
+      };
+      result += serve_offers_as_rank0(spec, todo, opts, ranks, false, round.size() - todo().size());
     };
     serve(points);
     if (second) {
