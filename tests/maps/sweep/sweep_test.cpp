@@ -478,47 +478,35 @@ TEST(Sweep, AWarmStartedSweepChainsEachLineFromItsNeighbour) {
   fs::remove_all(dir);
 }
 
+// A sweep file with `table` after its [set] is refused before anything runs, its message naming `key`.
+void expect_refused_naming(const std::string& table, const std::string& key) {
+  const fs::path dir = make_sweep("refused", kGrid, table);
+  const std::string err = (dir / "err").string();
+  EXPECT_EQ(shell("(" + std::string(RHEOMAP_BINARY) + " sweep " + (dir / "sweep.toml").string() + " --out " +
+                  (dir / "out").string() + " --quiet 2> " + err + ")"),
+            2)
+      << table;
+  std::ifstream in(err);
+  const std::string message{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_NE(message.find(key), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(dir / "out")) << table;
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, BadWarmStartTablesFailNamingTheKey) {
-  const std::string bin = RHEOMAP_BINARY;
-  for (const auto& [table, key] : std::vector<std::pair<std::string, std::string>>{
-           {"[warm_start]\nalong = \"drive.phase\"\n", "warm_start.along"},
-           {"[warm_start]\nalong = \"drive.frequency_hz\"\ndirection = \"sideways\"\n", "warm_start.direction"},
-           {"[warm_start]\nalong = \"drive.frequency_hz\"\nfrom = 1\n", "warm_start.from"},
-           {"[warm_start]\nalong = \"drive.frequency_hz\"\n[refine]\ncoarse = 2\n", "[refine]"}}) {
-    const fs::path dir = make_sweep("badwarm", kGrid, table);
-    const std::string err = (dir / "err").string();
-    EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet 2> " +
-                    err + ")"),
-              2)
-        << table;
-    std::ifstream e(err);
-    const std::string message{std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>()};
-    EXPECT_NE(message.find(key), std::string::npos) << message;
-    EXPECT_FALSE(fs::exists(dir / "out")) << table;
-    fs::remove_all(dir);
-  }
+  expect_refused_naming("[warm_start]\nalong = \"drive.phase\"\n", "warm_start.along");
+  expect_refused_naming("[warm_start]\nalong = \"drive.frequency_hz\"\ndirection = \"sideways\"\n", "warm_start.direction");
+  expect_refused_naming("[warm_start]\nalong = \"drive.frequency_hz\"\nfrom = 1\n", "warm_start.from");
+  expect_refused_naming("[warm_start]\nalong = \"drive.frequency_hz\"\n[refine]\ncoarse = 2\n", "[refine]");
 }
 
 TEST(Sweep, BadRefineTablesFailNamingTheKey) {
   const std::string bin = RHEOMAP_BINARY;
-  for (const auto& [refine, key] :
-       std::vector<std::pair<std::string, std::string>>{{"[refine]\ncoarse = 1\n", "refine.coarse"},
-                                                        {"[refine]\ncoarse = [3, 3, 3]\n", "refine.coarse"},
-                                                        {"[refine]\npsi_tolerance = -0.1\n", "refine.psi_tolerance"},
-                                                        {"[refine]\ncoarser = 3\n", "refine.coarser"},
-                                                        {"refine = 3\n", "refine"}}) {
-    const fs::path dir = make_sweep("badrefine", kGrid, refine);
-    const std::string err = (dir / "err").string();
-    EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet 2> " +
-                    err + ")"),
-              2)
-        << refine;
-    std::ifstream in(err);
-    const std::string message{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    EXPECT_NE(message.find(key), std::string::npos) << message;
-    EXPECT_FALSE(fs::exists(dir / "out")) << refine;
-    fs::remove_all(dir);
-  }
+  expect_refused_naming("[refine]\ncoarse = 1\n", "refine.coarse");
+  expect_refused_naming("[refine]\ncoarse = [3, 3, 3]\n", "refine.coarse");
+  expect_refused_naming("[refine]\npsi_tolerance = -0.1\n", "refine.psi_tolerance");
+  expect_refused_naming("[refine]\ncoarser = 3\n", "refine.coarser");
+  expect_refused_naming("refine = 3\n", "refine");
   // A plane needs two axes; --points does not choose a refined map's points.
   const fs::path one = make_sweep("badrefine1", "\"drive.amplitude_m\" = [0.001, 0.002]\n", "[refine]\ncoarse = 2\n");
   EXPECT_EQ(shell(bin + " sweep " + (one / "sweep.toml").string() + " --out " + (one / "out").string() + " --quiet 2> /dev/null"),
