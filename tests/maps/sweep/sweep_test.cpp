@@ -481,9 +481,9 @@ TEST(Sweep, AWarmStartedSweepChainsEachLineFromItsNeighbour) {
 // A sweep file with `table` after its [set] is refused before anything runs, its message naming `key`.
 void expect_refused_naming(const std::string& table, const std::string& key) {
   const fs::path dir = make_sweep("refused", kGrid, table);
-  const std::string err = (dir / "err").string();
-  EXPECT_EQ(shell("(" + std::string(RHEOMAP_BINARY) + " sweep " + (dir / "sweep.toml").string() + " --out " +
-                  (dir / "out").string() + " --quiet 2> " + err + ")"),
+  const std::string bin = RHEOMAP_BINARY, err = (dir / "err").string();
+  EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet 2> " +
+                  err + ")"),
             2)
       << table;
   std::ifstream in(err);
