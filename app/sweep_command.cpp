@@ -65,7 +65,7 @@ void add_sweep_commands(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--reuse", a->reuse,
                   "Another folder of this sweep (same base, set and grid, e.g. the full grid of a refined map): its "
-                  "finished points are linked in instead of run");
+                  "finished points are copied in instead of run");
   cmd->add_flag("--quiet", a->quiet, "No progress lines");
   cmd->callback([a] { set_exit_code(sweep_command(*a)); });
   auto dir = std::make_shared<std::string>();

@@ -74,11 +74,11 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
     for (int q = 1; q < nlater; ++q)  // ascending, so that each row comes out sorted (a long box's order is not the loop's)
       for (int r = q; r > 0 && later[r - 1] > later[r]; --r) std::swap(later[r - 1], later[r]);
     for (int i = cell_start[c]; i < cell_start[c + 1]; ++i) {
-      const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + skin_m;
+      const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
       auto search = [&](int from, int to) {
         for (int m = from; m < to; ++m) {
           const double ddx = xi - p.x[m], ddy = yi - p.y[m], ddz = zi - p.z[m];
-          const double reach = ri + p.radius[m];
+          const double reach = ri + p.radius[m] + skin_m;  // summed as ever: a borderline pair stays where it was
           if (ddx * ddx + ddy * ddy + ddz * ddz < reach * reach) j.push_back(m);
         }
       };

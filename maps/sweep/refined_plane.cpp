@@ -76,11 +76,29 @@ struct Planner {
     sp.a |= p00.label != p10.label || p01.label != p11.label;
     sp.b |= p00.label != p01.label || p10.label != p11.label;
     const double mean_psi = (std::abs(p00.psi) + std::abs(p10.psi) + std::abs(p01.psi) + std::abs(p11.psi)) / 4;
+    const double tol = std::max(s.psi_tolerance * mean_psi, s.psi_floor);
     if (!sp.a && !sp.b && std::isfinite(mean_psi)) {  // no psi (an undriven plane): labels alone
-      const double tol = std::max(s.psi_tolerance * mean_psi, s.psi_floor);
       sp.a = bend(c, true) > tol;
       sp.b = bend(c, false) > tol;
     }
+    // Points already run inside the cell or on its edges (a neighbour's split put them there): one
+    // whose label differs from the corners', that failed or is multistable, or whose psi the
+    // corners' interpolation misses beyond the tolerance (and its interval), splits the cell across
+    // the axis it lies inside of.
+    for (int i = c.i0; i <= c.i1; ++i)
+      for (int j = c.j0; j <= c.j1; ++j) {
+        const bool inside_a = i > c.i0 && i<c.i1, inside_b = j> c.j0 && j < c.j1;
+        if (!inside_a && !inside_b) continue;  // a corner
+        const PlanePoint q = at(i, j);
+        if (!q.done) continue;
+        const double u = static_cast<double>(i - c.i0) / (c.i1 - c.i0), v = static_cast<double>(j - c.j0) / (c.j1 - c.j0);
+        const double interpolated = (1 - u) * (1 - v) * p00.psi + u * (1 - v) * p10.psi + (1 - u) * v * p01.psi + u * v * p11.psi;
+        const bool odd =
+            q.failed || q.multistable || q.label != p00.label || std::abs(q.psi - interpolated) - 1.5 * q.psi_half_width > tol;
+        if (!odd) continue;
+        sp.a |= inside_a;
+        sp.b |= inside_b;
+      }
     sp.a &= c.i1 - c.i0 > 1;
     sp.b &= c.j1 - c.j0 > 1;
     return sp;
@@ -145,6 +163,10 @@ RefinedPlan plan_refinement(int na, int nb, const RefineSettings& s, const std::
   for (int k : plan.wanted)
     if (!at(k / nb, k % nb).done) plan.missing.push_back(k);
   plan.leaf_of.assign(static_cast<std::size_t>(na) * nb, -1);
+  // A point on the edge of two leaves reads the smaller: the larger first, the smaller over it.
+  std::stable_sort(plan.leaves.begin(), plan.leaves.end(), [](const PlaneCell& a, const PlaneCell& b) {
+    return (a.i1 - a.i0) * (a.j1 - a.j0) > (b.i1 - b.i0) * (b.j1 - b.j0);
+  });
   for (std::size_t l = 0; l < plan.leaves.size(); ++l) {
     const PlaneCell& c = plan.leaves[l];
     for (int i = c.i0; i <= c.i1; ++i)

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -30,7 +31,14 @@ int in_mpi(const std::function<bool()>& prepare, int& rank, const std::function<
   int go = 1;
   if (rank == 0) go = prepare() ? 1 : 0;
   MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  const int result = go ? body(ranks) : -2;
+  int result = -2;
+  try {
+    if (go) result = body(ranks);
+  } catch (const std::exception& e) {
+    // The other ranks wait on this one: end them all rather than leave them hanging.
+    std::fprintf(stderr, "rheomap sweep: rank %d: %s\n", rank, e.what());
+    MPI_Abort(MPI_COMM_WORLD, 3);
+  }
   MPI_Barrier(MPI_COMM_WORLD);
   MPI_Finalize();
   return result;
@@ -180,15 +188,13 @@ int run_points_over_mpi(const SweepSpec& spec, const std::vector<SweepPoint>& po
                         const std::function<std::vector<int>()>& second) {
   return in_mpi(prepare, rank, [&](int ranks) {
     int result = 0;
-    // A round is an offer that does not grow: its points not yet done.
+    // A round is an offer that does not grow: its points not yet done when it starts.
     auto serve = [&](const std::vector<SweepPoint>& round) {
       if (rank != 0) return serve_offers_as_worker(spec, opts);
-      const auto todo = [&] {
-        std::vector<SweepPoint> out;
-        for (const SweepPoint* p : points_to_run(round, opts.out)) out.push_back(*p);
-        return out;
-      };
-      result += serve_offers_as_rank0(spec, todo, opts, ranks, false, round.size() - todo().size());
+      std::vector<SweepPoint> todo;
+      for (const SweepPoint* p : points_to_run(round, opts.out)) todo.push_back(*p);
+      result += serve_offers_as_rank0(
+          spec, [&] { return todo; }, opts, ranks, false, round.size() - todo.size());
     };
     serve(points);
     if (second) {

@@ -49,26 +49,18 @@ bool prepare(const SweepSpec& spec, const std::vector<SweepPoint>& first, const 
   return true;
 }
 
-// The points of `todo` finished in `from`, linked (else copied) into `out` without their checkpoint:
-// how many.
+// The points of `todo` finished in `from`, copied into `out` (their own files, not their replicas'
+// folders, which come as points of their own; no checkpoint): how many. Copies, not links: a run
+// or a picture written later in `out` must not write into `from`.
 int reuse_points(const std::vector<SweepPoint>& todo, const fs::path& out, const fs::path& from) {
   if (from.empty()) return 0;
   int n = 0;
   for (const auto& p : todo) {
     if (point_done(out / p.folder) || !point_done(from / p.folder)) continue;
-    fs::remove_all(out / p.folder);
     fs::create_directories(out / p.folder);
-    for (const auto& e : fs::recursive_directory_iterator(from / p.folder)) {
-      const fs::path to = out / p.folder / fs::relative(e.path(), from / p.folder);
-      if (e.is_directory()) {
-        fs::create_directories(to);
-        continue;
-      }
-      if (e.path().filename() == "checkpoint.bin") continue;
-      std::error_code ec;
-      fs::create_hard_link(e.path(), to, ec);
-      if (ec) fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing);
-    }
+    for (const auto& e : fs::directory_iterator(from / p.folder))
+      if (e.is_regular_file() && e.path().filename() != "checkpoint.bin")
+        fs::copy_file(e.path(), out / p.folder / e.path().filename(), fs::copy_options::overwrite_existing);
     ++n;
   }
   return n;
@@ -86,8 +78,15 @@ void add_replicas(const SweepPoint& p, const fs::path& out, std::vector<SweepPoi
     if (!point_done(out / r.folder)) offer.push_back(r);
 }
 
-// What a refined map may start now: the plan's points not yet run, and their replicas.
+// What a refined map may start now: the plan's points not yet run, and their replicas. A point
+// whose replicas have all finished is pooled first, so that the plan sees the states they found.
 std::vector<SweepPoint> refined_offer(const SweepSpec& spec, const fs::path& out) {
+  for (const auto& p : spec.points) {
+    if (p.replicas < 2 || fs::exists(ReplicaPool::in(out / p.folder)) || !point_done(out / p.folder)) continue;
+    const auto beds = replica_points(p);
+    if (std::all_of(beds.begin(), beds.end(), [&](const SweepPoint& r) { return point_done(out / r.folder); }))
+      ReplicaPool::of(out / p.folder, p.replicas).write(out / p.folder);
+  }
   const int na = static_cast<int>(spec.axes[0].values.size()), nb = static_cast<int>(spec.axes[1].values.size());
   std::vector<std::string> folders;
   for (const auto& p : spec.points) folders.push_back(p.folder);
@@ -180,7 +179,14 @@ int run_offered_sweep(const SweepSpec& spec, const fs::path& out, const PoolOpti
     if (fs::exists(out / p.folder)) run.push_back(p);
   pool_replicas(run, out);
   if (failed > 0) std::fprintf(stderr, "rheomap sweep: %d point(s) failed (see their folders)\n", failed);
-  return failed ? 3 : 0;
+  // A warm-started line stops where a point ended without a summary: the rest of it never started.
+  int stranded = 0;
+  if (spec.warm_start)
+    for (const auto& p : spec.points) stranded += !point_done(out / p.folder);
+  if (stranded > 0)
+    std::fprintf(stderr, "rheomap sweep: %d point(s) not run: the point before them on their line ended without a summary\n",
+                 stranded);
+  return failed || stranded ? 3 : 0;
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ struct SweepRunOptions {
   PointLauncher launch;   // how a point's run starts
   // Only these points (folders, as --list prints them) and their replicas; empty: every point.
   std::vector<std::string> only;
-  // Another folder of the same sweep (base, set and grid): a point finished there is linked in
-  // (or copied) instead of being run. Empty: none.
+  // Another folder of the same sweep (base, set and grid): a point finished there is copied in
+  // instead of being run. Empty: none.
   std::filesystem::path reuse;
   // After each finished point; `earlier`: the points done before this call (may be empty).
   std::function<void(const SweepProgress&, std::size_t earlier)> progress;

@@ -194,6 +194,11 @@ SweepWarmStart warm_start_settings(const toml::value& t, const SweepSpec& s, con
   }
   const auto axis = std::find_if(s.axes.begin(), s.axes.end(), [&](const SweepAxis& a) { return a.key == w.along; });
   if (axis == s.axes.end()) throw SceneError(where + ".along: \"" + w.along + "\" is no axis of [grid]");
+  // The same bed, the drive changed: along any other key the neighbour's spheres are not this point's.
+  if (!is_drive_axis(w.along))
+    throw SceneError(where + ".along: \"" + w.along +
+                     "\" is not a drive axis (drive.amplitude_m, drive.frequency_hz, gamma, shaking_strength): a warm "
+                     "start keeps the bed and changes the drive");
   for (const auto& p : s.points)
     if (load_scene_file(s.base_path, p.overrides).particles.fill == "explicit")
       throw SceneError(where + ": point " + p.folder + " has explicit spheres: a warm start needs a fill");

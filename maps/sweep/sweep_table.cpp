@@ -65,7 +65,7 @@ SweepTable read_sweep_table(const fs::path& dir) {
 std::vector<int> SweepTable::ranked_by_psi() const {
   std::vector<int> order;
   for (std::size_t q = 0; q < points.size(); ++q)
-    if (points[q].has_psi()) order.push_back(static_cast<int>(q));
+    if (points[q].has_psi() && !points[q].inferred) order.push_back(static_cast<int>(q));  // ranked: what was run
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return points[a].psi > points[b].psi; });
   return order;
 }

@@ -105,6 +105,20 @@ TEST(RefinedPlane, AnIslandInsideACoarseCellIsMissedOnlyWhereNoCornerSeesIt) {
   EXPECT_TRUE(refine(10, 10, fine, truth).run[44]);
 }
 
+// A cell whose corners agree is still split when a neighbour's split ran a point on their shared
+// edge that disagrees: the label that point shows reaches into the cell.
+TEST(RefinedPlane, APointRunOnASharedEdgeThatDisagreesSplitsTheCellBesideIt) {
+  const Truth truth = [](int i, int j) {
+    if (i == 6 && j == 0) return point("solid", 0.3);                    // splits [3, 6] x [0, 3]
+    if (i == 4 && (j == 3 || j == 4)) return point("undulations", 0.3);  // on its top edge, and above
+    return point("leidenfrost", 0.3);
+  };
+  const Refined r = refine(10, 10, {}, truth);
+  ASSERT_TRUE(r.run[4 * 10 + 3]) << "the lower cell's split runs the shared edge's middle";
+  EXPECT_TRUE(r.run[4 * 10 + 4]) << "so the upper cell splits too";
+  EXPECT_EQ(r.run[4 * 10 + 4] ? "undulations" : infer(r.plan, 4, 4, r.at).label, "undulations");
+}
+
 TEST(RefinedPlane, PsiThatBendsIsRefinedUntilInterpolationMeetsTheTolerance) {
   const Truth truth = [](int i, int j) { return point("bouncing_bed", 0.2 + 0.04 * (i - 4.5) * (i - 4.5) + 0.01 * j); };
   RefineSettings s;

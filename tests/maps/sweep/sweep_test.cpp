@@ -419,7 +419,10 @@ TEST(Sweep, ARefinedMapRunsItsPlanInfersTheRestAndMatchesTheFullGrid) {
       shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + replay + " --reuse " + (dir / "full").string() + cache),
       0);
   EXPECT_EQ(csv_without_times(dir / "replay" / "sweep.csv"), csv_without_times(dir / "refined" / "sweep.csv"));
-  EXPECT_FALSE(fs::exists(dir / "replay" / "p003" / "summary.json"));  // inferred there too
+  for (const auto& [point, r] : refined)
+    if (r.at("status") == "inferred") {
+      EXPECT_FALSE(fs::exists(dir / "replay" / point / "summary.json")) << point;
+    }
   EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "replay2").string() + " --reuse " +
                   (dir / "cache").string() + cache + " 2> /dev/null"),
             2);  // not a folder of this sweep
@@ -479,8 +482,8 @@ TEST(Sweep, AWarmStartedSweepChainsEachLineFromItsNeighbour) {
 }
 
 // A sweep file with `table` after its [set] is refused before anything runs, its message naming `key`.
-void expect_refused_naming(const std::string& table, const std::string& key) {
-  const fs::path dir = make_sweep("refused", kGrid, table);
+void expect_refused_naming(const std::string& table, const std::string& key, const std::string& grid = kGrid) {
+  const fs::path dir = make_sweep("refused", grid, table);
   const std::string bin = RHEOMAP_BINARY, err = (dir / "err").string();
   EXPECT_EQ(shell("(" + bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet 2> " +
                   err + ")"),
@@ -497,6 +500,8 @@ TEST(Sweep, BadWarmStartTablesFailNamingTheKey) {
   expect_refused_naming("[warm_start]\nalong = \"drive.phase\"\n", "warm_start.along");
   expect_refused_naming("[warm_start]\nalong = \"drive.frequency_hz\"\ndirection = \"sideways\"\n", "warm_start.direction");
   expect_refused_naming("[warm_start]\nalong = \"drive.frequency_hz\"\nfrom = 1\n", "warm_start.from");
+  expect_refused_naming("[warm_start]\nalong = \"particles.count\"\n", "not a drive axis",
+                        "\"drive.amplitude_m\" = [0.001]\n\"particles.count\" = [50, 60]\n");  // not the same bed
   expect_refused_naming("[warm_start]\nalong = \"drive.frequency_hz\"\n[refine]\ncoarse = 2\n", "[refine]");
 }
 
