@@ -189,9 +189,9 @@ int run_command(RunArgs a) {
     OrderParameters order;
     if (const int code = analysed(&order); code != 0) return code;
     // Once: a lengthened recording is not lengthened again.
-    if (may_lengthen && recorded <= scene.drive.record_cycles && rolls_suspected(order)) {
+    if (may_lengthen && recorded <= scene.drive.record_cycles && rolls_to_confirm(order)) {
       if (!a.quiet)
-        std::printf("  rolls suspected (convection %.3g, noise %.3g, persistence %.3g): %d cycles more recorded\n",
+        std::printf("  rolls to confirm (convection %.3g, noise %.3g, persistence %.3g): %d cycles more recorded\n",
                     order.convection, order.convection_noise, order.convection_persistence, scene.run_control.roll_check_cycles);
       // Its final state kept too, until its own analysis is written (a kill before that resumes there).
       RunOptions longer = opt;

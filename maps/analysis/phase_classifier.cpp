@@ -39,6 +39,8 @@ bool rolls_suspected(const OrderParameters& o) {
   return fluid(o) && (floated(o) || o.collective_motion < kFluidised) && o.convection >= kConvection && !rolls(o);
 }
 
+bool rolls_to_confirm(const OrderParameters& o) { return rolls_suspected(o) || classify_phase(o) == Phase::buoyancy_convection; }
+
 const std::vector<PhaseRule>& phase_rules() {
   static const std::vector<PhaseRule> rules = {
       {Phase::solid, [](const OrderParameters& o) { return o.flight_fraction < kFlightSolid; },

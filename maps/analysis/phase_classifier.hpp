@@ -43,5 +43,8 @@ bool strikes_lid(const OrderParameters& op);
 // A mean flow of roll size over a base state that can convect, which the recording is too short to
 // confirm (three standard errors, the same rolls in both halves) or reject: worth recording longer.
 bool rolls_suspected(const OrderParameters& op);
+// Rolls to record longer before the label stands: suspected, or called from the first recording
+// alone (on the paper map two 8-cycle recordings called rolls that 32 cycles showed were noise).
+bool rolls_to_confirm(const OrderParameters& op);
 
 }  // namespace rheomap

@@ -191,7 +191,7 @@ std::optional<RunSummary> RunSummary::read(const std::filesystem::path& file) {
 void RunSummary::write(const std::filesystem::path& file) const { write_json_atomically(file, j_); }
 
 void RunSummary::add_lengthening(const OrderParameters& o, int recorded_cycles_before) {
-  j_["run_control"]["lengthened_for"] = {{"reason", "rolls suspected"},
+  j_["run_control"]["lengthened_for"] = {{"reason", "rolls to confirm"},
                                          {"recorded_cycles", recorded_cycles_before},
                                          {"convection", o.convection},
                                          {"convection_noise", o.convection_noise},

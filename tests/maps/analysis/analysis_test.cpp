@@ -209,7 +209,7 @@ TEST(Analysis, ALengthenedRecordingSaysWhatTheShorterOneSuspected) {
   summary.write(file);
   std::ifstream in(file);
   const auto j = nlohmann::json::parse(in)["run_control"]["lengthened_for"];
-  EXPECT_EQ(j["reason"], "rolls suspected");
+  EXPECT_EQ(j["reason"], "rolls to confirm");
   EXPECT_EQ(j["recorded_cycles"], 8);
   EXPECT_DOUBLE_EQ(j["convection"].get<double>(), 0.31);
   EXPECT_DOUBLE_EQ(j["convection_noise"].get<double>(), 0.12);
@@ -220,7 +220,8 @@ TEST(Analysis, ALengthenedRecordingSaysWhatTheShorterOneSuspected) {
 TEST(Analysis, RollsTooNoisyOrUnsettledToCallAreSuspectedOnlyOverABaseThatCanConvect) {
   const auto cases = synthetic();
   OrderParameters o = the("buoyancy_convection");
-  EXPECT_FALSE(rolls_suspected(o)) << "rolls already called need no longer recording";
+  EXPECT_FALSE(rolls_suspected(o)) << "rolls already called are not suspected";
+  EXPECT_TRUE(rolls_to_confirm(o)) << "but called from the first recording alone, they are recorded longer";
   o.convection_noise = 0.2;  // the mean flow within three of its standard errors
   EXPECT_EQ(classify_phase(o), Phase::leidenfrost);
   EXPECT_TRUE(rolls_suspected(o));
@@ -228,6 +229,7 @@ TEST(Analysis, RollsTooNoisyOrUnsettledToCallAreSuspectedOnlyOverABaseThatCanCon
   EXPECT_TRUE(rolls_suspected(o));
   o.convection = 0.1;  // a mean flow below roll size: nothing to confirm
   EXPECT_FALSE(rolls_suspected(o));
+  EXPECT_FALSE(rolls_to_confirm(o));
   // A flow over a bed that lands dense, or a body: no base state for buoyancy convection.
   OrderParameters landing = the("bouncing_bed");
   landing.convection = 0.4, landing.convection_noise = 0.2;
@@ -235,6 +237,7 @@ TEST(Analysis, RollsTooNoisyOrUnsettledToCallAreSuspectedOnlyOverABaseThatCanCon
   for (const auto& [name, c] : cases)
     if (name != "leidenfrost" && name != "bidirectional_leidenfrost" && name != "buoyancy_convection") {
       EXPECT_FALSE(rolls_suspected(c)) << name;
+      EXPECT_FALSE(rolls_to_confirm(c)) << name;
     }
 }
 
