@@ -4,6 +4,28 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "render/image.hpp"
+
+namespace rheomap {
+extern const char* const kBuildVersion;  // app/version.cmake: the project version and the commit
+}
+
+namespace {
+// The command as a shell would take it back: words with spaces or quotes in single quotes.
+std::string command_line(int argc, char** argv) {
+  std::string s;
+  for (int k = 0; k < argc; ++k) {
+    std::string w = k == 0 ? "rheomap" : argv[k];
+    if (w.find_first_of(" \"'$") != std::string::npos) {
+      std::string q = "'";
+      for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      w = q + "'";
+    }
+    s += (k ? " " : "") + w;
+  }
+  return s;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"rheomap: granular-damper simulation, fields and phase maps"};
@@ -14,6 +36,8 @@ int main(int argc, char** argv) {
   rheomap::add_analyze_command(app);
   rheomap::add_sweep_commands(app);
   rheomap::add_accuracy_command(app);
+  app.set_version_flag("--version", std::string("rheomap ") + rheomap::kBuildVersion);
+  rheomap::render::set_png_provenance(std::string("rheomap ") + rheomap::kBuildVersion, command_line(argc, argv));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -40,6 +40,15 @@ Image tile(const std::vector<Image>& panels, int columns) {
   return out;
 }
 
+namespace {
+std::pair<std::string, std::string>& provenance() {
+  static std::pair<std::string, std::string> p;
+  return p;
+}
+}  // namespace
+
+void set_png_provenance(const std::string& software, const std::string& command) { provenance() = {software, command}; }
+
 void write_png(const Image& img, const std::string& path) {
   vtkNew<vtkImageData> data;
   data->SetDimensions(img.width, img.height, 1);
@@ -49,6 +58,8 @@ void write_png(const Image& img, const std::string& path) {
   vtkNew<vtkPNGWriter> w;
   w->SetCompressionLevel(1);  // the default level costs more than rendering
   w->SetInputData(data);
+  if (!provenance().first.empty()) w->AddText("Software", provenance().first.c_str());
+  if (!provenance().second.empty()) w->AddText("Comment", provenance().second.c_str());
   w->SetFileName(tmp.c_str());
   w->Write();
   if (w->GetErrorCode() != 0) throw RenderError(path + ": cannot write the PNG");
@@ -72,4 +83,16 @@ Image read_png(const std::string& path) {
   return img;
 }
 
+}  // namespace rheomap::render
+
+namespace rheomap::render {
+std::vector<std::pair<std::string, std::string>> read_png_text(const std::string& path) {
+  vtkNew<vtkPNGReader> r;
+  if (!r->CanReadFile(path.c_str())) throw RenderError(path + ": not a PNG");
+  r->SetFileName(path.c_str());
+  r->Update();
+  std::vector<std::pair<std::string, std::string>> out;
+  for (size_t k = 0; k < r->GetNumberOfTextChunks(); ++k) out.emplace_back(r->GetTextKey(static_cast<int>(k)), r->GetTextValue(static_cast<int>(k)));
+  return out;
+}
 }  // namespace rheomap::render

@@ -36,8 +36,11 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 namespace rheomap::render {
 
@@ -51,6 +54,23 @@ const char* kSphereSplat =
     "  ambientColor *= shade; diffuseColor *= shade; }\n";
 
 void set_colour(vtkProperty* p, Rgb c) { p->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0); }
+
+// DejaVu Sans (fonts-dejavu-core) where installed: VTK's own Arial has no Greek (Gamma, psi).
+constexpr const char* kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+void set_font(vtkTextProperty* p, int size_px, double r, double g, double b) {
+  static const bool have_file = std::filesystem::exists(kFontFile);
+  if (have_file) {
+    p->SetFontFamily(VTK_FONT_FILE);
+    p->SetFontFile(kFontFile);
+  } else {
+    p->SetFontFamilyToArial();
+  }
+  p->SetFontSize(std::max(size_px, kSmallestFontPx));
+  p->SetColor(r, g, b);
+  p->ShadowOff();
+  p->ItalicOff();
+  p->BoldOff();
+}
 
 // One filled quadrilateral through four corners, in order.
 vtkSmartPointer<vtkPolyData> quad(const double (&c)[4][3]) {
@@ -85,6 +105,7 @@ struct PlaneView::Impl {
   vtkSmartPointer<vtkActor> sphere_actor;
   std::vector<vtkSmartPointer<vtkPoints>> rectangles;
   std::vector<vtkSmartPointer<vtkTextActor>> texts;
+  std::vector<PixelRect> estimated;  // per text, before drawing
   std::vector<vtkSmartPointer<vtkLookupTable>> luts;
 };
 
@@ -288,21 +309,92 @@ void PlaneView::add_arrows(const PlaneGrid& g, const std::vector<double>& vx, co
   impl_->renderer->AddActor(a);
 }
 
-int PlaneView::add_text(const std::string& text, int x, int y, int size, Rgb colour, int align) {
+int PlaneView::add_text(const std::string& text, int x, int y, int size, Rgb colour, int align, std::optional<Rgb> background) {
   auto t = vtkSmartPointer<vtkTextActor>::New();
   t->SetInput(text.c_str());
   t->SetDisplayPosition(x, y);
   vtkTextProperty* p = t->GetTextProperty();
-  p->SetFontSize(size);
-  p->SetColor(colour.r / 255.0, colour.g / 255.0, colour.b / 255.0);
-  p->SetFontFamilyToArial();
+  set_font(p, size, colour.r / 255.0, colour.g / 255.0, colour.b / 255.0);
   p->SetJustification(align == 0 ? VTK_TEXT_LEFT : align == 1 ? VTK_TEXT_CENTERED : VTK_TEXT_RIGHT);
+  if (background) {
+    p->SetBackgroundColor(background->r / 255.0, background->g / 255.0, background->b / 255.0);
+    p->SetBackgroundOpacity(1.0);
+  }
   impl_->renderer->AddActor2D(t);
   impl_->texts.push_back(t);
+  impl_->estimated.push_back(estimated_box(text, x, y, size, align));
   return static_cast<int>(impl_->texts.size()) - 1;
 }
 
 void PlaneView::set_text(int i, const std::string& text) { impl_->texts.at(i)->SetInput(text.c_str()); }
+
+PixelRect PlaneView::estimated_box(const std::string& text, int x, int y, int size, int align) {
+  size = std::max(size, kSmallestFontPx);
+  int longest = 0, chars = 0, lines = 1;
+  for (unsigned char c : text) {
+    if (c == '\n') ++lines, chars = 0;
+    else if ((c & 0xC0) != 0x80) longest = std::max(longest, ++chars);  // UTF-8: count the first bytes
+  }
+  const int w = static_cast<int>(0.62 * size * longest) + 4, h = static_cast<int>(1.2 * size * lines);
+  const int left = align == 0 ? x : align == 1 ? x - w / 2 : x - w;
+  return {left, y - 2, left + w, y + h};
+}
+
+bool PlaneView::clear_of_text(const PixelRect& r) const {
+  return std::none_of(impl_->estimated.begin(), impl_->estimated.end(), [&](const PixelRect& q) {
+    return r.left < q.right && q.left < r.right && r.bottom < q.top && q.bottom < r.top;
+  });
+}
+
+std::vector<PixelRect> PlaneView::text_boxes() {
+  std::vector<PixelRect> boxes;
+  for (auto& t : impl_->texts) {
+    double b[4];  // x min, x max, y min, y max
+    t->GetBoundingBox(impl_->renderer, b);  // about the text's anchor
+    const double* at = t->GetPosition();
+    boxes.push_back({static_cast<int>(at[0] + b[0]), static_cast<int>(at[1] + b[2]), static_cast<int>(at[0] + b[1]),
+                     static_cast<int>(at[1] + b[3])});
+  }
+  return boxes;
+}
+
+void PlaneView::add_band_bar(const std::vector<Rgb>& bands, const std::vector<std::string>& edges, const std::string& title,
+                             PixelRect where, int font_px) {
+  const int n = static_cast<int>(bands.size());
+  if (n == 0) return;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  const double h = double(where.top - where.bottom) / n;
+  for (int b = 0; b < n; ++b) {
+    const double y0 = where.bottom + b * h, y1 = y0 + h;
+    const vtkIdType first = pts->GetNumberOfPoints();
+    pts->InsertNextPoint(where.left, y0, 0);
+    pts->InsertNextPoint(where.right, y0, 0);
+    pts->InsertNextPoint(where.right, y1, 0);
+    pts->InsertNextPoint(where.left, y1, 0);
+    const vtkIdType ids[4] = {first, first + 1, first + 2, first + 3};
+    cells->InsertNextCell(4, ids);
+    const unsigned char c[3] = {bands[b].r, bands[b].g, bands[b].b};
+    colours->InsertNextTypedTuple(c);
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetPolys(cells);
+  pd->GetCellData()->SetScalars(colours);
+  vtkNew<vtkPolyDataMapper2D> m;
+  m->SetInputData(pd);
+  m->SetColorModeToDirectScalars();
+  m->SetScalarModeToUseCellData();
+  vtkNew<vtkActor2D> a;
+  a->SetMapper(m);
+  impl_->renderer->AddActor2D(a);
+  const Rgb ink{25, 25, 25};
+  for (int e = 0; e < static_cast<int>(edges.size()); ++e)
+    add_text(edges[e], where.right + 8, static_cast<int>(where.bottom + e * h) - font_px / 2, font_px, ink, 0);
+  add_text(title, where.left, where.top + font_px, font_px + 2, ink, 0);
+}
 
 void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where) {
   auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi));
@@ -319,14 +411,8 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
   bar->GetPositionCoordinate()->SetValue(where.left, where.bottom);
   bar->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
   bar->GetPosition2Coordinate()->SetValue(where.right - where.left, where.top - where.bottom);
-  for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
-    p->SetColor(0.1, 0.1, 0.1);
-    p->SetFontFamilyToArial();
-    p->ShadowOff();
-    p->ItalicOff();
-    p->BoldOff();
-    p->SetFontSize(std::max(10, height_ / 45));
-  }
+  for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()})
+    set_font(p, std::max(12, height_ / 45), 0.1, 0.1, 0.1);
   impl_->renderer->AddActor2D(bar);
 }
 
@@ -408,30 +494,38 @@ void PlaneView::add_filled_contours(const PlaneGrid& g, const std::vector<double
 }
 
 void PlaneView::add_iso_lines(const PlaneGrid& g, const std::vector<double>& values, const std::vector<double>& levels,
-                              Rgb colour, int font_px) {
+                              const std::vector<std::string>& labels, Rgb colour, int font_px) {
   auto surface = node_surface(g, values, -0.12);
-  for (double level : levels) {
+  const double mx = g.x0 + 0.5 * (g.nx - 1) * g.dx, mz = g.z0 + 0.5 * (g.nz - 1) * g.dz;
+  for (std::size_t l = 0; l < levels.size(); ++l) {
     vtkNew<vtkContourFilter> iso;
     iso->SetInputData(surface);
-    iso->SetValue(0, level);
+    iso->SetValue(0, levels[l]);
     iso->Update();
     vtkPolyData* lines = iso->GetOutput();
     if (lines->GetNumberOfPoints() == 0) continue;
     auto copy = vtkSmartPointer<vtkPolyData>::New();
     copy->DeepCopy(lines);
     copy->GetPointData()->SetScalars(nullptr);
-    impl_->renderer->AddActor(flat_actor(copy, colour, 2.0));
-    // The label where the line passes nearest the middle of the grid.
-    const double mx = g.x0 + 0.5 * (g.nx - 1) * g.dx, mz = g.z0 + 0.5 * (g.nz - 1) * g.dz;
-    double best = 1e300, p[3], at[3] = {0, 0, 0};
+    impl_->renderer->AddActor(flat_actor(copy, colour, 1.5));
+    if (l >= labels.size()) continue;
+    // The line's points nearest the middle first; the first whose label is clear of the others.
+    std::vector<std::pair<double, std::array<double, 2>>> along;
+    double p[3];
     for (vtkIdType k = 0; k < copy->GetNumberOfPoints(); ++k) {
       copy->GetPoint(k, p);
-      const double d2 = (p[0] - mx) * (p[0] - mx) + (p[2] - mz) * (p[2] - mz);
-      if (d2 < best) best = d2, at[0] = p[0], at[2] = p[2];
+      along.push_back({(p[0] - mx) * (p[0] - mx) + (p[2] - mz) * (p[2] - mz), {p[0], p[2]}});
     }
-    char label[32];
-    std::snprintf(label, sizeof label, "%.3g", level);
-    add_text(label, static_cast<int>(px_x(at[0])), static_cast<int>(px_y(at[2])) + 2, font_px, colour, 1);
+    std::sort(along.begin(), along.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
+    for (const auto& [d2, at] : along) {
+      const int x = static_cast<int>(px_x(at[0])), y = static_cast<int>(px_y(at[1])) - font_px / 2;
+      const PixelRect box = estimated_box(labels[l], x, y, font_px, 1);
+      if (box.left < plot_.left || box.right > plot_.right || box.bottom < plot_.bottom || box.top > plot_.top ||
+          !clear_of_text(box))
+        continue;
+      add_text(labels[l], x, y, font_px, colour, 1, Rgb{255, 255, 255});
+      break;
+    }
   }
 }
 
@@ -458,7 +552,7 @@ void PlaneView::add_image(WorldRect r, const Image& img) {
 
 void PlaneView::add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,
                          const std::string& z_title, int x_labels, int z_labels) {
-  const int font = std::max(10, height_ / 45);
+  const int font = std::max(12, height_ / 45);
   auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi, const std::string& title, int labels) {
     vtkNew<vtkAxisActor2D> a;
     a->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
@@ -473,14 +567,7 @@ void PlaneView::add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, dou
     a->SetLabelVisibility(labels > 0);
     a->SetFontFactor(1.0);
     a->GetProperty()->SetColor(0.1, 0.1, 0.1);
-    for (vtkTextProperty* p : {a->GetTitleTextProperty(), a->GetLabelTextProperty()}) {
-      p->SetColor(0.1, 0.1, 0.1);
-      p->SetFontFamilyToArial();
-      p->ShadowOff();
-      p->ItalicOff();
-      p->BoldOff();
-      p->SetFontSize(font);
-    }
+    for (vtkTextProperty* p : {a->GetTitleTextProperty(), a->GetLabelTextProperty()}) set_font(p, font, 0.1, 0.1, 0.1);
     a->UseFontSizeFromPropertyOn();
     impl_->renderer->AddActor2D(a);
   };
@@ -526,6 +613,9 @@ Image PlaneView::render() {
   img.height = d->GetDimensions()[1];
   img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
   std::memcpy(img.rgb.data(), d->GetScalarPointer(), img.rgb.size());
+  const std::vector<PixelRect> boxes = text_boxes();
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    img.texts.push_back({boxes[k].left, boxes[k].bottom, boxes[k].right, boxes[k].top, impl_->texts[k]->GetInput()});
   return img;
 }
 

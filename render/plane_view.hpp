@@ -3,6 +3,7 @@
 // fixed camera (parallel projection), so every frame and run drawn with the same rectangles lines
 // up. Layers: spheres, rectangles, scalar fields, arrows, text, a colour bar, a scale bar.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@ class vtkPolyData;
 class vtkTextActor;
 
 namespace rheomap::render {
+
+// No text is drawn smaller (font size in pixels, about 0.7 of it the capitals' height): legible
+// at the size pictures are drawn.
+inline constexpr int kSmallestFontPx = 13;
 
 struct WorldRect {
   double x0, z0, x1, z1;  // m
@@ -53,10 +58,23 @@ class PlaneView {
   // Arrows at cell centres, length = |v| * m_per_unit (m), where |v| > 0.
   void add_arrows(const PlaneGrid& g, const std::vector<double>& vx, const std::vector<double>& vz, double m_per_unit,
                   Rgb colour);
-  // Text at a pixel position; align 0 left, 1 centre, 2 right. Returns an index for set_text.
-  int add_text(const std::string& text, int x_px, int y_px, int size_px, Rgb colour, int align = 0);
+  // Text (UTF-8: Greek and superscripts drawn) at a pixel position; align 0 left, 1 centre,
+  // 2 right; on a box of `background` where given (a label that lines must not cross).
+  // Returns an index for set_text.
+  int add_text(const std::string& text, int x_px, int y_px, int size_px, Rgb colour, int align = 0,
+               std::optional<Rgb> background = std::nullopt);
   void set_text(int index, const std::string& text);
+  // Where each text of add_text lies once drawn (pixels, from the bottom left), in their order:
+  // for laying labels out and for tests that they do not overlap.
+  std::vector<PixelRect> text_boxes();
+  // Before drawing: about where add_text would put a text, and whether that is clear of the texts
+  // added so far (for placing labels).
+  static PixelRect estimated_box(const std::string& text, int x_px, int y_px, int size_px, int align);
+  bool clear_of_text(const PixelRect& r) const;
   void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where);
+  // A bar of discrete bands, bottom to top, each edge labelled (edges.size() == bands.size() + 1).
+  void add_band_bar(const std::vector<Rgb>& bands, const std::vector<std::string>& edges, const std::string& title,
+                    PixelRect where, int font_px);
   // Axes along the bottom and left of the world rectangle, ticks in mm.
   void add_axes(WorldRect w, const std::string& x_title, const std::string& z_title);
   // Axes along the world rectangle labelled with the given data ranges (charts).
@@ -69,9 +87,10 @@ class PlaneView {
   // bands between the levels, coloured through the map over [levels.front(), levels.back()].
   void add_filled_contours(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,
                            ColourMap map);
-  // Iso-lines at the levels, each labelled with its value where it passes nearest the middle.
-  void add_iso_lines(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels, Rgb colour,
-                     int font_px);
+  // Iso-lines at the levels, each labelled (labels[k], on a white box) where it passes nearest the
+  // middle with its label clear of every text drawn so far.
+  void add_iso_lines(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,
+                     const std::vector<std::string>& labels, Rgb colour, int font_px);
   // A picture shown on the world rectangle (thumbnails in a montage).
   void add_image(WorldRect r, const Image& img);
   // A bar of the given length (m) in the bottom-left corner of the plot, labelled.

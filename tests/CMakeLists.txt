@@ -41,6 +41,8 @@ rheomap_renders(sweep_test)
 
 rheomap_test(maps/figures/map_test rheomap_figures)
 rheomap_renders(map_test)
+rheomap_test(maps/figures/picture_text_test rheomap_figures)
+rheomap_renders(picture_text_test)
 
 rheomap_test(app/cli_test rheomap_sim rheomap_render nlohmann_json::nlohmann_json)
 rheomap_renders(cli_test)

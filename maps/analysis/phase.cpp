@@ -15,6 +15,19 @@ std::string phase_name(Phase p) {
   return "unclassified";
 }
 
+std::string phase_title(Phase p) {
+  switch (p) {
+    case Phase::solid: return "solid (moves with the box)";
+    case Phase::bouncing_bed: return "bouncing bed";
+    case Phase::undulations: return "undulations";
+    case Phase::leidenfrost: return "Leidenfrost";
+    case Phase::buoyancy_convection: return "buoyancy convection";
+    case Phase::bidirectional_leidenfrost: return "bidirectional Leidenfrost";
+    case Phase::gas: return "gas";
+  }
+  return "unclassified";
+}
+
 std::optional<Phase> phase_from_name(std::string_view name) {
   for (Phase p : kPhases)
     if (phase_name(p) == name) return p;

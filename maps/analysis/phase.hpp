@@ -16,6 +16,8 @@ inline constexpr std::array<Phase, 7> kPhases = {Phase::solid,       Phase::boun
                                                  Phase::gas};
 
 std::string phase_name(Phase p);
+// The name a reader sees in pictures and pages: "bouncing bed", "Leidenfrost", ...
+std::string phase_title(Phase p);
 std::optional<Phase> phase_from_name(std::string_view name);  // nullopt for a name that is no phase
 
 // Leidenfrost, buoyancy convection and bidirectional Leidenfrost: the paper's HDSPs.

@@ -1,11 +1,96 @@
-// The damping contour: filled bands of psi over the plane, labelled iso-lines, phase boundaries.
+// The damping contour: filled bands of psi over the plane on a log scale (psi spans decades
+// between a resting bed and a bouncing one), labelled iso-lines, phase boundaries and their names.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "maps/figures/sweep_pictures.hpp"
 #include "render/headless_context.hpp"
 
 namespace rheomap {
+namespace {
+
+constexpr double kPsiFloor = 0.005;  // run control's absolute floor: a resting bed reads "< 0.005"
+constexpr int kUpsample = 8;         // nodes per cell: bands follow bilinear psi, not a triangulation
+
+// The 1-2-5 levels from the largest at or below lo to the smallest at or above hi.
+std::vector<double> log_levels(double lo, double hi) {
+  std::vector<double> levels;
+  for (double decade = std::pow(10.0, std::floor(std::log10(lo))); decade <= hi * 10; decade *= 10)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double v = m * decade;
+      if (v <= lo * (1 + 1e-9)) levels.assign(1, v);
+      else if (levels.empty() || levels.back() < hi * (1 - 1e-9)) levels.push_back(v);
+    }
+  return levels;
+}
+
+std::string level_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// A missing node (failed point) takes the mean of its finite neighbours, repeatedly: no island
+// of a value no point had.
+void fill_missing(std::vector<double>& v, int nx, int nz) {
+  for (int pass = 0; pass < nx + nz; ++pass) {
+    bool left = false;
+    std::vector<double> next = v;
+    for (int k = 0; k < nz; ++k)
+      for (int i = 0; i < nx; ++i) {
+        if (std::isfinite(v[k * nx + i])) continue;
+        double sum = 0;
+        int n = 0;
+        for (auto [di, dk] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          const int a = i + di, b = k + dk;
+          if (a >= 0 && a < nx && b >= 0 && b < nz && std::isfinite(v[b * nx + a])) sum += v[b * nx + a], ++n;
+        }
+        if (n) next[k * nx + i] = sum / n;
+        else left = true;
+      }
+    v.swap(next);
+    if (!left) return;
+  }
+}
+
+// Bilinear between the points: (nx - 1) * kUpsample + 1 nodes along x.
+std::vector<double> upsampled(const std::vector<double>& v, int nx, int nz) {
+  const int mx = (nx - 1) * kUpsample + 1, mz = (nz - 1) * kUpsample + 1;
+  std::vector<double> out(static_cast<std::size_t>(mx) * mz);
+  for (int k = 0; k < mz; ++k)
+    for (int i = 0; i < mx; ++i) {
+      const int i0 = std::min(i / kUpsample, nx - 2), k0 = std::min(k / kUpsample, nz - 2);
+      const double u = double(i) / kUpsample - i0, w = double(k) / kUpsample - k0;
+      out[static_cast<std::size_t>(k) * mx + i] = (1 - u) * (1 - w) * v[k0 * nx + i0] + u * (1 - w) * v[k0 * nx + i0 + 1] +
+                                                  (1 - u) * w * v[(k0 + 1) * nx + i0] + u * w * v[(k0 + 1) * nx + i0 + 1];
+    }
+  return out;
+}
+
+// The connected regions of one category (4-neighbours): for each, its cells.
+std::vector<std::vector<int>> regions(const std::vector<int>& cat, int nx, int nz) {
+  std::vector<int> seen(cat.size(), 0);
+  std::vector<std::vector<int>> out;
+  for (int c0 = 0; c0 < nx * nz; ++c0) {
+    if (seen[c0] || cat[c0] < 0) continue;
+    std::vector<int> cells{c0}, stack{c0};
+    seen[c0] = 1;
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      const int i = c % nx, k = c / nx;
+      for (auto [di, dk] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const int a = i + di, b = k + dk, n = b * nx + a;
+        if (a >= 0 && a < nx && b >= 0 && b < nz && !seen[n] && cat[n] == cat[c0]) seen[n] = 1, cells.push_back(n), stack.push_back(n);
+      }
+    }
+    out.push_back(cells);
+  }
+  std::sort(out.begin(), out.end(), [](const auto& u, const auto& v) { return u.size() > v.size(); });
+  return out;
+}
+}  // namespace
 
 render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, const std::string& title) {
   const int nx = p.nx, nz = p.nz;
@@ -15,29 +100,23 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   for (std::size_t c = 0; c < psi.size(); ++c)
     if (p.point[c] >= 0) psi[c] = t.points[p.point[c]].psi, cat[c] = map_category(t.points[p.point[c]]);
   // Levels from every point of the sweep: the planes of a parameter study share one colour scale.
-  double lo = 1e300, hi = -1e300, mean = 0;
-  int n = 0;
+  double lo = 1e300, hi = -1e300;
   for (const auto& q : t.points)
-    if (q.has_psi()) lo = std::min(lo, q.psi), hi = std::max(hi, q.psi);
-  for (double v : psi)
-    if (std::isfinite(v)) mean += v, ++n;
-  if (!(hi > lo) || n == 0) return {};
-  // Levels in round steps, about 8 bands.
-  const double raw = (hi - lo) / 8, p10 = std::pow(10.0, std::floor(std::log10(raw)));
-  const double step = raw / p10 <= 1 ? p10 : raw / p10 <= 2 ? 2 * p10 : raw / p10 <= 5 ? 5 * p10 : 10 * p10;
-  std::vector<double> levels;
-  for (double l = std::floor(lo / step) * step; l <= hi + step * 1e-9; l += step) levels.push_back(l);
-  levels.push_back(levels.back() + step);
-  for (double& v : psi)
-    if (!std::isfinite(v)) v = mean / n;  // contours need every node: a missing point takes the mean
+    if (q.has_psi()) lo = std::min(lo, std::max(q.psi, kPsiFloor)), hi = std::max(hi, std::max(q.psi, kPsiFloor));
+  if (!(hi > lo)) return {};
+  const std::vector<double> levels = log_levels(lo, hi);
+  std::vector<double> log_psi(psi.size());
+  for (std::size_t c = 0; c < psi.size(); ++c)
+    log_psi[c] = std::isfinite(psi[c]) ? std::log10(std::max(psi[c], levels.front())) : std::nan("");
+  fill_missing(log_psi, nx, nz);
+  std::vector<double> log_levels_;
+  for (double l : levels) log_levels_.push_back(std::log10(l));
   const int W = 1280, H = 800;
   render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
   render::PlaneView view(ctx, {0, 0, double(nx), double(nz)}, {150, 110, W - 330, H - 90});
-  const render::PlaneGrid nodes{nx, nz, 0.5, 0.5, 1, 1};
-  view.add_filled_contours(nodes, psi, levels, render::ColourMap::Sequential);
-  const std::vector<double> inner(levels.begin() + 1, levels.end() - 1);
-  const int font = std::max(10, static_cast<int>(std::min(view.px_per_m() / 6, 16.0)));
-  view.add_iso_lines(nodes, psi, inner, {20, 20, 20}, font);
+  const render::PlaneGrid nodes{(nx - 1) * kUpsample + 1, (nz - 1) * kUpsample + 1, 0.5, 0.5, 1.0 / kUpsample, 1.0 / kUpsample};
+  const std::vector<double> fine = upsampled(log_psi, nx, nz);
+  view.add_filled_contours(nodes, fine, log_levels_, render::ColourMap::Sequential);
   // Phase boundaries: the edges between cells of different phases (cells [i, i+1] x [k, k+1]), cut
   // to the nodes' extent [0.5, n - 0.5], where the bands end: beyond it the paper is bare.
   const double x0 = 0.5, x1 = nx - 0.5, z0 = 0.5, z1 = nz - 0.5;
@@ -46,11 +125,38 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     for (int i = 0; i < nx; ++i) {
       const int c = cat[static_cast<std::size_t>(k) * nx + i];
       if (i + 1 < nx && cat[static_cast<std::size_t>(k) * nx + i + 1] != c)
-        view.add_polyline({i + 1.0, i + 1.0}, {cut(k, z0, z1), cut(k + 1.0, z0, z1)}, {255, 255, 255}, 5);
+        view.add_polyline({i + 1.0, i + 1.0}, {cut(k, z0, z1), cut(k + 1.0, z0, z1)}, {255, 255, 255}, 4);
       if (k + 1 < nz && cat[static_cast<std::size_t>(k + 1) * nx + i] != c)
-        view.add_polyline({cut(i, x0, x1), cut(i + 1.0, x0, x1)}, {k + 1.0, k + 1.0}, {255, 255, 255}, 5);
+        view.add_polyline({cut(i, x0, x1), cut(i + 1.0, x0, x1)}, {k + 1.0, k + 1.0}, {255, 255, 255}, 4);
     }
   view.add_rectangle({x0, z0, x1, z1}, {40, 40, 40}, 1.5);
+  label_plane(view, t, p, 1.0, 1.0, 16, 0.5);  // first: the labels placed below keep clear of these
+  const int font = 14;
+  // Each region's phase named at its innermost cell, largest regions first; a name that would
+  // cover another is left to the phase map's legend.
+  for (const auto& cells : regions(cat, nx, nz)) {
+    std::vector<std::pair<int, int>> inner;  // (same-region neighbours, cell): the innermost first
+    for (int c : cells) {
+      int same = 0;
+      for (int d : cells) same += std::abs(d % nx - c % nx) <= 1 && std::abs(d / nx - c / nx) <= 1;
+      inner.push_back({-same, c});
+    }
+    std::sort(inner.begin(), inner.end());
+    const std::string name = category_colours()[cat[cells.front()]].first;
+    for (const auto& [same, c] : inner) {
+      const double cx = c % nx + 0.5, cz = std::clamp(c / nx + 0.5, z0 + 0.2, z1 - 0.2);
+      const int x = static_cast<int>(view.px_x(cx)), y = static_cast<int>(view.px_y(cz)) - font / 2;
+      const render::PixelRect box = render::PlaneView::estimated_box(name, x, y, font, 1);
+      if (!view.clear_of_text(box) || box.left < view.px_x(x0) || box.right > view.px_x(x1)) continue;
+      view.add_text(name, x, y, font, {20, 20, 20}, 1, render::Rgb{255, 255, 255});
+      break;
+    }
+  }
+  // Iso-lines at the inner levels, each labelled where it is free of the names.
+  const std::vector<double> inner(log_levels_.begin() + 1, log_levels_.end() - 1);
+  std::vector<std::string> inner_labels;
+  for (std::size_t l = 1; l + 1 < levels.size(); ++l) inner_labels.push_back(level_text(levels[l]));
+  view.add_iso_lines(nodes, fine, inner, inner_labels, {20, 20, 20}, font);
   if (t.refined) {  // a refined map's bands are interpolated between the points it ran: mark them
     for (int k = 0; k < nz; ++k)
       for (int i = 0; i < nx; ++i)
@@ -58,8 +164,13 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
           view.add_filled_rectangle({i + 0.47, k + 0.47, i + 0.53, k + 0.53}, {20, 20, 20});
     view.add_text("dots: the points run (refined map)", W - 300, 120, font, {20, 20, 20}, 0);
   }
-  label_plane(view, t, p, 1.0, 1.0, font, 0.5);
-  view.add_colour_bar(render::ColourMap::Sequential, levels.front(), levels.back(), "psi [-]", {W - 300, 160, W - 220, H - 140});
+  std::vector<render::Rgb> bands;
+  std::vector<std::string> edges;
+  const int n = static_cast<int>(levels.size()) - 1;
+  for (int b = 0; b < n; ++b) bands.push_back(render::map_colour(render::ColourMap::Sequential, (b + 0.5) / n));
+  for (double l : levels) edges.push_back(level_text(l));
+  if (lo <= levels.front()) edges.front() = "≤ " + edges.front();
+  view.add_band_bar(bands, edges, "ψ (log scale)", {W - 290, 160, W - 250, H - 160}, 15);
   view.add_text(title, 150, H - 50, 20, {20, 20, 20});
   return view.render();
 }

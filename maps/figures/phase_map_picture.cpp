@@ -42,7 +42,8 @@ double gravity_of(const SweepTable& t) {
   return 9.81;
 }
 
-// Gamma = A (2 pi f)^2 / g through the plane: A(f) = Gamma g / (2 pi f)^2, sampled up the f axis.
+// Gamma = A (2 pi f)^2 / g through the plane: A(f) = Gamma g / (2 pi f)^2, sampled up the f axis,
+// each labelled outside the frame where it leaves it (right, else top), where no cell's text is.
 void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, int font) {
   const auto& a = t.axes[p.ax].values;
   const auto& f = t.axes[p.az].values;
@@ -51,11 +52,6 @@ void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPl
   auto gamma = [&](double amp, double hz) { return drive::gamma(amp, hz, g); };
   const double lo = gamma(a.front(), f.front()), hi = gamma(a.back(), f.back());  // the lines the points span
   const render::Rgb ink{20, 20, 20};
-  struct Placed {
-    double edge;
-    int left, right;
-  };
-  std::vector<Placed> placed;  // labels drawn so far, so that none is written over another
   for (double decade = 0.1; decade < 1e5; decade *= 10)
     for (double m : {1.0, 3.0}) {
       const double G = m * decade;
@@ -68,34 +64,21 @@ void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPl
         if (x >= 0 && x <= p.nx) xs.push_back(x), zs.push_back(z);
       }
       if (xs.size() < 2) continue;
-      view.add_polyline(xs, zs, ink, 2);
+      view.add_polyline(xs, zs, ink, 1.5);
       char b[32];
-      std::snprintf(b, sizeof b, "Gamma=%g", G);
-      const int width = static_cast<int>(0.6 * font * std::strlen(b)) + 10;
-      // Near where the line crosses the plane's diagonal, so that the labels spread out along it, on
-      // an edge between rows of cells (the cells' own text sits at their middles): the nearest edge
-      // the line reaches where no other label is.
-      std::size_t mid = 0;
-      for (std::size_t s = 1; s < xs.size(); ++s)
-        if (std::abs(xs[s] / p.nx - zs[s] / p.nz) < std::abs(xs[mid] / p.nx - zs[mid] / p.nz)) mid = s;
-      std::vector<double> edges;
-      for (int e = 1; e < p.nz; ++e)
-        if (e >= zs.front() && e <= zs.back()) edges.push_back(e);
-      std::stable_sort(edges.begin(), edges.end(),
-                       [&](double u, double v) { return std::abs(u - zs[mid]) < std::abs(v - zs[mid]); });
-      for (double edge : edges) {
-        std::size_t at = 0;
-        for (std::size_t s = 1; s < xs.size(); ++s)
-          if (std::abs(zs[s] - edge) < std::abs(zs[at] - edge)) at = s;
-        const int left = static_cast<int>(view.px_x(xs[at])) + 5;
-        const bool free = std::none_of(placed.begin(), placed.end(), [&](const Placed& q) {
-          return q.edge == edge && left < q.right && q.left < left + width;
-        });
-        if (!free) continue;
-        view.add_text(b, left, static_cast<int>(view.px_y(edge)) - font / 2, font, ink, 0);
-        placed.push_back({edge, left, left + width});
-        break;
-      }
+      std::snprintf(b, sizeof b, "Γ = %g", G);
+      // xs falls as zs rises: the line comes in at the right edge (or the bottom) and leaves at the
+      // top (or the left edge); labelled outside the frame where that is clear of other text.
+      const int right = static_cast<int>(view.px_x(p.nx)) + 6;
+      const int in_y = static_cast<int>(view.px_y(zs.front())) - font / 2;
+      const int top_x = static_cast<int>(view.px_x(xs.back())), top_y = static_cast<int>(view.px_y(p.nz)) + 6;
+      const int left_x = static_cast<int>(view.px_x(0)) - 8, left_y = static_cast<int>(view.px_y(zs.back())) - font / 2;
+      if (zs.front() > 0.01 && view.clear_of_text(render::PlaneView::estimated_box(b, right, in_y, font, 0)))
+        view.add_text(b, right, in_y, font, ink, 0);
+      else if (zs.back() >= p.nz - 0.01 && view.clear_of_text(render::PlaneView::estimated_box(b, top_x, top_y, font, 1)))
+        view.add_text(b, top_x, top_y, font, ink, 1);
+      else if (zs.back() < p.nz - 0.01 && view.clear_of_text(render::PlaneView::estimated_box(b, left_x, left_y, font, 2)))
+        view.add_text(b, left_x, left_y, font, ink, 2);
     }
 }
 }  // namespace
@@ -109,7 +92,7 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
   std::vector<render::Rgb> palette;
   for (const auto& [name, c] : category_colours()) palette.push_back(c);
   for (const auto& [name, c] : category_colours()) palette.push_back(pale(c));
-  bool any_inferred = false;
+  bool any_inferred = false, any_multistable = false;
   for (std::size_t c = 0; c < cat.size(); ++c)
     if (p.point[c] >= 0) {
       const SweepTable::Point& q = t.points[p.point[c]];
@@ -124,22 +107,45 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
   if (any_inferred) names.push_back("pale: inferred, not run"), legend.push_back(pale(render::Rgb{120, 120, 120}));
   const int W = 1280, H = 800;
   render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
-  render::PlaneView view(ctx, {0, 0, double(p.nx), double(p.nz)}, {150, 110, W - 330, H - 90});
+  render::PlaneView view(ctx, {0, 0, double(p.nx), double(p.nz)}, {150, 110, W - 390, H - 90});
   view.add_category_field({p.nx, p.nz, 0, 0, 1, 1}, cat, palette);
   view.add_rectangle({0, 0, double(p.nx), double(p.nz)}, {40, 40, 40}, 1.5);
-  const int font = std::max(10, static_cast<int>(std::min(view.px_per_m() / 5, 18.0)));
+  // Each cell's psi on a box of its own colour (the Gamma lines pass behind it), its 95 %
+  // half-width under it; a multistable point framed in white.
+  const int font = std::max(render::kSmallestFontPx, static_cast<int>(std::min(view.px_per_m() / 4, 18.0)));
+  const int small = std::max(render::kSmallestFontPx, font - 4);
   for (int k = 0; k < p.nz; ++k)
     for (int i = 0; i < p.nx; ++i) {
-      const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
+      const std::size_t c = static_cast<std::size_t>(k) * p.nx + i;
+      const int q = p.point[c];
       if (q < 0 || !t.points[q].has_psi()) continue;
-      const render::Rgb ink = t.points[q].inferred ? render::Rgb{30, 30, 30} : render::Rgb{255, 255, 255};
-      view.add_text(psi_label(t.points[q]), static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - font / 2,
-                    font, ink, 1);
+      const SweepTable::Point& pt = t.points[q];
+      const render::Rgb ink = pt.inferred ? render::Rgb{30, 30, 30} : render::Rgb{255, 255, 255};
+      const render::Rgb box = cat[c] >= 0 ? palette[cat[c]] : render::Rgb{255, 255, 255};
+      const std::optional<double> hw = pt.summary ? pt.summary->psi_half_width() : std::nullopt;
+      const int x = static_cast<int>(view.px_x(i + 0.5)), y = static_cast<int>(view.px_y(k + 0.5));
+      const std::string value = psi_value_label(pt);
+      const int size = value.size() > 5 ? small : font;  // "< 0.005" in the cell's width
+      view.add_text(value, x, hw ? y + 1 : y - size / 2, size, ink, 1, box);
+      if (hw) {
+        char b[32];
+        if (*hw < 0.001) std::snprintf(b, sizeof b, "±<0.001");
+        else std::snprintf(b, sizeof b, "±%.1g", *hw);
+        view.add_text(b, x, y - small - 3, small, ink, 1, box);
+      }
+      if (pt.replicas && pt.replicas->multistable()) {
+        view.add_rectangle({i + 0.06, k + 0.06, i + 0.94, k + 0.94}, {255, 255, 255}, 3);
+        any_multistable = true;
+      }
     }
-  if (t.axes[p.ax].key == "drive.amplitude_m" && t.axes[p.az].key == "drive.frequency_hz") add_gamma_lines(view, t, p, font - 2);
   label_plane(view, t, p, 1.0, 1.0, font);
+  if (t.axes[p.ax].key == "drive.amplitude_m" && t.axes[p.az].key == "drive.frequency_hz") add_gamma_lines(view, t, p, 14);
   view.add_text(title, 150, H - 50, 20, {20, 20, 20});
   view.add_legend(names, legend, W - 300, H - 110);
+  const int below = H - 110 - static_cast<int>(names.size() + 1) * (H / 40 + H / 80) - 20;
+  view.add_text("ψ: specific damping capacity,", W - 300, below, 14, {25, 25, 25});
+  view.add_text("± its 95 % interval (one run)", W - 300, below - 20, 14, {25, 25, 25});
+  if (any_multistable) view.add_text("white frame: two states found", W - 300, below - 44, 14, {25, 25, 25});
   return view.render();
 }
 

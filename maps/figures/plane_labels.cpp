@@ -22,8 +22,8 @@ render::Rgb phase_colour(Phase p) {
 const std::vector<std::pair<std::string, render::Rgb>>& category_colours() {
   static const auto c = [] {
     std::vector<std::pair<std::string, render::Rgb>> v;
-    for (Phase p : kPhases) v.emplace_back(phase_name(p), phase_colour(p));
-    v.emplace_back("failed", render::Rgb{0, 0, 0});
+    for (Phase p : kPhases) v.emplace_back(phase_title(p), phase_colour(p));
+    v.emplace_back("failed (no result)", render::Rgb{0, 0, 0});
     return v;
   }();
   return c;
@@ -37,9 +37,17 @@ int map_category(const SweepTable::Point& p) {
 
 std::string psi_label(const SweepTable::Point& p) {
   const std::string reported = p.summary ? p.summary->psi_reported() : "";
-  if (!reported.empty() && reported.front() == '<') return "psi " + reported;
+  if (!reported.empty() && reported.front() == '<') return "ψ " + reported;
   char b[32];
-  std::snprintf(b, sizeof b, p.inferred ? "psi ~%.2f" : "psi %.2f", p.psi);  // ~: interpolated, not run
+  std::snprintf(b, sizeof b, p.inferred ? "ψ ~%.2f" : "ψ %.2f", p.psi);  // ~: interpolated, not run
+  return b;
+}
+
+std::string psi_value_label(const SweepTable::Point& p) {
+  const std::string reported = p.summary ? p.summary->psi_reported() : "";
+  if (!reported.empty() && reported.front() == '<') return reported;
+  char b[32];
+  std::snprintf(b, sizeof b, p.inferred ? "~%.2f" : "%.2f", p.psi);
   return b;
 }
 
@@ -51,8 +59,8 @@ render::Rgb pale(render::Rgb c) {
 std::string axis_title(const std::string& key) {
   if (key == "drive.amplitude_m") return "A [mm]";
   if (key == "drive.frequency_hz") return "f [Hz]";
-  if (key == "gamma") return "Gamma = A w^2 / g";
-  if (key == "shaking_strength") return "S = A^2 w^2 / (g d)";
+  if (key == "gamma") return "Γ = A ω² / g";
+  if (key == "shaking_strength") return "S = A² ω² / (g d)";
   if (key == "container.size_m[0]") return "container length Lx [mm]";
   if (key == "container.size_m[1]") return "gap Ly [mm]";
   if (key == "container.size_m[2]") return "container height Lz [mm]";

@@ -65,13 +65,13 @@ int write_maps(const fs::path& dir, bool quiet) {
     write_tiled(
         dir / "phase_map.png", t,
         [&](const SweepPlane& p, const std::string& at) {
-          return phase_map_picture(t, p, "Phase map" + at + " (psi: specific damping capacity)");
+          return phase_map_picture(t, p, "Phase map" + at);
         },
         quiet);
     write_tiled(
         dir / "damping_contour.png", t,
         [&](const SweepPlane& p, const std::string& at) {
-          return damping_contour_picture(t, p, "Specific damping capacity psi" + at + "; white lines: phase boundaries");
+          return damping_contour_picture(t, p, "Specific damping capacity ψ" + at + " (log scale); white lines: phase boundaries");
         },
         quiet);
     write_tiled(

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -97,6 +98,11 @@ TEST(Map, StudyRanksByPsiAndOutlinesEachValuesRegion) {
   const auto map = rheomap::render::read_png((dir / "phase_map.png").string());
   EXPECT_EQ(map.width, 2 * 1280);
   EXPECT_EQ(map.height, 800);
+  // Each picture says what made it: the program's version and the command.
+  std::map<std::string, std::string> text;
+  for (const auto& [key, value] : rheomap::render::read_png_text((dir / "phase_map.png").string())) text[key] = value;
+  EXPECT_TRUE(text["Software"].starts_with("rheomap 0.")) << text["Software"];
+  EXPECT_EQ(text["Comment"], "rheomap map " + dir.string());
   // The study picture: three panels of 720 x 640; the plot of each spans x 130..690, y 100..490,
   // 2 x 2 cells of 195 px centred at (410, 295).
   const auto study = rheomap::render::read_png((dir / "hdsp_regions.png").string());

@@ -1,0 +1,133 @@
+// The phase map and the damping contour drawn from a plane written by hand, looked at: every text
+// legible and clear of every other, the phases' colours and human names in the legend, psi on each
+// cell with its interval, and the contour's log scale with one band per 1-2-5 step.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include "maps/figures/plane_labels.hpp"
+#include "maps/figures/sweep_pictures.hpp"
+#include "maps/sweep/sweep_table.hpp"
+#include "render/colour_map.hpp"
+
+namespace fs = std::filesystem;
+using rheomap::render::Image;
+using rheomap::render::TextBox;
+
+namespace {
+
+// A 5 (A) x 5 (f) plane: solid at the lowest drive, bouncing beds, Leidenfrost, bidirectional
+// Leidenfrost at the highest, one undulation point and one failed point; psi from 0.002 to 4 over
+// the plane, its interval 2 % of it.
+fs::path make_plane() {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_pictures_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<double> a = {0.001, 0.002, 0.003, 0.004, 0.005}, f = {20, 40, 60, 80, 100};
+  nlohmann::json sj;
+  sj["axes"] = {{{"key", "drive.amplitude_m"}, {"values", a}}, {{"key", "drive.frequency_hz"}, {"values", f}}};
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const int n = i * 5 + j;
+      char folder[8];
+      std::snprintf(folder, sizeof folder, "p%03d", n);
+      sj["points"].push_back({{"index", n}, {"folder", folder}, {"values", {a[i], f[j]}}});
+      fs::create_directories(dir / folder);
+      const double w = 2 * M_PI * f[j], gamma = a[i] * w * w / 9.81;
+      if (n == 12) {
+        std::ofstream(dir / folder / "summary.json") << nlohmann::json{{"status", "failed"}, {"error", "overlap"}}.dump();
+        continue;
+      }
+      const std::string phase = n == 0 ? "solid" : n == 6 ? "undulations" : i + j <= 3 ? "bouncing_bed"
+                                                 : i + j <= 6                   ? "leidenfrost"
+                                                                                : "bidirectional_leidenfrost";
+      const double psi = n == 0 ? 0.002 : 8.0 * std::pow(0.5, i + j);
+      char reported[32];
+      std::snprintf(reported, sizeof reported, "%.3g +- %.2g", psi, 0.02 * psi);
+      nlohmann::json psi_j = {{"value", psi}, {"half_width_95", n == 0 ? nlohmann::json(nullptr) : nlohmann::json(0.02 * psi)},
+                              {"upper_bound", n == 0 ? nlohmann::json(0.005) : nlohmann::json(nullptr)},
+                              {"reported", n == 0 ? "< 0.005" : reported}};
+      std::ofstream(dir / folder / "summary.json") << nlohmann::json{{"status", "ok"},
+                                                                     {"phase", phase},
+                                                                     {"specific_damping_capacity", psi},
+                                                                     {"psi", psi_j},
+                                                                     {"gamma", gamma},
+                                                                     {"amplitude_m", a[i]},
+                                                                     {"frequency_hz", f[j]}}
+                                                          .dump();
+    }
+  std::ofstream(dir / "sweep.json") << sj.dump();
+  return dir;
+}
+
+bool intersect(const TextBox& u, const TextBox& v) {
+  return u.left < v.right && v.left < u.right && u.bottom < v.top && v.bottom < u.top;
+}
+
+// Every text inside the picture, at least 11 px high, and clear of every other.
+void expect_legible_text(const Image& img) {
+  ASSERT_FALSE(img.texts.empty());
+  for (std::size_t k = 0; k < img.texts.size(); ++k) {
+    const TextBox& t = img.texts[k];
+    EXPECT_GE(t.top - t.bottom, 11) << "\"" << t.text << "\"";
+    EXPECT_TRUE(t.left >= 0 && t.bottom >= 0 && t.right <= img.width && t.top <= img.height) << "\"" << t.text << "\" leaves the picture";
+    for (std::size_t m = k + 1; m < img.texts.size(); ++m)
+      EXPECT_FALSE(intersect(t, img.texts[m])) << "\"" << t.text << "\" [" << t.left << ", " << t.right << "] x [" << t.bottom << ", "
+                                               << t.top << "] covers \"" << img.texts[m].text << "\" [" << img.texts[m].left
+                                               << ", " << img.texts[m].right << "] x [" << img.texts[m].bottom << ", "
+                                               << img.texts[m].top << "]";
+  }
+}
+
+int pixels_of(const Image& img, rheomap::render::Rgb c) {
+  int n = 0;
+  for (std::size_t k = 0; k < img.rgb.size(); k += 3)
+    n += std::abs(img.rgb[k] - c.r) <= 2 && std::abs(img.rgb[k + 1] - c.g) <= 2 && std::abs(img.rgb[k + 2] - c.b) <= 2;
+  return n;
+}
+
+bool has_text(const Image& img, const std::string& s) {
+  return std::any_of(img.texts.begin(), img.texts.end(), [&](const TextBox& t) { return t.text == s; });
+}
+
+}  // namespace
+
+TEST(Pictures, ThePhaseMapNamesEveryPhaseInItsColourAndItsTextsAreLegibleAndApart) {
+  const fs::path dir = make_plane();
+  const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  const Image img = rheomap::phase_map_picture(t, rheomap::sweep_plane(t), "Phase map");
+  expect_legible_text(img);
+  for (const auto& [name, colour] : rheomap::category_colours()) {
+    if (name.starts_with("buoyancy") || name == "gas") continue;  // not on this plane
+    EXPECT_TRUE(has_text(img, name)) << name;
+    EXPECT_GT(pixels_of(img, colour), 200) << name << ": its colour is not drawn";
+  }
+  for (const TextBox& b : img.texts) EXPECT_EQ(b.text.find('_'), std::string::npos) << "a code name: " << b.text;
+  EXPECT_TRUE(has_text(img, "< 0.005"));  // the resting bed's bound, not a value
+  EXPECT_TRUE(has_text(img, "4.00") && has_text(img, "±0.08"));  // psi and its 95 % half-width
+  EXPECT_TRUE(has_text(img, "Γ = 10") || has_text(img, "Γ = 30") || has_text(img, "Γ = 100"));
+  fs::remove_all(dir);
+}
+
+TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions) {
+  const fs::path dir = make_plane();
+  const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  const Image img = rheomap::damping_contour_picture(t, rheomap::sweep_plane(t), "Damping contour");
+  expect_legible_text(img);
+  // psi from 0.002 (below run control's floor 0.005) to 4: the 1-2-5 edges 0.005 ... 5, nine bands.
+  for (const char* edge : {"≤ 0.005", "0.01", "0.02", "0.05", "0.1", "0.2", "0.5", "1", "2", "5"})
+    EXPECT_TRUE(has_text(img, edge)) << "no band edge " << edge;
+  EXPECT_FALSE(has_text(img, "10"));
+  for (int b = 0; b < 9; ++b)
+    EXPECT_GT(pixels_of(img, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, (b + 0.5) / 9)), 300)
+        << "band " << b << " of 9 is not drawn";
+  EXPECT_TRUE(has_text(img, "Leidenfrost"));  // a region named where it is
+  fs::remove_all(dir);
+}
