@@ -22,7 +22,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--png-frames", req->png_frames, "Also write every movie frame as DIR/frames/frame_NNNNN.png");
   cmd->add_option("--frame", req->frame, "Frame index for the snapshot");
   cmd->add_option("--time", req->time_s, "Time (s) for the snapshot: the nearest frame");
-  cmd->add_option("--color-by", req->colour_by, "speed (default), vz, height, spin or none");
+  cmd->add_option("--color-by", req->colour_by, "speed relative to the box (default), lab_speed, vz, height, spin or none; speed and vz on a range to their 99th percentile over the frames unless --range");
   cmd->add_option("--gl", req->gl, "egl (default) or osmesa");
   cmd->add_option("--size", opts->first, "WxH in pixels (default 1280x720)");
   cmd->add_option("--range", opts->second, "lo:hi colour range, to compare runs side by side");

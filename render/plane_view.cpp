@@ -253,8 +253,9 @@ void PlaneView::add_category_field(const PlaneGrid& g, const std::vector<int>& c
   impl_->renderer->AddActor(a);
 }
 
-void PlaneView::add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x, int y) {
-  const int box = std::max(10, height_ / 40), gap = box / 2;
+void PlaneView::add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x, int y, int font_px) {
+  const int font = font_px > 0 ? font_px : std::max(10, height_ / 45);
+  const int box = font_px > 0 ? font + 4 : std::max(10, height_ / 40), gap = box / 2;
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const double top = y - static_cast<double>(k) * (box + gap);
     const double x0 = x, x1 = x + box;
@@ -265,7 +266,7 @@ void PlaneView::add_legend(const std::vector<std::string>& labels, const std::ve
     a->SetMapper(m);
     a->GetProperty()->SetColor(colours[k].r / 255.0, colours[k].g / 255.0, colours[k].b / 255.0);
     impl_->renderer->AddActor2D(a);
-    add_text(labels[k], x + box + gap, static_cast<int>(top - box), std::max(10, height_ / 45), {25, 25, 25});
+    add_text(labels[k], x + box + gap, static_cast<int>(top - box), font, {25, 25, 25});
   }
 }
 

@@ -54,7 +54,8 @@ class PlaneView {
   // One category per cell (index into palette; -1 leaves the cell empty), drawn in exact colours.
   void add_category_field(const PlaneGrid& g, const std::vector<int>& category, const std::vector<Rgb>& palette);
   // A legend of coloured squares with labels, top-left corner at (x_px, y_px), one row per entry.
-  void add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x_px, int y_px);
+  // font_px 0: the picture's height / 45.
+  void add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x_px, int y_px, int font_px = 0);
   // Arrows at cell centres, length = |v| * m_per_unit (m), where |v| > 0.
   void add_arrows(const PlaneGrid& g, const std::vector<double>& vx, const std::vector<double>& vz, double m_per_unit,
                   Rgb colour);

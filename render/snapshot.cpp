@@ -6,11 +6,16 @@ namespace rheomap::render {
 
 SnapshotRenderer::SnapshotRenderer(HeadlessContext& ctx, const SnapshotStyle& s) : style_(s) {
   const int W = ctx.width(), H = ctx.height();
+  const double pad = 0.02 * s.box_width_m;
+  const WorldRect world{-pad, -s.travel_m - pad, s.box_width_m + pad, s.box_height_m + s.travel_m + pad};
+  if (s.thumbnail) {
+    view_ = std::make_unique<PlaneView>(ctx, world, PixelRect{2, 2, W - 2, H - 2});
+    outline_ = view_->add_rectangle({0, 0, s.box_width_m, s.box_height_m}, {40, 40, 40}, 1.5);
+    return;
+  }
   const int bar_w = s.quantity.empty() ? 0 : std::max(90, W / 8);
   const PixelRect plot{std::max(20, W / 30), std::max(40, H / 9), W - bar_w - std::max(20, W / 30), H - std::max(40, H / 9)};
-  const double pad = 0.02 * s.box_width_m;
-  view_ = std::make_unique<PlaneView>(
-      ctx, WorldRect{-pad, -s.travel_m - pad, s.box_width_m + pad, s.box_height_m + s.travel_m + pad}, plot);
+  view_ = std::make_unique<PlaneView>(ctx, world, plot);
   outline_ = view_->add_rectangle({0, 0, s.box_width_m, s.box_height_m}, {40, 40, 40}, std::max(1.5, H / 360.0));
   title_ = view_->add_text("", plot.left, H - std::max(28, H / 16), std::max(12, H / 36), {20, 20, 20});
   if (!s.quantity.empty())
@@ -34,7 +39,7 @@ Image SnapshotRenderer::draw(const std::vector<float>& x, const std::vector<floa
   }
   view_->set_spheres(x, z, radius, colour);
   view_->move_rectangle(outline_, {0, box_z, style_.box_width_m, box_z + style_.box_height_m});
-  view_->set_text(title_, title);
+  if (!style_.thumbnail) view_->set_text(title_, title);
   return view_->render();
 }
 

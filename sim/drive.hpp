@@ -24,6 +24,9 @@ inline double reference_energy_J(double mass_kg, double amplitude_m, double freq
   return 0.5 * mass_kg * v * v;
 }
 
+// The box's peak speed A omega: the pictures' unit of speed relative to the box.
+inline double peak_box_speed_m_s(double amplitude_m, double frequency_hz) { return amplitude_m * omega_rad_s(frequency_hz); }
+
 // Twice the box's peak speed, 2 A omega: the fastest a sphere meets a wall moving against it.
 // (Written as 4 A pi f, the order the time step has always been computed in.)
 inline double twice_peak_box_speed_m_s(double amplitude_m, double frequency_hz) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "maps/figures/run_pictures.hpp"
 
 #include <cmath>
@@ -23,7 +24,9 @@ struct Quantity {
   bool needs_spin;
 };
 const Quantity kQuantities[] = {
-    {"speed", "speed [m/s]", render::ColourMap::Sequential, false},
+    // Relative to the box: in the lab frame the box's own motion colours every sphere alike.
+    {"speed", "|v − v_box| [m/s]", render::ColourMap::Sequential, false},
+    {"lab_speed", "speed [m/s]", render::ColourMap::Sequential, false},
     {"vz", "vertical velocity [m/s]", render::ColourMap::Diverging, false},
     {"height", "height [mm]", render::ColourMap::Sequential, false},
     {"spin", "angular speed [rad/s]", render::ColourMap::Sequential, true},
@@ -35,7 +38,10 @@ std::vector<float> values_of(const Quantity& q, const RunFrame& f) {
   std::vector<float> v(n);
   for (std::size_t k = 0; k < n; ++k) {
     const float* u = &f.velocity[3 * k];
-    if (!std::strcmp(q.name, "speed"))
+    if (!std::strcmp(q.name, "speed")) {
+      const double w = u[2] - f.box_vz_m_s;
+      v[k] = static_cast<float>(std::sqrt(u[0] * u[0] + u[1] * u[1] + w * w));
+    } else if (!std::strcmp(q.name, "lab_speed"))
       v[k] = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     else if (!std::strcmp(q.name, "vz"))
       v[k] = u[2];
@@ -51,7 +57,7 @@ std::vector<float> values_of(const Quantity& q, const RunFrame& f) {
 
 std::string title_of(const Scene& s, double t, const std::string& phase) {
   char b[256];
-  std::snprintf(b, sizeof b, "A = %.3g mm   f = %.3g Hz   Gamma = %.3g   t = %.3f s%s%s", s.drive.amplitude_m * 1e3,
+  std::snprintf(b, sizeof b, "A = %.3g mm   f = %.3g Hz   Γ = %.3g   t = %.3f s%s%s", s.drive.amplitude_m * 1e3,
                 s.drive.frequency_hz, drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)), t,
                 phase.empty() ? "" : "   ", phase.c_str());
   return b;
@@ -66,7 +72,7 @@ int render_run(const RenderRequest& r) {
   const Quantity* q = nullptr;
   for (const auto& c : kQuantities)
     if (r.colour_by == c.name) q = &c;
-  if (!q) return fail("--color-by: unknown quantity \"" + r.colour_by + "\" (speed, vz, height, spin, none)");
+  if (!q) return fail("--color-by: unknown quantity \"" + r.colour_by + "\" (speed, lab_speed, vz, height, spin, none)");
   try {
     const RunReader run((fs::path(r.dir) / "run.h5").string());
     if (run.frames() == 0) return fail(r.dir + "/run.h5: the run recorded no frames (drive.record_cycles = 0?)");
@@ -86,7 +92,7 @@ int render_run(const RenderRequest& r) {
     }
     std::string phase;
     if (const auto summary = RunSummary::read(RunSummary::in(r.dir)); summary && summary->phase())
-      phase = phase_name(*summary->phase());
+      phase = phase_title(*summary->phase());
     const Scene& s = run.scene();
     render::SnapshotStyle style;
     style.box_width_m = s.container.size_m.x;
@@ -102,10 +108,18 @@ int render_run(const RenderRequest& r) {
       style.lo = 0;
       style.hi = s.container.size_m.z * 1e3;
     } else {
-      double m = 0;
+      // A robust range: the 99th percentile of |value| over every recorded frame, so that a few
+      // spheres thrown fast do not put the rest in one shade (the fastest read as the top colour).
+      std::vector<float> all;
       for (std::size_t k = 0; k < run.frames(); ++k)
-        for (float v : values_of(*q, run.frame(k))) m = std::max(m, static_cast<double>(std::fabs(v)));
-      if (m <= 0) m = 1;
+        for (float v : values_of(*q, run.frame(k))) all.push_back(std::fabs(v));
+      double m = 0;
+      if (!all.empty()) {
+        const std::size_t at = static_cast<std::size_t>(0.99 * (all.size() - 1));
+        std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(at), all.end());
+        m = all[at];
+      }
+      if (!(m > 0)) m = 1;
       style.lo = q->map == render::ColourMap::Diverging ? -m : 0.0;
       style.hi = m;
     }
