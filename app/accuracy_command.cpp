@@ -34,10 +34,11 @@ struct AccuracyArgs {
 int accuracy_command(AccuracyArgs a) {
   SweepSpec spec;
   std::size_t ladder = 0;
-  double psi_floor = 0;
+  double psi_floor = 0, scene_amplitude_m = 0, scene_frequency_hz = 0;
   try {
     const Scene scene = load_scene_file(a.scene, a.set);
     psi_floor = scene.run_control.psi_floor;
+    scene_amplitude_m = scene.drive.amplitude_m, scene_frequency_hz = scene.drive.frequency_hz;
     if (a.stiffness.empty()) a.stiffness = default_stiffness_ladder(scene);
     spec = accuracy_study(a.scene, a.set, a.stiffness, a.step, a.twin, ladder);
   } catch (const SceneError& e) {
@@ -72,7 +73,10 @@ int accuracy_command(AccuracyArgs a) {
   const AccuracyRule rule =
       judge_settings(s, ref, a.tol, psi_floor, pool ? static_cast<int>(pool->beds.size()) : 0, pool ? pool->psi_spread : 0.0);
   write_accuracy_csv(fs::path(a.out) / "accuracy.csv", s, ref);
-  const int drawn = exit_code_of_drawing([&] { draw_work_precision(fs::path(a.out) / "work_precision.png", s, ref); });
+  char point[96];
+  std::snprintf(point, sizeof point, "A = %g mm, f = %g Hz", scene_amplitude_m * 1e3, scene_frequency_hz);
+  const int drawn =
+      exit_code_of_drawing([&] { draw_work_precision(fs::path(a.out) / "work_precision.png", s, ref, point, rule); });
   const int best = cheapest_within(s);
   if (!a.quiet) {
     std::printf("%-10s %-6s %10s %8s %8s %8s %8s %8s  %-10s %s\n", "stiffness", "step", "wall [s]", "psi", "psi err", "h err",

@@ -25,24 +25,34 @@ struct Frame {
   double wy(double y) const { return (y - y_lo) / (y_hi - y_lo) * kHeight; }
 };
 
+// numbers: the axes label their ticks (a log chart labels its decades itself).
 Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double x_hi, double y_lo, double y_hi,
-            const std::string& x_title, const std::string& y_title, const std::vector<Series>& series, int x_labels) {
+            const std::string& x_title, const std::string& y_title, const std::vector<Series>& series, int x_labels,
+            bool numbers = true) {
   const int W = ctx.width(), H = ctx.height();
-  const PixelRect plot{std::max(160, W / 7), std::max(60, H / 7), W - std::max(220, W / 5), H - std::max(50, H / 9)};
+  const PixelRect plot{std::max(160, W / 7), std::max(60, H / 7), W - std::max(260, W / 4), H - std::max(50, H / 9)};
   if (!(y_hi > y_lo)) y_hi = y_lo + 1;
   int y_labels = 6;
-  nice_range(y_lo, y_hi, y_labels);
+  if (numbers) nice_range(y_lo, y_hi, y_labels);
+  else y_labels = 0;
   // An x range of whole quarters (a drive cycle in degrees) is labelled as it is.
   const double quarter = (x_hi - x_lo) / 4;
   if (x_labels > 0 && !(quarter == std::round(quarter) && x_lo == std::round(x_lo))) nice_range(x_lo, x_hi, x_labels);
   x_lo += 0.0, x_hi += 0.0, y_lo += 0.0, y_hi += 0.0;  // ceil(-1e-9) is -0, which the axis would label "-0"
   Frame f{std::make_unique<PlaneView>(ctx, WorldRect{0, 0, kWidth, kHeight}, plot), x_lo, x_hi, y_lo, y_hi};
-  f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, x_title, y_title, x_labels, y_labels);
+  if (numbers) {
+    f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, x_title, y_title, x_labels, y_labels);
+  } else {  // the titles clear of the decade labels drawn beside the axes: under the x axis, above the y axis
+    f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, "", "", 0, 0);
+    const int font = std::max(kSmallestFontPx, H / 45);
+    f.view->add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 22, font, {25, 25, 25}, 1);
+    f.view->add_text(y_title, plot.left - 40, plot.top + 10, font, {25, 25, 25}, 0);
+  }
   f.view->add_text(title, plot.left, H - std::max(30, H / 16), std::max(12, H / 36), {20, 20, 20});
   std::vector<std::string> names;
   std::vector<Rgb> colours;
   for (const auto& s : series) names.push_back(s.name), colours.push_back(s.colour);
-  f.view->add_legend(names, colours, W - std::max(200, W / 5) + 20, plot.top);
+  f.view->add_legend(names, colours, plot.right + 30, plot.top, std::max(kSmallestFontPx, H / 52));
   return f;
 }
 }  // namespace
@@ -87,33 +97,87 @@ Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const st
   return f.view->render();
 }
 
+namespace {
+// The 1-2-5 values (1, 2, 5, 10, ...) from the largest at or below 10^lo to the smallest at or
+// above 10^hi: a log axis's ends and ticks (over more than two decades, the decades alone).
+std::vector<double> log_ticks(double lo, double hi) {
+  std::vector<double> all;
+  for (int e = static_cast<int>(std::floor(lo)) - 1; e <= static_cast<int>(std::ceil(hi)); ++e)
+    for (double m : {1.0, 2.0, 5.0}) all.push_back(std::log10(m) + e);
+  std::vector<double> t;
+  for (double v : all)
+    if (v <= lo + 1e-9) t.assign(1, v);
+    else if (t.back() < hi - 1e-9) t.push_back(v);
+  if (t.size() < 2) t.push_back(t.front() + std::log10(2.0));
+  if (t.back() - t.front() > 2.01) {  // decades only, still covering the ends
+    std::vector<double> d{std::floor(t.front() + 1e-9)};
+    while (d.back() < t.back() - 1e-9) d.push_back(d.back() + 1);
+    t = d;
+  }
+  return t;
+}
+std::string tick_text(double log_value) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", std::pow(10.0, log_value));
+  return b;
+}
+}  // namespace
+
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
-                   const std::vector<PointSeries>& series) {
+                   const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines) {
   double xl = 1e300, xh = -1e300, yl = 1e300, yh = -1e300;
+  auto take_y = [&](double v) {
+    if (v > 0) yl = std::min(yl, std::log10(v)), yh = std::max(yh, std::log10(v));
+  };
   for (const auto& s : series)
     for (std::size_t k = 0; k < s.x.size(); ++k)
       if (s.x[k] > 0 && s.y[k] > 0) {
         xl = std::min(xl, std::log10(s.x[k])), xh = std::max(xh, std::log10(s.x[k]));
-        yl = std::min(yl, std::log10(s.y[k])), yh = std::max(yh, std::log10(s.y[k]));
+        take_y(s.y[k]);
+        if (k < s.y_hi.size()) take_y(s.y_hi[k]);
+        if (k < s.y_lo.size()) take_y(s.y_lo[k]);
       }
+  for (const auto& l : lines) take_y(l.y);
   if (!(xh >= xl)) xl = 0, xh = 1, yl = 0, yh = 1;  // nothing to draw: empty axes
-  // Whole decades around the points.
-  xl = std::floor(xl), xh = std::max(xl + 1, std::ceil(xh)), yl = std::floor(yl), yh = std::max(yl + 1, std::ceil(yh));
+  // Ends and ticks on the 1-2-5 values around the points.
+  const std::vector<double> xt = log_ticks(xl, xh), yt = log_ticks(yl, yh);
+  xl = xt.front(), xh = xt.back(), yl = yt.front(), yh = yt.back();
   std::vector<Series> legend;
   for (const auto& s : series) legend.push_back({s.name, {}, s.colour});
-  Frame f = frame(ctx, title, xl, xh, yl, yh, x_title, y_title, legend, static_cast<int>(xh - xl) + 1);
+  Frame f = frame(ctx, title, xl, xh, yl, yh, x_title, y_title, legend, 0, false);
+  // The ticks labelled with their values, a light grid line at each.
+  const int font = std::max(kSmallestFontPx, ctx.height() / 50);
+  const Rgb grid{215, 215, 215}, ink{25, 25, 25};
+  for (double v : xt) {
+    const double x = f.wx(v);
+    if (v > xl && v < xh) f.view->add_polyline({x, x}, {0, kHeight}, grid, 1);
+    f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(0)) - font - 10, font, ink, 1);
+  }
+  for (double v : yt) {
+    const double y = f.wy(v);
+    if (v > yl && v < yh) f.view->add_polyline({0, kWidth}, {y, y}, grid, 1);
+    f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(0)) - 8, static_cast<int>(f.view->px_y(y)) - font / 2, font, ink, 2);
+  }
+  for (const auto& l : lines) {
+    if (!(l.y > 0)) continue;
+    const double y = f.wy(std::log10(l.y));
+    f.view->add_polyline({0, kWidth}, {y, y}, l.colour, 2);
+    f.view->add_text(l.label, static_cast<int>(f.view->px_x(kWidth)) - 6, static_cast<int>(f.view->px_y(y)) + 4, font, l.colour, 2);
+  }
   const double mark = 0.008;
-  const int font = std::max(10, ctx.height() / 50);
   for (const auto& s : series) {
     std::vector<double> wx, wy;
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       if (!(s.x[k] > 0 && s.y[k] > 0)) continue;
       const double x = f.wx(std::log10(s.x[k])), y = f.wy(std::log10(s.y[k]));
       wx.push_back(x), wy.push_back(y);
+      if (k < s.y_hi.size() && s.y_hi[k] > 0) {
+        const double lo = k < s.y_lo.size() && s.y_lo[k] > 0 ? f.wy(std::log10(s.y_lo[k])) : 0.0;
+        f.view->add_polyline({x, x}, {lo, f.wy(std::log10(s.y_hi[k]))}, s.colour, 1.5);
+      }
       f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
-      if (k < s.labels.size())
-        f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)) + 8, static_cast<int>(f.view->px_y(y)) + 4, font,
-                         s.colour);
+      if (k < s.labels.size() && !s.labels[k].empty())
+        f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)) + 8, static_cast<int>(f.view->px_y(y)) + 4, font, s.colour);
     }
     if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
   }

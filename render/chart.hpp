@@ -20,15 +20,24 @@ Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vect
 Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x, const std::string& x_title,
                         const std::string& y_title, const std::vector<Series>& stacks);
 
-// Points (x, y) joined in order, each marked and labelled, on log10 axes (both > 0; others left out).
+// Points (x, y) joined in order, each marked and labelled, on log axes labelled in the values
+// themselves (0.01, 0.1, 1, ...; both > 0, others left out); an interval [y_lo, y_hi] per point
+// drawn as a bar where given (y_lo <= 0: down to the axis, a bound).
 struct PointSeries {
   std::string name;
   std::vector<double> x, y;
   std::vector<std::string> labels;  // one per point (may be empty)
   Rgb colour;
   bool joined = true;  // a line through the points in order
+  std::vector<double> y_lo, y_hi;  // empty, or one per point
+};
+// A horizontal line across the chart at y, labelled at its right end (a tolerance).
+struct LevelLine {
+  double y;
+  std::string label;
+  Rgb colour;
 };
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
-                   const std::vector<PointSeries>& series);
+                   const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {});
 
 }  // namespace rheomap::render

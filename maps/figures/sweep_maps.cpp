@@ -80,6 +80,13 @@ int write_maps(const fs::path& dir, bool quiet) {
           return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
         },
         quiet);
+    if (render::Image g = damping_vs_gamma_picture(t); !g.rgb.empty()) {
+      render::write_png(g, (dir / "damping_vs_gamma.png").string());
+      if (!quiet) std::printf("%s\n", (dir / "damping_vs_gamma.png").string().c_str());
+    }
+    write_tiled(
+        dir / "damping_curves.png", t, [&](const SweepPlane& p, const std::string&) { return damping_curves_picture(t, p); },
+        quiet);
     if (t.axes.size() == 3) {
       render::write_png(study_picture(t), (dir / "hdsp_regions.png").string());
       if (!quiet) std::printf("%s\n", (dir / "hdsp_regions.png").string().c_str());

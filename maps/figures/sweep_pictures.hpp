@@ -15,6 +15,11 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
 // Filled bands of psi with labelled iso-lines and the phase boundaries; empty when the plane has
 // fewer than 2 x 2 points or psi does not vary.
 render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, const std::string& title);
+// psi against Gamma for every point run, one series per phase, with the points' intervals; empty
+// without points.
+render::Image damping_vs_gamma_picture(const SweepTable& t);
+// psi against f, a curve per amplitude, on an (A, f) plane; empty on another plane.
+render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p);
 // The last frame of each point, framed in its phase's colour, psi on it.
 render::Image montage_picture(const std::filesystem::path& dir, const SweepTable& t, const SweepPlane& p,
                               const std::string& title);

@@ -1,14 +1,17 @@
 #include "maps/figures/work_precision_picture.hpp"
 
+#include <cmath>
 #include <cstdio>
 
+#include "maps/analysis/phase.hpp"
 #include "render/chart.hpp"
 #include "render/headless_context.hpp"
 #include "render/image.hpp"
 
 namespace rheomap {
 
-void draw_work_precision(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int ref) {
+void draw_work_precision(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int ref,
+                         const std::string& point, const AccuracyRule& rule) {
   const double stiff = s[ref].stiffness_scale, fine = s[ref].step_scale;
   std::vector<render::Image> panels;
   for (int panel = 0; panel < 2; ++panel) {
@@ -20,8 +23,13 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
     render::PointSeries stiffs{b, {}, {}, {}, {214, 39, 40}};
     render::PointSeries rest{"other settings", {}, {}, {}, {150, 150, 150}, false};
     render::PointSeries twin{"reference's twin", {}, {}, {}, {44, 160, 44}, false};
+    render::PointSeries flipped{"phase differs from the reference's", {}, {}, {}, {20, 20, 20}, false};
     for (const auto& x : s) {
       if (!x.ok || !(error(x) > 0)) continue;  // a log axis has no 0 (the reference, against itself)
+      if (x.phase_changed) {
+        flipped.x.push_back(x.wall_s), flipped.y.push_back(error(x));
+        flipped.labels.push_back(phase_title(x.phase));
+      }
       char label[32];
       if (x.twin) {
         std::snprintf(label, sizeof label, "twin x%g", x.step_scale);
@@ -38,14 +46,24 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
     }
     // A series with no point would stand in the legend for nothing drawn.
     std::vector<render::PointSeries> drawn;
-    for (auto* series : {&steps, &stiffs, &rest, &twin})
+    for (auto* series : {&steps, &stiffs, &rest, &twin, &flipped})
       if (!series->x.empty()) drawn.push_back(std::move(*series));
+    std::vector<render::LevelLine> lines;
+    const double psi_ref = s[ref].psi;
+    if (panel == 0 && psi_ref > 0) {
+      lines.push_back({rule.psi_tolerance / std::abs(psi_ref), "tolerance", {214, 39, 40}});
+      if (rule.bed_spread > 0) {
+        char b[64];
+        std::snprintf(b, sizeof b, "bed-to-bed spread (%d beds)", rule.spread_beds);
+        lines.push_back({rule.bed_spread / std::abs(psi_ref), b, {120, 120, 120}});
+      }
+    }
     render::HeadlessContext ctx(render::GlBackend::Egl, 1000, 640);
     panels.push_back(render::draw_log_log(ctx,
-                                          panel == 0
-                                              ? "Relative error in psi against run time (the reference, error 0, not drawn)"
-                                              : "Error in the packing-fraction profile phi(z) (rms / peak)",
-                                          "log10 wall time [s]", panel == 0 ? "log10 psi error" : "log10 phi error", drawn));
+                                          panel == 0 ? "Error in ψ against run time, " + point
+                                                     : "Error in the packing-fraction profile φ(z), " + point,
+                                          "wall time [s]", panel == 0 ? "|ψ − ψ_ref| / ψ_ref" : "rms error / peak φ", drawn,
+                                          lines));
   }
   render::write_png(render::tile(panels, 2), file.string());
 }

@@ -1,0 +1,62 @@
+// The damping charts engineers read a damper by: psi against Gamma for every point, coloured by
+// phase, and psi against f at each A (the damping curves); each psi with its 95 % interval, a
+// resting bed's bound drawn down to the axis.
+#include <cstdio>
+
+#include "maps/figures/sweep_pictures.hpp"
+#include "render/chart.hpp"
+#include "render/headless_context.hpp"
+
+namespace rheomap {
+namespace {
+
+// A point's psi into a series: the value, and its interval (or, for a bound, the bar below it).
+void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
+  const auto bound = q.summary ? q.summary->psi_upper_bound() : std::nullopt;
+  const auto hw = q.summary ? q.summary->psi_half_width() : std::nullopt;
+  const double y = bound ? *bound : q.psi;
+  s.x.push_back(x), s.y.push_back(y);
+  s.y_lo.push_back(bound ? 0.0 : hw ? q.psi - *hw : q.psi);
+  s.y_hi.push_back(bound ? *bound : hw ? q.psi + *hw : q.psi);
+}
+
+}  // namespace
+
+render::Image damping_vs_gamma_picture(const SweepTable& t) {
+  std::vector<render::PointSeries> by_phase;
+  for (const auto& [name, colour] : category_colours()) by_phase.push_back({name, {}, {}, {}, colour, false});
+  for (const auto& q : t.points) {
+    const int c = map_category(q);
+    const auto gamma = q.summary ? q.summary->gamma() : std::nullopt;
+    if (c < 0 || q.inferred || !q.has_psi() || !gamma) continue;
+    add_point(by_phase[c], *gamma, q);
+  }
+  std::vector<render::PointSeries> drawn;
+  for (auto& s : by_phase)
+    if (!s.x.empty()) drawn.push_back(std::move(s));
+  if (drawn.empty()) return {};
+  render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
+  return render::draw_log_log(ctx, "ψ against Γ, every point run, by phase (bars: 95 % interval; to the axis: a bound)",
+                              "Γ = A ω² / g", "ψ", drawn);
+}
+
+render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p) {
+  if (t.axes[p.ax].key != "drive.amplitude_m" || t.axes[p.az].key != "drive.frequency_hz") return {};
+  std::vector<render::PointSeries> curves;
+  const int na = p.nx;
+  for (int i = 0; i < na; ++i) {
+    render::PointSeries s{"A = " + t.axes[p.ax].text(t.axes[p.ax].values[i]) + " mm", {}, {}, {},
+                          render::map_colour(render::ColourMap::Sequential, na > 1 ? 0.9 * i / (na - 1) : 0.5), true};
+    for (int k = 0; k < p.nz; ++k) {
+      const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
+      if (q < 0 || t.points[q].inferred || !t.points[q].has_psi()) continue;
+      add_point(s, t.axes[p.az].values[k], t.points[q]);
+    }
+    if (!s.x.empty()) curves.push_back(std::move(s));
+  }
+  if (curves.empty()) return {};
+  render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
+  return render::draw_log_log(ctx, "Damping curves: ψ against f at each amplitude (bars: 95 % interval)", "f [Hz]", "ψ", curves);
+}
+
+}  // namespace rheomap
