@@ -1,6 +1,7 @@
 #pragma once
 // The sub-commands; each registers itself on the CLI and sets the exit code.
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace rheomap {
 
@@ -10,6 +11,8 @@ void add_render_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_sweep_commands(CLI::App& app);
 void add_accuracy_command(CLI::App& app);
+// made_by: what every page's foot says (the version and the command).
+void add_report_command(CLI::App& app, const std::string& made_by);
 int exit_code();
 void set_exit_code(int code);
 

@@ -36,8 +36,10 @@ int main(int argc, char** argv) {
   rheomap::add_analyze_command(app);
   rheomap::add_sweep_commands(app);
   rheomap::add_accuracy_command(app);
-  app.set_version_flag("--version", std::string("rheomap ") + rheomap::kBuildVersion);
-  rheomap::render::set_png_provenance(std::string("rheomap ") + rheomap::kBuildVersion, command_line(argc, argv));
+  const std::string version = std::string("rheomap ") + rheomap::kBuildVersion, command = command_line(argc, argv);
+  rheomap::add_report_command(app, "Made by " + version + ": " + command);
+  app.set_version_flag("--version", version);
+  rheomap::render::set_png_provenance(version, command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,7 +6,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 PACKAGES=(build-essential cmake pkg-config libhdf5-dev hdf5-tools libeigen3-dev libtoml11-dev nlohmann-json3-dev
           libcli11-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
-          libvtk9-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev ffmpeg fonts-dejavu-core)
+          libvtk9-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev ffmpeg fonts-dejavu-core chromium)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -46,6 +46,8 @@ rheomap_renders(picture_text_test)
 
 rheomap_test(app/cli_test rheomap_sim rheomap_render nlohmann_json::nlohmann_json)
 rheomap_renders(cli_test)
+rheomap_test(app/report_test rheomap_render nlohmann_json::nlohmann_json)
+rheomap_renders(report_test)
 
 # The layer order and the records' ownership of their formats, on the sources themselves.
 add_test(NAME Layers.IncludesFollowTheLayerOrder COMMAND bash ${PROJECT_SOURCE_DIR}/tests/layers.sh)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # The layer order, checked on the sources: sim <- maps/analysis <- maps/sweep <- maps/figures -> render,
+# maps/figures <- maps/report (pages of what the figures drew),
 # app above all; VTK only in render/; each file format read only by its record.
 # Prints every violation and exits 1 if there is any.
 set -uo pipefail
@@ -12,10 +13,11 @@ allowed() {  # folder -> the include prefixes it may use
     maps/analysis) echo "sim/ maps/analysis/" ;;
     maps/sweep) echo "sim/ maps/analysis/ maps/sweep/" ;;
     maps/figures) echo "sim/ maps/analysis/ maps/sweep/ maps/figures/ render/" ;;
-    app) echo "sim/ maps/analysis/ maps/sweep/ maps/figures/ render/ app/" ;;
+    maps/report) echo "sim/ maps/analysis/ maps/sweep/ maps/figures/ maps/report/ render/colour_map.hpp" ;;
+    app) echo "sim/ maps/analysis/ maps/sweep/ maps/figures/ maps/report/ render/ app/" ;;
   esac
 }
-for layer in sim render maps/analysis maps/sweep maps/figures app; do
+for layer in sim render maps/analysis maps/sweep maps/figures maps/report app; do
   ok=$(allowed "$layer")
   while IFS= read -r file; do
     while IFS= read -r inc; do
