@@ -419,7 +419,10 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
 
 void PlaneView::add_axes(WorldRect w, const std::string& x_title, const std::string& z_title) {
   // Labels every fifth (or tenth) of the box: round numbers of mm for the usual sizes.
-  add_axes(w, w.x0 * 1e3, w.x1 * 1e3, w.z0 * 1e3, w.z1 * 1e3, x_title, z_title, 6, 6);
+  add_axes(w, w.x0 * 1e3, w.x1 * 1e3, w.z0 * 1e3, w.z1 * 1e3, x_title, "", 6, 6);
+  // The vertical axis's title above it: beside it, it would leave the picture.
+  add_text(z_title, static_cast<int>(px_x(w.x0)) - 10, static_cast<int>(px_y(w.z1)) + 10, std::max(kSmallestFontPx, height_ / 45),
+           {25, 25, 25}, 1);
 }
 
 void PlaneView::add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px) {

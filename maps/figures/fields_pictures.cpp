@@ -2,6 +2,7 @@
 // temperature, mean speed, and the packing fraction by drive phase as a strip of panels.
 #include "maps/figures/fields_pictures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -10,6 +11,8 @@
 #include "maps/analysis/run_summary.hpp"
 #include "maps/figures/drawing_errors.hpp"
 #include "render/field_picture.hpp"
+#include "render/plane_view.hpp"
+#include "sim/drive.hpp"
 #include "sim/h5.hpp"
 #include "sim/run_reader.hpp"
 
@@ -25,11 +28,16 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     const FieldsFile f = FieldsFile::read(path);
     const int nx = f.nx, nz = f.nz, bins = f.phase_bins;
     const render::PlaneGrid grid{nx, nz, 0, 0, f.dx_m, f.dz_m};
-    auto finite_max = [](const std::vector<double>& v) {
-      double m = 0;
+    // The colour range's top: the 99th percentile of the finite cells (a few spheres thrown fast at
+    // the lid would otherwise put the whole bed in one shade).
+    auto robust_max = [](const std::vector<double>& v) {
+      std::vector<double> f;
       for (double x : v)
-        if (std::isfinite(x)) m = std::max(m, x);
-      return m > 0 ? m : 1.0;
+        if (std::isfinite(x)) f.push_back(x);
+      if (f.empty()) return 1.0;
+      const std::size_t at = static_cast<std::size_t>(0.99 * (f.size() - 1));
+      std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(at), f.end());
+      return f[at] > 0 ? f[at] : 1.0;
     };
     // Arrows every few cells, so they can be read.
     auto thin = [&](std::vector<double> v) {
@@ -40,19 +48,22 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
       return v;
     };
     char title[200];
-    std::string phase;
+    std::string phase, summary_phase;
     if (const auto summary = RunSummary::read(RunSummary::in(dir)); summary && summary->phase())
-      phase = "   " + phase_name(*summary->phase());
-    std::snprintf(title, sizeof title, "A = %.3g mm   f = %.3g Hz   time-averaged over %zu frames%s", s.drive.amplitude_m * 1e3,
-                  s.drive.frequency_hz, run.frames(), phase.c_str());
+      summary_phase = phase_title(*summary->phase()), phase = ", " + summary_phase;
+    auto titled = [&](const char* what) {
+      std::snprintf(title, sizeof title, "%s, time-averaged over %zu frames: A = %.3g mm, f = %.3g Hz%s", what, run.frames(),
+                    s.drive.amplitude_m * 1e3, s.drive.frequency_hz, phase.c_str());
+      return std::string(title);
+    };
     fs::create_directories(fs::path(dir) / "fields");
     render::HeadlessContext ctx(render::parse_backend(gl), W, H);
     render::FieldStyle st;
     st.box_width_m = s.container.size_m.x;
     st.box_height_m = s.container.size_m.z;
-    st.title = title;
+    st.title = titled("Packing fraction φ and the mean flow");
     const auto& phi = f.time_averaged.at("packing_fraction");
-    st.quantity = "packing fraction [-]";
+    st.quantity = "φ [-]";
     st.lo = 0;
     st.hi = 0.65;
     // The mean flow: each drive-phase bin's mean velocity, bins weighted alike (a mass-weighted time
@@ -77,29 +88,45 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
                       (fs::path(dir) / "fields" / "packing_fraction.png").string());
     st.arrow_m_per_unit = 0;
     const auto& temp = f.time_averaged.at("temperature");
-    st.quantity = "granular temperature [m^2/s^2]";
-    st.hi = finite_max(temp);
+    st.quantity = "T [m²/s²]";
+    st.title = titled("Granular temperature T");
+    st.hi = robust_max(temp);
     render::write_png(render::draw_field(ctx, grid, temp, {}, {}, st), (fs::path(dir) / "fields" / "temperature.png").string());
     const auto& speed = f.time_averaged.at("speed");
-    st.quantity = "mean speed [m/s]";
-    st.hi = finite_max(speed);
+    st.quantity = "|u| [m/s]";
+    st.title = titled("Mean speed |u|");
+    st.hi = robust_max(speed);
     render::write_png(render::draw_field(ctx, grid, speed, {}, {}, st), (fs::path(dir) / "fields" / "speed.png").string());
-    // By drive phase: one small panel per bin, on one colour range.
+    // By drive phase: a panel per bin on one canvas and one colour range, the point named above them.
     const auto& phi_bins = f.phase_binned.at("packing_fraction");
-    render::HeadlessContext small(render::parse_backend(gl), W / 2 - W / 2 % 2, H / 2 - H / 2 % 2);
-    std::vector<render::Image> panels;
-    st.quantity = "packing fraction [-]";
-    st.lo = 0;
-    st.hi = 0.65;
-    for (int b = 0; b < bins; ++b) {
-      std::vector<double> one(phi_bins.begin() + static_cast<long>(b) * nx * nz,
-                              phi_bins.begin() + static_cast<long>(b + 1) * nx * nz);
-      std::snprintf(title, sizeof title, "drive phase %d/%d: %.0f-%.0f deg", b + 1, bins, 360.0 * b / bins,
-                    360.0 * (b + 1) / bins);
-      st.title = title;
-      panels.push_back(render::draw_field(small, grid, one, {}, {}, st));
+    {
+      const int PW = 1600, PH = 580, columns = 4, rows = (bins + columns - 1) / columns;
+      render::HeadlessContext canvas(render::parse_backend(gl), PW, PH);
+      const double lx = s.container.size_m.x, lz = s.container.size_m.z, gx = 0.12 * lx, gz = 0.35 * lz;
+      render::PlaneView view(canvas, {0, 0, columns * (lx + gx), rows * (lz + gz)}, {30, 40, PW - 170, PH - 90});
+      const int font = 16;
+      for (int b = 0; b < bins; ++b) {
+        const int col = b % columns, row = rows - 1 - b / columns;
+        const double x0 = col * (lx + gx), z0 = row * (lz + gz);
+        std::vector<double> one(phi_bins.begin() + static_cast<long>(b) * nx * nz, phi_bins.begin() + static_cast<long>(b + 1) * nx * nz);
+        view.add_scalar_field({nx, nz, x0, z0, f.dx_m, f.dz_m}, one, render::ColourMap::Sequential, 0, 0.65);
+        view.add_rectangle({x0, z0, x0 + lx, z0 + lz}, {40, 40, 40}, 1.5);
+        char caption[64];
+        std::snprintf(caption, sizeof caption, "%.0f–%.0f° of the cycle", 360.0 * b / bins, 360.0 * (b + 1) / bins);
+        view.add_text(caption, static_cast<int>(view.px_x(x0)), static_cast<int>(view.px_y(z0 + lz)) + 6, font, {20, 20, 20});
+      }
+      char head[200];
+      const std::string where = summary_phase.empty() ? "" : ", " + summary_phase;
+      std::snprintf(head, sizeof head, "Packing fraction φ at each %s of the drive cycle: A = %.3g mm, f = %.3g Hz, Γ = %.3g%s",
+                    bins == 8 ? "eighth" : "phase bin", s.drive.amplitude_m * 1e3, s.drive.frequency_hz,
+                    drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)), where.c_str());
+      view.add_text(head, 30, PH - 45, 20, {20, 20, 20});
+      char box[96];
+      std::snprintf(box, sizeof box, "each panel: the box, %.0f mm x %.0f mm (x across, z up), in its own frame", lx * 1e3, lz * 1e3);
+      view.add_text(box, 30, 12, 15, {60, 60, 60});
+      view.add_colour_bar(render::ColourMap::Sequential, 0, 0.65, "φ [-]", {PW - 140, 80, PW - 60, PH - 110});
+      render::write_png(view.render(), (fs::path(dir) / "fields" / "packing_fraction_by_phase.png").string());
     }
-    render::write_png(render::tile(panels, 4), (fs::path(dir) / "fields" / "packing_fraction_by_phase.png").string());
     if (!quiet) std::printf("%s/fields/: packing_fraction, temperature, speed, packing_fraction_by_phase (.png)\n", dir.c_str());
   });
 }
