@@ -3,6 +3,7 @@
 
 #include "app/commands.hpp"
 #include "maps/figures/energy_pictures.hpp"
+#include "maps/figures/series_pictures.hpp"
 #include "maps/figures/fields_pictures.hpp"
 #include "maps/figures/run_pictures.hpp"
 
@@ -30,12 +31,15 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--frames-per-cycle", req->frames_per_cycle, "Movie frames per drive cycle (a divisor of the recorded)");
   cmd->add_option("--cycles", opts->third, "FIRST:LAST drive cycles in the movie (default: all recorded)");
   cmd->add_flag("--quiet", req->quiet, "No progress line");
-  auto fields = std::make_shared<bool>(false), energy = std::make_shared<bool>(false);
+  auto fields = std::make_shared<bool>(false), energy = std::make_shared<bool>(false), series = std::make_shared<bool>(false);
+  cmd->add_flag("--series", *series,
+                "Draw the run over time into DIR/series.png: heights and wall forces over the last cycles, the wall work of "
+                "every cycle with the warm-up cut, the stationary mean and its interval");
   cmd->add_flag("--energy", *energy, "Draw the energy budget (dissipation by channel, power over a cycle) into DIR/energy/");
   cmd->add_flag("--fields", *fields, "Draw the coarse-grained fields (DIR/fields.h5, from rheomap analyze) into DIR/fields/");
-  cmd->callback([req, opts, flags, fields, energy] {
+  cmd->callback([req, opts, flags, fields, energy, series] {
     RenderRequest r = *req;
-    if ((*fields || *energy) && !flags->first && !flags->second) r.snapshot = r.movie = false;  // only what was asked for
+    if ((*fields || *energy || *series) && !flags->first && !flags->second) r.snapshot = r.movie = false;  // only what was asked for
     if (flags->first || flags->second) {
       r.snapshot = flags->first;
       r.movie = flags->second;
@@ -58,6 +62,7 @@ void add_render_command(CLI::App& app) {
     int code = r.snapshot || r.movie || r.png_frames ? render_run(r) : 0;
     if (code == 0 && *fields) code = draw_fields(r.dir, r.gl, r.width, r.height, r.quiet);
     if (code == 0 && *energy) code = draw_energy(r.dir, r.gl, r.width, r.height, r.quiet);
+    if (code == 0 && *series) code = draw_series(r.dir, r.gl, r.width, r.height, r.quiet);
     set_exit_code(code);
   });
 }

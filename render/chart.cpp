@@ -51,7 +51,8 @@ Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double 
   f.view->add_text(title, plot.left, H - std::max(30, H / 16), std::max(12, H / 36), {20, 20, 20});
   std::vector<std::string> names;
   std::vector<Rgb> colours;
-  for (const auto& s : series) names.push_back(s.name), colours.push_back(s.colour);
+  for (const auto& s : series)
+    if (!s.name.empty()) names.push_back(s.name), colours.push_back(s.colour);  // unnamed: drawn, not listed
   f.view->add_legend(names, colours, plot.right + 30, plot.top, std::max(kSmallestFontPx, H / 52));
   return f;
 }
@@ -61,13 +62,21 @@ Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vect
                  const std::string& y_title, const std::vector<Series>& series) {
   double lo = 0, hi = 0;
   for (const auto& s : series)
-    for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
+    for (double v : s.y)
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   Frame f = frame(ctx, title, x.front(), x.back(), lo, hi, x_title, y_title, series, 5);
   if (lo < 0 && hi > 0) f.view->add_polyline({0, kWidth}, {f.wy(0), f.wy(0)}, {160, 160, 160}, 1);  // the zero line
   for (const auto& s : series) {
+    // A NaN ends a piece of the line: a series drawn only where it is defined.
     std::vector<double> wx, wy;
-    for (std::size_t k = 0; k < x.size(); ++k) wx.push_back(f.wx(x[k])), wy.push_back(f.wy(s.y[k]));
-    f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
+    auto draw = [&] {
+      if (wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
+      wx.clear(), wy.clear();
+    };
+    for (std::size_t k = 0; k < x.size() && k < s.y.size(); ++k)
+      if (std::isfinite(s.y[k])) wx.push_back(f.wx(x[k])), wy.push_back(f.wy(s.y[k]));
+      else draw();
+    draw();
   }
   return f.view->render();
 }

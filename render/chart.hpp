@@ -13,7 +13,8 @@ struct Series {
   Rgb colour;
 };
 
-// Lines y(x) for every series over one x; the y range covers all of them.
+// Lines y(x) for every series over one x; the y range covers all of them (and 0). A NaN leaves a gap;
+// a series without a name is drawn but not listed.
 Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vector<double>& x, const std::string& x_title,
                  const std::string& y_title, const std::vector<Series>& series);
 // One bar per x label, the series stacked in order (values >= 0).

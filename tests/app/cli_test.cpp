@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -631,6 +632,24 @@ TEST(CliRender, FieldsAndEnergyPicturesAfterAnalysis) {
     EXPECT_GT(rheomap::render::read_png((out / p).string()).non_background_fraction(), 0.01) << p;
   }
   EXPECT_FALSE(fs::exists(out / "snapshot.png"));  // only what was asked for
+  // The run over time: three panels, each with its curves' colours (heights: the bed's blue; forces:
+  // the floor's green; the wall work per cycle: blue, and the stationary mean's red).
+  ASSERT_EQ(run("render " + out.string() + " --series --quiet --size 640x360").code, 0);
+  const auto series = rheomap::render::read_png((out / "series.png").string());
+  ASSERT_EQ(series.width, 640);
+  ASSERT_EQ(series.height, 3 * 360);
+  auto count = [&](int y0, int y1, std::array<int, 3> c) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < series.width; ++x) {
+        const unsigned char* p = series.at(x, y);
+        n += p[0] == c[0] && p[1] == c[1] && p[2] == c[2];
+      }
+    return n;
+  };
+  EXPECT_GT(count(720, 1080, {31, 119, 180}), 100) << "no bed height";     // top panel (rows bottom-up)
+  EXPECT_GT(count(360, 720, {44, 160, 44}), 100) << "no floor force";
+  EXPECT_GT(count(0, 360, {31, 119, 180}), 100) << "no wall work per cycle";
   fs::remove_all(out.parent_path());
 }
 
