@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include "maps/figures/drawing_errors.hpp"
 #include "render/chart.hpp"
 #include "render/headless_context.hpp"
 #include "render/image.hpp"
+#include "render/plane_view.hpp"
 #include "sim/drive.hpp"
 #include "sim/particles.hpp"
 #include "sim/run_control.hpp"
@@ -19,7 +21,51 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr int kCyclesShown = 4;  // the last cycles drawn sample by sample
+
+// The volume of a sphere (centre z0, radius r) between the planes z = a and z = b (a < b).
+double slab_volume(double z0, double r, double a, double b) {
+  const double lo = std::max(a, z0 - r), hi = std::min(b, z0 + r);
+  if (!(hi > lo)) return 0;
+  auto primitive = [&](double z) { return r * r * z - std::pow(z - z0, 3) / 3; };
+  return std::numbers::pi * (primitive(hi) - primitive(lo));
 }
+
+// phi(z, t): each recorded frame's packing fraction in horizontal slabs of half a diameter, in the
+// box's frame (z from its floor), drawn with time across.
+void draw_space_time(const RunReader& run, render::HeadlessContext& ctx, const std::string& head, const fs::path& file) {
+  const Scene& s = run.scene();
+  const std::size_t frames = run.frames();
+  if (frames < 2) return;
+  double d = 0;
+  for (double r : run.radius_m()) d = std::max(d, 2 * r);
+  const double lx = s.container.size_m.x, ly = s.container.size_m.y, lz = s.container.size_m.z;
+  const int bins = std::max(4, static_cast<int>(std::lround(lz / (0.5 * d))));
+  const double dz = lz / bins, slab = lx * ly * dz;
+  std::vector<double> phi(static_cast<std::size_t>(bins) * frames, 0.0);  // row k: height bin, column: frame
+  for (std::size_t f = 0; f < frames; ++f) {
+    const RunFrame fr = run.frame(f);
+    for (std::size_t p = 0; p < run.particles(); ++p) {
+      const double z = fr.position[3 * p + 2] - fr.box_z_m, r = run.radius_m()[p];
+      const int k0 = std::max(0, static_cast<int>(std::floor((z - r) / dz))), k1 = std::min(bins - 1, static_cast<int>(std::floor((z + r) / dz)));
+      for (int k = k0; k <= k1; ++k) phi[static_cast<std::size_t>(k) * frames + f] += slab_volume(z, r, k * dz, (k + 1) * dz) / slab;
+    }
+  }
+  const int W = ctx.width(), H = ctx.height();
+  const double ww = 1.6, wh = 1.0;
+  render::PlaneView view(ctx, {0, 0, ww, wh}, {std::max(110, W / 10), std::max(70, H / 8), W - std::max(170, W / 7), H - std::max(60, H / 9)});
+  view.add_scalar_field({static_cast<int>(frames), bins, 0, 0, ww / frames, wh / bins}, phi, render::ColourMap::Sequential, 0, 0.65);
+  view.add_rectangle({0, 0, ww, wh}, {40, 40, 40}, 1.5);
+  const int c0 = run.cycle_of_frame(0) - 1, c1 = run.cycle_of_frame(frames - 1);  // the frames close cycles c0 + 1 .. c1
+  view.add_axes({0, 0, ww, wh}, c0, c1, 0, lz * 1e3, "drive cycle", "", std::min(9, c1 - c0 + 1), 6);
+  view.add_text("height above the floor [mm]", static_cast<int>(view.px_x(0)) - 10, static_cast<int>(view.px_y(wh)) + 10,
+                std::max(render::kSmallestFontPx, H / 45), {25, 25, 25}, 0);
+  view.add_colour_bar(render::ColourMap::Sequential, 0, 0.65, "φ [-]",
+                      {W - std::max(150, W / 8), static_cast<int>(view.px_y(0)), W - std::max(80, W / 16), static_cast<int>(view.px_y(wh))});
+  view.add_text("Packing fraction φ(z, t) across the box, every recorded frame: " + head, std::max(110, W / 10), H - std::max(30, H / 16),
+                std::max(14, H / 40), {20, 20, 20});
+  render::write_png(view.render(), file.string());
+}
+}  // namespace
 
 int draw_series(const std::string& dir, const std::string& gl, int W, int H, bool quiet) {
   return exit_code_of_drawing([&] {
@@ -84,7 +130,8 @@ int draw_series(const std::string& dir, const std::string& gl, int W, int H, boo
                                            {"warm-up cut", cut, {120, 120, 120}}}));
     }
     render::write_png(render::tile(panels, 1), (fs::path(dir) / "series.png").string());
-    if (!quiet) std::printf("%s/series.png\n", dir.c_str());
+    draw_space_time(run, ctx, head, fs::path(dir) / "space_time.png");
+    if (!quiet) std::printf("%s/series.png, %s/space_time.png\n", dir.c_str(), dir.c_str());
   });
 }
 

@@ -650,6 +650,9 @@ TEST(CliRender, FieldsAndEnergyPicturesAfterAnalysis) {
   EXPECT_GT(count(720, 1080, {31, 119, 180}), 100) << "no bed height";     // top panel (rows bottom-up)
   EXPECT_GT(count(360, 720, {44, 160, 44}), 100) << "no floor force";
   EXPECT_GT(count(0, 360, {31, 119, 180}), 100) << "no wall work per cycle";
+  // phi(z, t): the spheres sit in the box, so some slab of some frame is dense.
+  const auto space_time = rheomap::render::read_png((out / "space_time.png").string());
+  EXPECT_GT(space_time.non_background_fraction(), 0.3);
   fs::remove_all(out.parent_path());
 }
 
