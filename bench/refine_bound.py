@@ -13,20 +13,13 @@ python3 bench/refine_bound.py FULL_DIR [COARSE]
 """
 import csv
 import itertools
-import json
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare_maps import core_s  # noqa: E402 (the points' core-seconds, as compare_maps counts them)
+
 RANK = {"solid": 0, "bouncing_bed": 1, "undulations": 1, "leidenfrost": 2, "bidirectional_leidenfrost": 3}
-
-
-def core_s(d, point):
-    total = 0.0
-    for root, _, files in os.walk(os.path.join(d, point)):
-        if "summary.json" in files:
-            s = json.load(open(os.path.join(root, "summary.json")))
-            total += s.get("process_cpu_s", s.get("wall_s", 0.0))
-    return total
 
 
 def main():
