@@ -193,4 +193,33 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   return f.view->render();
 }
 
+Image draw_ranking(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::vector<RankedEntry>& rows,
+                   const std::vector<std::string>& legend_names, const std::vector<Rgb>& legend_colours) {
+  const int W = ctx.width(), H = ctx.height();
+  double hi = 0;
+  for (const auto& r : rows) hi = std::max({hi, r.value, r.hi});
+  if (!(hi > 0)) hi = 1;
+  double lo = 0;
+  int labels = 6;
+  nice_range(lo, hi, labels);
+  const int n = std::max<int>(1, static_cast<int>(rows.size()));
+  const PixelRect plot{std::max(300, W / 4), std::max(70, H / 8), W - std::max(260, W / 4), H - std::max(60, H / 9)};
+  PlaneView view(ctx, WorldRect{0, 0, kWidth, kHeight}, plot);
+  view.add_axes({0, 0, kWidth, kHeight}, lo, hi, 0, 1, "", "", labels, 0);
+  const int font = std::max(kSmallestFontPx, H / 50);
+  const double row_h = kHeight / n;
+  auto wx = [&](double v) { return (v - lo) / (hi - lo) * kWidth; };
+  for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
+    const RankedEntry& r = rows[k];
+    const double y = kHeight - (k + 0.5) * row_h;
+    view.add_polyline({wx(std::max(lo, r.lo)), wx(r.hi)}, {y, y}, r.colour, 3);
+    view.add_filled_rectangle({wx(r.value) - 0.008, y - 0.3 * row_h, wx(r.value) + 0.008, y + 0.3 * row_h}, r.colour);
+    view.add_text(r.label, plot.left - 10, static_cast<int>(view.px_y(y)) - font / 2, font, {25, 25, 25}, 2);
+  }
+  view.add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 22, font, {25, 25, 25}, 1);
+  view.add_text(title, 30, H - std::max(30, H / 16), std::max(14, H / 40), {20, 20, 20});
+  view.add_legend(legend_names, legend_colours, plot.right + 30, plot.top, std::max(kSmallestFontPx, H / 52));
+  return view.render();
+}
+
 }  // namespace rheomap::render

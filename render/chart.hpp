@@ -41,4 +41,14 @@ struct LevelLine {
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
                    const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {});
 
+// A ranking: one row per entry, top to bottom in the order given, its value marked and its
+// interval [lo, hi] drawn as a bar, the label left of the axis, on a linear x axis from 0.
+struct RankedEntry {
+  std::string label;
+  double value, lo, hi;
+  Rgb colour;
+};
+Image draw_ranking(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::vector<RankedEntry>& rows,
+                   const std::vector<std::string>& legend_names, const std::vector<Rgb>& legend_colours);
+
 }  // namespace rheomap::render

@@ -59,4 +59,34 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p) {
   return render::draw_log_log(ctx, "Damping curves: ψ against f at each amplitude (bars: 95 % interval)", "f [Hz]", "ψ", curves);
 }
 
+render::Image ranking_picture(const SweepTable& t) {
+  std::vector<render::RankedEntry> rows;
+  std::vector<char> used(category_colours().size(), 0);
+  for (int q : t.ranked_by_psi()) {
+    const SweepTable::Point& p = t.points[q];
+    std::string label;
+    for (std::size_t a = 0; a < t.axes.size(); ++a) {  // "d = 2.2 mm", "spheres = 2000"
+      const std::string title = axis_title(t.axes[a].key), value = t.axes[a].text(p.values[a]);
+      const auto unit = title.find(" [");
+      label += (a ? ", " : "") + (unit == std::string::npos ? title + " = " + value
+                                                             : title.substr(0, unit) + " = " + value + " " +
+                                                                   title.substr(unit + 2, title.size() - unit - 3));
+    }
+    const auto hw = p.summary ? p.summary->psi_half_width() : std::nullopt;
+    const int c = map_category(p);
+    if (c >= 0) used[c] = 1;
+    rows.push_back({label, p.psi, hw ? p.psi - *hw : p.psi, hw ? p.psi + *hw : p.psi,
+                    c >= 0 ? category_colours()[c].second : render::Rgb{0, 0, 0}});
+  }
+  if (rows.empty()) return {};
+  std::vector<std::string> names;
+  std::vector<render::Rgb> colours;
+  for (std::size_t c = 0; c < used.size(); ++c)
+    if (used[c]) names.push_back(category_colours()[c].first), colours.push_back(category_colours()[c].second);
+  const int H = std::max(500, 160 + 34 * static_cast<int>(rows.size()));
+  render::HeadlessContext ctx(render::GlBackend::Egl, 1280, H);
+  return render::draw_ranking(ctx, "Candidates ranked by ψ (bars: 95 % interval; overlapping bars: not told apart)",
+                              "ψ, specific damping capacity", rows, names, colours);
+}
+
 }  // namespace rheomap

@@ -87,6 +87,11 @@ int write_maps(const fs::path& dir, bool quiet) {
     write_tiled(
         dir / "damping_curves.png", t, [&](const SweepPlane& p, const std::string&) { return damping_curves_picture(t, p); },
         quiet);
+    if (design_sweep(t))
+      if (render::Image r = ranking_picture(t); !r.rgb.empty()) {
+        render::write_png(r, (dir / "ranking.png").string());
+        if (!quiet) std::printf("%s\n", (dir / "ranking.png").string().c_str());
+      }
     if (t.axes.size() == 3) {
       render::write_png(study_picture(t), (dir / "hdsp_regions.png").string());
       if (!quiet) std::printf("%s\n", (dir / "hdsp_regions.png").string().c_str());
