@@ -40,14 +40,12 @@ Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double 
   if (x_labels > 0 && !(quarter == std::round(quarter) && x_lo == std::round(x_lo))) nice_range(x_lo, x_hi, x_labels);
   x_lo += 0.0, x_hi += 0.0, y_lo += 0.0, y_hi += 0.0;  // ceil(-1e-9) is -0, which the axis would label "-0"
   Frame f{std::make_unique<PlaneView>(ctx, WorldRect{0, 0, kWidth, kHeight}, plot), x_lo, x_hi, y_lo, y_hi};
-  if (numbers) {
-    f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, x_title, y_title, x_labels, y_labels);
-  } else {  // the titles clear of the decade labels drawn beside the axes: under the x axis, above the y axis
-    f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, "", "", 0, 0);
-    const int font = std::max(kSmallestFontPx, H / 45);
-    f.view->add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 22, font, {25, 25, 25}, 1);
-    f.view->add_text(y_title, plot.left - 40, plot.top + 10, font, {25, 25, 25}, 0);
-  }
+  f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, "", "", numbers ? x_labels : 0, numbers ? y_labels : 0);
+  // The titles drawn here, clear of the tick labels: under the x axis, above the y axis (beside
+  // it, a long title would leave the picture).
+  const int font = std::max(kSmallestFontPx, H / 45);
+  f.view->add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 26, font, {25, 25, 25}, 1);
+  f.view->add_text(y_title, plot.left - 40, plot.top + 12, font, {25, 25, 25}, 0);
   f.view->add_text(title, plot.left, H - std::max(30, H / 16), std::max(12, H / 36), {20, 20, 20});
   std::vector<std::string> names;
   std::vector<Rgb> colours;

@@ -403,8 +403,14 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
   vtkNew<vtkScalarBarActor> bar;
   bar->SetLookupTable(lut);
   bar->SetTitle(title.c_str());
-  bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%-#6.3g");
+  // Ticks at round values (1, 2 or 5 x 10^n steps, about five), not at fifths of the range.
+  const double raw = (hi - lo) / 5, p10 = std::pow(10.0, std::floor(std::log10(raw > 0 ? raw : 1.0)));
+  const double step = raw / p10 <= 1 ? p10 : raw / p10 <= 2 ? 2 * p10 : raw / p10 <= 5 ? 5 * p10 : 10 * p10;
+  vtkNew<vtkDoubleArray> ticks;
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) ticks->InsertNextValue(v + 0.0);
+  bar->SetUseCustomLabels(true);
+  bar->SetCustomLabels(ticks);
+  bar->SetLabelFormat("%-#.3g");
   bar->UnconstrainedFontSizeOn();
   bar->SetBarRatio(0.25);
   bar->SetVerticalTitleSeparation(std::max(6, height_ / 40));

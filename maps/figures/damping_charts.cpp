@@ -25,12 +25,19 @@ void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
 render::Image damping_vs_gamma_picture(const SweepTable& t) {
   std::vector<render::PointSeries> by_phase;
   for (const auto& [name, colour] : category_colours()) by_phase.push_back({name, {}, {}, {}, colour, false});
+  render::PointSeries unconverged{"not converged (labelled *)", {}, {}, {}, {20, 20, 20}, false};
   for (const auto& q : t.points) {
     const int c = map_category(q);
     const auto gamma = q.summary ? q.summary->gamma() : std::nullopt;
     if (c < 0 || q.inferred || !q.has_psi() || !gamma) continue;
     add_point(by_phase[c], *gamma, q);
+    if (not_converged(q)) {
+      add_point(unconverged, *gamma, q);
+      unconverged.labels.resize(unconverged.x.size() - 1);
+      unconverged.labels.push_back("*");
+    }
   }
+  by_phase.push_back(std::move(unconverged));
   std::vector<render::PointSeries> drawn;
   for (auto& s : by_phase)
     if (!s.x.empty()) drawn.push_back(std::move(s));
@@ -45,8 +52,11 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p) {
   std::vector<render::PointSeries> curves;
   const int na = p.nx;
   for (int i = 0; i < na; ++i) {
-    render::PointSeries s{"A = " + t.axes[p.ax].text(t.axes[p.ax].values[i]) + " mm", {}, {}, {},
-                          render::map_colour(render::ColourMap::Sequential, na > 1 ? 0.9 * i / (na - 1) : 0.5), true};
+    // Up to ten amplitudes in ten colours told apart at a glance (more: the sequential map).
+    static constexpr render::Rgb kTen[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},  {148, 103, 189},
+                                           {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
+    const render::Rgb colour = na <= 10 ? kTen[i] : render::map_colour(render::ColourMap::Sequential, 0.9 * i / (na - 1));
+    render::PointSeries s{"A = " + t.axes[p.ax].text(t.axes[p.ax].values[i]) + " mm", {}, {}, {}, colour, true};
     for (int k = 0; k < p.nz; ++k) {
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
       if (q < 0 || t.points[q].inferred || !t.points[q].has_psi()) continue;

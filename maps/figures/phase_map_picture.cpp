@@ -92,7 +92,7 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
   std::vector<render::Rgb> palette;
   for (const auto& [name, c] : category_colours()) palette.push_back(c);
   for (const auto& [name, c] : category_colours()) palette.push_back(pale(c));
-  bool any_inferred = false, any_multistable = false;
+  bool any_inferred = false, any_multistable = false, any_unconverged = false;
   for (std::size_t c = 0; c < cat.size(); ++c)
     if (p.point[c] >= 0) {
       const SweepTable::Point& q = t.points[p.point[c]];
@@ -125,6 +125,7 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
       const std::optional<double> hw = pt.summary ? pt.summary->psi_half_width() : std::nullopt;
       const int x = static_cast<int>(view.px_x(i + 0.5)), y = static_cast<int>(view.px_y(k + 0.5));
       const std::string value = psi_value_label(pt);
+      any_unconverged = any_unconverged || not_converged(pt);
       const int size = value.size() > 5 ? small : font;  // "< 0.005" in the cell's width
       view.add_text(value, x, hw ? y + 1 : y - size / 2, size, ink, 1, box);
       if (hw) {
@@ -145,7 +146,12 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
   const int below = H - 110 - static_cast<int>(names.size() + 1) * (H / 40 + H / 80) - 20;
   view.add_text("ψ: specific damping capacity,", W - 300, below, 14, {25, 25, 25});
   view.add_text("± its 95 % interval (one run)", W - 300, below - 20, 14, {25, 25, 25});
-  if (any_multistable) view.add_text("white frame: two states found", W - 300, below - 44, 14, {25, 25, 25});
+  int note = below - 44;
+  if (any_multistable) view.add_text("white frame: two states found", W - 300, note, 14, {25, 25, 25}), note -= 20;
+  if (any_unconverged) {
+    view.add_text("*: stopped at the maximum cycles,", W - 300, note, 14, {25, 25, 25});
+    view.add_text("   ψ not known to the tolerance", W - 300, note - 20, 14, {25, 25, 25});
+  }
   return view.render();
 }
 

@@ -39,7 +39,7 @@ std::string psi_label(const SweepTable::Point& p) {
   const std::string reported = p.summary ? p.summary->psi_reported() : "";
   if (!reported.empty() && reported.front() == '<') return "ψ " + reported;
   char b[32];
-  std::snprintf(b, sizeof b, p.inferred ? "ψ ~%.2f" : "ψ %.2f", p.psi);  // ~: interpolated, not run
+  std::snprintf(b, sizeof b, p.inferred ? "ψ ~%.2f" : "ψ %.2f%s", p.psi, not_converged(p) ? "*" : "");  // ~: interpolated, not run
   return b;
 }
 
@@ -47,9 +47,11 @@ std::string psi_value_label(const SweepTable::Point& p) {
   const std::string reported = p.summary ? p.summary->psi_reported() : "";
   if (!reported.empty() && reported.front() == '<') return reported;
   char b[32];
-  std::snprintf(b, sizeof b, p.inferred ? "~%.2f" : "%.2f", p.psi);
+  std::snprintf(b, sizeof b, p.inferred ? "~%.2f" : "%.2f%s", p.psi, not_converged(p) ? "*" : "");
   return b;
 }
+
+bool not_converged(const SweepTable::Point& p) { return p.summary && p.summary->stop_reason() == "maximum"; }
 
 render::Rgb pale(render::Rgb c) {
   auto towards_white = [](unsigned char v) { return static_cast<unsigned char>(v + (255 - v) * 0.6); };

@@ -18,10 +18,13 @@ int map_category(const SweepTable::Point& p);
 
 std::string axis_title(const std::string& key);  // "A [mm]", "f [Hz]", "Gamma", ... or the key
 
-// A point's psi as the maps print it: "ψ 0.48", or a resting bed's bound "ψ < 0.005".
+// A point's psi as the maps print it: "ψ 0.48", "ψ 0.92*" (not converged), or a resting bed's bound "ψ < 0.005".
 std::string psi_label(const SweepTable::Point& p);
-// psi alone, as a cell prints it under its symbol: "0.48", "~0.48" (inferred), "< 0.005".
+// psi alone, as a cell prints it under its symbol: "0.48", "~0.48" (inferred), "< 0.005", "0.92*"
+// (not converged).
 std::string psi_value_label(const SweepTable::Point& p);
+// The point's run stopped at its maximum cycles with psi not yet known to the tolerance.
+bool not_converged(const SweepTable::Point& p);
 // A colour paled towards white: a refined map's inferred cells.
 render::Rgb pale(render::Rgb c);
 

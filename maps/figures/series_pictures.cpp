@@ -94,7 +94,7 @@ int draw_series(const std::string& dir, const std::string& gl, int W, int H, boo
     }
     render::HeadlessContext ctx(render::parse_backend(gl), W, H);
     std::vector<render::Image> panels;
-    const std::string x_title = f_hz > 0 ? "drive cycles since the drive started" : "time [s]";
+    const std::string x_title = f_hz > 0 ? "drive cycle" : "time [s]";
     char head[160];
     std::snprintf(head, sizeof head, "A = %.3g mm, f = %.3g Hz, Γ = %.3g", s.drive.amplitude_m * 1e3, s.drive.frequency_hz,
                   drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, g));
@@ -122,12 +122,12 @@ int draw_series(const std::string& dir, const std::string& gl, int W, int H, boo
       std::snprintf(title, sizeof title, "Wall work per cycle: stationary from cycle %d, period %d cycle%s, mean %.3g J ± %.2g (95 %%)",
                     cs.stationary_from_cycle + 1, cs.period_cycles, cs.period_cycles == 1 ? "" : "s", cs.wall_work_J.mean,
                     std::max(0.0, cs.wall_work_J.half_width));
-      panels.push_back(render::draw_lines(ctx, title, index, "driven cycle", "wall work [J]",
-                                          {{"each cycle", work, {31, 119, 180}},
+      std::vector<render::Series> lines = {{"each cycle", work, {31, 119, 180}},
                                            {"stationary mean", mean, {214, 39, 40}},
                                            {"its 95 % interval", lo, {255, 152, 150}},
-                                           {"", hi, {255, 152, 150}},
-                                           {"warm-up cut", cut, {120, 120, 120}}}));
+                                           {"", hi, {255, 152, 150}}};
+      if (cs.stationary_from_cycle > 0) lines.push_back({"warm-up cut", cut, {120, 120, 120}});
+      panels.push_back(render::draw_lines(ctx, title, index, x_title, "wall work [J]", lines));
     }
     render::write_png(render::tile(panels, 1), (fs::path(dir) / "series.png").string());
     draw_space_time(run, ctx, head, fs::path(dir) / "space_time.png");

@@ -57,7 +57,8 @@ std::string page(const std::string& title, const std::string& body, const std::s
          "table.map td { width: 5.2em; height: 2.6em; text-align: center; border: 1px solid #fff; color: #fff; }\n"
          "table.map td a { color: inherit; text-decoration: none; display: block; }\n"
          "table.map td.pale { color: #222; } table.map th { background: none; border: none; text-align: center; }\n"
-         ".foot { color: #666; font-size: 0.85em; margin-top: 3em; }\n"
+         ".foot { color: #666; font-size: 0.85em; margin-top: 3em; } .file { color: #888; font-size: 0.85em; }\n"
+         "body { padding: 0 1.5em; }\n"
          "</style>\n</head>\n<body>\n" +
          "<p id=\"broken\" style=\"display:none; color:#b00; font-weight:bold\"></p>\n" + body + "\n<p class=\"foot\">" +
          escape(made_by) +

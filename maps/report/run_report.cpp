@@ -23,10 +23,12 @@ const std::vector<std::pair<std::string, std::string>>& run_pictures() {
   static const std::vector<std::pair<std::string, std::string>> p = {
       {"snapshot.png", "The last recorded frame: spheres coloured by their speed relative to the box."},
       {"montage_tile.png", "The last frame as the sweep's montage shows it (speed relative to the box over A ω)."},
+      {"series.png", "The run over time: heights and wall forces over the last cycles; every cycle's wall work, the warm-up cut, the stationary mean and its interval."},
+      {"space_time.png", "Packing fraction φ(z, t) across the box over every recorded frame: the bed's rhythm at a glance."},
       {"fields/packing_fraction.png", "Time-averaged packing fraction φ over the recorded cycles (coarse-grained)."},
       {"fields/packing_fraction_by_phase.png", "Packing fraction at each phase of the drive cycle."},
       {"fields/temperature.png", "Granular temperature, time-averaged."},
-      {"fields/speed.png", "Mean flow speed, time-averaged, with the flow's arrows."},
+      {"fields/speed.png", "Mean flow speed, time-averaged."},
       {"energy/dissipation_by_channel.png", "Where the energy goes: dissipation by contact channel per cycle."},
       {"energy/power_over_cycle.png", "Power the box puts in over the drive cycle."},
       {"energy/energy_over_cycle.png", "The bed's energy over the drive cycle."},
@@ -80,8 +82,8 @@ fs::path write_run_report(const fs::path& dir, const ReportContext& c) {
     if (file == "montage_tile.png" && fs::exists(dir / "snapshot.png")) continue;  // the snapshot says more
     const std::string uri = html::data_uri(dir / file, "image/png");
     if (uri.empty()) continue;
-    pictures += "<figure><img src=\"" + uri + "\" alt=\"" + html::escape(file) + "\"><figcaption>" + html::escape(file) + ": " +
-                html::escape(caption) + "</figcaption></figure>\n";
+    pictures += "<figure><img src=\"" + uri + "\" alt=\"" + html::escape(file) + "\"><figcaption>" + html::escape(caption) +
+                " <span class=\"file\">(" + html::escape(file) + ")</span></figcaption></figure>\n";
   }
   if (!pictures.empty()) body += "<h2>Pictures</h2>\n" + pictures;
   if (fs::exists(dir / "movie.mp4")) {
