@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/commands.hpp"
+#include "app/output_folder.hpp"
 #include "app/point_process.hpp"
 #include "maps/analysis/accuracy.hpp"
 #include "maps/analysis/replica_pool.hpp"
@@ -43,6 +44,10 @@ int accuracy_command(AccuracyArgs a) {
     spec = accuracy_study(a.scene, a.set, a.stiffness, a.step, a.twin, ladder);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "rheomap accuracy: %s\n", e.what());
+    return 2;
+  }
+  if (const std::string problem = output_folder_problem(a.out); !problem.empty()) {
+    std::fprintf(stderr, "rheomap accuracy: --out %s\n", problem.c_str());
     return 2;
   }
   // The reference's replicas: the stiffest setting at the finest step, on other beds.

@@ -8,6 +8,7 @@
 
 #include "app/analyze_command.hpp"
 #include "app/commands.hpp"
+#include "app/output_folder.hpp"
 #include "app/progress.hpp"
 #include "app/replicas.hpp"
 #include "maps/analysis/analysis_request.hpp"
@@ -139,6 +140,7 @@ int run_command(RunArgs a) {
     } else {
       if (a.scene.empty() || a.out.empty()) throw SceneError("a scene and --out DIR are needed (or --resume DIR)");
       scene = load_scene_file(a.scene, a.set);
+      if (const std::string problem = output_folder_problem(a.out); !problem.empty()) throw SceneError("--out " + problem);
     }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "rheomap run: %s\n", e.what());

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
+#include "app/output_folder.hpp"
 #include "app/point_process.hpp"
 #include "maps/figures/sweep_maps.hpp"
 #include "maps/sweep/sweep_run.hpp"
@@ -28,6 +29,10 @@ int sweep_command(const SweepArgs& a) {
   if (!a.list && a.out.empty()) {
     std::fprintf(stderr, "rheomap sweep: --out DIR is required\n");
     return 1;
+  }
+  if (const std::string problem = a.list ? "" : output_folder_problem(a.out); !problem.empty()) {
+    std::fprintf(stderr, "rheomap sweep: --out %s\n", problem.c_str());
+    return 2;
   }
   if (a.list) {  // every point's scene has loaded: print them, run nothing
     for (const auto& p : spec.points) {

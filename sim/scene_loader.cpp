@@ -456,6 +456,7 @@ Scene load_scene_text(const std::string& toml_text, const std::string& source_na
 }
 
 Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  if (std::filesystem::is_directory(path)) throw SceneError(path + ": a folder, not a scene file (give its .toml file)");
   std::ifstream in(path);
   if (!in) throw SceneError(path + ": cannot open the scene file");
   std::stringstream buf;

@@ -255,6 +255,8 @@ std::string point_folder(std::size_t index) {
 double dense_step_weight(double gamma) { return gamma > 0 ? std::min(6.5, 1 + 2.5 / gamma) : 6.5; }  // 0: at rest
 
 SweepSpec load_sweep(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw SceneError(path + ": a folder, not a sweep file (give its .toml file)");
+  if (!std::filesystem::exists(path)) throw SceneError(path + ": no such sweep file");
   toml::value root;
   try {
     root = toml::parse(path);

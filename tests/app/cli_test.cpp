@@ -210,6 +210,30 @@ fs::path small_run(const std::string& name, const std::string& extra = "") {
   return dir / "run";
 }
 
+TEST(Cli, AFolderGivenAsAFileOrAnOutThatCannotBeMadeIsBadInputNamed) {
+  const fs::path dir = temp_dir("slips");
+  std::ofstream(dir / "scene.toml") << kSmall;
+  std::ofstream(dir / "a_file") << "x";
+  struct Slip {
+    std::string args, says;
+  };
+  const std::vector<Slip> slips = {
+      {"run " + dir.string() + " --out " + (dir / "o1").string(), "a folder, not a scene file"},
+      {"sweep " + dir.string() + " --out " + (dir / "o2").string(), "a folder, not a sweep file"},
+      {"run " + (dir / "scene.toml").string() + " --out /proc/rheomap_out", "--out /proc/rheomap_out: cannot be made"},
+      {"run " + (dir / "scene.toml").string() + " --out " + (dir / "a_file").string(), "exists and is not a folder"},
+      {"run " + (dir / "scene.toml").string() + " --out " + (dir / "a_file" / "deeper").string(), "is not a folder"},
+  };
+  for (const auto& s : slips) {
+    const Result r = run(s.args);
+    EXPECT_EQ(r.code, 2) << s.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(s.says), std::string::npos) << s.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "o1"));  // nothing written
+  EXPECT_FALSE(fs::exists(dir / "o2"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, OverlapWarningOnlyOutsideWhatTheStudyValidated) {
   // Automatic stiffness (the validated default), the real moduli, and a scale set by hand far below
   // the automatic one: only the last warns.
