@@ -69,7 +69,14 @@ bool load_cache(const std::string& path, std::size_t n, std::vector<SphereState>
     const auto x = h5::read_doubles(f, "position");
     const auto v = h5::read_doubles(f, "velocity");
     const auto w = h5::read_doubles(f, "angular_velocity");
-    if (d.size() != n) return false;
+    if (d.size() != n || x.size() != 3 * n || v.size() != 3 * n || w.size() != 3 * n) return false;
+    // A cache is untrusted: a state that is not finite (a settling that blew up), or a sphere
+    // without size, means it is made again.
+    for (const auto* a : {&d, &x, &v, &w})
+      for (double q : *a)
+        if (!std::isfinite(q)) return false;
+    for (double q : d)
+      if (!(q > 0)) return false;
     sp.resize(n);
     for (std::size_t k = 0; k < n; ++k)
       sp[k] = {{x[3 * k], x[3 * k + 1], x[3 * k + 2]},
@@ -211,6 +218,10 @@ double settle_min_time_s(const Scene& s) {
 
 std::vector<SphereState> settle(const Scene& s, std::vector<SphereState> spheres, FillInfo& info, const FillOptions& opt) {
   const double g = norm(s.gravity_m_s2);
+  if (!(g > 0)) {  // weightless: nothing pulls the spheres together, and no fall sets a time step
+    info.weightless = true;
+    return spheres;
+  }
   const TimeStep ts = choose_time_step(s, settling_impact_speed_m_s(s));
   System sys = make_system(s, spheres, ts.dt_s);
   sys.threads = opt.threads;
@@ -292,7 +303,7 @@ std::vector<SphereState> initial_spheres(const Scene& driven, const FillOptions&
     }
   }
   auto spheres = settle(s, random_insertion(s, &info.lattice_insertion), info, opt);
-  if (!path.empty()) {
+  if (!path.empty() && !info.weightless) {  // a weightless fill costs nothing to make again
     std::error_code ec;
     std::filesystem::create_directories(opt.cache_dir, ec);
     try {

@@ -18,6 +18,7 @@ struct FillInfo {
   double final_energy_ratio = 0;   // E_kin per sphere / (m g d) when settling stopped
   bool settled = true;             // false: stopped at settle_max_s
   bool lattice_insertion = false;  // random insertion jammed: the spheres started on a loose lattice
+  bool weightless = false;         // no gravity: nothing to settle under, the random fill is the start
   long steps = 0;
   double dt_s = 0;
 };

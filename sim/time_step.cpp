@@ -21,7 +21,10 @@ double drive_impact_speed_m_s(const Scene& s) {
   const double box_m_s = s.drive.driven() ? drive::twice_peak_box_speed_m_s(s.drive.amplitude_m, s.drive.frequency_hz) : 0.0;
   double launched = 0;  // explicit spheres may be launched; two can meet head-on
   for (const auto& p : s.particles.explicit_particles) launched = std::max(launched, 2 * norm(p.velocity_m_s));
-  return box_m_s + std::sqrt(2 * g * s.container.size_m.z) + launched;
+  // Weightless, nothing slows a sphere between walls: thrown off one at 2 A omega, it can meet the
+  // other closing on it (the fall's term, which covers this under gravity, is 0).
+  const double between_walls = g > 0 ? std::sqrt(2 * g * s.container.size_m.z) : box_m_s;
+  return box_m_s + between_walls + launched;
 }
 
 double settling_impact_speed_m_s(const Scene& s) { return std::sqrt(2 * norm(s.gravity_m_s2) * s.container.size_m.z); }

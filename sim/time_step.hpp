@@ -20,6 +20,8 @@ double hertz_contact_time_s(double m_star_kg, double R_star_m, double E_star_pa,
 // Largest Hertz overlap (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) of an impact at speed v.
 double hertz_max_overlap_m(double m_star_kg, double R_star_m, double E_star_pa, double v_m_s);
 
+// The design impact speed of the driven run: 2 A omega + sqrt(2 g L_z) (4 A omega without gravity),
+// plus twice the fastest launched sphere.
 double drive_impact_speed_m_s(const Scene& s);
 
 // Hertz's largest overlap over d for the scene's pairings (sphere-sphere, sphere-wall) at a

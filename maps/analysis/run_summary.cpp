@@ -160,6 +160,7 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
                   {"frame_t_s", r.warm_start.frame_t_s},
                   {"cycles_run", r.warm_start.cycles_run}};
   if (!r.fill.settled) warnings.push_back("the bed had not settled at particles.settle_max_s");
+  if (r.fill.weightless) warnings.push_back("no gravity: the spheres start where the random fill put them, at rest (nothing to settle under)");
   const StiffnessRegime regime = stiffness_regime(s, r);
   j["stiffness"]["regime"] = regime.name;
   j["stiffness"]["automatic_scale"] = s.numerics.automatic_stiffness_scale;

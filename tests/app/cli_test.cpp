@@ -234,6 +234,25 @@ TEST(Cli, AFolderGivenAsAFileOrAnOutThatCannotBeMadeIsBadInputNamed) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, AWeightlessBedRunsFromItsRandomFill) {
+  // No gravity: nothing to settle under and no fall to set the step; the run drives the random fill.
+  const fs::path dir = temp_dir("weightless");
+  std::ofstream(dir / "scene.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.003\n"
+                                       "frequency_hz = 20.0\ncycles = 2\nrecord_cycles = 1\n[particles]\ncount = 30\n"
+                                       "diameter_m = 0.002\n[gravity]\ng_m_s2 = [0.0, 0.0, 0.0]\n";
+  const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(dir / "run" / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_GT(j["steps"].get<double>(), 0);
+  EXPECT_TRUE(std::isfinite(j["energy_balance_residual"].get<double>()));
+  bool said = false;
+  for (const auto& w : j["warnings"]) said = said || w.get<std::string>().starts_with("no gravity");
+  EXPECT_TRUE(said) << j["warnings"].dump();
+  fs::remove_all(dir);
+}
+
 TEST(Cli, OverlapWarningOnlyOutsideWhatTheStudyValidated) {
   // Automatic stiffness (the validated default), the real moduli, and a scale set by hand far below
   // the automatic one: only the last warns.
