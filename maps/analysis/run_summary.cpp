@@ -151,7 +151,7 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
   std::vector<std::string> warnings;
   // Which state the driven run started from: the settled bed, or another run's (a warm start).
   if (r.warm_start.run_file.empty())
-    j["start"] = {{"from", s.particles.fill == "explicit" ? "explicit spheres" : "settled bed"}};
+    j["start"] = {{"from", s.particles.fill == "explicit" ? "explicit spheres" : r.fill.weightless ? "random fill" : "settled bed"}};
   else
     j["start"] = {{"from", "run"},
                   {"run_file", r.warm_start.run_file},
@@ -161,6 +161,8 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
                   {"cycles_run", r.warm_start.cycles_run}};
   if (!r.fill.settled) warnings.push_back("the bed had not settled at particles.settle_max_s");
   if (r.fill.weightless) warnings.push_back("no gravity: the spheres start where the random fill put them, at rest (nothing to settle under)");
+  if (const double g = norm(s.gravity_m_s2); g > 0 && std::hypot(s.gravity_m_s2.x, s.gravity_m_s2.y) > 1e-9 * g)
+    warnings.push_back("gravity is not along the drive (z): Gamma, S and the phase labels assume it is, so they do not describe this bed");
   const StiffnessRegime regime = stiffness_regime(s, r);
   j["stiffness"]["regime"] = regime.name;
   j["stiffness"]["automatic_scale"] = s.numerics.automatic_stiffness_scale;

@@ -253,6 +253,52 @@ TEST(Cli, AWeightlessBedRunsFromItsRandomFill) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, ScenesAtTheEdgesRunOrAreRefusedNeverNaN) {
+  // A small box of 30 spheres (d = 2 mm) at A = 2 mm, f = 30 Hz, taken to each edge: each runs to a
+  // finite ledger (the phases' rules apart) or is refused with the key named.
+  const std::string base =
+      "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\namplitude_m = 0.002\nfrequency_hz = 30.0\ncycles = 2\n"
+      "record_cycles = 1\n[particles]\ncount = 30\ndiameter_m = 0.002\n";
+  struct Edge {
+    std::string name, extra, set, refused_key, warning;
+  };
+  const std::vector<Edge> edges = {
+      {"gravity along x", "[gravity]\ng_m_s2 = [9.81, 0.0, 0.0]\n", "", "", "gravity is not along the drive"},
+      {"no drive", "", "drive.amplitude_m=0.0", "", ""},
+      {"one sphere", "", "particles.count=1", "", ""},
+      {"a box barely larger than its sphere", "", "container.size_m=[0.0021,0.0021,0.0021] --set particles.count=1", "", ""},
+      {"two spheres", "", "particles.count=2", "", ""},
+      {"a fill too dense to place", "", "particles.count=300", "particles.count", ""},
+      {"Gamma 3200", "", "drive.amplitude_m=0.005 --set drive.frequency_hz=400", "", ""},
+      {"Gamma 1e-6", "", "drive.amplitude_m=0.00001 --set drive.frequency_hz=5", "", ""},
+  };
+  for (const auto& e : edges) {
+    const fs::path dir = temp_dir("edge");
+    std::ofstream(dir / "scene.toml") << base << e.extra;
+    const Result r = run("run " + (dir / "scene.toml").string() + " --out " + (dir / "run").string() + " --quiet --no-cache" +
+                         (e.set.empty() ? "" : " --set " + e.set));
+    if (!e.refused_key.empty()) {
+      EXPECT_EQ(r.code, 2) << e.name << "\n" << r.err;
+      EXPECT_NE(r.err.find(e.refused_key), std::string::npos) << e.name << "\n" << r.err;
+      EXPECT_FALSE(fs::exists(dir / "run")) << e.name;
+      continue;
+    }
+    ASSERT_EQ(r.code, 0) << e.name << "\n" << r.err;
+    std::ifstream in(dir / "run" / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["status"], "ok") << e.name;
+    EXPECT_GT(j["steps"].get<double>(), 0) << e.name;
+    EXPECT_TRUE(j["energy_balance_residual"].is_number() && std::isfinite(j["energy_balance_residual"].get<double>())) << e.name;
+    EXPECT_LT(std::abs(j["energy_balance_residual"].get<double>()), 1e-2) << e.name;
+    if (!e.warning.empty()) {
+      bool said = false;
+      for (const auto& w : j["warnings"]) said = said || w.get<std::string>().starts_with(e.warning);
+      EXPECT_TRUE(said) << e.name << ": " << j["warnings"].dump();
+    }
+    fs::remove_all(dir);
+  }
+}
+
 TEST(Cli, OverlapWarningOnlyOutsideWhatTheStudyValidated) {
   // Automatic stiffness (the validated default), the real moduli, and a scale set by hand far below
   // the automatic one: only the last warns.
