@@ -123,6 +123,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.pod(r.fill.final_energy_ratio);
   a.pod(r.fill.settled);
   a.pod(r.fill.lattice_insertion);
+  a.pod(r.fill.weightless);
   a.pod(r.fill.steps);
   a.pod(r.fill.dt_s);
   a.pod(r.stored_start);
@@ -137,7 +138,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
 }
 
 // Raised whenever visit() changes what it stores.
-constexpr int kLayout = 5;  // 5: run control's end cycle and the floor's force
+constexpr int kLayout = 6;  // 6: a weightless fill; 5: run control's end cycle and the floor's force
 
 // What ties a checkpoint to its run: the version, the scene as loaded, and the step.
 std::string identity(const Scene& s, double dt_s) {
