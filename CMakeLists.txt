@@ -25,6 +25,8 @@ add_compile_options(-Wall -Wextra)
 
 option(RHEOMAP_TESTS "Build the test suite" ON)
 option(RHEOMAP_BENCH "Build the benchmarks" ON)
+# clang only: the fuzz targets link libFuzzer (scripts/fuzz builds this in build-fuzz/).
+option(RHEOMAP_FUZZ "Build the fuzz targets for libFuzzer" OFF)
 
 # Debian's libvtk9-dev pulls the OpenMPI HDF5; the serial one is what we link.
 set(HDF5_PREFER_PARALLEL OFF)

@@ -9,6 +9,7 @@
 #include <toml.hpp>
 
 #include "sim/scene.hpp"
+#include "sim/toml_text.hpp"
 #include "sim/scene_schema.hpp"
 #include "sim/time_step.hpp"
 
@@ -164,10 +165,10 @@ void apply_override(toml::value& root, const std::string& assignment, const Load
   if (eq == std::string::npos || eq == 0) L.fail("--set " + assignment, "expected section.key=value");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  if (const long at = first_invalid_utf8(assignment); at >= 0) L.fail("--set " + path, "not UTF-8 text");
   toml::value value;
   try {
-    std::istringstream in("v = " + text);
-    value = toml::parse(in, "--set").as_table().at("v");
+    value = parse_toml_text("v = " + text, "--set").as_table().at("v");
   } catch (const std::exception&) {
     value = toml::value(text);  // a bare word is a string: --set particles.material=glass
   }
@@ -440,13 +441,7 @@ double ParticleSpec::min_diameter_m() const { return diameter_range(*this).lo; }
 double ParticleSpec::mean_diameter_m() const { return diameter_range(*this).mean; }
 
 Scene load_scene_text(const std::string& toml_text, const std::string& source_name, const std::vector<std::string>& overrides) {
-  toml::value root;
-  try {
-    std::istringstream in(toml_text);
-    root = toml::parse(in, source_name);
-  } catch (const toml::exception& e) {
-    throw SceneError(source_name + ": not valid TOML:\n" + e.what());
-  }
+  toml::value root = parse_toml_text(toml_text, source_name);
   Loader L(source_name);
   for (const auto& o : overrides) apply_override(root, o, L);
   Scene s = build_scene(root, source_name);

@@ -51,3 +51,6 @@ rheomap_renders(report_test)
 
 # The layer order and the records' ownership of their formats, on the sources themselves.
 add_test(NAME Layers.IncludesFollowTheLayerOrder COMMAND bash ${PROJECT_SOURCE_DIR}/tests/layers.sh)
+
+# The readers under fuzzing: their corpora replayed (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

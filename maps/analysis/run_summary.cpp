@@ -1,3 +1,5 @@
+#include <limits>
+#include <type_traits>
 #include "maps/analysis/run_summary.hpp"
 
 #include <algorithm>
@@ -13,6 +15,34 @@ namespace {
 using nlohmann::json;
 json mean_spread(const MeanSpread& m) { return {{"mean", m.mean}, {"spread", m.spread}, {"cycles", m.cycles}}; }
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+// j[key] as a T where j is an object holding a value of that type; else the fallback. A summary
+// written by someone else may hold anything: a wrong type reads as missing, never throws.
+template <class T>
+T field(const json& j, const char* key, T fallback) {
+  if (!j.is_object()) return fallback;
+  const auto it = j.find(key);
+  if (it == j.end()) return fallback;
+  if constexpr (std::is_same_v<T, std::string>) {
+    return it->is_string() ? it->template get<std::string>() : fallback;
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return it->is_boolean() ? it->template get<bool>() : fallback;
+  } else if constexpr (std::is_integral_v<T>) {
+    if (it->is_number_integer() && it->template get<long long>() >= std::numeric_limits<T>::min() &&
+        it->template get<long long>() <= std::numeric_limits<T>::max())
+      return static_cast<T>(it->template get<long long>());
+    return fallback;
+  } else {
+    return it->is_number() ? it->template get<T>() : fallback;
+  }
+}
+// j[key] where it is an object, else an empty one.
+const json& object_in(const json& j, const char* key) {
+  static const json empty = json::object();
+  if (!j.is_object()) return empty;
+  const auto it = j.find(key);
+  return it != j.end() && it->is_object() ? *it : empty;
+}
+
 // j[object][key] where it is a number.
 std::optional<double> number_in(const json& j, const char* object, const std::string& key) {
   const auto it = j.find(object);
@@ -261,7 +291,8 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
   for (const auto& [name, value] : named_order_parameters(o)) j["order_parameters"][name] = value;
   if (!fields.empty()) j["fields"] = fields;
   // The run's warnings and this analysis's (a summary from before run_warnings: those not repeated).
-  auto warnings = j.value("run_warnings", j.value("warnings", json::array()));
+  json warnings = j.contains("run_warnings") ? j["run_warnings"] : j.contains("warnings") ? j["warnings"] : json::array();
+  if (!warnings.is_array()) warnings = json::array();
   for (const auto& w : d.warnings)
     if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
   j["warnings"] = warnings;
@@ -276,8 +307,8 @@ std::optional<double> RunSummary::number(const char* key) const {
 }
 
 bool RunSummary::failed() const { return status() == "failed"; }
-std::string RunSummary::status() const { return j_.value("status", ""); }
-std::string RunSummary::error() const { return j_.value("error", "failed"); }
+std::string RunSummary::status() const { return field<std::string>(j_, "status", ""); }
+std::string RunSummary::error() const { return field<std::string>(j_, "error", "failed"); }
 bool RunSummary::analysed() const { return j_.contains("phase"); }
 std::optional<Phase> RunSummary::phase() const {
   const auto it = j_.find("phase");
@@ -296,33 +327,19 @@ const std::vector<std::string>& RunSummary::order_parameter_names() {
 std::optional<double> RunSummary::order_parameter(const std::string& name) const {
   return number_in(j_, "order_parameters", name);
 }
-bool RunSummary::lid_contact() const { return j_.value("lid_contact", false); }
+bool RunSummary::lid_contact() const { return field(j_, "lid_contact", false); }
 std::optional<double> RunSummary::psi_half_width() const { return number_in(j_, "psi", "half_width_95"); }
-std::string RunSummary::psi_reported() const {
-  if (!j_.contains("psi") || !j_["psi"].is_object()) return "";
-  return j_["psi"].value("reported", "");
-}
+std::string RunSummary::psi_reported() const { return field<std::string>(object_in(j_, "psi"), "reported", ""); }
 std::optional<double> RunSummary::psi_upper_bound() const { return number_in(j_, "psi", "upper_bound"); }
-std::string RunSummary::stop_reason() const {
-  if (!j_.contains("run_control") || !j_["run_control"].is_object()) return "";
-  return j_["run_control"].value("stop_reason", "");
-}
-int RunSummary::cycles_run() const {
-  if (!j_.contains("run_control") || !j_["run_control"].is_object()) return 0;
-  return j_["run_control"].value("cycles_run", 0);
-}
-int RunSummary::judged_at_cycle() const {
-  if (!j_.contains("run_control") || !j_["run_control"].is_object()) return 0;
-  const json& c = j_["run_control"];
-  return c.contains("judged_at_cycle") && c["judged_at_cycle"].is_number_integer() ? c["judged_at_cycle"].get<int>() : 0;
-}
+std::string RunSummary::stop_reason() const { return field<std::string>(object_in(j_, "run_control"), "stop_reason", ""); }
+int RunSummary::cycles_run() const { return field(object_in(j_, "run_control"), "cycles_run", 0); }
+int RunSummary::judged_at_cycle() const { return field(object_in(j_, "run_control"), "judged_at_cycle", 0); }
 std::optional<double> RunSummary::loss_factor() const { return number("loss_factor"); }
 std::optional<double> RunSummary::dissipated_per_cycle_J() const { return number("dissipated_per_cycle_J"); }
 MeanSpread RunSummary::dissipated_over_cycles() const {
   MeanSpread m;
-  if (!j_.contains("damping") || !j_["damping"].contains("dissipated_per_cycle_J")) return m;
-  const auto& de = j_["damping"]["dissipated_per_cycle_J"];
-  m.mean = de.value("mean", 0.0), m.spread = de.value("spread", 0.0), m.cycles = de.value("cycles", 1);
+  const json& de = object_in(object_in(j_, "damping"), "dissipated_per_cycle_J");
+  m.mean = field(de, "mean", 0.0), m.spread = field(de, "spread", 0.0), m.cycles = field(de, "cycles", 1);
   return m;
 }
 std::optional<double> RunSummary::gamma() const { return number("gamma"); }
@@ -334,10 +351,9 @@ std::optional<double> RunSummary::max_overlap_over_d() const { return number("ma
 std::optional<double> RunSummary::wall_s() const { return number("wall_s"); }
 std::optional<double> RunSummary::process_cpu_s() const { return number("process_cpu_s"); }
 std::string RunSummary::started_from() const {
-  if (!j_.contains("start") || !j_["start"].is_object()) return "settled bed";  // summaries from before warm starts
-  const auto& st = j_["start"];
-  if (st.value("from", "") == "run") return st.value("run_file", "");
-  return st.value("from", "settled bed");
+  const json& st = object_in(j_, "start");  // none: a summary from before warm starts
+  if (field<std::string>(st, "from", "") == "run") return field<std::string>(st, "run_file", "");
+  return field<std::string>(st, "from", "settled bed");
 }
 std::optional<double> RunSummary::drive_wall_s() const { return number("drive_wall_s"); }
 std::optional<double> RunSummary::dt_s() const { return number("dt_s"); }
@@ -345,26 +361,28 @@ std::optional<double> RunSummary::total_mass_kg() const { return number("total_m
 std::optional<double> RunSummary::stiffness_scale() const { return number_in(j_, "stiffness", "scale"); }
 
 std::optional<CycleSeries> RunSummary::cycle_series() const {
-  if (!j_.contains("damping") || !j_["damping"].is_object() || !j_["damping"].contains("cycle_series")) return std::nullopt;
-  const json& c = j_["damping"]["cycle_series"];
+  const json& damping = object_in(j_, "damping");
+  if (!damping.contains("cycle_series") || !damping["cycle_series"].is_object()) return std::nullopt;
+  const json& c = damping["cycle_series"];
   auto number = [&](const char* key) -> std::optional<double> {
     if (!c.contains(key) || !c[key].is_number()) return std::nullopt;
     return c[key].get<double>();
   };
   CycleSeries s;
-  s.cycles = c.value("cycles", 0);
-  s.stationary_from_cycle = c.value("stationary_from_cycle", 0);
-  s.period_cycles = c.value("period_cycles", 1);
+  s.cycles = field(c, "cycles", 0);
+  s.stationary_from_cycle = field(c, "stationary_from_cycle", 0);
+  s.period_cycles = field(c, "period_cycles", 1);
   s.stationarity_judged = c.contains("stationary") && c["stationary"].is_boolean();
-  s.stationary = s.stationarity_judged && c["stationary"].get<bool>();
-  s.wall_work_J.batches = c.value("batches", 0);
+  s.stationary = field(c, "stationary", false);
+  s.wall_work_J.batches = field(c, "batches", 0);
   s.wall_work_J.effective_samples = number("effective_samples").value_or(0.0);
   s.wall_work_J.mean = number("wall_work_mean_J").value_or(0.0);
   s.wall_work_J.half_width = number("wall_work_half_width_95_J").value_or(-1.0);
   s.psi = number("psi");
   s.psi_half_width = number("psi_half_width_95");
-  s.levels.two_levels = c.value("two_levels", false);
-  if (c.contains("levels_J") && c["levels_J"].is_array() && c["levels_J"].size() == 2)
+  s.levels.two_levels = field(c, "two_levels", false);
+  if (c.contains("levels_J") && c["levels_J"].is_array() && c["levels_J"].size() == 2 && c["levels_J"][0].is_number() &&
+      c["levels_J"][1].is_number())
     s.levels.low = c["levels_J"][0].get<double>(), s.levels.high = c["levels_J"][1].get<double>();
   s.levels.fraction_high = number("fraction_high").value_or(0.0);
   return s;

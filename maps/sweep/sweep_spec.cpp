@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <set>
@@ -14,6 +15,7 @@
 #include "sim/fill.hpp"
 #include "sim/scene_schema.hpp"
 #include "sim/time_step.hpp"
+#include "sim/toml_text.hpp"
 
 namespace rheomap {
 namespace {
@@ -257,12 +259,11 @@ double dense_step_weight(double gamma) { return gamma > 0 ? std::min(6.5, 1 + 2.
 SweepSpec load_sweep(const std::string& path) {
   if (std::filesystem::is_directory(path)) throw SceneError(path + ": a folder, not a sweep file (give its .toml file)");
   if (!std::filesystem::exists(path)) throw SceneError(path + ": no such sweep file");
-  toml::value root;
-  try {
-    root = toml::parse(path);
-  } catch (const std::exception& e) {
-    throw SceneError(path + ": cannot read the sweep file: " + e.what());
-  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open the sweep file");
+  std::stringstream text;
+  text << in.rdbuf();
+  const toml::value root = parse_toml_text(text.str(), path);
   SweepSpec s;
   s.source = path;
   for (const auto& [k, v] : root.as_table())

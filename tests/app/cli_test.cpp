@@ -214,6 +214,7 @@ TEST(Cli, AFolderGivenAsAFileOrAnOutThatCannotBeMadeIsBadInputNamed) {
   const fs::path dir = temp_dir("slips");
   std::ofstream(dir / "scene.toml") << kSmall;
   std::ofstream(dir / "a_file") << "x";
+  std::ofstream(dir / "latin1.toml") << "[particles]\nmaterial = '\xc7'\n";  // toml11 3.7 reads past its buffer on this
   struct Slip {
     std::string args, says;
   };
@@ -223,6 +224,9 @@ TEST(Cli, AFolderGivenAsAFileOrAnOutThatCannotBeMadeIsBadInputNamed) {
       {"run " + (dir / "scene.toml").string() + " --out /proc/rheomap_out", "--out /proc/rheomap_out: cannot be made"},
       {"run " + (dir / "scene.toml").string() + " --out " + (dir / "a_file").string(), "exists and is not a folder"},
       {"run " + (dir / "scene.toml").string() + " --out " + (dir / "a_file" / "deeper").string(), "is not a folder"},
+      {"run " + (dir / "latin1.toml").string() + " --out " + (dir / "o3").string(), "not UTF-8 text (byte 24, line 2)"},
+      {"run " + (dir / "scene.toml").string() + " --out " + (dir / "o4").string() + " --set particles.material=\xc7",
+       "not UTF-8 text"},
   };
   for (const auto& s : slips) {
     const Result r = run(s.args);
