@@ -22,6 +22,7 @@ render::Image study_picture(const SweepTable& t) {
     for (int k = 0; k <= first.nz; ++k) view.add_polyline({0.0, double(first.nx)}, {double(k), double(k)}, {225, 225, 225}, 1);
     std::vector<std::string> labels;
     std::vector<render::Rgb> colours;
+    int anywhere = 0;
     for (int v = 0; v < values; ++v) {
       const SweepPlane p = sweep_plane(t, v);
       const render::Rgb c = kValueColours[v % kValueColours.size()];
@@ -42,12 +43,16 @@ render::Image study_picture(const SweepTable& t) {
           if (!inside(i, k - 1)) view.add_polyline({i + d, i + 1 + d}, {k + d, k + d}, c, 3);
           if (!inside(i, k + 1)) view.add_polyline({i + d, i + 1 + d}, {k + 1 + d, k + 1 + d}, c, 3);
         }
+      anywhere += cells;
       labels.push_back(axis_title(param.key) + " = " + param.text(param.values[v]) + (cells ? "" : " (none)"));
       colours.push_back(c);
     }
     view.add_rectangle({0, 0, double(first.nx), double(first.nz)}, {40, 40, 40}, 1.5);
     label_plane(view, t, first, 1.0, 1.0, font);
-    view.add_text(phase_name(phase) + ": its region at each value", 130, H - 40, 18, {20, 20, 20});
+    if (!anywhere)  // say it: an empty frame reads as a drawing that failed
+      view.add_text("no point of the study is " + phase_title(phase), static_cast<int>(view.px_x(first.nx / 2.0)),
+                    static_cast<int>(view.px_y(first.nz / 2.0)), 16, {90, 90, 90}, 1, render::Rgb{255, 255, 255});
+    view.add_text(phase_title(phase) + ": its region at each value", 130, H - 40, 18, {20, 20, 20});
     view.add_legend(labels, colours, W - 330, H - 60);
     panels.push_back(view.render());
   }
