@@ -13,7 +13,7 @@ SnapshotRenderer::SnapshotRenderer(HeadlessContext& ctx, const SnapshotStyle& s)
     outline_ = view_->add_rectangle({0, 0, s.box_width_m, s.box_height_m}, {40, 40, 40}, 1.5);
     return;
   }
-  const int bar_w = s.quantity.empty() ? 0 : std::max(90, W / 8);
+  const int bar_w = s.quantity.empty() ? 0 : std::max(150, W / 8);  // room for the bar's title at small sizes
   const PixelRect plot{std::max(20, W / 30), std::max(40, H / 9), W - bar_w - std::max(20, W / 30), H - std::max(40, H / 9)};
   view_ = std::make_unique<PlaneView>(ctx, world, plot);
   outline_ = view_->add_rectangle({0, 0, s.box_width_m, s.box_height_m}, {40, 40, 40}, std::max(1.5, H / 360.0));

@@ -25,7 +25,7 @@ struct Quantity {
 };
 const Quantity kQuantities[] = {
     // Relative to the box: in the lab frame the box's own motion colours every sphere alike.
-    {"speed", "|v − v_box| [m/s]", render::ColourMap::Sequential, false},
+    {"speed", "|v−v_box| [m/s]", render::ColourMap::Sequential, false},
     {"lab_speed", "speed [m/s]", render::ColourMap::Sequential, false},
     {"vz", "vertical velocity [m/s]", render::ColourMap::Diverging, false},
     {"height", "height [mm]", render::ColourMap::Sequential, false},
