@@ -110,10 +110,11 @@ TEST(Render, SnapshotIsNotBlankAndHasItsColourBar) {
       x.push_back(0.002f + 0.0025f * i), z.push_back(0.001f + 0.002f * k), rad.push_back(0.001f), val.push_back(k / 9.0f);
   const Image img = r.draw(x, z, rad, val, 0.0, "test");
   EXPECT_GT(img.non_background_fraction(), 0.05);
-  // The colour bar's top and bottom carry the map's ends (its swatches sample just inside them).
+  // The colour bar's top and bottom carry the map's ends (its swatches sample just inside them); it
+  // stands right of the plot, in the picture's last quarter.
   bool low = false, high = false;
   for (int y = 0; y < img.height; ++y)
-    for (int xx = img.width * 7 / 8; xx < img.width; ++xx) {
+    for (int xx = img.width * 3 / 4; xx < img.width; ++xx) {
       low |= channel_distance(img.at(xx, y), map_colour(ColourMap::Sequential, 0.0)) <= 10;
       high |= channel_distance(img.at(xx, y), map_colour(ColourMap::Sequential, 1.0)) <= 10;
     }
