@@ -80,9 +80,9 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
   std::getline(csv, line);
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 9);
-  // The map's cells: the layout of write_maps (1280 x 800, plot x 150..950, y 110..710, 3 x 3 cells).
+  // The map's cells: the layout of write_maps (1280 x 800, plot x 150..890, y 110..710, 3 x 3 cells).
   const auto img = rheomap::render::read_png((dir / "out" / "phase_map.png").string());
-  const double scale = std::min(800.0 / 3, 600.0 / 3), cx = 150 + 800 / 2.0, cy = 110 + 600 / 2.0;
+  const double scale = std::min(740.0 / 3, 600.0 / 3), cx = 150 + 740 / 2.0, cy = 110 + 600 / 2.0;
   const std::map<std::string, std::array<int, 3>> colour = {
       {"solid", {120, 120, 120}},     {"bouncing_bed", {31, 119, 180}},        {"undulations", {23, 190, 207}},
       {"leidenfrost", {214, 39, 40}}, {"buoyancy_convection", {255, 127, 14}}, {"bidirectional_leidenfrost", {148, 103, 189}},
