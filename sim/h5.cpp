@@ -1,5 +1,6 @@
 #include "sim/h5.hpp"
 
+#include <limits>
 #include <numeric>
 
 namespace rheomap::h5 {
@@ -127,8 +128,23 @@ std::vector<hsize_t> dims(hid_t parent, const std::string& path) {
   if (!exists(parent, path)) throw Error("no dataset " + path);
   Handle set(H5Dopen2(parent, path.c_str(), H5P_DEFAULT), H5Dclose);
   Handle space(H5Dget_space(set), H5Sclose);
-  std::vector<hsize_t> d(H5Sget_simple_extent_ndims(space));
-  H5Sget_simple_extent_dims(space, d.data(), nullptr);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 0 || rank > 8) throw Error(path + ": not a dataset of this program's shapes (rank " + std::to_string(rank) + ")");
+  std::vector<hsize_t> d(static_cast<std::size_t>(rank));
+  if (H5Sget_simple_extent_dims(space, d.data(), nullptr) < 0) throw Error(path + ": unreadable dimensions");
+  // A file is untrusted: its dimensions must fit what it stores before anything is allocated for
+  // them (compressed data may hold up to deflate's ~1000:1 more than its bytes).
+  hsize_t values = 1;
+  for (hsize_t n : d) {
+    if (n != 0 && values > std::numeric_limits<hsize_t>::max() / n) throw Error(path + ": dimensions overflow");
+    values *= n;
+  }
+  Handle plist(H5Dget_create_plist(set), H5Pclose);
+  const int filters = H5Pget_nfilters(plist);
+  const hsize_t stored = H5Dget_storage_size(set);
+  const long double can_hold = (filters > 0 ? 1100.0L : 1.0L) * stored + (1u << 20);
+  if (static_cast<long double>(values) * 8 > can_hold)
+    throw Error(path + ": claims " + std::to_string(values) + " values but stores " + std::to_string(stored) + " bytes");
   return d;
 }
 
