@@ -46,13 +46,20 @@ struct Reader {
   void pod(T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     need(sizeof v);
-    std::memcpy(&v, bytes.data() + at, sizeof v);
+    if constexpr (std::is_same_v<T, bool>) {  // a byte that is neither 0 nor 1 is no bool: the file is damaged
+      const unsigned char b = static_cast<unsigned char>(bytes[at]);
+      if (b > 1) throw CheckpointError(path + ": the checkpoint is damaged");
+      v = b == 1;
+    } else {
+      std::memcpy(&v, bytes.data() + at, sizeof v);
+    }
     at += sizeof v;
   }
   template <class T>
   void vec(std::vector<T>& v) {
     std::size_t n = 0;
     pod(n);
+    if (n > (bytes.size() - at) / sizeof(T)) throw CheckpointError(path + ": the checkpoint is cut short");  // no n * size overflow
     need(n * sizeof(T));
     v.resize(n);
     if (n) std::memcpy(v.data(), bytes.data() + at, n * sizeof(T));
