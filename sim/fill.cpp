@@ -1,7 +1,5 @@
 #include "sim/fill.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +7,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "sim/h5.hpp"
+#include "sim/checksum.hpp"
+#include "sim/fill_cache.hpp"
 #include "sim/time_step.hpp"
 
 namespace rheomap {
@@ -26,76 +25,6 @@ struct Rng {
   }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
-
-void save_cache(const std::string& path, const std::vector<SphereState>& sp, const FillInfo& info) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    h5::Handle f = h5::create_file(tmp);
-    const hsize_t n = sp.size();
-    std::vector<double> d(n), x(3 * n), v(3 * n), w(3 * n);
-    for (hsize_t k = 0; k < n; ++k) {
-      d[k] = sp[k].diameter_m;
-      const Vec3 a[3] = {sp[k].position_m, sp[k].velocity_m_s, sp[k].angular_velocity_rad_s};
-      std::vector<double>* out[3] = {&x, &v, &w};
-      for (int q = 0; q < 3; ++q) {
-        (*out[q])[3 * k] = a[q].x;
-        (*out[q])[3 * k + 1] = a[q].y;
-        (*out[q])[3 * k + 2] = a[q].z;
-      }
-    }
-    h5::write_array(f, "diameter", d, {n});
-    h5::write_array(f, "position", x, {n, 3});
-    h5::write_array(f, "velocity", v, {n, 3});
-    h5::write_array(f, "angular_velocity", w, {n, 3});
-    h5::write_double_attribute(f, "settle_time_s", info.settle_time_s);
-    h5::write_double_attribute(f, "final_energy_ratio", info.final_energy_ratio);
-    h5::write_double_attribute(f, "settled", info.settled ? 1 : 0);
-    h5::write_double_attribute(f, "lattice_insertion", info.lattice_insertion ? 1 : 0);
-  }
-  std::filesystem::rename(tmp, path);  // atomic: a reader sees a whole cache or none
-}
-
-bool load_cache(const std::string& path, std::size_t n, std::vector<SphereState>& sp, FillInfo& info) {
-  if (!std::filesystem::exists(path)) return false;
-  try {
-    h5::Handle f = h5::open_file_read(path);
-    const auto d = h5::read_doubles(f, "diameter");
-    const auto x = h5::read_doubles(f, "position");
-    const auto v = h5::read_doubles(f, "velocity");
-    const auto w = h5::read_doubles(f, "angular_velocity");
-    if (d.size() != n || x.size() != 3 * n || v.size() != 3 * n || w.size() != 3 * n) return false;
-    // A cache is untrusted: a state that is not finite (a settling that blew up), or a sphere
-    // without size, means it is made again.
-    for (const auto* a : {&d, &x, &v, &w})
-      for (double q : *a)
-        if (!std::isfinite(q)) return false;
-    for (double q : d)
-      if (!(q > 0)) return false;
-    sp.resize(n);
-    for (std::size_t k = 0; k < n; ++k)
-      sp[k] = {{x[3 * k], x[3 * k + 1], x[3 * k + 2]},
-               {v[3 * k], v[3 * k + 1], v[3 * k + 2]},
-               {w[3 * k], w[3 * k + 1], w[3 * k + 2]},
-               d[k]};
-    info.settle_time_s = h5::read_double_attribute(f, "settle_time_s");
-    info.final_energy_ratio = h5::read_double_attribute(f, "final_energy_ratio");
-    info.settled = h5::read_double_attribute(f, "settled") > 0;
-    try {
-      info.lattice_insertion = h5::read_double_attribute(f, "lattice_insertion") > 0;
-    } catch (const h5::Error&) {
-      info.lattice_insertion = false;  // caches from before the lattice fallback: random insertion
-    }
-    return true;
-  } catch (const h5::Error&) {
-    return false;  // a damaged cache is rebuilt, not trusted
-  }
-}
 
 }  // namespace
 
@@ -277,7 +206,7 @@ std::string fill_cache_key(const Scene& s) {
     << s.numerics.skin_over_d;
   if (s.numerics.step_scale != 1) k << ' ' << s.numerics.step_scale;  // absent at 1: the caches made before the knob stay valid
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(k.str())));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(k.str())));
   return buf;
 }
 
@@ -297,9 +226,20 @@ std::vector<SphereState> initial_spheres(const Scene& driven, const FillOptions&
     path = opt.cache_dir + "/fill-" + fill_cache_key(s) + ".h5";
     info.cache_file = path;
     std::vector<SphereState> cached;
-    if (load_cache(path, s.particles.count, cached, info)) {
-      info.from_cache = true;
-      return cached;
+    std::string why;
+    switch (read_fill_cache(path, s.particles.count, cached, info, why)) {
+      case FillCacheRead::kUsed:
+        info.from_cache = true;
+        return cached;
+      case FillCacheRead::kDamaged: {  // kept for a look, never used; the bed settles afresh
+        std::error_code ec;
+        std::filesystem::rename(path, path + ".damaged", ec);
+        info.cache_set_aside = "the cached fill " + path + " was " + why + ": set aside as " + path +
+                               ".damaged, the bed settled afresh";
+        break;
+      }
+      case FillCacheRead::kAbsent:
+        break;
     }
   }
   auto spheres = settle(s, random_insertion(s, &info.lattice_insertion), info, opt);
@@ -307,7 +247,7 @@ std::vector<SphereState> initial_spheres(const Scene& driven, const FillOptions&
     std::error_code ec;
     std::filesystem::create_directories(opt.cache_dir, ec);
     try {
-      save_cache(path, spheres, info);
+      write_fill_cache(path, spheres, info);
     } catch (const std::exception&) {
       // A cache we cannot write only costs time next run.
     }

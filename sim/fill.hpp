@@ -19,6 +19,7 @@ struct FillInfo {
   bool settled = true;             // false: stopped at settle_max_s
   bool lattice_insertion = false;  // random insertion jammed: the spheres started on a loose lattice
   bool weightless = false;         // no gravity: nothing to settle under, the random fill is the start
+  std::string cache_set_aside;     // a damaged cached fill that was set aside: what and where (else empty)
   long steps = 0;
   double dt_s = 0;
 };

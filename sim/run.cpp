@@ -104,9 +104,28 @@ std::unique_ptr<RunFileWriter> open_run_file(const Scene& s, const RunOptions& o
   for (std::size_t k = 0; k < sys.p.n; ++k) h.radius_m[sys.p.id[k]] = sys.p.radius[k];
   return std::make_unique<RunFileWriter>(run_file_path(opt.out_dir).string(), h);
 }
+
+// The checkpoint resumed from, or (none asked for, or a damaged one, set aside) the settled bed.
+System start_system(const Scene& s, RunOptions& opt, const DriveSchedule& d, DriveLoop& loop, RunResult& r,
+                    Clock::time_point wall_t0, const std::string& checkpoint) {
+  if (opt.resume) {
+    try {
+      return read_checkpoint(checkpoint, s, d.dt, loop, r);
+    } catch (const CheckpointDamaged& e) {
+      const TimeStep step = r.time_step;  // what the partial read filled in goes
+      loop = DriveLoop{}, r = RunResult{}, r.time_step = step;
+      std::error_code ec;
+      std::filesystem::rename(checkpoint, checkpoint + ".damaged", ec);
+      r.checkpoint_set_aside = std::string(e.what()) + ": set aside as " + checkpoint + ".damaged, the run started afresh";
+      opt.resume = false, opt.recording_extension_cycles = 0;
+    }
+  }
+  return settled_system(s, opt, d, loop, r, wall_t0);
+}
 }  // namespace
 
-RunResult run_scene(const Scene& s, const RunOptions& opt) {
+RunResult run_scene(const Scene& s, const RunOptions& given) {
+  RunOptions opt = given;  // a damaged checkpoint turns a resumed run into a fresh one
   RunResult r;
   const auto wall_t0 = Clock::now();
   r.time_step = choose_time_step(s, drive_impact_speed_m_s(s));
@@ -114,7 +133,7 @@ RunResult run_scene(const Scene& s, const RunOptions& opt) {
   const std::string checkpoint = opt.out_dir.empty() ? "" : checkpoint_path(opt.out_dir).string();
 
   DriveLoop loop;
-  System sys = opt.resume ? read_checkpoint(checkpoint, s, d.dt, loop, r) : settled_system(s, opt, d, loop, r, wall_t0);
+  System sys = start_system(s, opt, d, loop, r, wall_t0, checkpoint);
   if (opt.resume) {
     if (!s.particles.start_from.empty()) warm_start_spheres(s, r.warm_start);  // for the summary: where it began
     loop.end_cycle += opt.recording_extension_cycles;                          // the recording goes on from the run's end

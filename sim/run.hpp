@@ -49,6 +49,7 @@ struct RunResult {
   TimeStep time_step;
   FillInfo fill;
   WarmStart warm_start;  // run_file empty: the run started from the settled bed (or explicit spheres)
+  std::string checkpoint_set_aside;  // a damaged checkpoint this run was to resume from, set aside (else empty)
   long steps = 0;        // driven steps
   std::size_t particles = 0;
   double wall_s = 0;        // whole run, settling included

@@ -190,6 +190,8 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
                   {"frame_t_s", r.warm_start.frame_t_s},
                   {"cycles_run", r.warm_start.cycles_run}};
   if (!r.fill.settled) warnings.push_back("the bed had not settled at particles.settle_max_s");
+  if (!r.fill.cache_set_aside.empty()) warnings.push_back(r.fill.cache_set_aside);
+  if (!r.checkpoint_set_aside.empty()) warnings.push_back(r.checkpoint_set_aside);
   if (r.fill.weightless) warnings.push_back("no gravity: the spheres start where the random fill put them, at rest (nothing to settle under)");
   if (const double g = norm(s.gravity_m_s2); g > 0 && std::hypot(s.gravity_m_s2.x, s.gravity_m_s2.y) > 1e-9 * g)
     warnings.push_back("gravity is not along the drive (z): Gamma, S and the phase labels assume it is, so they do not describe this bed");

@@ -1,12 +1,17 @@
 // Insertion: polydisperse diameters as asked, every sphere inside the box, none overlapping (at
 // random, or on a loose lattice for dense fills);
-// the fill cache key follows the bed's inputs and ignores the drive.
+// the fill cache key follows the bed's inputs and ignores the drive; a damaged cache is never used.
 #include "sim/fill.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
+#include "sim/fill_cache.hpp"
+#include "sim/h5.hpp"
 #include "tests/sim/test_support.hpp"
 
 namespace rheomap::test {
@@ -80,6 +85,63 @@ TEST(Fill, CacheKeyIgnoresTheDriveAndFollowsTheBed) {
   EXPECT_NE(k, fill_cache_key(scene_from(base, {"particles.seed=2"})));
   EXPECT_NE(k, fill_cache_key(scene_from(base, {"contact.friction=0.5"})));
   EXPECT_NE(k, fill_cache_key(scene_from(base, {"numerics.stiffness_scale=1e-2"})));
+}
+
+// A cached fill is used only when whole: a changed value (its checksum fails) or a cut file is set
+// aside (kept, renamed .damaged), said in the fill's record, and the bed settles afresh to the same
+// spheres, cached again.
+TEST(Fill, ADamagedCacheIsSetAsideAndTheBedSettlesAfresh) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_fill_cache_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const Scene s = scene_from("[container]\nsize_m = [0.01, 0.006, 0.02]\n[particles]\ncount = 20\nseed = 5\n");
+  FillOptions opt;
+  opt.cache_dir = dir.string();
+  FillInfo made;
+  const auto settled = initial_spheres(s, opt, made);
+  ASSERT_FALSE(made.from_cache);
+  ASSERT_TRUE(fs::exists(made.cache_file));
+  FillInfo used;
+  EXPECT_EQ(initial_spheres(s, opt, used).at(7).position_m.z, settled.at(7).position_m.z);
+  EXPECT_TRUE(used.from_cache);
+  EXPECT_TRUE(used.cache_set_aside.empty());
+
+  // One height changed, the file otherwise as written.
+  {
+    std::vector<SphereState> read;
+    FillInfo info;
+    std::string why;
+    ASSERT_EQ(read_fill_cache(made.cache_file, 20, read, info, why), FillCacheRead::kUsed);
+    const h5::Handle f = h5::open_file_write(made.cache_file);
+    auto x = h5::read_doubles(f, "position");
+    x[3 * 7 + 2] += 1e-3;
+    ASSERT_GE(H5Ldelete(f, "position", H5P_DEFAULT), 0);
+    h5::write_array(f, "position", x, {20, 3});
+  }
+  std::vector<SphereState> read;
+  FillInfo info;
+  std::string why;
+  EXPECT_EQ(read_fill_cache(made.cache_file, 20, read, info, why), FillCacheRead::kDamaged);
+  EXPECT_NE(why.find("checksum"), std::string::npos) << why;
+  EXPECT_EQ(read_fill_cache(made.cache_file, 21, read, info, why), FillCacheRead::kDamaged);  // another count
+  FillInfo again;
+  const auto resettled = initial_spheres(s, opt, again);
+  EXPECT_FALSE(again.from_cache);
+  EXPECT_NE(again.cache_set_aside.find("checksum"), std::string::npos) << again.cache_set_aside;
+  EXPECT_NE(again.cache_set_aside.find("settled afresh"), std::string::npos);
+  EXPECT_TRUE(fs::exists(made.cache_file + ".damaged"));
+  EXPECT_EQ(resettled.at(7).position_m.z, settled.at(7).position_m.z);
+  EXPECT_EQ(read_fill_cache(made.cache_file, 20, read, info, why), FillCacheRead::kUsed);  // cached again
+
+  // Cut in half: unreadable, set aside the same way.
+  const auto size = fs::file_size(made.cache_file);
+  fs::resize_file(made.cache_file, size / 2);
+  EXPECT_EQ(read_fill_cache(made.cache_file, 20, read, info, why), FillCacheRead::kDamaged);
+  EXPECT_NE(why.find("unreadable"), std::string::npos) << why;
+  FillInfo cut;
+  EXPECT_EQ(initial_spheres(s, opt, cut).at(7).position_m.z, settled.at(7).position_m.z);
+  EXPECT_NE(cut.cache_set_aside.find("unreadable"), std::string::npos) << cut.cache_set_aside;
+  fs::remove_all(dir);
 }
 
 }  // namespace
