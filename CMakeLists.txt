@@ -20,12 +20,13 @@ else()
   set(RHEOMAP_ARCH "x86-64-v2" CACHE STRING "Instruction set (-march)")
 endif()
 message(STATUS "rheomap: -march=${RHEOMAP_ARCH}")
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=${RHEOMAP_ARCH} -ffp-contract=off -fno-math-errno")
-add_compile_options(-Wall -Wextra)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# In every build type (the sanitized ones too): they compute the numbers the release computes.
+add_compile_options(-Wall -Wextra -march=${RHEOMAP_ARCH} -ffp-contract=off -fno-math-errno)
 
 option(RHEOMAP_TESTS "Build the test suite" ON)
 option(RHEOMAP_BENCH "Build the benchmarks" ON)
-# clang only: the fuzz targets link libFuzzer (scripts/fuzz builds this in build-fuzz/).
+# clang only: the fuzz targets link libFuzzer (scripts/sanitize and scripts/fuzz build this in build-asan/).
 option(RHEOMAP_FUZZ "Build the fuzz targets for libFuzzer" OFF)
 
 # Debian's libvtk9-dev pulls the OpenMPI HDF5; the serial one is what we link.

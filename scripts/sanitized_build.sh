@@ -1,7 +1,8 @@
 # Sourced by scripts/sanitize and scripts/fuzz: installs clang's sanitizer runtimes and libomp where
 # missing, and configures and builds a sanitized tree.
 #   sanitized_build address|thread [TARGET ...]   builds in build-asan/ or build-tsan/ (no targets: all)
-# Sets `dir` to the folder and exports the sanitizers' options for what runs next.
+# Sets `dir` to the folder and `preload` to what the tests run with in LD_PRELOAD, and exports the
+# sanitizers' options for what runs next.
 sanitized_build() {
   local mode=$1
   shift
@@ -23,9 +24,15 @@ sanitized_build() {
       export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
       export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
       export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0
+      # Mesa's EGL loads its software driver and unloads it at exit, before LeakSanitizer looks: what
+      # the driver still holds then reads as leaks of an unknown module. Preloaded (LD_PRELOAD for
+      # what runs, not for the build), it stays.
+      preload=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+      [[ -f $preload ]] || preload=
       ;;
     thread)
       dir=build-tsan
+      preload=
       flags="-fsanitize=thread -fno-omit-frame-pointer"
       link="-fsanitize=thread"
       # libomp's own synchronisation is invisible to TSan without its tool, libarcher.

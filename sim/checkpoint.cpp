@@ -101,6 +101,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.pod(nl.skin_m);
   a.pod(nl.builds);
   a.pod(sys.ledger);
+  a.pod(sys.box.motion);
   a.pod(sys.t_s);
   a.pod(sys.steps);
   a.pod(sys.threads);  // the same count and ranges again, so the resumed run equals an uninterrupted one
@@ -139,6 +140,8 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.pod(r.fill.dt_s);
   a.pod(r.stored_start);
   a.pod(r.stored_end);
+  a.pod(r.host_stored_start_J);
+  a.pod(r.host_stored_end_J);
   a.pod(r.max_kinetic_J);
   a.pod(r.max_running_residual);
   a.pod(r.max_running_residual_t_s);
@@ -149,7 +152,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
 }
 
 // Raised whenever visit() changes what it stores.
-constexpr int kLayout = 7;  // 7: a checksum, a set-aside cache; 6: a weightless fill; 5: run control's end cycle
+constexpr int kLayout = 7;  // 7: a checksum, a set-aside cache, the host's motion; 6: a weightless fill; 5: run control's end cycle
 
 // What ties a checkpoint to its run: the version, the scene as loaded, and the step.
 std::string identity(const Scene& s, double dt_s) {
@@ -157,7 +160,7 @@ std::string identity(const Scene& s, double dt_s) {
   k.precision(17);
   // The sizes of the records stored raw: a build whose layout differs refuses the file.
   k << kVersion << ' ' << kLayout << ' ' << sizeof(TangentialSpring) << ' ' << sizeof(EnergyLedger) << ' ' << sizeof(CycleRecord)
-    << ' ' << sizeof(StoredEnergy) << ' ' << sizeof(RunFileRows) << ' ' << sizeof(FillInfo) << '\n'
+    << ' ' << sizeof(StoredEnergy) << ' ' << sizeof(RunFileRows) << ' ' << sizeof(FillInfo) << ' ' << sizeof(HostMotion) << '\n'
     << dt_s << '\n'
     << s.file_text;
   for (const auto& o : s.overrides) k << '\n' << o;

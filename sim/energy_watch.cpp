@@ -9,7 +9,7 @@ namespace {
 
 // A state that no further step can mend: NaN or a sphere outside the box.
 std::string broken_state(const System& sys) {
-  const double zb = sys.box.z_m(sys.t_s);
+  const double zb = sys.box.synced_z_m(sys.t_s);
   for (std::size_t k = 0; k < sys.p.n; ++k) {
     const double x = sys.p.x[k], y = sys.p.y[k], z = sys.p.z[k] - zb;
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(sys.p.vx[k]) ||
@@ -42,8 +42,13 @@ std::string EnergyWatch::sample(const Scene& s, const System& sys, const DriveSc
   const StoredEnergy e = sys.stored_energy();
   if (step == 0) r.stored_start = e;
   r.stored_end = e;
+  if (s.host.present()) {
+    const double host_J = sys.box.motion.stored_J(s.host, sys.box.omega(), sys.t_s);
+    if (step == 0) r.host_stored_start_J = host_J;
+    r.host_stored_end_J = host_J;
+  }
   r.max_kinetic_J = std::max(r.max_kinetic_J, e.kinetic_J + e.rotational_J);
-  if (file) file->append_energy({sys.t_s, sys.box.z_m(sys.t_s), sys.box.vz_m_s(sys.t_s), e, sys.ledger});
+  if (file) file->append_energy({sys.t_s, sys.box.synced_z_m(sys.t_s), sys.box.synced_vz_m_s(sys.t_s), e, sys.ledger});
   // The floor's mean force since the last sample: the smallest of the cycle tells a flight.
   const double floor_impulse_Ns = sys.ledger.wall_impulse_Ns[kFloorWall].z;
   if (loop.floor_sampled && sys.t_s > loop.floor_sample_t_s)

@@ -129,6 +129,7 @@ std::vector<SphereState> lattice_insertion(const Scene& s) {
 
 std::vector<SphereState> random_insertion(const Scene& s, bool* lattice) {
   if (lattice) *lattice = false;
+  if (s.particles.count == 0) return {};  // a host's empty box
   auto out = sequential_insertion(s);
   if (!out.empty()) return out;
   out = lattice_insertion(s);

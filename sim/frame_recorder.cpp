@@ -23,7 +23,7 @@ void FrameRecorder::record(const System& sys, const DriveSchedule& d, int frames
       ang_[o + 2] = static_cast<float>(w.z);
     }
   }
-  if (file) file->append_frame(sys.t_s, sys.box.z_m(sys.t_s), sys.box.vz_m_s(sys.t_s), pos_, vel_, ang_);
+  if (file) file->append_frame(sys.t_s, sys.box.synced_z_m(sys.t_s), sys.box.synced_vz_m_s(sys.t_s), pos_, vel_, ang_);
   loop.frame_times.push_back(sys.t_s);
   ++loop.frame_index;
   loop.next_frame = d.step_at(d.record_start + loop.frame_index * d.period / frames_per_cycle);

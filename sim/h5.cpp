@@ -40,10 +40,10 @@ Series::Series(hid_t parent, const std::string& name, hid_t mem_type, hid_t file
                hsize_t chunk_rows, bool compress)
     : mem_type_(mem_type), tail_(std::move(tail)) {
   std::vector<hsize_t> cur{0}, max{H5S_UNLIMITED}, chunk{chunk_rows};
-  for (hsize_t t : tail_) {
+  for (hsize_t t : tail_) {  // a zero extent (a host's empty box) is no chunk size: it may grow, a chunk of 1
     cur.push_back(t);
-    max.push_back(t);
-    chunk.push_back(t);
+    max.push_back(t > 0 ? t : H5S_UNLIMITED);
+    chunk.push_back(std::max<hsize_t>(t, 1));
   }
   Handle space(H5Screate_simple(static_cast<int>(cur.size()), cur.data(), max.data()), H5Sclose);
   Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);

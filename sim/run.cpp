@@ -55,7 +55,12 @@ System settled_system(const Scene& s, const RunOptions& opt, const DriveSchedule
   sys.box.amplitude_m = s.drive.amplitude_m;
   sys.box.frequency_hz = s.drive.frequency_hz;
   sys.t_s = d.t_start;
-  for (std::size_t k = 0; k < sys.p.n; ++k) sys.p.z[k] += sys.box.z_m(d.t_start);
+  if (s.host.present()) {  // at rest where the spring holds the bed's weight as well
+    HostMotion& m = sys.box.motion;
+    m = HostMotion{};
+    m.z_m = m.z_before_m = sys.total_mass_kg() * s.gravity_m_s2.z / s.host.stiffness_N_m();
+  }
+  for (std::size_t k = 0; k < sys.p.n; ++k) sys.p.z[k] += sys.box.synced_z_m(d.t_start);
   loop.end_cycle = s.drive.cycles;
   loop.next_frame = first_frame_step(s, d);
   loop.next_cycle = d.step_at(d.t_start + d.period);

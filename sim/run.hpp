@@ -57,6 +57,11 @@ struct RunResult {
   double particle_steps_per_s = 0;
   EnergyLedger totals;  // over the driven part
   StoredEnergy stored_start, stored_end;
+  // A host's books (its own channels: sim/host.hpp): stored (kinetic + spring) at the drive's start
+  // and end, and the residual of ΔE = drive work - dashpot - (work on the particles), over the
+  // larger of the drive's work and the stored energy.
+  HostMotion host_end;
+  double host_stored_start_J = 0, host_stored_end_J = 0, host_balance_residual = 0;
   double max_kinetic_J = 0;
   double energy_balance_residual = 0;
   double max_running_residual = 0;      // the largest residual at any energy sample (the run stops beyond the scene's bound)

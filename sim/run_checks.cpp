@@ -1,6 +1,7 @@
 #include "sim/run_checks.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sim/cycle_books.hpp"
 #include "sim/energy_watch.hpp"
@@ -18,6 +19,13 @@ void finish_result(const Scene& s, const System& sys, double lift_one_diameter_J
   r.totals.max_pair_overlap_over_d = r.max_pair_overlap_over_d;
   r.energy_balance_residual =
       balance_residual(r.stored_start, r.stored_end, r.totals, std::max(r.max_kinetic_J, lift_one_diameter_J));
+  if (s.host.present()) {
+    const HostMotion& m = sys.box.motion;
+    r.host_end = m;
+    const double change_J = r.host_stored_end_J - r.host_stored_start_J;
+    const double scale_J = std::max({std::fabs(m.drive_work_J), r.host_stored_start_J, r.host_stored_end_J});
+    r.host_balance_residual = scale_J > 0 ? std::fabs(change_J - m.drive_work_J + m.damping_J - m.particle_work_J) / scale_J : 0;
+  }
   r.frames = frames;
   r.recorded_cycles = static_cast<int>(frames / s.recording.frames_per_cycle);
   // A failed run's mean over the cycles it was to record.

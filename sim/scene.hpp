@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "sim/host.hpp"
 #include "sim/material.hpp"
 #include "sim/vec3.hpp"
 
@@ -121,7 +122,8 @@ struct Scene {
   std::vector<std::string> overrides;
 
   ContainerSpec container;
-  DriveSpec drive;
+  DriveSpec drive;  // with a host: the excitation's frequency; amplitude_m its design amplitude (see host)
+  HostSpec host;
   ParticleSpec particles;
   std::map<std::string, Material> materials;
   ContactSpecs contact;

@@ -361,6 +361,45 @@ void check_geometry(const Loader& L, const Scene& s) {
   }
 }
 
+// A host drives the box instead of a prescribed motion: one or the other, its excitation whole. Its
+// design amplitude (drive.amplitude_m: what the step and the stiffness are chosen for) is the larger
+// steady amplitude at f of the empty host and of the host with the bed as a rigid added mass.
+void check_host(const toml::value& root, const Loader& L, Scene& s) {
+  HostSpec& h = s.host;
+  if (!h.present()) {
+    for (const char* key : {"host.natural_frequency_hz", "host.damping_ratio", "host.excitation", "host.force_amplitude_N",
+                            "host.base_amplitude_m"})
+      if (Loader::lookup(root, key)) L.fail(key, "given without a host (host.mass_kg > 0)");
+    if (s.particles.count == 0 && s.particles.fill != "explicit")
+      L.fail("particles.count", "no spheres: 0 is only for a host's empty box (host.mass_kg > 0)");
+    return;
+  }
+  if (!(h.natural_frequency_hz > 0)) L.fail("host.natural_frequency_hz", "required with a host (host.mass_kg > 0), > 0");
+  const char* used = h.base() ? "host.base_amplitude_m" : "host.force_amplitude_N";
+  const char* other = h.base() ? "host.force_amplitude_N" : "host.base_amplitude_m";
+  if (!((h.base() ? h.base_amplitude_m : h.force_amplitude_N) > 0))
+    L.fail(used, std::string("required with host.excitation = \"") + h.excitation + "\", > 0");
+  if (Loader::lookup(root, other)) L.fail(other, std::string("given with host.excitation = \"") + h.excitation + "\"");
+  if (Loader::lookup(root, "drive.amplitude_m"))
+    L.fail("drive.amplitude_m",
+           "a scene with a host (host.mass_kg > 0) is driven through it: the box's motion follows from host.excitation, "
+           "not from a prescribed amplitude");
+  if (Loader::lookup(root, "run_control.mode") && s.run_control.adaptive())
+    L.fail("run_control.mode", "a host's run lasts drive.cycles (\"fixed\"): its stationarity is judged by rheomap frf");
+  s.run_control.mode = "fixed";
+  if (std::abs(s.gravity_m_s2.x) + std::abs(s.gravity_m_s2.y) > 0)
+    L.fail("gravity.g_m_s2", "a host moves the box along z: gravity must be along z too");
+  // The bed's mass as designed (the run weighs its actual spheres).
+  double bed_kg = 0;
+  const double rho = s.material(s.particles.material).density_kg_m3;
+  if (s.particles.fill == "explicit")
+    for (const auto& p : s.particles.explicit_particles) bed_kg += rho * std::numbers::pi / 6 * std::pow(p.diameter_m, 3);
+  else
+    bed_kg = s.particles.count * rho * std::numbers::pi / 6 * std::pow(s.particles.mean_diameter_m(), 3);
+  s.drive.amplitude_m = std::max(steady_response(h, h.mass_kg, s.drive.frequency_hz).amplitude_m,
+                                 steady_response(h, h.mass_kg + bed_kg, s.drive.frequency_hz).amplitude_m);
+}
+
 // An automatic stiffness (0) resolved from the drive, and the settling bed's own.
 void resolve_stiffness(const Loader& L, Scene& s) {
   s.numerics.stiffness_automatic = s.numerics.stiffness_scale == 0;
@@ -398,6 +437,7 @@ Scene build_scene(const toml::value& root, const std::string& source) {
   c.wall.friction = num("contact.wall.friction", c.pair.friction);
   c.wall.rolling_friction = num("contact.wall.rolling_friction", c.pair.rolling_friction);
 
+  check_host(root, L, s);
   check_geometry(L, s);
   if (!s.particles.start_from.empty()) {
     const std::filesystem::path from = s.particles.start_from;

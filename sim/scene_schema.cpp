@@ -21,6 +21,7 @@ const std::vector<KeySpec>& scene_keys() {
   using Rc = RunControlSpec;
   using S = ContactSpecs;
   using Cs = ContactSpec;
+  using H = HostSpec;
   static const std::vector<KeySpec> keys = {
       {"container.size_m", K::Vector3, "m", "", 0, inf, true, false,
        "Inner size of the closed box along x, y, z (gravity along -z).", key_field<&Scene::container, &C::size_m>},
@@ -37,8 +38,9 @@ const std::vector<KeySpec>& scene_keys() {
        "The last cycles of the run, recorded as frames for the fields, the label and the pictures (<= cycles); an "
        "adaptive run drives this many more once it stops.",
        key_field<&Scene::drive, &D::record_cycles>},
-      {"particles.count", K::Integer, "", "", 1, 1e8, false, false,
-       "Number of spheres (random fill; an explicit fill has as many as it lists).", key_field<&Scene::particles, &P::count>},
+      {"particles.count", K::Integer, "", "", 0, 1e8, false, false,
+       "Number of spheres (random fill; an explicit fill has as many as it lists); 0 only for a host's empty box.",
+       key_field<&Scene::particles, &P::count>},
       {"particles.diameter_m", K::Number, "m", "", 0, inf, true, false, "Diameter of every sphere (monodisperse).",
        key_field<&Scene::particles, &P::diameter_m>},
       {"particles.diameter_range_m", K::Pair, "m", "none", 0, inf, true, false,
@@ -97,6 +99,25 @@ const std::vector<KeySpec>& scene_keys() {
       {"contact.wall.friction", K::Number, "", "contact.friction", 0, inf, false, false, "Sliding friction, particle-wall."},
       {"contact.wall.rolling_friction", K::Number, "", "contact.rolling_friction", 0, inf, false, false,
        "Rolling friction, particle-wall."},
+      {"host.mass_kg", K::Number, "kg", "", 0, inf, false, false,
+       "A host structure carrying the box (sim/host.hpp): its mass, the box included, beyond the particles; the box then "
+       "moves as M z'' = -k (z - y) - c (z' - y') + F(t) + (the particles' force on the walls). 0: no host, the box follows "
+       "the prescribed drive (drive.amplitude_m). The excitation's frequency is drive.frequency_hz.",
+       key_field<&Scene::host, &H::mass_kg>},
+      {"host.natural_frequency_hz", K::Number, "Hz", "", 0, inf, false, false,
+       "The empty host's natural frequency sqrt(k / M) / (2 pi), which sets its spring k (required with a host).",
+       key_field<&Scene::host, &H::natural_frequency_hz>},
+      {"host.damping_ratio", K::Number, "", "", 0, 1, false, true,
+       "The empty host's viscous damping ratio c / (2 sqrt(k M)), its dashpot to ground.",
+       key_field<&Scene::host, &H::damping_ratio>},
+      {"host.excitation", K::String, "", "", 0, 0, false, false,
+       "\"force\": F(t) = host.force_amplitude_N sin(2 pi f t) on the mass; \"base\": the ground under the spring and dashpot "
+       "moves as y(t) = host.base_amplitude_m sin(2 pi f t).",
+       key_field<&Scene::host, &H::excitation>, {"force", "base"}},
+      {"host.force_amplitude_N", K::Number, "N", "", 0, inf, false, false, "F0 of a force excitation.",
+       key_field<&Scene::host, &H::force_amplitude_N>},
+      {"host.base_amplitude_m", K::Number, "m", "", 0, inf, false, false, "Y of a base excitation.",
+       key_field<&Scene::host, &H::base_amplitude_m>},
       {"gravity.g_m_s2", K::Vector3, "m/s^2", "", -inf, inf, false, false, "Gravitational acceleration.",
        key_field<&Scene::gravity_m_s2>},
       {"numerics.stiffness_scale", K::Number, "", "0 (automatic)", 0, 1, false, false,

@@ -24,6 +24,7 @@ System make_system(const Scene& s, const std::vector<SphereState>& spheres, doub
   sys.terms = active_terms(s);
   sys.gravity_m_s2 = s.gravity_m_s2;
   sys.box.size_m = s.container.size_m;
+  sys.box.host = s.host;
   sys.dt_s = dt_s;
   sys.nlist.skin_m = s.numerics.skin_over_d * s.particles.mean_diameter_m();
   Particles& p = sys.p;

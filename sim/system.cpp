@@ -74,7 +74,7 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   const double dt = dt_s;
   // The accumulators are 0 here (the kick clears them) and p.pv*, p.pw* hold v(t), omega(t).
   ContactPower<double> power;  // sums kept local (in registers), handed to part at the end
-  double wall_work = 0, wall_work_by_wall[kWalls] = {};
+  double wall_work = 0, wall_force_z = 0, wall_work_by_wall[kWalls] = {};
   Vec3 wall_impulse[kWalls] = {};
   std::size_t overflow_end = 0;
   double elastic = 0, max_ov = ledger.max_pair_overlap_over_d, max_wall_ov = ledger.max_wall_overlap_over_d;
@@ -185,8 +185,9 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   flush_pairs();
 
   // Particle-wall: the same law, partner of infinite radius and mass moving with the box.
-  const double zb = box.z_m(t_s), vzb = box.vz_m_s(t_s);
-  const Vec3 v_wall{0, 0, vzb}, v_wall_half{0, 0, (zb - box.z_m(t_s - dt)) / dt};  // at t, and t - dt/2
+  const Container::Walls walls = box.walls(t_s, dt);
+  const double zb = walls.z_m;
+  const Vec3 v_wall{0, 0, walls.vz_m_s}, v_wall_half{0, 0, (zb - walls.z_before_m) / dt};  // at t, and t - dt/2
   const Vec3 normals[kWalls] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   auto apply_wall = [&](int c) {
     Vec3 f;
@@ -194,6 +195,7 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
     const std::size_t w = batch.who_j[c];
     const double work = dot(f, v_wall) * dt;
     wall_work += work;
+    wall_force_z += f.z;
     wall_work_by_wall[w] += work;
     wall_impulse[w] += dt * f;
     max_wall_v = std::max(max_wall_v, batch.out[B::kImpact][c]);
@@ -229,6 +231,7 @@ void System::forces_on_range(std::size_t lo, std::size_t hi, ForcePartial& part)
   flush_walls();
   part.power = power;
   part.wall_work_J = wall_work;
+  part.wall_force_z_N = wall_force_z;
   for (int w = 0; w < kWalls; ++w) part.wall_work_by_wall_J[w] = wall_work_by_wall[w], part.wall_impulse_Ns[w] = wall_impulse[w];
   part.overflow_end = overflow_end;
   part.elastic_J = elastic;
@@ -296,6 +299,7 @@ void System::compute_forces() {
   // In range order, so the sums are repeatable: overflow forces, then the energy channels.
   EnergyLedger& L = ledger;
   double elastic = 0;
+  wall_force_z_N_ = 0;
   for (int t = 0; t < T; ++t) {
     ForcePartial& part = parts_[t];
     for (std::size_t j = thread_bounds[t + 1]; j < part.overflow_end; ++j) {
@@ -313,6 +317,7 @@ void System::compute_forces() {
     L.sliding_J += part.power.sliding;
     L.tangential_stiffening_J += part.power.stiffening;
     L.wall_work_J += part.wall_work_J;
+    wall_force_z_N_ += part.wall_force_z_N;
     for (int w = 0; w < kWalls; ++w) {
       L.wall_work_by_wall_J[w] += part.wall_work_by_wall_J[w];
       L.wall_impulse_Ns[w] += part.wall_impulse_Ns[w];
@@ -328,7 +333,7 @@ void System::compute_forces() {
 }
 
 void System::forces_and_kick() {
-  const double zb = box.z_m(t_s);
+  const double zb = box.walls(t_s, dt_s).z_m;
   // drift() already knows whether any particle moved half a skin; stale() also checks the list's size.
   if (check_list_ && nlist.stale(p, zb)) nlist.build(p, box.size_m, zb, terms.tangential);
   check_list_ = true;
@@ -349,6 +354,8 @@ void System::forces_and_kick() {
     if (rolling) work[t] = rolling_work(lo, hi, dt_s, xyz(p.rtx, p.rty, p.rtz), xyz(p.wx, p.wy, p.wz), xyz(p.bx, p.by, p.bz));
   });
   for (double w : work) ledger.rolling_J -= w;  // in range order: repeatable
+  // The host, kicked by the particles' force on the walls (the walls' on them, reversed).
+  if (box.host.present()) box.motion.kick(box.host, box.omega(), t_s, dt_s, -wall_force_z_N_);
 }
 
 // x(t+dt) = x(t) + v(t+dt/2) dt, and, in the same pass, whether the neighbour list has gone stale.
@@ -357,13 +364,14 @@ void System::drift() {
   const std::size_t n = p.n;
   t_s += dt;
   ++steps;
+  if (box.host.present()) box.motion.drift(dt);
   if (nlist.x0.size() != n) {  // no list yet
     for (std::size_t i = 0; i < n; ++i) p.x[i] += p.vx[i] * dt, p.y[i] += p.vy[i] * dt, p.z[i] += p.vz[i] * dt;
     check_list_ = true;
     return;
   }
   // The list's own test (NeighbourList::moved_beyond_skin), fused with the drift to read x once.
-  const double zb = box.z_m(t_s), limit2 = 0.25 * nlist.skin_m * nlist.skin_m;
+  const double zb = box.walls(t_s, dt).z_m, limit2 = 0.25 * nlist.skin_m * nlist.skin_m;
   const Xyz x = xyz(p.x, p.y, p.z), v = xyz(p.vx, p.vy, p.vz), x0 = xyz(nlist.x0, nlist.y0, nlist.z0);
   std::atomic<int> any_moved{0};
   for_ranges(threads, n, [&](std::size_t, std::size_t lo, std::size_t hi) {

@@ -68,7 +68,7 @@ class System {
     std::size_t overflow_end = 0;  // one past the last slot written above
     ContactPower<double> power;
     ContactBatch batch;  // the contacts on their way through the law
-    double elastic_J = 0, wall_work_J = 0;
+    double elastic_J = 0, wall_work_J = 0, wall_force_z_N = 0;
     double wall_work_by_wall_J[kWalls] = {};
     Vec3 wall_impulse_Ns[kWalls] = {};
     double max_pair_overlap_over_d = 0, max_wall_overlap_over_d = 0, max_pair_impact_m_s = 0, max_wall_impact_m_s = 0;
@@ -81,6 +81,7 @@ class System {
   void size_parts();
   std::vector<ForcePartial> parts_;
   double elastic_J_ = 0;                    // stored contact energy at t, summed in compute_forces
+  double wall_force_z_N_ = 0;               // the walls' force on the particles at t, along z
   std::vector<double> range_rolling_work_;  // of each thread's range, in forces_and_kick
   bool check_list_ = true;                  // false when the last drift moved no particle half a skin
 };

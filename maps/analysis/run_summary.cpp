@@ -170,6 +170,22 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
                    {"rotational_end", r.stored_end.rotational_J},
                    {"gravitational_end", r.stored_end.gravitational_J},
                    {"elastic_end", r.stored_end.elastic_J}};
+  if (s.host.present()) {
+    const HostMotion& m = r.host_end;
+    j["host"] = {{"mass_kg", s.host.mass_kg},
+                 {"natural_frequency_hz", s.host.natural_frequency_hz},
+                 {"damping_ratio", s.host.damping_ratio},
+                 {"excitation", s.host.excitation},
+                 {"force_amplitude_N", s.host.force_amplitude_N},
+                 {"base_amplitude_m", s.host.base_amplitude_m},
+                 {"design_amplitude_m", s.drive.amplitude_m},
+                 {"energy_J", {{"drive_work", m.drive_work_J},
+                               {"damping", m.damping_J},
+                               {"work_on_host_by_particles", m.particle_work_J},
+                               {"stored_start", r.host_stored_start_J},
+                               {"stored_end", r.host_stored_end_J}}},
+                 {"balance_residual", r.host_balance_residual}};
+  }
   j["fill"] = {{"kind", s.particles.fill},
                {"from_cache", r.fill.from_cache},
                {"cache_file", r.fill.cache_file},
