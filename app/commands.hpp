@@ -11,6 +11,7 @@ void add_render_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_sweep_commands(CLI::App& app);
 void add_accuracy_command(CLI::App& app);
+void add_frf_command(CLI::App& app);
 // made_by: what every page's foot says (the version and the command).
 void add_report_command(CLI::App& app, const std::string& made_by);
 int exit_code();

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   rheomap::add_analyze_command(app);
   rheomap::add_sweep_commands(app);
   rheomap::add_accuracy_command(app);
+  rheomap::add_frf_command(app);
   const std::string version = std::string("rheomap ") + rheomap::kBuildVersion, command = command_line(argc, argv);
   rheomap::add_report_command(app, "Made by " + version + ": " + command);
   app.set_version_flag("--version", version);

@@ -182,7 +182,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
         const double lo = k < s.y_lo.size() && s.y_lo[k] > 0 ? f.wy(std::log10(s.y_lo[k])) : 0.0;
         f.view->add_polyline({x, x}, {lo, f.wy(std::log10(s.y_hi[k]))}, s.colour, 1.5);
       }
-      f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
+      if (s.marked) f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
       if (k < s.labels.size() && !s.labels[k].empty())
         f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)) + 8, static_cast<int>(f.view->px_y(y)) + 4, font, s.colour);
     }

@@ -749,4 +749,50 @@ TEST(CliRender, FieldsAndEnergyPicturesAfterAnalysis) {
   fs::remove_all(out.parent_path());
 }
 
+// The host's frequency response: a bed resting on the floor of a host shaken gently moves the
+// resonance to the rigid added mass's, the peak's damping ratio is that of the host and bed as one
+// mass, and the picture draws the runs beside both exact curves.
+TEST(CliRender, FrfOfAHostFindsTheAddedMassResonanceAndDrawsIt) {
+  const fs::path dir = temp_dir("frf");
+  std::ofstream(dir / "host.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\nfrequency_hz = 36\ncycles = 40\n"
+                                      "record_cycles = 4\n[particles]\ncount = 30\nseed = 3\n[host]\nmass_kg = 0.005\n"
+                                      "natural_frequency_hz = 40\ndamping_ratio = 0.05\nforce_amplitude_N = 0.0015\n";
+  const std::string scene = (dir / "host.toml").string(), out = (dir / "frf").string();
+  const Result r = run("frf " + scene + " --out " + out + " --from 33 --to 40 --points 8 --quiet --cache-dir " +
+                       (dir / "cache").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = read_json(fs::path(out) / "frf.json");
+  const double M = 0.005, m = j["particle_mass_kg"], rigid_hz = j["resonance_hz"]["rigid_added_mass"];
+  EXPECT_NEAR(rigid_hz, 40 * std::sqrt(M / (M + m)), 1e-9);
+  EXPECT_NEAR(j["resonance_hz"]["measured"].get<double>(), rigid_hz, 0.01 * rigid_hz);
+  EXPECT_GT(40 - j["resonance_hz"]["measured"].get<double>(), 0.05 * 40);  // not the empty host's
+  // One mass M + m on the same spring and dashpot: zeta' = zeta sqrt(M / (M + m)).
+  EXPECT_NEAR(j["effective_damping_ratio"]["from_peak"].get<double>(), 0.05 * std::sqrt(M / (M + m)), 0.1 * 0.05);
+  std::ifstream csv(fs::path(out) / "frf.csv");
+  int rows = -1;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 8);
+  // The picture: the runs' red marks, the rigid mass's blue and the empty host's grey curves.
+  const auto png = rheomap::render::read_png((fs::path(out) / "frf.png").string());
+  auto count = [&](std::array<int, 3> c) {
+    int n = 0;
+    for (int y = 0; y < png.height; ++y)
+      for (int x = 0; x < png.width; ++x) {
+        const unsigned char* p = png.at(x, y);
+        n += p[0] == c[0] && p[1] == c[1] && p[2] == c[2];
+      }
+    return n;
+  };
+  EXPECT_GT(count({214, 39, 40}), 200) << "no runs";
+  EXPECT_GT(count({44, 120, 200}), 200) << "no rigid-mass curve";
+  EXPECT_GT(count({120, 120, 120}), 200) << "no empty-host curve";
+  // A scene without a host, or a frequency range that is none: exit 2, named.
+  std::ofstream(dir / "plain.toml") << sixty_spheres("0.001", 4, 2);
+  const Result none = run("frf " + (dir / "plain.toml").string() + " --out " + (dir / "x").string() + " --from 30 --to 40");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("host.mass_kg"), std::string::npos) << none.err;
+  EXPECT_EQ(run("frf " + scene + " --out " + (dir / "y").string() + " --from 40 --to 30").code, 2);
+  fs::remove_all(dir);
+}
+
 }  // namespace

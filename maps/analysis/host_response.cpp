@@ -1,0 +1,163 @@
+#include "maps/analysis/host_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/cycle_statistics.hpp"
+
+namespace rheomap {
+namespace {
+
+// a sin + b cos + c by least squares over the samples given (3 x 3 normal equations, Cramer).
+struct CycleFit {
+  double amplitude_m, lag_rad;
+  bool ok;
+};
+CycleFit fit_cycle(const std::vector<double>& t, const std::vector<double>& z, std::size_t lo, std::size_t hi, double w) {
+  double S[3][3] = {}, r[3] = {};
+  for (std::size_t k = lo; k < hi; ++k) {
+    const double f[3] = {std::sin(w * t[k]), std::cos(w * t[k]), 1};
+    for (int i = 0; i < 3; ++i) {
+      r[i] += f[i] * z[k];
+      for (int j = 0; j < 3; ++j) S[i][j] += f[i] * f[j];
+    }
+  }
+  auto det = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double d = det(S);
+  if (hi - lo < 8 || !(std::fabs(d) > 0)) return {0, 0, false};
+  double x[2];
+  for (int c = 0; c < 2; ++c) {
+    double m[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = j == c ? r[i] : S[i][j];
+    x[c] = det(m) / d;
+  }
+  // z = X sin(w t - lag) = X cos(lag) sin(w t) - X sin(lag) cos(w t).
+  return {std::hypot(x[0], x[1]), std::atan2(-x[1], x[0]), true};
+}
+
+}  // namespace
+
+MeasuredResponse measure_host_response(const RunReader& run) {
+  MeasuredResponse m;
+  m.frequency_hz = run.scene().drive.frequency_hz;
+  const auto t = run.energy("time_s"), z = run.energy("container_z_m");
+  const double period = 1 / m.frequency_hz, w = drive::omega_rad_s(m.frequency_hz), t0 = run.drive_start_s();
+  std::vector<double> amplitude, lag;
+  std::size_t lo = 0;
+  for (int cycle = 0;; ++cycle) {
+    const double end = t0 + (cycle + 1) * period;
+    std::size_t hi = lo;
+    while (hi < t.size() && t[hi] < end - 1e-9 * period) ++hi;
+    if (hi >= t.size()) break;  // the last cycle, unfinished or not sampled to its end, is left out
+    if (const CycleFit f = fit_cycle(t, z, lo, hi, w); f.ok) amplitude.push_back(f.amplitude_m), lag.push_back(f.lag_rad);
+    lo = hi;
+  }
+  m.cycles = static_cast<int>(amplitude.size());
+  if (amplitude.empty()) return m;
+  // Each lag taken within pi of the last cycle's: while the ringing beats against the drive the
+  // fitted lag turns through whole turns, which must not be counted.
+  constexpr double kTurn = 2 * std::numbers::pi;
+  const double last = lag.back();
+  for (double& l : lag) l += kTurn * std::round((last - l) / kTurn);
+  const WarmUpCut cut = mser5_cut(amplitude);
+  m.warm_up_cycles = static_cast<int>(cut.start);
+  m.stationary = cut.judged && cut.stationary;
+  const std::vector<double> a(amplitude.begin() + cut.start, amplitude.end()), l(lag.begin() + cut.start, lag.end());
+  const MeanInterval ai = batch_means_interval(a), li = batch_means_interval(l);
+  m.amplitude_m = ai.mean, m.amplitude_half_width_m = ai.half_width;
+  m.lag_rad = li.mean - kTurn * std::round(li.mean / kTurn), m.lag_half_width_rad = li.half_width;  // in [-pi, pi]
+  return m;
+}
+
+FrequencyResponse frequency_response(const HostSpec& h, double particle_mass_kg, std::vector<MeasuredResponse> points) {
+  FrequencyResponse r;
+  r.host = h, r.particle_mass_kg = particle_mass_kg;
+  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.frequency_hz < b.frequency_hz; });
+  r.points = std::move(points);
+  const double k = h.stiffness_N_m();
+  r.empty_hz = std::sqrt(k / h.mass_kg) / (2 * std::numbers::pi);
+  r.rigid_hz = std::sqrt(k / (h.mass_kg + particle_mass_kg)) / (2 * std::numbers::pi);
+  const auto& p = r.points;
+  if (p.empty()) return r;
+  std::size_t top = 0;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if (p[i].amplitude_m > p[top].amplitude_m) top = i;
+  r.peak_hz = p[top].frequency_hz, r.peak_amplitude_m = p[top].amplitude_m;
+  if (top > 0 && top + 1 < p.size()) {  // the vertex of the parabola through the top three
+    const double x0 = p[top - 1].frequency_hz, x1 = p[top].frequency_hz, x2 = p[top + 1].frequency_hz;
+    const double y0 = p[top - 1].amplitude_m, y1 = p[top].amplitude_m, y2 = p[top + 1].amplitude_m;
+    const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+    const double A = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
+    const double B = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
+    const double C = (x1 * x2 * (x1 - x2) * y0 + x2 * x0 * (x2 - x0) * y1 + x0 * x1 * (x0 - x1) * y2) / d;
+    if (A < 0) {
+      const double xv = -B / (2 * A);
+      if (xv > x0 && xv < x2) r.peak_hz = xv, r.peak_amplitude_m = C - B * B / (4 * A);
+    }
+  }
+  // The SDOF's peak amplification Q = 1 / (2 zeta sqrt(1 - zeta^2)), solved for zeta (a base
+  // excitation's transmissibility peaks at the same Q to first order in zeta).
+  r.amplification = r.peak_amplitude_m / (h.base() ? h.base_amplitude_m : h.force_amplitude_N / k);
+  const double Q = r.amplification;
+  r.zeta_from_peak = Q > 1 ? std::sqrt(0.5 * (1 - std::sqrt(1 - 1 / (Q * Q)))) : 1 / std::sqrt(2.0);
+  // Half power: where the amplitude crosses peak / sqrt 2 on each side, linearly between points.
+  const double half = r.peak_amplitude_m / std::sqrt(2.0);
+  std::optional<double> f1, f2;
+  for (std::size_t i = top; i > 0; --i)
+    if (p[i - 1].amplitude_m < half) {
+      f1 = p[i - 1].frequency_hz +
+           (half - p[i - 1].amplitude_m) / (p[i].amplitude_m - p[i - 1].amplitude_m) * (p[i].frequency_hz - p[i - 1].frequency_hz);
+      break;
+    }
+  for (std::size_t i = top; i + 1 < p.size(); ++i)
+    if (p[i + 1].amplitude_m < half) {
+      f2 = p[i].frequency_hz +
+           (p[i].amplitude_m - half) / (p[i].amplitude_m - p[i + 1].amplitude_m) * (p[i + 1].frequency_hz - p[i].frequency_hz);
+      break;
+    }
+  if (f1 && f2) r.zeta_half_power = (*f2 - *f1) / (2 * r.peak_hz);
+  return r;
+}
+
+void FrequencyResponse::write_csv(const std::string& path) const {
+  std::ofstream out(path);
+  out << "frequency_hz,amplitude_m,amplitude_half_width_m,lag_rad,lag_half_width_rad,cycles,warm_up_cycles,stationary,"
+         "empty_host_amplitude_m,empty_host_lag_rad,rigid_added_mass_amplitude_m,rigid_added_mass_lag_rad\n";
+  out.precision(9);
+  for (const auto& q : points) {
+    const HostResponse e = steady_response(host, host.mass_kg, q.frequency_hz);
+    const HostResponse g = steady_response(host, host.mass_kg + particle_mass_kg, q.frequency_hz);
+    out << q.frequency_hz << ',' << q.amplitude_m << ',' << q.amplitude_half_width_m << ',' << q.lag_rad << ','
+        << q.lag_half_width_rad << ',' << q.cycles << ',' << q.warm_up_cycles << ',' << (q.stationary ? "yes" : "no") << ','
+        << e.amplitude_m << ',' << e.phase_rad << ',' << g.amplitude_m << ',' << g.phase_rad << '\n';
+  }
+}
+
+void FrequencyResponse::write_json(const std::string& path) const {
+  nlohmann::json j;
+  j["host"] = {{"mass_kg", host.mass_kg},
+               {"natural_frequency_hz", host.natural_frequency_hz},
+               {"damping_ratio", host.damping_ratio},
+               {"excitation", host.excitation},
+               {"force_amplitude_N", host.force_amplitude_N},
+               {"base_amplitude_m", host.base_amplitude_m}};
+  j["particle_mass_kg"] = particle_mass_kg;
+  j["peak"] = {{"frequency_hz", peak_hz}, {"amplitude_m", peak_amplitude_m}, {"amplification", amplification}};
+  j["effective_damping_ratio"] = {{"from_peak", zeta_from_peak},
+                                  {"from_half_power", zeta_half_power ? nlohmann::json(*zeta_half_power) : nlohmann::json()}};
+  j["resonance_hz"] = {{"measured", peak_hz}, {"empty_host", empty_hz}, {"rigid_added_mass", rigid_hz}};
+  const HostResponse empty_peak = steady_response(host, host.mass_kg, empty_hz);
+  j["peak_reduction"] = {{"against_empty_host", empty_peak.amplitude_m > 0 ? 1 - peak_amplitude_m / empty_peak.amplitude_m : 0.0}};
+  std::ofstream(path) << j.dump(2) << '\n';
+}
+
+}  // namespace rheomap

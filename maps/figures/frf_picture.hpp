@@ -1,0 +1,12 @@
+#pragma once
+// The host's frequency response as an engineer reads a damper by: its steady amplitude against the
+// frequency with the particles (each run's mean and 95 % interval), the empty host's and the rigid
+// added mass's exact curves, and the effective damping ratio in the title.
+#include "maps/analysis/host_response.hpp"
+#include "render/image.hpp"
+
+namespace rheomap {
+
+render::Image frf_picture(const FrequencyResponse& r);
+
+}  // namespace rheomap
