@@ -39,6 +39,9 @@ int frf_command(const FrfArgs& a) {
     const Scene scene = load_scene_file(a.scene, a.set);
     if (!scene.host.present())
       throw SceneError(a.scene + ": host.mass_kg: no host; rheomap frf needs a [host] section (docs/scene.md)");
+    if (scene.drive.record_cycles < 1)
+      throw SceneError(a.scene + ": drive.record_cycles: each frequency's bed is analysed too (its phase, its damping): "
+                                 "record at least 1 cycle");
     host = scene.host;
     spec.source = a.scene + " (frequency response)";
     spec.base_path = fs::absolute(a.scene).lexically_normal().string();

@@ -792,6 +792,10 @@ TEST(CliRender, FrfOfAHostFindsTheAddedMassResonanceAndDrawsIt) {
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("host.mass_kg"), std::string::npos) << none.err;
   EXPECT_EQ(run("frf " + scene + " --out " + (dir / "y").string() + " --from 40 --to 30").code, 2);
+  const Result unrecorded =
+      run("frf " + scene + " --out " + (dir / "z").string() + " --from 30 --to 40 --set drive.record_cycles=0");
+  EXPECT_EQ(unrecorded.code, 2);
+  EXPECT_NE(unrecorded.err.find("drive.record_cycles"), std::string::npos) << unrecorded.err;
   fs::remove_all(dir);
 }
 
