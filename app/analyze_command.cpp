@@ -20,7 +20,7 @@ int analyze_run_dir(const std::string& dir, const std::vector<std::string>& fiel
   if (order) *order = a.order;
   if (!quiet) {
     const DampingMeasures& d = a.damping;
-    std::printf("%s: phase %s; dissipated %.4g +- %.2g J per cycle (cycles %d-%d, %s)", dir.c_str(), phase_name(a.phase).c_str(),
+    std::printf("%s: phase %s; dissipated %.4g +- %.2g J per cycle (cycles %d-%d, %s)", dir.c_str(), a.labelled() ? phase_name(a.phase).c_str() : "none",
                 d.dissipated_per_cycle_J.mean, d.dissipated_per_cycle_J.spread, d.first_cycle, d.last_cycle,
                 d.steady ? "steady" : "NOT steady");
     const CycleSeries& cs = d.series;

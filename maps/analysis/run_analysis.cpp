@@ -270,6 +270,10 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   roll_order(cells, a, part_bins, d, opt, o);
   flight_and_lid(run, a.damping, g, o);
   a.phase = classify_phase(o);
+  if (!(g > 0))
+    a.unlabelled_why = "no gravity: the phase rules read a bed under gravity, so this bed has no label";
+  else if (std::fabs(s.gravity_m_s2.z) < (1 - 1e-9) * g)
+    a.unlabelled_why = "gravity is not along the drive (z): the phase rules do not describe this bed, so it has no label";
   return a;
 }
 

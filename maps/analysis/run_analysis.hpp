@@ -27,6 +27,10 @@ struct RunAnalysis {
   std::vector<cg::Fields> phase_binned;
   OrderParameters order;
   Phase phase = Phase::solid;
+  // The phase rules read a bed under gravity along the drive; one without (weightless, or gravity
+  // along another axis) gets no label, and this says why.
+  std::string unlabelled_why;
+  bool labelled() const { return unlabelled_why.empty(); }
 };
 
 extern const std::vector<std::string> kFieldNames;

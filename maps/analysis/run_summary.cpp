@@ -303,7 +303,9 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
   j["damping"]["apparent_mass_kg"] = mean_spread(d.apparent_mass_kg);
   j["damping"]["phase_lag_rad"] = mean_spread(d.phase_lag_rad);
   const OrderParameters& o = a.order;
-  j["phase"] = phase_name(a.phase);
+  j["phase"] = a.labelled() ? json(phase_name(a.phase)) : json();  // null: analysed, but no label applies
+  if (!a.labelled()) j["phase_note"] = a.unlabelled_why;
+  else j.erase("phase_note");
   j["lid_contact"] = strikes_lid(o);  // a bed thrown against the lid (a bouncing bed still)
   j["order_parameters"] = json::object();
   for (const auto& [name, value] : named_order_parameters(o)) j["order_parameters"][name] = value;

@@ -254,6 +254,11 @@ TEST(Cli, AWeightlessBedRunsFromItsRandomFill) {
   bool said = false;
   for (const auto& w : j["warnings"]) said = said || w.get<std::string>().starts_with("no gravity");
   EXPECT_TRUE(said) << j["warnings"].dump();
+  // Analysed, it gets no phase label: the rules are written for a bed under gravity.
+  ASSERT_EQ(run("analyze " + (dir / "run").string() + " --quiet").code, 0);
+  const auto a = read_json(dir / "run" / "summary.json");
+  EXPECT_TRUE(a["phase"].is_null()) << a["phase"];
+  EXPECT_NE(a["phase_note"].get<std::string>().find("no gravity"), std::string::npos);
   fs::remove_all(dir);
 }
 
