@@ -1,6 +1,8 @@
 # The tests mirror the libraries; each binary links only the layer it tests (and render/ where it
 # looks at the pictures a command drew).
 include(GoogleTest)
+# Seconds a test may take; the sanitized builds (scripts/sanitized_build.sh) run 10-30 x slower.
+set(RHEOMAP_TEST_TIMEOUT 1200 CACHE STRING "ctest's limit on each test, in seconds")
 
 # rheomap_test(folder/name LIBRARIES...)
 function(rheomap_test path)
@@ -10,7 +12,7 @@ function(rheomap_test path)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE RHEOMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              RHEOMAP_BINARY="$<TARGET_FILE:rheomap>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${RHEOMAP_TEST_TIMEOUT})
 endfunction()
 
 rheomap_test(sim/collision_test rheomap_sim)
