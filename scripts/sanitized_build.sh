@@ -23,7 +23,10 @@ sanitized_build() {
       flags="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
       link="-fsanitize=address,undefined"
       extra=(-DRHEOMAP_FUZZ=ON)
-      export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+      # allocator_may_return_null: C's malloc returns NULL for a size no machine has, as glibc's
+      # does (libhdf5 asks for one on some damaged files, and reports the error); C++'s new still
+      # stops the test.
+      export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:allocator_may_return_null=1
       export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
       export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0
       # Mesa's EGL loads its software driver and unloads it at exit, before LeakSanitizer looks: what
