@@ -6,16 +6,9 @@
 sanitized_build() {
   local mode=$1
   shift
-  local packages=(clang libclang-rt-14-dev libomp-14-dev) missing=() p flags link extra=()
-  for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  if ((${#missing[@]})); then
-    echo "installing: ${missing[*]}"
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-  fi
+  local flags link extra=()
+  source scripts/packages.sh
+  install_missing clang libclang-rt-14-dev libomp-14-dev
   case $mode in
     address)
       dir=build-asan
