@@ -21,7 +21,7 @@ render::Image frf_picture(const FrequencyResponse& r) {
     empty.x.push_back(f), empty.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg, f).amplitude_m);
     rigid.x.push_back(f), rigid.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg + r.particle_mass_kg, f).amplitude_m);
   }
-  render::PointSeries runs{"with particles (95 %; * not stationary)", {}, {}, {}, {214, 39, 40}, true};
+  render::PointSeries runs{"runs, 95 % (*: drifting)", {}, {}, {}, {214, 39, 40}, true};
   for (const auto& q : r.points) {
     runs.x.push_back(q.frequency_hz), runs.y.push_back(1e3 * q.amplitude_m);
     const double hw = std::max(0.0, q.amplitude_half_width_m);
