@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <string>
 
 namespace rheomap {
 namespace fs = std::filesystem;
@@ -19,11 +20,14 @@ std::string output_folder_problem(const std::string& path) {
   }
   if (!fs::is_directory(p, ec)) return path + ": cannot be made (" + p.string() + " is not a folder)";
   if (::access(p.c_str(), W_OK | X_OK) != 0) return path + ": cannot be made or written (" + p.string() + " is not writable)";
-  // Some file systems refuse what access() allows (/proc, /sys): try the folder itself.
+  // Some file systems refuse what access() allows (/proc, /sys): make a folder where `out` would be
+  // made. Named for this process, so that runs probing the same tree at once (a sweep's ranks, a point
+  // and its replicas) never remove a folder another one made; the run makes `out` when it writes, and
+  // bad input leaves no folder behind.
   if (!fs::exists(out, ec)) {
-    if (!fs::create_directories(out, ec) || ec) return path + ": cannot be made (" + ec.message() + ")";
-    for (fs::path q = out; q != p && !q.empty(); q = q.parent_path()) fs::remove(q, ec);  // made again when the run writes:
-                                                                                       // bad input leaves no folder behind
+    const fs::path probe = p / (".rheomap-probe-" + std::to_string(::getpid()));
+    if (!fs::create_directory(probe, ec) || ec) return path + ": cannot be made (" + ec.message() + ")";
+    fs::remove(probe, ec);
   }
   return "";
 }

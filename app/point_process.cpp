@@ -32,6 +32,10 @@ pid_t start_point_process(const PointJob& job) {
   // One bed: the caller (a sweep, a replica set) runs the point's replicas as points of their own.
   args.insert(args.end(), {"--set", "run_control.replicas=1"});
   if (job.resume) args = {self, "run", "--resume", job.dir.string(), "--quiet"};
+  // Made here, before the run probes it: a run probing a folder it had to make removes it again, which
+  // under a replica's run would take away the folder its point's run (started beside it) writes into.
+  std::error_code ec;
+  std::filesystem::create_directories(job.dir, ec);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

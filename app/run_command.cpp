@@ -165,9 +165,10 @@ int run_command(RunArgs a) {
                                                       ? static_cast<std::size_t>(scene.particles.count)
                                                       : scene.particles.explicit_particles.size());
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
-  // The final state is kept until the analysis has said whether the recording must go on.
+  // The final state is kept until the analysis is written (and has said whether the recording must go
+  // on), so that a kill anywhere before the end resumes, never finds a run without its analysis.
   const bool may_lengthen = analysis.analyze && scene.run_control.roll_check_cycles > 0 && scene.drive.record_cycles > 0;
-  opt.keep_final_checkpoint = may_lengthen;
+  opt.keep_final_checkpoint = true;
   const std::string checkpoint = checkpoint_path(a.out).string();
   int recorded = scene.drive.record_cycles;
   // Killed after its driving ended, before its analysis had decided: not driven again.

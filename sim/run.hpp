@@ -37,7 +37,7 @@ struct RunOptions {
   // Files of the folder's earlier run that a run in progress must not leave beside its own (the
   // app's summary.json): removed when the run starts writing.
   std::vector<std::string> stale_files;
-  // A finished run keeps its final state in out_dir/checkpoint.bin (for a longer recording);
+  // A finished run keeps its final state in out_dir/checkpoint.bin (until its analysis is written);
   // resumed with recording_extension_cycles > 0, a finished run records that many cycles more.
   bool keep_final_checkpoint = false;
   int recording_extension_cycles = 0;

@@ -481,7 +481,16 @@ TEST(Cli, AnAdaptiveRunKilledAnywhereResumesToTheSameStop) {
     if (!run_killed(
             args, [&] { return fs::exists(out / "checkpoint.bin"); }, delay_ms))
       continue;  // it finished first
-    ASSERT_EQ(run("run --resume " + out.string() + " --quiet").code, 0) << delay_ms;
+    if (fs::exists(out / "summary.json") && !fs::exists(out / "checkpoint.bin")) {
+      // Killed after its last file was written, while the process ended: nothing is left to resume.
+      const Result r = run("run --resume " + out.string() + " --quiet");
+      EXPECT_EQ(r.code, 2) << r.err;
+      EXPECT_NE(r.err.find("has finished"), std::string::npos) << r.err;
+      EXPECT_EQ(read_json(out / "summary.json")["run_control"], whole["run_control"]) << delay_ms;
+      continue;
+    }
+    const Result r = run("run --resume " + out.string() + " --quiet");
+    ASSERT_EQ(r.code, 0) << "killed after " << delay_ms << " ms: " << r.err;
     ++resumed;
     const auto b = read_json(out / "summary.json");
     for (const char* key : {"steps", "frames", "dissipated_per_cycle_J"}) EXPECT_EQ(b[key], whole[key]) << key << " " << delay_ms;
