@@ -84,14 +84,15 @@ int accuracy_command(AccuracyArgs a) {
       exit_code_of_drawing([&] { draw_work_precision(fs::path(a.out) / "work_precision.png", s, ref, point, rule); });
   const int best = cheapest_within(s);
   if (!a.quiet) {
-    std::printf("%-10s %-6s %10s %8s %8s %8s %8s %8s  %-10s %s\n", "stiffness", "step", "wall [s]", "psi", "psi err", "h err",
+    std::printf("%-10s %-6s %10s %8s %8s %8s %8s %8s  %-10s %s\n", "stiffness", "step", "steps", "psi",
+                "psi err", "h err",
                 "phi err", "overlap", "verdict", "phase");
     for (const auto& x : s)
       if (!x.ok)
         std::printf("%-10g x%-5g failed: %s\n", x.stiffness_scale, x.step_scale, x.failure.c_str());
       else
-        std::printf("%-10g x%-5g %10.1f %8.4f %7.1f%% %7.1f%% %7.1f%% %7.1f%%  %-10s %s%s\n", x.stiffness_scale, x.step_scale,
-                    x.wall_s, x.psi, 100 * x.psi_error, 100 * x.height_error, 100 * x.profile_error, 100 * x.max_overlap_over_d,
+        std::printf("%-10g x%-5g %10.3g %8.4f %7.1f%% %7.1f%% %7.1f%% %7.1f%%  %-10s %s%s\n", x.stiffness_scale, x.step_scale,
+                    x.steps, x.psi, 100 * x.psi_error, 100 * x.height_error, 100 * x.profile_error, 100 * x.max_overlap_over_d,
                     verdict_name(x.verdict), phase_name(x.phase).c_str(),
                     &x == &s[ref] ? "  (reference)"
                     : x.twin      ? "  (the reference's twin)"
@@ -110,8 +111,8 @@ int accuracy_command(AccuracyArgs a) {
     if (best >= 0)
       std::printf(
           "cheapest within (psi to the tolerance, height and profile to %g %%, same phase): stiffness_scale = %g, "
-          "step_scale = %g (%.1f s)\n",
-          100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].wall_s);
+          "step_scale = %g (%.3g steps, %.0f s of CPU)\n",
+          100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].steps, s[best].cpu_s);
     else
       std::printf("no setting is within: %s\n", rule.resolved() ? "every one misses" : "the point is unresolved");
     std::printf("%s/accuracy.csv, %s/work_precision.png\n", a.out.c_str(), a.out.c_str());

@@ -1,5 +1,4 @@
 // rheomap run SCENE.toml --out DIR [--set k=v ...]
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -17,19 +16,19 @@
 #include "maps/figures/run_pictures.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/h5.hpp"
+#include "sim/process_cpu.hpp"
 #include "sim/run.hpp"
 #include "sim/run_file.hpp"
 #include "sim/run_reader.hpp"
 
 namespace rheomap {
 namespace {
-// User + system seconds of this process, every thread.
-double process_cpu_s() {
-  rusage u{};
-  ::getrusage(RUSAGE_SELF, &u);
-  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-  return s(u.ru_utime) + s(u.ru_stime);
-}
+// The run's CPU time over all the processes it took (killed and resumed): `run_s` when this
+// process's clock read `mark_s`.
+struct RunCpu {
+  double run_s = 0, mark_s = 0;
+  double now() const { return run_s + process_cpu_s() - mark_s; }
+};
 
 int g_exit = 0;
 
@@ -69,7 +68,7 @@ int replicas_after(const RunArgs& a, const Scene& scene, const std::string& scen
 
 // Drive the scene (or resume it), write summary.json and print what the run did; `recorded`: the
 // cycles its frames cover. Returns the exit code.
-int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs& a, int& recorded) {
+int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs& a, int& recorded, RunCpu& cpu) {
   ProgressLine progress(a.quiet);
   RunOptions o = opt;
   o.progress = [&](const RunProgress& p) { progress.update(p); };
@@ -91,7 +90,9 @@ int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs
   }
   progress.finish();
   recorded = r.recorded_cycles;
-  const RunSummary summary = RunSummary::of_run(scene, r);
+  cpu = {r.cpu_s, process_cpu_s()};
+  RunSummary summary = RunSummary::of_run(scene, r);
+  summary.set_process_cpu_s(cpu.now());
   summary.write(RunSummary::in(a.out));
   if (!a.quiet) {
     std::printf("%s: %s, A = %.3g mm, f = %.3g Hz, Gamma = %.3g, S = %.3g\n", a.out.c_str(), r.status.c_str(),
@@ -171,10 +172,12 @@ int run_command(RunArgs a) {
   opt.keep_final_checkpoint = true;
   const std::string checkpoint = checkpoint_path(a.out).string();
   int recorded = scene.drive.record_cycles;
+  RunCpu cpu;
   // Killed after its driving ended, before its analysis had decided: not driven again.
   if (!ended) {
-    if (const int code = drive_and_summarise(scene, opt, a, recorded); code != 0) return code;
+    if (const int code = drive_and_summarise(scene, opt, a, recorded, cpu); code != 0) return code;
   } else {
+    if (auto s = RunSummary::read(RunSummary::in(a.out))) cpu = {s->process_cpu_s().value_or(0.0), 0.0};
     try {
       recorded = RunReader(run_file_path(a.out).string()).recorded_cycles();
     } catch (const h5::Error& e) {
@@ -200,7 +203,7 @@ int run_command(RunArgs a) {
       RunOptions longer = opt;
       longer.resume = true;
       longer.recording_extension_cycles = scene.run_control.roll_check_cycles;
-      if (const int code = drive_and_summarise(scene, longer, a, recorded); code != 0) return code;
+      if (const int code = drive_and_summarise(scene, longer, a, recorded, cpu); code != 0) return code;
       if (const int code = analysed(nullptr); code != 0) return code;
       if (auto s = RunSummary::read(RunSummary::in(a.out))) {
         s->add_lengthening(order, scene.drive.record_cycles);
@@ -209,7 +212,7 @@ int run_command(RunArgs a) {
     }
   }
   if (auto s = RunSummary::read(RunSummary::in(a.out))) {
-    s->set_process_cpu_s(process_cpu_s());
+    s->set_process_cpu_s(cpu.now());
     s->write(RunSummary::in(a.out));
   }
   std::filesystem::remove(checkpoint);  // nothing more to record

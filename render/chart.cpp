@@ -1,6 +1,7 @@
 #include "render/chart.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -123,10 +124,23 @@ std::vector<double> log_ticks(double lo, double hi) {
   }
   return t;
 }
+// A tick's value as written: plainly from 0.001 to 10^4, else as 2×10⁶ (`%g`'s 2e+06 reads poorly).
 std::string tick_text(double log_value) {
+  const double v = std::pow(10.0, log_value);
   char b[32];
-  std::snprintf(b, sizeof b, "%g", std::pow(10.0, log_value));
-  return b;
+  if (v >= 1e-3 && v < 1e5) {
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+  }
+  const int e = static_cast<int>(std::floor(log_value + 1e-9));
+  const double mantissa = std::round(v / std::pow(10.0, e) * 10) / 10;
+  static const char* const digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string power = "10";
+  if (e < 0) power += "⁻";
+  for (char c : std::to_string(std::abs(e))) power += digits[c - '0'];
+  if (mantissa == 1) return power;
+  std::snprintf(b, sizeof b, "%g×", mantissa);
+  return b + power;
 }
 }  // namespace
 
@@ -171,6 +185,22 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
     f.view->add_polyline({0, kWidth}, {y, y}, l.colour, 2);
     f.view->add_text(l.label, static_cast<int>(f.view->px_x(kWidth)) - 6, static_cast<int>(f.view->px_y(y)) + 4, font, l.colour, 2);
   }
+  // A point's label above right of it, else where it first stays inside the chart and off the texts
+  // already drawn (a level line's label, another point's): above left, below right, below left.
+  const int chart_right = static_cast<int>(f.view->px_x(kWidth));
+  auto label_point = [&](const std::string& t, double x, double y, const Rgb& colour) {
+    const int px = static_cast<int>(f.view->px_x(x)), py = static_cast<int>(f.view->px_y(y));
+    const std::array<std::array<int, 3>, 4> places = {{{px + 8, py + 4, 0}, {px - 8, py + 4, 2}, {px + 8, py - font - 6, 0},
+                                                       {px - 8, py - font - 6, 2}}};
+    for (const auto& [lx, ly, align] : places) {
+      const PixelRect box = PlaneView::estimated_box(t, lx, ly, font, align);
+      if (box.right <= chart_right && f.view->clear_of_text(box)) {
+        f.view->add_text(t, lx, ly, font, colour, align);
+        return;
+      }
+    }
+    f.view->add_text(t, px + 8, py + 4, font, colour);
+  };
   const double mark = 0.008;
   for (const auto& s : series) {
     std::vector<double> wx, wy;
@@ -183,8 +213,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
         f.view->add_polyline({x, x}, {lo, f.wy(std::log10(s.y_hi[k]))}, s.colour, 1.5);
       }
       if (s.marked) f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
-      if (k < s.labels.size() && !s.labels[k].empty())
-        f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)) + 8, static_cast<int>(f.view->px_y(y)) + 4, font, s.colour);
+      if (k < s.labels.size() && !s.labels[k].empty()) label_point(s.labels[k], x, y, s.colour);
     }
     if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
   }

@@ -127,6 +127,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.pod(loop.rows);
   a.pod(loop.wall_s);
   a.pod(loop.drive_wall_s);
+  a.pod(loop.cpu_s);
 
   a.pod(r.fill.from_cache);
   a.str(r.fill.cache_file);
@@ -152,7 +153,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
 }
 
 // Raised whenever visit() changes what it stores.
-constexpr int kLayout = 7;  // 7: a checksum, a set-aside cache, the host's motion; 6: a weightless fill; 5: run control's end cycle
+constexpr int kLayout = 8;  // 8: the run's CPU time; 7: a checksum, a set-aside cache, the host's motion; 6: a weightless fill; 5: run control's end cycle
 
 // What ties a checkpoint to its run: the version, the scene as loaded, and the step.
 std::string identity(const Scene& s, double dt_s) {

@@ -59,6 +59,7 @@ struct DriveLoop {
   std::vector<double> frame_times;
   RunFileRows rows;                     // run.h5's rows at this point
   double wall_s = 0, drive_wall_s = 0;  // spent up to this point
+  double cpu_s = 0;                     // CPU time up to this point, over every process of the run (killed, resumed)
 };
 
 // The timetable of a run resumed where `loop` stands, ending at loop.end_cycle. Once frames are

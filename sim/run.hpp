@@ -54,6 +54,7 @@ struct RunResult {
   std::size_t particles = 0;
   double wall_s = 0;        // whole run, settling included
   double drive_wall_s = 0;  // driven part
+  double cpu_s = 0;         // CPU time of the whole run, settling included, over every process (killed, resumed) it took
   double particle_steps_per_s = 0;
   EnergyLedger totals;  // over the driven part
   StoredEnergy stored_start, stored_end;

@@ -1,6 +1,5 @@
 #include "maps/analysis/accuracy.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -82,7 +81,7 @@ int cheapest_within(const std::vector<AccuracySetting>& s) {
   for (int k = 0; k < static_cast<int>(s.size()); ++k) {
     const auto& x = s[k];
     if (x.twin || x.verdict != Verdict::Within) continue;
-    if (best < 0 || x.wall_s < s[best].wall_s) best = k;
+    if (best < 0 || x.steps < s[best].steps) best = k;
   }
   return best;
 }
@@ -123,6 +122,8 @@ AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double s
   a.psi_standard_error = de.mean != 0 ? std::fabs(a.psi) * de.spread / std::fabs(de.mean) / std::sqrt(de.cycles) : 0;
   a.phase = *j->phase();
   a.wall_s = j->drive_wall_s().value_or(j->wall_s().value_or(0.0));  // settling is cached: not a cost per run
+  a.cpu_s = j->process_cpu_s().value_or(-1.0);
+  a.steps = j->steps().value_or(0.0);
   a.dt_s = j->dt_s().value_or(0.0);
   a.max_overlap_over_d = j->max_overlap_over_d().value_or(0.0), a.residual = j->energy_balance_residual().value_or(0.0);
   try {
@@ -139,14 +140,15 @@ AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double s
 void write_accuracy_csv(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int ref) {
   std::ofstream csv(file.string() + ".tmp");
   csv << "stiffness_scale,step_scale,dt_s,wall_s,psi,psi_standard_error,psi_error,mean_height_mm,height_error,"
-         "profile_error,phase,phase_changed,max_overlap_over_d,energy_balance_residual,folder,role,verdict\n";
+         "profile_error,phase,phase_changed,max_overlap_over_d,energy_balance_residual,folder,role,verdict,cpu_s,steps\n";
   for (const auto& x : s) {
     const char* role = x.twin ? "twin" : &x == &s[ref] ? "reference" : "ladder";
     char b[512];
-    std::snprintf(b, sizeof b, "%g,%g,%.6g,%.4g,%.6g,%.3g,%.4g,%.5g,%.4g,%.4g,%s,%s,%.4g,%.3g,%s,%s,%s\n", x.stiffness_scale,
+    std::snprintf(b, sizeof b, "%g,%g,%.6g,%.4g,%.6g,%.3g,%.4g,%.5g,%.4g,%.4g,%s,%s,%.4g,%.3g,%s,%s,%s,%s,%.0f\n", x.stiffness_scale,
                   x.step_scale, x.dt_s, x.wall_s, x.psi, x.psi_standard_error, x.psi_error, 1e3 * x.mean_height_m, x.height_error,
                   x.profile_error, x.ok ? phase_name(x.phase).c_str() : "failed", x.phase_changed ? "yes" : "no",
-                  x.max_overlap_over_d, x.residual, x.folder.c_str(), role, verdict_name(x.verdict));
+                  x.max_overlap_over_d, x.residual, x.folder.c_str(), role, verdict_name(x.verdict),
+                  x.cpu_s >= 0 ? std::to_string(x.cpu_s).c_str() : "", x.steps);
     csv << b;
   }
   csv.close();

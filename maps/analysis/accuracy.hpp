@@ -30,6 +30,8 @@ struct AccuracySetting {
   std::vector<double> phi_profile;         // time-averaged phi(z)
   Phase phase = Phase::solid;
   double wall_s = 0, dt_s = 0, max_overlap_over_d = 0, residual = 0;
+  double cpu_s = -1;    // the run's CPU time (summary.json's process_cpu_s), -1: not recorded
+  double steps = 0;     // driven time steps: the setting's cost
   bool ok = false;      // the run finished and was analysed
   std::string failure;  // else why not: the run's own error (an overlap, the ledger) or what is missing
   // Against the reference: relative errors, and the profile's rms difference over its peak.
@@ -58,8 +60,10 @@ AccuracyRule judge_settings(std::vector<AccuracySetting>& s, int reference, doub
 // The twin is never the reference, nor a candidate for the cheapest.
 int accuracy_reference(const std::vector<AccuracySetting>& s);
 void compare_to_reference(std::vector<AccuracySetting>& s, int reference);
-// The quickest setting judged within (the reference itself qualifies); -1 when none is (none ran, or
-// the point is unresolved).
+// The cheapest setting judged within, by its driven steps (the reference itself qualifies); -1 when
+// none is (none ran, or the point is unresolved). Steps, not seconds: the settings of one point cost
+// about the same CPU time a step (docs/validation.md), and a loaded or shared machine's wall time
+// ranks them only roughly.
 int cheapest_within(const std::vector<AccuracySetting>& s);
 // psi's run-to-run spread: the twin's relative distance from the reference (after
 // compare_to_reference); -1 when no twin ran.

@@ -370,6 +370,7 @@ std::optional<double> RunSummary::energy_balance_residual() const { return numbe
 std::optional<double> RunSummary::max_overlap_over_d() const { return number("max_overlap_over_d"); }
 std::optional<double> RunSummary::wall_s() const { return number("wall_s"); }
 std::optional<double> RunSummary::process_cpu_s() const { return number("process_cpu_s"); }
+std::optional<double> RunSummary::steps() const { return number("steps"); }
 std::string RunSummary::started_from() const {
   const json& st = object_in(j_, "start");  // none: a summary from before warm starts
   if (field<std::string>(st, "from", "") == "run") return field<std::string>(st, "run_file", "");

@@ -63,6 +63,7 @@ class RunSummary {
   std::optional<double> energy_balance_residual() const, max_overlap_over_d() const;
   std::optional<double> wall_s() const, drive_wall_s() const, dt_s() const, total_mass_kg() const;
   std::optional<double> process_cpu_s() const;
+  std::optional<double> steps() const;  // driven time steps
   // Where the driven run began: "settled bed", "explicit spheres", or a warm start's run.h5 path.
   std::string started_from() const;
   std::vector<std::string> warnings() const;

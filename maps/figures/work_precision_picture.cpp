@@ -9,6 +9,13 @@
 #include "render/image.hpp"
 
 namespace rheomap {
+namespace {
+render::PointSeries series(const std::string& name, render::Rgb colour, bool joined = true) {
+  render::PointSeries p;
+  p.name = name, p.colour = colour, p.joined = joined;
+  return p;
+}
+}  // namespace
 
 void draw_work_precision(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int ref,
                          const std::string& point, const AccuracyRule& rule) {
@@ -19,29 +26,30 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
     char a[64], b[64];
     std::snprintf(a, sizeof a, "step (stiffness %.3g)", stiff);
     std::snprintf(b, sizeof b, "stiffness (step x%g)", fine);
-    render::PointSeries steps{a, {}, {}, {}, {31, 119, 180}};
-    render::PointSeries stiffs{b, {}, {}, {}, {214, 39, 40}};
-    render::PointSeries rest{"other settings", {}, {}, {}, {150, 150, 150}, false};
-    render::PointSeries twin{"reference's twin", {}, {}, {}, {44, 160, 44}, false};
-    render::PointSeries flipped{"phase differs from the reference's", {}, {}, {}, {20, 20, 20}, false};
+    render::PointSeries steps = series(a, {31, 119, 180});
+    render::PointSeries stiffs = series(b, {214, 39, 40});
+    render::PointSeries rest = series("other settings", {150, 150, 150}, false);
+    render::PointSeries twin = series("reference's twin", {44, 160, 44}, false);
+    render::PointSeries flipped = series("phase differs from the reference's", {20, 20, 20}, false);
     for (const auto& x : s) {
       if (!x.ok || !(error(x) > 0)) continue;  // a log axis has no 0 (the reference, against itself)
       if (x.phase_changed) {
-        flipped.x.push_back(x.wall_s), flipped.y.push_back(error(x));
+        flipped.x.push_back(x.steps), flipped.y.push_back(error(x));
         flipped.labels.push_back(phase_title(x.phase));
       }
       char label[32];
       if (x.twin) {
         std::snprintf(label, sizeof label, "twin x%g", x.step_scale);
-        twin.x.push_back(x.wall_s), twin.y.push_back(error(x)), twin.labels.push_back(label);
+        twin.x.push_back(x.steps), twin.y.push_back(error(x)), twin.labels.push_back(label);
       } else if (x.stiffness_scale == stiff) {
         std::snprintf(label, sizeof label, "x%g", x.step_scale);
-        steps.x.push_back(x.wall_s), steps.y.push_back(error(x)), steps.labels.push_back(label);
+        steps.x.push_back(x.steps), steps.y.push_back(error(x)), steps.labels.push_back(label);
       } else if (x.step_scale == fine) {
         std::snprintf(label, sizeof label, "%.3g", x.stiffness_scale);  // automatic scales have many digits
-        stiffs.x.push_back(x.wall_s), stiffs.y.push_back(error(x)), stiffs.labels.push_back(label);
+        stiffs.x.push_back(x.steps), stiffs.y.push_back(error(x)), stiffs.labels.push_back(label);
       } else {
-        rest.x.push_back(x.wall_s), rest.y.push_back(error(x));
+        std::snprintf(label, sizeof label, "%.3g x%g", x.stiffness_scale, x.step_scale);
+        rest.x.push_back(x.steps), rest.y.push_back(error(x)), rest.labels.push_back(label);
       }
     }
     // A series with no point would stand in the legend for nothing drawn.
@@ -60,9 +68,9 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
     }
     render::HeadlessContext ctx(render::GlBackend::Egl, 1000, 640);
     panels.push_back(render::draw_log_log(ctx,
-                                          panel == 0 ? "Error in ψ against run time, " + point
+                                          panel == 0 ? "Error in ψ against the steps run, " + point
                                                      : "Error in the packing-fraction profile φ(z), " + point,
-                                          "wall time [s]", panel == 0 ? "|ψ − ψ_ref| / ψ_ref" : "rms error / peak φ", drawn,
+                                          "time steps driven", panel == 0 ? "|ψ − ψ_ref| / ψ_ref" : "rms error / peak φ", drawn,
                                           lines));
   }
   render::write_png(render::tile(panels, 2), file.string());

@@ -1,5 +1,6 @@
 // The rheomap command as a user meets it: bad input, what a run writes, the scene reference.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -438,10 +439,21 @@ TEST(Cli, AReplicaSetPoolsIndependentBedsAndResumesLikeASweep) {
   fs::remove_all(dir);
 }
 
+double cpu_s(const rusage& u) {
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+// The CPU time of this process's children that have ended and been waited for.
+double children_cpu_s() {
+  rusage u{};
+  ::getrusage(RUSAGE_CHILDREN, &u);
+  return cpu_s(u);
+}
+
 // `rheomap run ARGS...` in a child process, killed with SIGKILL once `ready()` holds and `delay_ms` more
-// have passed; true when the kill, not the run's end, stopped it.
+// have passed; true when the kill, not the run's end, stopped it. `used_cpu_s`: the child's CPU time.
 template <class Ready>
-bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms) {
+bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms, double* used_cpu_s = nullptr) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::vector<std::string> a = {RHEOMAP_BINARY, "run"};
@@ -456,7 +468,9 @@ bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms)
   ::usleep(delay_ms * 1000);
   ::kill(pid, SIGKILL);
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  rusage used{};
+  ::wait4(pid, &status, 0, &used);
+  if (used_cpu_s) *used_cpu_s = cpu_s(used);
   return WIFSIGNALED(status);
 }
 
@@ -478,8 +492,9 @@ TEST(Cli, AnAdaptiveRunKilledAnywhereResumesToTheSameStop) {
     const fs::path out = dir / ("killed" + std::to_string(delay_ms));
     std::vector<std::string> args = {scene, "--out", out.string(), "--checkpoint-every", "0.1"};
     args.insert(args.end(), common.begin(), common.end());
+    double killed_cpu_s = 0;
     if (!run_killed(
-            args, [&] { return fs::exists(out / "checkpoint.bin"); }, delay_ms))
+            args, [&] { return fs::exists(out / "checkpoint.bin"); }, delay_ms, &killed_cpu_s))
       continue;  // it finished first
     if (fs::exists(out / "summary.json") && !fs::exists(out / "checkpoint.bin")) {
       // Killed after its last file was written, while the process ended: nothing is left to resume.
@@ -489,11 +504,19 @@ TEST(Cli, AnAdaptiveRunKilledAnywhereResumesToTheSameStop) {
       EXPECT_EQ(read_json(out / "summary.json")["run_control"], whole["run_control"]) << delay_ms;
       continue;
     }
+    const double cpu_before_s = children_cpu_s();
     const Result r = run("run --resume " + out.string() + " --quiet");
+    const double resumed_cpu_s = children_cpu_s() - cpu_before_s;
     ASSERT_EQ(r.code, 0) << "killed after " << delay_ms << " ms: " << r.err;
     ++resumed;
     const auto b = read_json(out / "summary.json");
     for (const char* key : {"steps", "frames", "dissipated_per_cycle_J"}) EXPECT_EQ(b[key], whole[key]) << key << " " << delay_ms;
+    // Its cost: the resumed process's CPU and the killed one's up to its last checkpoint (taken every
+    // 0.1 s of wall time), never more than both spent.
+    const double cost_s = b["process_cpu_s"].get<double>();
+    EXPECT_LE(cost_s, resumed_cpu_s + killed_cpu_s + 0.01) << delay_ms;
+    EXPECT_GE(cost_s, resumed_cpu_s + killed_cpu_s - 0.3) << delay_ms << ": resumed " << resumed_cpu_s << " s, killed "
+                                                          << killed_cpu_s << " s";
     EXPECT_EQ(b["run_control"], whole["run_control"]) << delay_ms;
     const rheomap::RunReader ra((dir / "whole" / "run.h5").string()), rb((out / "run.h5").string());
     ASSERT_EQ(ra.frames(), rb.frames());

@@ -20,10 +20,12 @@ namespace fs = std::filesystem;
 namespace rheomap {
 namespace {
 
-AccuracySetting setting(double stiffness, double step, double psi, double wall_s, std::vector<double> phi,
+// `cost`: its wall seconds, and 10^4 steps a second.
+AccuracySetting setting(double stiffness, double step, double psi, double cost, std::vector<double> phi,
                         Phase phase = Phase::bouncing_bed) {
   AccuracySetting s;
-  s.stiffness_scale = stiffness, s.step_scale = step, s.psi = psi, s.wall_s = wall_s, s.phi_profile = phi, s.phase = phase;
+  s.stiffness_scale = stiffness, s.step_scale = step, s.psi = psi, s.wall_s = cost, s.steps = 1e4 * cost, s.phi_profile = phi;
+  s.phase = phase;
   s.mean_height_m = profile_centroid_m(phi, 0.001);
   s.ok = true;
   return s;
@@ -102,6 +104,17 @@ TEST(Accuracy, ReplicasGiveTheSpreadAndTheFloorJudgesAResolvedSolidPoint) {
   EXPECT_EQ(cheapest_within(solid), 0);
 }
 
+TEST(Accuracy, TheCheapestIsByItsStepsNotItsWallTime) {
+  const std::vector<double> phi = {0.5, 0.5, 0.2, 0.0};
+  // Both within; the first took less wall time on a loaded machine, the second fewer steps.
+  std::vector<AccuracySetting> s = {setting(1e-2, 1, 1.00, 50, phi), setting(2e-2, 1, 1.01, 80, phi),
+                                    setting(2e-2, 0.5, 1.00, 100, phi)};
+  s[0].steps = 4e6, s[1].steps = 3e6, s[2].steps = 6e6;
+  compare_to_reference(s, 2);
+  judge_settings(s, 2, 0.03, 0.005);
+  EXPECT_EQ(cheapest_within(s), 1);
+}
+
 TEST(Accuracy, CommandWritesTheTableAndThePicture) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_accuracy_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -123,8 +136,10 @@ TEST(Accuracy, CommandWritesTheTableAndThePicture) {
     std::stringstream in(line);
     std::vector<std::string> col;
     for (std::string c; std::getline(in, c, ',');) col.push_back(c);
-    ASSERT_EQ(col.size(), 17u) << line;
+    ASSERT_EQ(col.size(), 19u) << line;
     EXPECT_TRUE(col[16] == "within" || col[16] == "outside" || col[16] == "unresolved") << line;
+    EXPECT_GT(std::stod(col[17]), 0) << "every run's CPU time: " << line;
+    EXPECT_GT(std::stod(col[18]), 0) << "its steps: " << line;
     // The reference (3e-2, x1) has no error against itself.
     if (col[15] == "reference") {
       EXPECT_EQ(line.rfind("0.03,1,", 0), 0u) << line;
