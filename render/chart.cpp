@@ -105,10 +105,17 @@ Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const st
   return f.view->render();
 }
 
-namespace {
-// The 1-2-5 values (1, 2, 5, 10, ...) from the largest at or below 10^lo to the smallest at or
-// above 10^hi: a log axis's ends and ticks (over more than two decades, the decades alone).
 std::vector<double> log_ticks(double lo, double hi) {
+  // Within a factor of 2.5 the 1-2-5 values could leave the points a third of the axis (30-44 Hz on
+  // 20-50): even steps of 1, 2 or 5 x 10^n instead.
+  if (hi > lo && hi - lo < std::log10(2.5)) {
+    double a = std::pow(10.0, lo), b = std::pow(10.0, hi);
+    int n = 0;
+    nice_range(a, b, n);
+    std::vector<double> t;
+    for (int k = 0; k < n && a > 0; ++k) t.push_back(std::log10(a + k * (b - a) / (n - 1)));
+    if (t.size() >= 2) return t;
+  }
   std::vector<double> all;
   for (int e = static_cast<int>(std::floor(lo)) - 1; e <= static_cast<int>(std::ceil(hi)); ++e)
     for (double m : {1.0, 2.0, 5.0}) all.push_back(std::log10(m) + e);
@@ -124,6 +131,7 @@ std::vector<double> log_ticks(double lo, double hi) {
   }
   return t;
 }
+namespace {
 // A tick's value as written: plainly from 0.001 to 10^4, else as 2×10⁶ (`%g`'s 2e+06 reads poorly).
 std::string tick_text(double log_value) {
   const double v = std::pow(10.0, log_value);

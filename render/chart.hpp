@@ -39,6 +39,10 @@ struct LevelLine {
   std::string label;
   Rgb colour;
 };
+// A log axis's ends and ticks, as log10 values, around the data's [lo, hi] (log10 too): the 1-2-5
+// values (1, 2, 5, 10, ...) from the largest at or below 10^lo to the smallest at or above 10^hi,
+// over more than two decades the decades alone, within a factor of 2.5 even 1-2-5 x 10^n steps.
+std::vector<double> log_ticks(double lo, double hi);
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
                    const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {});
 

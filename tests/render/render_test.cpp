@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "render/chart.hpp"
 #include "render/colour_map.hpp"
 #include "render/plane_view.hpp"
 #include "render/snapshot.hpp"
@@ -198,3 +199,18 @@ TEST(Render, CategoricalCellsAndLegendUseTheirExactColours) {
 
 }  // namespace
 }  // namespace rheomap::render
+
+// The values of a log axis's ticks, rounded to what they read.
+std::vector<double> tick_values(double lo, double hi) {
+  std::vector<double> v;
+  for (double t : rheomap::render::log_ticks(std::log10(lo), std::log10(hi))) v.push_back(std::round(std::pow(10.0, t) * 1e6) / 1e6);
+  return v;
+}
+
+TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRange) {
+  EXPECT_EQ(tick_values(0.003, 0.04), (std::vector<double>{0.002, 0.005, 0.01, 0.02, 0.05}));
+  EXPECT_EQ(tick_values(0.4, 450), (std::vector<double>{0.1, 1, 10, 100, 1000}));  // three decades: decades only
+  // A frequency sweep of 30-44 Hz: its own steps, not 20-50.
+  EXPECT_EQ(tick_values(30, 44), (std::vector<double>{30, 35, 40, 45}));
+  EXPECT_EQ(tick_values(0.0051, 0.0062), (std::vector<double>{0.005, 0.0055, 0.006, 0.0065}));
+}
