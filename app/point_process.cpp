@@ -1,5 +1,6 @@
 #include "app/point_process.hpp"
 
+#include <fcntl.h>
 #include <spawn.h>
 
 #include <cstdio>
@@ -39,9 +40,15 @@ pid_t start_point_process(const PointJob& job) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // What the run says on stderr goes to the point's log (the sweep reports a failure from it).
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  const std::string log = point_log_path(job.dir).string();
+  posix_spawn_file_actions_addopen(&files, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   pid_t pid = 0;
-  if (posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  return pid;
+  const int failed = posix_spawn(&pid, self.c_str(), &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  return failed ? -1 : pid;
 }
 
 void print_sweep_progress(const SweepProgress& p, std::size_t earlier) {

@@ -30,7 +30,7 @@ std::string overlap_failure(const Scene& s, const System& sys) {
   if (!(sys.ledger.max_overlap_over_d > s.numerics.max_overlap_over_d)) return "";
   char b[400];
   std::snprintf(b, sizeof b,
-                "an overlap reached %.2f %% of d at t = %.6f s, beyond numerics.max_overlap_over_d = %g %%: the "
+                "an overlap reached %.3g %% of d at t = %.6f s, beyond numerics.max_overlap_over_d = %g %%: the "
                 "contacts are too soft for this drive; raise numerics.stiffness_scale (or leave it automatic, "
                 "0) or use a smaller numerics.overlap_target_over_d",
                 100 * sys.ledger.max_overlap_over_d, sys.t_s, 100 * s.numerics.max_overlap_over_d);

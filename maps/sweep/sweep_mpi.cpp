@@ -143,9 +143,10 @@ int serve_offers_as_rank0(const SweepSpec& spec, const std::function<std::vector
       const pid_t pid = ::waitpid(-1, &status, WNOHANG);
       if (pid > 0 && mine.count(pid)) {
         const double cost = mine.at(pid).cost;
+        const bool ok = point_ended(opts.out / mine.at(pid).folder, status);
         mine.erase(pid);
         ask_offer();
-        finished(exited_ok(status), cost);
+        finished(ok, cost);
         busy = true;
       }
     }
@@ -168,7 +169,7 @@ void serve_offers_as_worker(const SweepSpec& spec, const PoolOptions& opts) {
     const SweepPoint p = point_of_message(m);
     const pid_t pid = start_point(spec, p, opts);
     int status = 0;
-    const bool ok = pid > 0 && ::waitpid(pid, &status, 0) == pid && exited_ok(status);
+    const bool ok = pid > 0 && ::waitpid(pid, &status, 0) == pid && point_ended(opts.out / p.folder, status);
     msg[0] = 0, msg[1] = ok ? 1 : 0;
   }
 }

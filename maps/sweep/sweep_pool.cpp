@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -38,6 +39,26 @@ pid_t start_point(const SweepSpec& spec, const SweepPoint& p, const PoolOptions&
 
 bool exited_ok(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
 
+fs::path point_log_path(const fs::path& dir) { return dir / "run.log"; }
+
+bool point_ended(const fs::path& dir, int status) {
+  const fs::path log = point_log_path(dir);
+  std::error_code ec;
+  if (exited_ok(status)) {
+    if (fs::exists(log, ec) && fs::file_size(log, ec) == 0) fs::remove(log, ec);
+    return true;
+  }
+  std::string last, line;
+  for (std::ifstream in(log); std::getline(in, line);)
+    if (!line.empty()) last = line;
+  const std::string how = WIFEXITED(status)     ? "exit " + std::to_string(WEXITSTATUS(status))
+                          : WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                                : "stopped";
+  std::fprintf(stderr, "rheomap: the run in %s failed (%s)%s%s; its log: %s\n", dir.string().c_str(), how.c_str(),
+               last.empty() ? "" : ": ", last.c_str(), log.string().c_str());
+  return false;
+}
+
 int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint*>& todo, const PoolOptions& opts) {
   std::map<pid_t, const SweepPoint*> running;
   std::size_t next = 0;
@@ -58,9 +79,10 @@ int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint
     if (pid < 0) break;
     if (!running.count(pid)) continue;
     pr.cost_done += running[pid]->cost;
+    const bool ok = point_ended(opts.out / running[pid]->folder, status);
     running.erase(pid);
     ++pr.done;
-    if (!exited_ok(status)) ++pr.failed;
+    if (!ok) ++pr.failed;
     if (!fill_slots()) return -1;
     pr.running = running.size();
     pr.left = todo.size() - next;
@@ -102,9 +124,10 @@ int run_points_as_offered(const SweepSpec& spec, const std::function<std::vector
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     pr.cost_done += it->second.cost;
+    const bool ok = point_ended(opts.out / it->second.folder, status);
     running.erase(it);
     ++pr.done;
-    if (!exited_ok(status)) ++pr.failed;
+    if (!ok) ++pr.failed;
     ask();
     if (!fill_slots()) return -1;
     pr.running = running.size();

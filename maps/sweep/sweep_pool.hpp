@@ -66,6 +66,11 @@ std::vector<const SweepPoint*> points_to_run(const std::vector<SweepPoint>& poin
 // One point through opts.launch: its pid, or -1 when it cannot start.
 pid_t start_point(const SweepSpec& spec, const SweepPoint& p, const PoolOptions& opts);
 bool exited_ok(int wait_status);
+// Where a point's run writes what it says on stderr (its errors: a sweep's runs are quiet).
+std::filesystem::path point_log_path(const std::filesystem::path& point_dir);
+// A point's run has ended with `wait_status`: true when it succeeded. Its log is removed where it
+// succeeded with nothing to say, else kept; a failure is reported on stderr with the log's last line.
+bool point_ended(const std::filesystem::path& point_dir, int wait_status);
 
 // Runs `todo` here, opts.jobs at a time; returns how many failed (-1: a run could not start).
 int run_points_locally(const SweepSpec& spec, const std::vector<const SweepPoint*>& todo, const PoolOptions& opts);

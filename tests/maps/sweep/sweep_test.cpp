@@ -249,6 +249,27 @@ TEST(Sweep, MultistableReplicasRunOnlyWhereTheFirstRunSwitchesLevel) {
   fs::remove_all(dir);
 }
 
+TEST(Sweep, AFailedPointKeepsItsRunsWordsInItsLogAndTheSweepSaysWhy) {
+  // The second point stops at its first overlap of 1e-6 d: a failed run, not a bad scene.
+  const fs::path dir = make_sweep("failing", "\"numerics.max_overlap_over_d\" = [0.05, 1e-6]\n",
+                                  "\"numerics.overlap_target_over_d\" = 1e-7\n");
+  const std::string cmd = std::string(RHEOMAP_BINARY) + " sweep " + (dir / "sweep.toml").string() + " --out " +
+                          (dir / "out").string() + " --cache-dir " + (dir / "cache").string() + " --quiet 2>&1";
+  FILE* f = ::popen(cmd.c_str(), "r");
+  std::string said;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, f)) said.append(buf, n);
+  const int status = ::pclose(f);
+  EXPECT_EQ(WEXITSTATUS(status), 3) << said;
+  EXPECT_FALSE(fs::exists(dir / "out" / "p000" / "run.log")) << "a run with nothing to say leaves no log";
+  std::ifstream in(dir / "out" / "p001" / "run.log");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(log.find("numerics.max_overlap_over_d"), std::string::npos) << log;
+  EXPECT_NE(said.find("p001 failed (exit 3): rheomap run: failed: an overlap reached"), std::string::npos) << said;
+  EXPECT_NE(said.find("p001/run.log"), std::string::npos) << said;
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, GammaAndShakingStrengthAxesSetTheDrive) {
   const fs::path dir = make_sweep("gs", "gamma = [2.0, 8.0]\nshaking_strength = [1.0, 4.0]\n", "\"drive.cycles\" = 4\n");
   const std::string bin = RHEOMAP_BINARY;
