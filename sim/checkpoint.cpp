@@ -219,10 +219,16 @@ std::string state_problem(const System& sys, std::size_t n, const DriveLoop& loo
 
 std::uint64_t checkpoint_checksum(std::string_view body) { return fnv1a64(body); }
 
-void write_checkpoint(const std::string& path, const Scene& s, const System& sys, const DriveLoop& loop, const RunResult& r) {
+std::string checkpoint_header(const Scene& s, double dt_s) {
   Writer w;
   w.bytes.append(kMagic, sizeof kMagic);
-  w.str(identity(s, sys.dt_s));
+  w.str(identity(s, dt_s));
+  return w.bytes;
+}
+
+void write_checkpoint(const std::string& path, const Scene& s, const System& sys, const DriveLoop& loop, const RunResult& r) {
+  Writer w;
+  w.bytes = checkpoint_header(s, sys.dt_s);
   visit(w, sys, loop, r);
   w.pod(checkpoint_checksum(w.bytes));
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());

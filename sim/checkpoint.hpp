@@ -28,6 +28,9 @@ System read_checkpoint(const std::string& path, const Scene& s, double dt_s, Dri
 
 // The checksum a checkpoint ends with (8 bytes, little-endian), over every byte before it.
 std::uint64_t checkpoint_checksum(std::string_view body);
+// The bytes a checkpoint of this scene and step starts with (its magic and identity), before the
+// state: for tools that take a state apart from its run (the fuzz target).
+std::string checkpoint_header(const Scene& s, double dt_s);
 
 struct CheckpointError : std::runtime_error {
   using std::runtime_error::runtime_error;

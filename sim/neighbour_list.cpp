@@ -27,10 +27,12 @@ void NeighbourList::build(Particles& p, Vec3 box, double box_z, bool keep_histor
   const int ny = std::max(1, static_cast<int>(box.y / cell));
   const int nz = std::max(1, static_cast<int>(box.z / cell));
   const double sx = nx / box.x, sy = ny / box.y, sz = nz / box.z;
+  // Clamped before the cast: a sphere flung far (or to NaN) by a blown-up run must not overflow an int.
+  auto index = [](double q, int cells) { return static_cast<int>(std::fmin(std::fmax(q, 0.0), cells - 1.0)); };
   auto cell_of = [&](std::size_t i, int& cx, int& cy, int& cz) {
-    cx = std::clamp(static_cast<int>(p.x[i] * sx), 0, nx - 1);
-    cy = std::clamp(static_cast<int>(p.y[i] * sy), 0, ny - 1);
-    cz = std::clamp(static_cast<int>((p.z[i] - box_z) * sz), 0, nz - 1);
+    cx = index(p.x[i] * sx, nx);
+    cy = index(p.y[i] * sy, ny);
+    cz = index((p.z[i] - box_z) * sz, nz);
   };
 
   // Counting sort by cell, so neighbours sit close in memory. Cells go layer by layer (z slowest)

@@ -1,7 +1,9 @@
 // checkpoint.bin as a file someone else may hand us, read for a small fixed scene. The input is the
-// file without its checksum, sealed here with a correct one so that the search reaches the reader
-// behind it (a flipped byte under the checksum is a unit test's). Damage must be a CheckpointError;
-// a state that passes must step without fault; anything else escaping, or a crash, is a finding.
+// state alone: the target puts this scene's header (magic and identity) before it and a correct
+// checksum after it, so that the search mutates what the reader takes apart, not the identity
+// that would refuse it at once (a wrong identity or a flipped byte under the checksum is a unit
+// test's). Damage must be a CheckpointError; a state that passes must step without fault; anything
+// else escaping, or a crash, is a finding.
 #include <unistd.h>
 
 #include <cstdint>
@@ -22,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const rheomap::Scene scene = rheomap::load_scene_text(kScene, "scene.toml", {});
   static const double dt_s = rheomap::choose_time_step(scene, rheomap::drive_impact_speed_m_s(scene)).dt_s;
   static const fs::path file = fs::temp_directory_path() / ("rheomap_fuzz_checkpoint_" + std::to_string(::getpid()) + ".bin");
-  std::string bytes(reinterpret_cast<const char*>(data), size);
+  static const std::string header = rheomap::checkpoint_header(scene, dt_s);
+  std::string bytes = header + std::string(reinterpret_cast<const char*>(data), size);
   const std::uint64_t sum = rheomap::checkpoint_checksum(bytes);
   bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
   std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
