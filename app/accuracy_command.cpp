@@ -111,8 +111,9 @@ int accuracy_command(AccuracyArgs a) {
     if (best >= 0)
       std::printf(
           "cheapest within (psi to the tolerance, height and profile to %g %%, same phase): stiffness_scale = %g, "
-          "step_scale = %g (%.3g steps, %.0f s of CPU)\n",
-          100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].steps, s[best].cpu_s);
+          "step_scale = %g (%.3g steps%s)\n",
+          100 * a.tol, s[best].stiffness_scale, s[best].step_scale, s[best].steps,
+          s[best].cpu_s >= 0 ? (", " + std::to_string(std::lround(s[best].cpu_s)) + " s of CPU").c_str() : "");
     else
       std::printf("no setting is within: %s\n", rule.resolved() ? "every one misses" : "the point is unresolved");
     std::printf("%s/accuracy.csv, %s/work_precision.png\n", a.out.c_str(), a.out.c_str());
@@ -124,7 +125,7 @@ int accuracy_command(AccuracyArgs a) {
 void add_accuracy_command(CLI::App& app) {
   auto a = std::make_shared<AccuracyArgs>();
   auto* cmd =
-      app.add_subcommand("accuracy", "Error against run time: the scene over a ladder of stiffness scales and time steps");
+      app.add_subcommand("accuracy", "Error against the steps run: the scene over a ladder of stiffness scales and time steps");
   cmd->add_option("scene", a->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Study folder: pNNN/ per setting, accuracy.csv, work_precision.png")->required();
   cmd->add_option("--tol", a->tol, "Tolerance on the relative errors in psi, bed height and profile (default 0.03)")

@@ -2,6 +2,10 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
 #include <filesystem>
 #include <string>
 
@@ -20,13 +24,11 @@ std::string output_folder_problem(const std::string& path) {
   }
   if (!fs::is_directory(p, ec)) return path + ": cannot be made (" + p.string() + " is not a folder)";
   if (::access(p.c_str(), W_OK | X_OK) != 0) return path + ": cannot be made or written (" + p.string() + " is not writable)";
-  // Some file systems refuse what access() allows (/proc, /sys): make a folder where `out` would be
-  // made. Named for this process, so that runs probing the same tree at once (a sweep's ranks, a point
-  // and its replicas) never remove a folder another one made; the run makes `out` when it writes, and
-  // bad input leaves no folder behind.
+  // Some file systems refuse what access() allows (/proc, /sys): make a folder of our own where `out`
+  // would be (never `out` itself: runs probing one tree at once must not remove each other's folders).
   if (!fs::exists(out, ec)) {
-    const fs::path probe = p / (".rheomap-probe-" + std::to_string(::getpid()));
-    if (!fs::create_directory(probe, ec) || ec) return path + ": cannot be made (" + ec.message() + ")";
+    std::string probe = (p / ".rheomap-probe-XXXXXX").string();
+    if (::mkdtemp(probe.data()) == nullptr) return path + ": cannot be made (" + std::strerror(errno) + ")";
     fs::remove(probe, ec);
   }
   return "";

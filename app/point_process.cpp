@@ -4,6 +4,7 @@
 #include <spawn.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -40,14 +41,15 @@ pid_t start_point_process(const PointJob& job) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  // What the run says on stderr goes to the point's log (the sweep reports a failure from it).
+  // What the run says on stderr goes to the point's log, begun afresh unless the run resumes.
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   const std::string log = point_log_path(job.dir).string();
-  posix_spawn_file_actions_addopen(&files, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&files, 2, log.c_str(), O_WRONLY | O_CREAT | (job.resume ? O_APPEND : O_TRUNC), 0644);
   pid_t pid = 0;
   const int failed = posix_spawn(&pid, self.c_str(), &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
+  if (failed) std::fprintf(stderr, "rheomap: cannot start the run in %s (%s)\n", job.dir.string().c_str(), std::strerror(failed));
   return failed ? -1 : pid;
 }
 

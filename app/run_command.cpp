@@ -23,11 +23,11 @@
 
 namespace rheomap {
 namespace {
-// The run's CPU time over all the processes it took (killed and resumed): `run_s` when this
-// process's clock read `mark_s`.
+// The run's CPU time over all the processes it took: the earlier ones' (killed, then resumed) and
+// this one's from its start.
 struct RunCpu {
-  double run_s = 0, mark_s = 0;
-  double now() const { return run_s + process_cpu_s() - mark_s; }
+  double before_s = 0;
+  double now() const { return before_s + process_cpu_s(); }
 };
 
 int g_exit = 0;
@@ -90,7 +90,7 @@ int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs
   }
   progress.finish();
   recorded = r.recorded_cycles;
-  cpu = {r.cpu_s, process_cpu_s()};
+  cpu.before_s = r.cpu_before_s;
   RunSummary summary = RunSummary::of_run(scene, r);
   summary.set_process_cpu_s(cpu.now());
   summary.write(RunSummary::in(a.out));
@@ -167,9 +167,9 @@ int run_command(RunArgs a) {
                                                       : scene.particles.explicit_particles.size());
   opt.fill.cache_dir = a.no_cache ? "" : (a.cache_dir.empty() ? default_cache_dir() : a.cache_dir);
   // The final state is kept until the analysis is written (and has said whether the recording must go
-  // on), so that a kill anywhere before the end resumes, never finds a run without its analysis.
+  // on): a kill before the end then resumes, never leaves a run without its analysis.
   const bool may_lengthen = analysis.analyze && scene.run_control.roll_check_cycles > 0 && scene.drive.record_cycles > 0;
-  opt.keep_final_checkpoint = true;
+  opt.keep_final_checkpoint = may_lengthen || a.checkpoint_every_s > 0;
   const std::string checkpoint = checkpoint_path(a.out).string();
   int recorded = scene.drive.record_cycles;
   RunCpu cpu;
@@ -177,7 +177,7 @@ int run_command(RunArgs a) {
   if (!ended) {
     if (const int code = drive_and_summarise(scene, opt, a, recorded, cpu); code != 0) return code;
   } else {
-    if (auto s = RunSummary::read(RunSummary::in(a.out))) cpu = {s->process_cpu_s().value_or(0.0), 0.0};
+    if (auto s = RunSummary::read(RunSummary::in(a.out))) cpu.before_s = s->process_cpu_s().value_or(0.0);
     try {
       recorded = RunReader(run_file_path(a.out).string()).recorded_cycles();
     } catch (const h5::Error& e) {
@@ -202,6 +202,7 @@ int run_command(RunArgs a) {
       // Its final state kept too, until its own analysis is written (a kill before that resumes there).
       RunOptions longer = opt;
       longer.resume = true;
+      longer.cpu_before_s = cpu.before_s;  // the final state's checkpoint counts this process already
       longer.recording_extension_cycles = scene.run_control.roll_check_cycles;
       if (const int code = drive_and_summarise(scene, longer, a, recorded, cpu); code != 0) return code;
       if (const int code = analysed(nullptr); code != 0) return code;

@@ -141,7 +141,7 @@ std::string tick_text(double log_value) {
     return b;
   }
   const int e = static_cast<int>(std::floor(log_value + 1e-9));
-  const double mantissa = std::round(v / std::pow(10.0, e) * 10) / 10;
+  const double mantissa = std::round(v / std::pow(10.0, e) * 1000) / 1000;  // narrow axes step by 0.05 x 10^e
   static const char* const digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
   std::string power = "10";
   if (e < 0) power += "⁻";

@@ -212,6 +212,7 @@ std::string state_problem(const System& sys, std::size_t n, const DriveLoop& loo
   for (std::size_t t = 0; t + 1 < sys.thread_bounds.size(); ++t)
     if (sys.thread_bounds[t] > sys.thread_bounds[t + 1]) return "threads' ranges that do not cover the spheres";
   if (loop.step < 0 || sys.steps < 0 || !std::isfinite(sys.t_s)) return "a step or time that cannot be";
+  if (!(loop.cpu_s >= 0 && std::isfinite(loop.cpu_s + loop.wall_s + loop.drive_wall_s))) return "a cost that cannot be";
   return "";
 }
 

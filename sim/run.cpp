@@ -134,7 +134,6 @@ RunResult run_scene(const Scene& s, const RunOptions& given) {
   RunOptions opt = given;  // a damaged checkpoint turns a resumed run into a fresh one
   RunResult r;
   const auto wall_t0 = Clock::now();
-  const double cpu_t0_s = process_cpu_s();
   r.time_step = choose_time_step(s, drive_impact_speed_m_s(s));
   DriveSchedule d = make_schedule(s, r.time_step.dt_s, s.drive.cycles);
   const std::string checkpoint = opt.out_dir.empty() ? "" : checkpoint_path(opt.out_dir).string();
@@ -163,7 +162,8 @@ RunResult run_scene(const Scene& s, const RunOptions& given) {
   const auto t_drive = Clock::now();
   auto last_report = t_drive, last_checkpoint = t_drive;
   const long resumed_at = loop.step;
-  const double wall_before_s = loop.wall_s, drive_wall_before_s = loop.drive_wall_s, cpu_before_s = loop.cpu_s;
+  const double wall_before_s = loop.wall_s, drive_wall_before_s = loop.drive_wall_s;
+  r.cpu_before_s = opt.cpu_before_s >= 0 ? opt.cpu_before_s : loop.cpu_s;
 
   long step = loop.step;
   for (; step <= d.n_steps; ++step) {
@@ -203,7 +203,7 @@ RunResult run_scene(const Scene& s, const RunOptions& given) {
       at.rows = file->rows();
       at.wall_s = wall_before_s + seconds_since(wall_t0);
       at.drive_wall_s = drive_wall_before_s + seconds_since(t_drive);
-      at.cpu_s = cpu_before_s + process_cpu_s() - cpu_t0_s;
+      at.cpu_s = r.cpu_before_s + process_cpu_s();
       file->flush();  // the checkpoint never counts rows the file may not hold
       write_checkpoint(checkpoint, s, sys, at, r);
     }
@@ -218,7 +218,6 @@ RunResult run_scene(const Scene& s, const RunOptions& given) {
   r.neighbour_list_builds = sys.nlist.builds;
   r.drive_wall_s = drive_wall_before_s + seconds_since(t_drive);
   r.wall_s = wall_before_s + seconds_since(wall_t0);
-  r.cpu_s = cpu_before_s + process_cpu_s() - cpu_t0_s;
   r.particle_steps_per_s = r.drive_wall_s > 0 ? double(sys.p.n) * r.steps / r.drive_wall_s : 0;
   finish_result(s, sys, watch.lift_one_diameter_J, static_cast<long>(loop.frame_times.size()), r);
 
@@ -234,7 +233,7 @@ RunResult run_scene(const Scene& s, const RunOptions& given) {
         at.rows = file->rows();
         at.wall_s = r.wall_s;
         at.drive_wall_s = r.drive_wall_s;
-        at.cpu_s = r.cpu_s;
+        at.cpu_s = r.cpu_before_s + process_cpu_s();
         write_checkpoint(checkpoint, s, sys, at, r);
       }
     } else {

@@ -41,6 +41,9 @@ struct RunOptions {
   // resumed with recording_extension_cycles > 0, a finished run records that many cycles more.
   bool keep_final_checkpoint = false;
   int recording_extension_cycles = 0;
+  // The CPU time of the run's earlier processes, where the caller knows it (a run resumed in the
+  // process that drove it); -1: none before this one, or what the checkpoint resumed from says.
+  double cpu_before_s = -1;
 };
 
 struct RunResult {
@@ -54,7 +57,9 @@ struct RunResult {
   std::size_t particles = 0;
   double wall_s = 0;        // whole run, settling included
   double drive_wall_s = 0;  // driven part
-  double cpu_s = 0;         // CPU time of the whole run, settling included, over every process (killed, resumed) it took
+  // CPU time of the run's earlier processes (killed, then resumed from a checkpoint): this process's
+  // own clock (sim/process_cpu.hpp) added to it is the run's CPU time so far.
+  double cpu_before_s = 0;
   double particle_steps_per_s = 0;
   EnergyLedger totals;  // over the driven part
   StoredEnergy stored_start, stored_end;

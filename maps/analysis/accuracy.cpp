@@ -143,12 +143,15 @@ void write_accuracy_csv(const std::filesystem::path& file, const std::vector<Acc
          "profile_error,phase,phase_changed,max_overlap_over_d,energy_balance_residual,folder,role,verdict,cpu_s,steps\n";
   for (const auto& x : s) {
     const char* role = x.twin ? "twin" : &x == &s[ref] ? "reference" : "ladder";
+    char cpu_b[32] = "";
+    if (x.cpu_s >= 0) std::snprintf(cpu_b, sizeof cpu_b, "%.4g", x.cpu_s);
+    const std::string cpu = cpu_b;
     char b[512];
     std::snprintf(b, sizeof b, "%g,%g,%.6g,%.4g,%.6g,%.3g,%.4g,%.5g,%.4g,%.4g,%s,%s,%.4g,%.3g,%s,%s,%s,%s,%.0f\n", x.stiffness_scale,
                   x.step_scale, x.dt_s, x.wall_s, x.psi, x.psi_standard_error, x.psi_error, 1e3 * x.mean_height_m, x.height_error,
                   x.profile_error, x.ok ? phase_name(x.phase).c_str() : "failed", x.phase_changed ? "yes" : "no",
                   x.max_overlap_over_d, x.residual, x.folder.c_str(), role, verdict_name(x.verdict),
-                  x.cpu_s >= 0 ? std::to_string(x.cpu_s).c_str() : "", x.steps);
+                  cpu.c_str(), x.steps);
     csv << b;
   }
   csv.close();

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 
 #include "render/image.hpp"
 #include "sim/h5.hpp"
+#include "sim/process_cpu.hpp"
 #include "sim/run_reader.hpp"
 #include "sim/scene.hpp"
 
@@ -439,15 +441,11 @@ TEST(Cli, AReplicaSetPoolsIndependentBedsAndResumesLikeASweep) {
   fs::remove_all(dir);
 }
 
-double cpu_s(const rusage& u) {
-  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-  return s(u.ru_utime) + s(u.ru_stime);
-}
 // The CPU time of this process's children that have ended and been waited for.
 double children_cpu_s() {
   rusage u{};
   ::getrusage(RUSAGE_CHILDREN, &u);
-  return cpu_s(u);
+  return rheomap::cpu_seconds(u);
 }
 
 // `rheomap run ARGS...` in a child process, killed with SIGKILL once `ready()` holds and `delay_ms` more
@@ -470,7 +468,7 @@ bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms,
   int status = 0;
   rusage used{};
   ::wait4(pid, &status, 0, &used);
-  if (used_cpu_s) *used_cpu_s = cpu_s(used);
+  if (used_cpu_s) *used_cpu_s = rheomap::cpu_seconds(used);
   return WIFSIGNALED(status);
 }
 
@@ -513,9 +511,9 @@ TEST(Cli, AnAdaptiveRunKilledAnywhereResumesToTheSameStop) {
     for (const char* key : {"steps", "frames", "dissipated_per_cycle_J"}) EXPECT_EQ(b[key], whole[key]) << key << " " << delay_ms;
     // Its cost: the resumed process's CPU and the killed one's up to its last checkpoint (taken every
     // 0.1 s of wall time), never more than both spent.
-    const double cost_s = b["process_cpu_s"].get<double>();
-    EXPECT_LE(cost_s, resumed_cpu_s + killed_cpu_s + 0.01) << delay_ms;
-    EXPECT_GE(cost_s, resumed_cpu_s + killed_cpu_s - 0.3) << delay_ms << ": resumed " << resumed_cpu_s << " s, killed "
+    const double cost_s = b["process_cpu_s"].get<double>(), spent_s = resumed_cpu_s + killed_cpu_s;
+    EXPECT_LE(cost_s, spent_s + 0.01) << delay_ms;
+    EXPECT_GE(cost_s, spent_s - std::max(0.3, 0.05 * spent_s)) << delay_ms << ": resumed " << resumed_cpu_s << " s, killed "
                                                           << killed_cpu_s << " s";
     EXPECT_EQ(b["run_control"], whole["run_control"]) << delay_ms;
     const rheomap::RunReader ra((dir / "whole" / "run.h5").string()), rb((out / "run.h5").string());

@@ -200,12 +200,14 @@ TEST(Render, CategoricalCellsAndLegendUseTheirExactColours) {
 }  // namespace
 }  // namespace rheomap::render
 
+namespace {
 // The values of a log axis's ticks, rounded to what they read.
 std::vector<double> tick_values(double lo, double hi) {
   std::vector<double> v;
   for (double t : rheomap::render::log_ticks(std::log10(lo), std::log10(hi))) v.push_back(std::round(std::pow(10.0, t) * 1e6) / 1e6);
   return v;
 }
+}  // namespace
 
 TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRange) {
   EXPECT_EQ(tick_values(0.003, 0.04), (std::vector<double>{0.002, 0.005, 0.01, 0.02, 0.05}));
