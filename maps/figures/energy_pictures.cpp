@@ -27,13 +27,13 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
 
     // Dissipation per recorded cycle, by channel.
     std::vector<double> cycles;
-    for (int c = d.first_cycle; c <= d.last_cycle; ++c) cycles.push_back(c);
+    for (int c = d.first_cycle; c <= d.last_cycle; ++c) cycles.push_back(c + 1);  // counted from 1, as series.png's
     std::vector<render::Series> bars;
     for (int q = 0; q < 4; ++q) {
       const auto v = run.cycles(channels[q]);
       bars.push_back({labels[q], std::vector<double>(v.begin() + d.first_cycle, v.begin() + d.last_cycle + 1), colours[q]});
     }
-    std::snprintf(title, sizeof title, "Dissipation per cycle by channel   A = %.3g mm, f = %.3g Hz   (wall work %.3g J/cycle)",
+    std::snprintf(title, sizeof title, "Dissipation per cycle by channel   A = %.3g mm, f = %.3g Hz   (dissipated %.3g J/cycle)",
                   s.drive.amplitude_m * 1e3, s.drive.frequency_hz, d.dissipated_per_cycle_J.mean);
     render::write_png(render::draw_stacked_bars(ctx, title, cycles, "drive cycle", "dissipated [J]", bars),
                       (fs::path(dir) / "energy" / "dissipation_by_channel.png").string());
@@ -70,7 +70,7 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
     };
     std::vector<render::Series> power = {{"walls (input)", rate_by_phase(run.energy("wall_work_J")), {30, 30, 30}}};
     for (int q = 0; q < 4; ++q) power.push_back({labels[q], rate_by_phase(run.energy(channels[q])), colours[q]});
-    std::snprintf(title, sizeof title, "Power over one drive cycle (mean of cycles %d-%d)", d.first_cycle, d.last_cycle);
+    std::snprintf(title, sizeof title, "Power over one drive cycle (mean of cycles %d-%d)", d.first_cycle + 1, d.last_cycle + 1);
     render::write_png(render::draw_lines(ctx, title, phase_deg, "drive phase [deg]  (z_box = A sin(phase))", "power [W]", power),
                       (fs::path(dir) / "energy" / "power_over_cycle.png").string());
 
@@ -93,8 +93,8 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
       if (t[k] >= t0 && t[k] < t1) gmin = std::min(gmin, grav[k]);
     std::vector<render::Series> energy = {{"kinetic + rotational", value_by_phase(kin, 0), {148, 103, 189}},
                                           {"potential (above min.)", value_by_phase(grav, gmin), {140, 86, 75}}};
-    std::snprintf(title, sizeof title, "The bed's energy over one drive cycle (mean of cycles %d-%d)", d.first_cycle,
-                  d.last_cycle);
+    std::snprintf(title, sizeof title, "The bed's energy over one drive cycle (mean of cycles %d-%d)", d.first_cycle + 1,
+                  d.last_cycle + 1);
     render::write_png(render::draw_lines(ctx, title, phase_deg, "drive phase [deg]", "energy [J]", energy),
                       (fs::path(dir) / "energy" / "energy_over_cycle.png").string());
     if (!quiet) std::printf("%s/energy/: dissipation_by_channel, power_over_cycle, energy_over_cycle (.png)\n", dir.c_str());

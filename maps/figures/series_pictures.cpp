@@ -55,7 +55,8 @@ void draw_space_time(const RunReader& run, render::HeadlessContext& ctx, const s
   render::PlaneView view(ctx, {0, 0, ww, wh}, {std::max(110, W / 10), std::max(70, H / 8), W - std::max(170, W / 7), H - std::max(60, H / 9)});
   view.add_scalar_field({static_cast<int>(frames), bins, 0, 0, ww / frames, wh / bins}, phi, render::ColourMap::Sequential, 0, 0.65);
   view.add_rectangle({0, 0, ww, wh}, {40, 40, 40}, 1.5);
-  const int c0 = run.cycle_of_frame(0) - 1, c1 = run.cycle_of_frame(frames - 1);  // the frames close cycles c0 + 1 .. c1
+  // Time in drive cycles, as series.png's: the frames lie in cycles c0 .. c1 - 1 (counted from 0).
+  const int c0 = run.cycle_of_frame(0), c1 = run.cycle_of_frame(frames - 1) + 1;
   view.add_axes({0, 0, ww, wh}, c0, c1, 0, lz * 1e3, "drive cycle", "", std::min(9, c1 - c0 + 1), 6);
   view.add_text("height above the floor [mm]", static_cast<int>(view.px_x(0)) - 10, static_cast<int>(view.px_y(wh)) + 10,
                 std::max(render::kSmallestFontPx, H / 45), {25, 25, 25}, 0);

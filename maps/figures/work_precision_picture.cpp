@@ -20,6 +20,8 @@ render::PointSeries series(const std::string& name, render::Rgb colour, bool joi
 void draw_work_precision(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int ref,
                          const std::string& point, const AccuracyRule& rule) {
   const double stiff = s[ref].stiffness_scale, fine = s[ref].step_scale;
+  char reference[96];  // the setting every error is measured from (not drawn: its error is 0)
+  std::snprintf(reference, sizeof reference, " (reference: stiffness %.3g, step x%g)", stiff, fine);
   std::vector<render::Image> panels;
   for (int panel = 0; panel < 2; ++panel) {
     auto error = [&](const AccuracySetting& x) { return panel == 0 ? x.psi_error : x.profile_error; };
@@ -68,8 +70,8 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
     }
     render::HeadlessContext ctx(render::GlBackend::Egl, 1000, 640);
     panels.push_back(render::draw_log_log(ctx,
-                                          panel == 0 ? "Error in ψ against the steps run, " + point
-                                                     : "Error in the packing-fraction profile φ(z), " + point,
+                                          (panel == 0 ? "Error in ψ against the steps run, " : "Error in the φ(z) profile, ") + point +
+                                              reference,
                                           "time steps driven", panel == 0 ? "|ψ − ψ_ref| / ψ_ref" : "rms error / peak φ", drawn,
                                           lines));
   }
