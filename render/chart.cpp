@@ -221,7 +221,13 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
         f.view->add_polyline({x, x}, {lo, f.wy(std::log10(s.y_hi[k]))}, s.colour, 1.5);
       }
       if (s.marked) f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
-      if (k < s.labels.size() && !s.labels[k].empty()) label_point(s.labels[k], x, y, s.colour);
+      if (k < s.labels.size() && !s.labels[k].empty()) {
+        if (s.marked)
+          label_point(s.labels[k], x, y, s.colour);
+        else  // the label is the mark: on the point (a `*` over another series' square)
+          f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(y)) - font / 2, font,
+                           s.colour, 1);
+      }
     }
     if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
   }

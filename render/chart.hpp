@@ -31,7 +31,7 @@ struct PointSeries {
   Rgb colour;
   bool joined = true;  // a line through the points in order
   std::vector<double> y_lo, y_hi;  // empty, or one per point
-  bool marked = true;              // false: a curve (an exact one), its points not marked
+  bool marked = true;              // false: a curve (an exact one), its points not marked; labels drawn on the points
 };
 // A horizontal line across the chart at y, labelled at its right end (a tolerance).
 struct LevelLine {

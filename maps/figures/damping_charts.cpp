@@ -25,15 +25,17 @@ void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
 render::Image damping_vs_gamma_picture(const SweepTable& t) {
   std::vector<render::PointSeries> by_phase;
   for (const auto& [name, colour] : category_colours()) by_phase.push_back({name, {}, {}, {}, colour, false});
-  render::PointSeries unconverged{"not converged (labelled *)", {}, {}, {}, {20, 20, 20}, false};
+  // Not converged: a `*` beside the point's own mark, which keeps its phase colour.
+  render::PointSeries unconverged;
+  unconverged.name = "* beside a point: not converged", unconverged.colour = {20, 20, 20};
+  unconverged.joined = false, unconverged.marked = false;
   for (const auto& q : t.points) {
     const int c = map_category(q);
     const auto gamma = q.summary ? q.summary->gamma() : std::nullopt;
     if (c < 0 || q.inferred || !q.has_psi() || !gamma) continue;
     add_point(by_phase[c], *gamma, q);
     if (not_converged(q)) {
-      add_point(unconverged, *gamma, q);
-      unconverged.labels.resize(unconverged.x.size() - 1);
+      unconverged.x.push_back(*gamma), unconverged.y.push_back(by_phase[c].y.back());
       unconverged.labels.push_back("*");
     }
   }
