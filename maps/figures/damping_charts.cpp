@@ -25,9 +25,9 @@ void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
 render::Image damping_vs_gamma_picture(const SweepTable& t) {
   std::vector<render::PointSeries> by_phase;
   for (const auto& [name, colour] : category_colours()) by_phase.push_back({name, {}, {}, {}, colour, false});
-  // Not converged: a `*` beside the point's own mark, which keeps its phase colour.
+  // Not converged: a `*` on the point's own mark, which keeps its phase colour.
   render::PointSeries unconverged;
-  unconverged.name = "* beside a point: not converged", unconverged.colour = {20, 20, 20};
+  unconverged.name = "* on a point: not converged", unconverged.colour = {20, 20, 20};
   unconverged.joined = false, unconverged.marked = false;
   for (const auto& q : t.points) {
     const int c = map_category(q);
