@@ -34,8 +34,7 @@ pid_t start_point_process(const PointJob& job) {
   // One bed: the caller (a sweep, a replica set) runs the point's replicas as points of their own.
   args.insert(args.end(), {"--set", "run_control.replicas=1"});
   if (job.resume) args = {self, "run", "--resume", job.dir.string(), "--quiet"};
-  // Made here, before the run probes it: a run probing a folder it had to make removes it again, which
-  // under a replica's run would take away the folder its point's run (started beside it) writes into.
+  // Made here: the run's log is opened in it before the run starts.
   std::error_code ec;
   std::filesystem::create_directories(job.dir, ec);
   std::vector<char*> argv;
