@@ -29,7 +29,7 @@ struct Frame {
 // numbers: the axes label their ticks (a log chart labels its decades itself).
 Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double x_hi, double y_lo, double y_hi,
             const std::string& x_title, const std::string& y_title, const std::vector<Series>& series, int x_labels,
-            bool numbers = true) {
+            bool numbers = true, const std::vector<std::string>& glyphs = {}) {
   const int W = ctx.width(), H = ctx.height();
   const PixelRect plot{std::max(160, W / 7), std::max(60, H / 7), W - std::max(260, W / 4), H - std::max(50, H / 9)};
   if (!(y_hi > y_lo)) y_hi = y_lo + 1;
@@ -48,11 +48,14 @@ Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double 
   f.view->add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 26, font, {25, 25, 25}, 1);
   f.view->add_text(y_title, plot.left - 40, plot.top + 12, font, {25, 25, 25}, 0);
   f.view->add_text(title, plot.left, H - std::max(30, H / 16), std::max(12, H / 36), {20, 20, 20});
-  std::vector<std::string> names;
+  std::vector<std::string> names, listed_glyphs;
   std::vector<Rgb> colours;
-  for (const auto& s : series)
-    if (!s.name.empty()) names.push_back(s.name), colours.push_back(s.colour);  // unnamed: drawn, not listed
-  f.view->add_legend(names, colours, plot.right + 30, plot.top, std::max(kSmallestFontPx, H / 52));
+  for (std::size_t k = 0; k < series.size(); ++k)
+    if (!series[k].name.empty()) {  // unnamed: drawn, not listed
+      names.push_back(series[k].name), colours.push_back(series[k].colour);
+      listed_glyphs.push_back(k < glyphs.size() ? glyphs[k] : "");
+    }
+  f.view->add_legend(names, colours, plot.right + 30, plot.top, std::max(kSmallestFontPx, H / 52), listed_glyphs);
   return f;
 }
 }  // namespace
@@ -172,8 +175,12 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   const std::vector<double> xt = log_ticks(xl, xh), yt = log_ticks(yl, yh);
   xl = xt.front(), xh = xt.back(), yl = yt.front(), yh = yt.back();
   std::vector<Series> legend;
-  for (const auto& s : series) legend.push_back({s.name, {}, s.colour});
-  Frame f = frame(ctx, title, xl, xh, yl, yh, x_title, y_title, legend, 0, false);
+  std::vector<std::string> glyphs;  // a series with neither marks nor a line is listed by its first label
+  for (const auto& s : series) {
+    legend.push_back({s.name, {}, s.colour});
+    glyphs.push_back(!s.marked && !s.joined && !s.labels.empty() ? s.labels.front() : "");
+  }
+  Frame f = frame(ctx, title, xl, xh, yl, yh, x_title, y_title, legend, 0, false, glyphs);
   // The ticks labelled with their values, a light grid line at each.
   const int font = std::max(kSmallestFontPx, ctx.height() / 50);
   const Rgb grid{215, 215, 215}, ink{25, 25, 25};
@@ -220,11 +227,16 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
         const double lo = k < s.y_lo.size() && s.y_lo[k] > 0 ? f.wy(std::log10(s.y_lo[k])) : 0.0;
         f.view->add_polyline({x, x}, {lo, f.wy(std::log10(s.y_hi[k]))}, s.colour, 1.5);
       }
-      if (s.marked) f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
+      if (s.marked && k < s.open.size() && s.open[k]) {  // an open square, whole over the lines: a less sure value
+        f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour, true);
+        f.view->add_filled_rectangle({x - mark / 2, y - mark / 2, x + mark / 2, y + mark / 2}, {255, 255, 255}, true);
+      } else if (s.marked) {
+        f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
+      }
       if (k < s.labels.size() && !s.labels[k].empty()) {
         if (s.marked)
           label_point(s.labels[k], x, y, s.colour);
-        else  // the label is the mark: on the point (a `*` over another series' square)
+        else  // the label is the mark: on the point
           f.view->add_text(s.labels[k], static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(y)) - font / 2, font,
                            s.colour, 1);
       }

@@ -1,6 +1,7 @@
 #pragma once
 // Charts on the plane view: lines against x, and stacked bars, with axes, legend and title.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/plane_view.hpp"
@@ -32,6 +33,13 @@ struct PointSeries {
   bool joined = true;  // a line through the points in order
   std::vector<double> y_lo, y_hi;  // empty, or one per point
   bool marked = true;              // false: a curve (an exact one), its points not marked; labels drawn on the points
+  std::vector<char> open;          // empty, or one per point: 1 draws its mark as an open square
+  // An empty series of that name and colour, to be filled point by point.
+  static PointSeries named(std::string name, Rgb colour, bool joined = true, bool marked = true) {
+    PointSeries s;
+    s.name = std::move(name), s.colour = colour, s.joined = joined, s.marked = marked;
+    return s;
+  }
 };
 // A horizontal line across the chart at y, labelled at its right end (a tolerance).
 struct LevelLine {

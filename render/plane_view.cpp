@@ -107,6 +107,7 @@ struct PlaneView::Impl {
   std::vector<vtkSmartPointer<vtkTextActor>> texts;
   std::vector<PixelRect> estimated;  // per text, before drawing
   std::vector<vtkSmartPointer<vtkLookupTable>> luts;
+  int over_lines = 0;  // marks drawn in front of the polylines so far
 };
 
 PlaneView::PlaneView(HeadlessContext& ctx, WorldRect world, PixelRect plot) : impl_(std::make_unique<Impl>()) {
@@ -253,12 +254,18 @@ void PlaneView::add_category_field(const PlaneGrid& g, const std::vector<int>& c
   impl_->renderer->AddActor(a);
 }
 
-void PlaneView::add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x, int y, int font_px) {
+void PlaneView::add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x, int y, int font_px,
+                           const std::vector<std::string>& glyphs) {
   const int font = font_px > 0 ? font_px : std::max(10, height_ / 45);
   const int box = font_px > 0 ? font + 4 : std::max(10, height_ / 40), gap = box / 2;
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const double top = y - static_cast<double>(k) * (box + gap);
     const double x0 = x, x1 = x + box;
+    if (k < glyphs.size() && !glyphs[k].empty()) {  // the entry's mark is a character, drawn as it is on the chart
+      add_text(glyphs[k], x + box / 2, static_cast<int>(top - box), font + 4, colours[k], 1);
+      add_text(labels[k], x + box + gap, static_cast<int>(top - box), font, {25, 25, 25});
+      continue;
+    }
     const double corners[4][3] = {{x0, top - box, 0}, {x1, top - box, 0}, {x1, top, 0}, {x0, top, 0}};
     vtkNew<vtkPolyDataMapper2D> m;
     m->SetInputData(quad(corners));
@@ -442,8 +449,9 @@ void PlaneView::add_polyline(const std::vector<double>& x, const std::vector<dou
   impl_->renderer->AddActor(flat_actor(pd, colour, width_px));
 }
 
-void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour) {
-  const double corners[4][3] = {{r.x0, 0.02, r.z0}, {r.x1, 0.02, r.z0}, {r.x1, 0.02, r.z1}, {r.x0, 0.02, r.z1}};
+void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour, bool over_lines) {
+  const double y = over_lines ? -0.16 - 1e-4 * impl_->over_lines++ : 0.02;  // polylines lie at -0.15
+  const double corners[4][3] = {{r.x0, y, r.z0}, {r.x1, y, r.z0}, {r.x1, y, r.z1}, {r.x0, y, r.z1}};
   impl_->renderer->AddActor(flat_actor(quad(corners), colour, 1.0));
 }
 

@@ -55,7 +55,9 @@ class PlaneView {
   void add_category_field(const PlaneGrid& g, const std::vector<int>& category, const std::vector<Rgb>& palette);
   // A legend of coloured squares with labels, top-left corner at (x_px, y_px), one row per entry.
   // font_px 0: the picture's height / 45.
-  void add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x_px, int y_px, int font_px = 0);
+  // glyphs: per entry, a character drawn in place of the colour box (empty: the box).
+  void add_legend(const std::vector<std::string>& labels, const std::vector<Rgb>& colours, int x_px, int y_px, int font_px = 0,
+                  const std::vector<std::string>& glyphs = {});
   // Arrows at cell centres, length = |v| * m_per_unit (m), where |v| > 0.
   void add_arrows(const PlaneGrid& g, const std::vector<double>& vx, const std::vector<double>& vz, double m_per_unit,
                   Rgb colour);
@@ -83,7 +85,8 @@ class PlaneView {
   void add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,
                 const std::string& z_title, int x_labels, int z_labels);
   void add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px);
-  void add_filled_rectangle(WorldRect r, Rgb colour);
+  // over_lines: in front of the polylines (a mark that must stay whole), stacked in call order.
+  void add_filled_rectangle(WorldRect r, Rgb colour, bool over_lines = false);
   // Values at the nodes of a grid (node (i, k) at (x0 + i dx, z0 + k dz), nx x nz nodes): filled
   // bands between the levels, coloured through the map over [levels.front(), levels.back()].
   void add_filled_contours(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,

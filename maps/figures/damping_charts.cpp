@@ -1,52 +1,61 @@
 // The damping charts engineers read a damper by: psi against Gamma for every point, coloured by
 // phase, and psi against f at each A (the damping curves); each psi with its 95 % interval, a
 // resting bed's bound drawn down to the axis.
+#include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "maps/figures/sweep_pictures.hpp"
 #include "render/chart.hpp"
+#include "render/colour_map.hpp"
 #include "render/headless_context.hpp"
 
 namespace rheomap {
 namespace {
 
-// A point's psi into a series: the value, and its interval (or, for a bound, the bar below it).
+// A point's psi into a series: the value, and its interval (or, for a bound, the bar below it);
+// a point not converged drawn as an open square.
 void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
   const auto bound = q.summary ? q.summary->psi_upper_bound() : std::nullopt;
   const auto hw = q.summary ? q.summary->psi_half_width() : std::nullopt;
-  const double y = bound ? *bound : q.psi;
-  s.x.push_back(x), s.y.push_back(y);
+  s.x.push_back(x), s.y.push_back(bound ? *bound : q.psi);
   s.y_lo.push_back(bound ? 0.0 : hw ? q.psi - *hw : q.psi);
   s.y_hi.push_back(bound ? *bound : hw ? q.psi + *hw : q.psi);
+  s.open.push_back(not_converged(q));
+}
+
+// The series that have points, and where any point is open, a legend entry saying what that means.
+std::vector<render::PointSeries> drawn(std::vector<render::PointSeries> series) {
+  std::vector<render::PointSeries> d;
+  bool open = false;
+  for (auto& s : series) {
+    open = open || std::find(s.open.begin(), s.open.end(), 1) != s.open.end();
+    if (!s.x.empty()) d.push_back(std::move(s));
+  }
+  if (open) {
+    auto key = render::PointSeries::named("not converged", {20, 20, 20}, false, false);
+    key.labels = {"□"};  // listed by its glyph, no point of its own
+    d.push_back(std::move(key));
+  }
+  return d;
 }
 
 }  // namespace
 
 render::Image damping_vs_gamma_picture(const SweepTable& t) {
   std::vector<render::PointSeries> by_phase;
-  for (const auto& [name, colour] : category_colours()) by_phase.push_back({name, {}, {}, {}, colour, false});
-  // Not converged: a `*` on the point's own mark, which keeps its phase colour.
-  render::PointSeries unconverged;
-  unconverged.name = "* on a point: not converged", unconverged.colour = {20, 20, 20};
-  unconverged.joined = false, unconverged.marked = false;
+  for (const auto& [name, colour] : category_colours()) by_phase.push_back(render::PointSeries::named(name, colour, false));
   for (const auto& q : t.points) {
     const int c = map_category(q);
     const auto gamma = q.summary ? q.summary->gamma() : std::nullopt;
     if (c < 0 || q.inferred || !q.has_psi() || !gamma) continue;
     add_point(by_phase[c], *gamma, q);
-    if (not_converged(q)) {
-      unconverged.x.push_back(*gamma), unconverged.y.push_back(by_phase[c].y.back());
-      unconverged.labels.push_back("*");
-    }
   }
-  by_phase.push_back(std::move(unconverged));
-  std::vector<render::PointSeries> drawn;
-  for (auto& s : by_phase)
-    if (!s.x.empty()) drawn.push_back(std::move(s));
-  if (drawn.empty()) return {};
+  const auto series = drawn(std::move(by_phase));
+  if (series.empty()) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
   return render::draw_log_log(ctx, "ψ against Γ, every point run, by phase (bars: 95 % interval; to the axis: a bound)",
-                              "Γ = A ω² / g", "ψ", drawn);
+                              "Γ = A ω² / g", "ψ", series);
 }
 
 render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p) {
@@ -54,21 +63,23 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p) {
   std::vector<render::PointSeries> curves;
   const int na = p.nx;
   for (int i = 0; i < na; ++i) {
-    // Up to ten amplitudes in ten colours told apart at a glance (more: the sequential map).
-    static constexpr render::Rgb kTen[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},  {148, 103, 189},
-                                           {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
-    const render::Rgb colour = na <= 10 ? kTen[i] : render::map_colour(render::ColourMap::Sequential, 0.9 * i / (na - 1));
-    render::PointSeries s{"A = " + t.axes[p.ax].text(t.axes[p.ax].values[i]) + " mm", {}, {}, {}, colour, true};
+    // Amplitude is ordered, so its colours are too (the sequential map: dark small, light large),
+    // and none is mistaken for a phase's colour in the chart beside it.
+    const double at = na > 1 ? 0.9 * i / (na - 1) : 0.0;
+    auto s = render::PointSeries::named("A = " + t.axes[p.ax].text(t.axes[p.ax].values[i]) + " mm",
+                                        render::map_colour(render::ColourMap::Sequential, at));
     for (int k = 0; k < p.nz; ++k) {
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
       if (q < 0 || t.points[q].inferred || !t.points[q].has_psi()) continue;
       add_point(s, t.axes[p.az].values[k], t.points[q]);
     }
-    if (!s.x.empty()) curves.push_back(std::move(s));
+    curves.push_back(std::move(s));
   }
-  if (curves.empty()) return {};
+  const auto series = drawn(std::move(curves));
+  if (series.empty()) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
-  return render::draw_log_log(ctx, "Damping curves: ψ against f at each amplitude (bars: 95 % interval)", "f [Hz]", "ψ", curves);
+  return render::draw_log_log(ctx, "Damping curves: ψ against f at each A (bars: 95 % interval; to the axis: a bound)",
+                              "f [Hz]", "ψ", series);
 }
 
 render::Image ranking_picture(const SweepTable& t) {
@@ -84,10 +95,10 @@ render::Image ranking_picture(const SweepTable& t) {
                                                              : title.substr(0, unit) + " = " + value + " " +
                                                                    title.substr(unit + 2, title.size() - unit - 3));
     }
-    const auto hw = p.summary ? p.summary->psi_half_width() : std::nullopt;
+    const double hw = p.summary ? p.summary->psi_half_width().value_or(0.0) : 0.0;  // none: no bar
     const int c = map_category(p);
     if (c >= 0) used[c] = 1;
-    rows.push_back({label, p.psi, hw ? p.psi - *hw : p.psi, hw ? p.psi + *hw : p.psi,
+    rows.push_back({label, p.psi, p.psi - hw, p.psi + hw,
                     c >= 0 ? category_colours()[c].second : render::Rgb{0, 0, 0}});
   }
   if (rows.empty()) return {};

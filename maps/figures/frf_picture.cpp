@@ -12,16 +12,15 @@ namespace rheomap {
 render::Image frf_picture(const FrequencyResponse& r) {
   if (r.points.empty()) return {};
   const double lo = r.points.front().frequency_hz, hi = r.points.back().frequency_hz;
-  render::PointSeries empty{"empty host (exact)", {}, {}, {}, {120, 120, 120}, true};
-  render::PointSeries rigid{"bed as rigid mass (exact)", {}, {}, {}, {44, 120, 200}, true};
-  empty.marked = rigid.marked = false;
+  auto empty = render::PointSeries::named("empty host (exact)", {120, 120, 120}, true, false);
+  auto rigid = render::PointSeries::named("bed as rigid mass (exact)", {44, 120, 200}, true, false);
   constexpr int kCurve = 200;
   for (int k = 0; k <= kCurve; ++k) {
     const double f = lo * std::pow(hi / lo, double(k) / kCurve);
     empty.x.push_back(f), empty.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg, f).amplitude_m);
     rigid.x.push_back(f), rigid.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg + r.particle_mass_kg, f).amplitude_m);
   }
-  render::PointSeries runs{"runs, 95 % (*: drifting)", {}, {}, {}, {214, 39, 40}, true};
+  auto runs = render::PointSeries::named("runs, 95 % (*: drifting)", {214, 39, 40});
   for (const auto& q : r.points) {
     runs.x.push_back(q.frequency_hz), runs.y.push_back(1e3 * q.amplitude_m);
     const double hw = std::max(0.0, q.amplitude_half_width_m);

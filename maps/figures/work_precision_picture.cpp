@@ -9,14 +9,6 @@
 #include "render/image.hpp"
 
 namespace rheomap {
-namespace {
-render::PointSeries series(const std::string& name, render::Rgb colour, bool joined = true) {
-  render::PointSeries p;
-  p.name = name, p.colour = colour, p.joined = joined;
-  return p;
-}
-}  // namespace
-
 void draw_work_precision(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int ref,
                          const std::string& point, const AccuracyRule& rule) {
   const double stiff = s[ref].stiffness_scale, fine = s[ref].step_scale;
@@ -28,11 +20,11 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
     char a[64], b[64];
     std::snprintf(a, sizeof a, "step (stiffness %.3g)", stiff);
     std::snprintf(b, sizeof b, "stiffness (step x%g)", fine);
-    render::PointSeries steps = series(a, {31, 119, 180});
-    render::PointSeries stiffs = series(b, {214, 39, 40});
-    render::PointSeries rest = series("other settings", {150, 150, 150}, false);
-    render::PointSeries twin = series("reference's twin", {44, 160, 44}, false);
-    render::PointSeries flipped = series("phase differs from the reference's", {20, 20, 20}, false);
+    auto steps = render::PointSeries::named(a, {31, 119, 180});
+    auto stiffs = render::PointSeries::named(b, {214, 39, 40});
+    auto rest = render::PointSeries::named("other settings", {150, 150, 150}, false);
+    auto twin = render::PointSeries::named("reference's twin", {44, 160, 44}, false);
+    auto flipped = render::PointSeries::named("phase differs from the reference's", {20, 20, 20}, false);
     for (const auto& x : s) {
       if (!x.ok || !(error(x) > 0)) continue;  // a log axis has no 0 (the reference, against itself)
       if (x.phase_changed) {

@@ -25,7 +25,7 @@ namespace {
 
 // A 5 (A) x 5 (f) plane: solid at the lowest drive, bouncing beds, Leidenfrost, bidirectional
 // Leidenfrost at the highest, one undulation point and one failed point; psi from 0.002 to 4 over
-// the plane, its interval 2 % of it.
+// the plane, its interval 2 % of it; the highest drive stopped at its maximum, not converged.
 fs::path make_plane() {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_pictures_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -54,7 +54,9 @@ fs::path make_plane() {
       nlohmann::json psi_j = {{"value", psi}, {"half_width_95", n == 0 ? nlohmann::json(nullptr) : nlohmann::json(0.02 * psi)},
                               {"upper_bound", n == 0 ? nlohmann::json(0.005) : nlohmann::json(nullptr)},
                               {"reported", n == 0 ? "< 0.005" : reported}};
+      const nlohmann::json control = {{"stop_reason", n == 24 ? "maximum" : "converged"}};  // one point not converged
       std::ofstream(dir / folder / "summary.json") << nlohmann::json{{"status", "ok"},
+                                                                     {"run_control", control},
                                                                      {"phase", phase},
                                                                      {"specific_damping_capacity", psi},
                                                                      {"psi", psi_j},
@@ -129,5 +131,47 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
     EXPECT_GT(pixels_of(img, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, (b + 0.5) / 9)), 300)
         << "band " << b << " of 9 is not drawn";
   EXPECT_TRUE(has_text(img, "Leidenfrost"));  // a region named where it is
+  fs::remove_all(dir);
+}
+
+// White pixels ringed by `colour` on all four sides within r px: an open square's hole.
+int holes_ringed_by(const Image& img, rheomap::render::Rgb colour, int r) {
+  auto is = [&](int x, int y, rheomap::render::Rgb c) {
+    if (x < 0 || y < 0 || x >= img.width || y >= img.height) return false;
+    const std::size_t k = 3 * (static_cast<std::size_t>(y) * img.width + x);
+    return std::abs(img.rgb[k] - c.r) <= 2 && std::abs(img.rgb[k + 1] - c.g) <= 2 && std::abs(img.rgb[k + 2] - c.b) <= 2;
+  };
+  auto ringed = [&](int x, int y, int dx, int dy) {
+    for (int s = 1; s <= r; ++s)
+      if (is(x + s * dx, y + s * dy, colour)) return true;
+    return false;
+  };
+  int n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      n += is(x, y, {255, 255, 255}) && ringed(x, y, 1, 0) && ringed(x, y, -1, 0) && ringed(x, y, 0, 1) && ringed(x, y, 0, -1);
+  return n;
+}
+
+TEST(Pictures, TheDampingChartsMarkThePointNotConvergedOpenAndColourAmplitudesApartFromPhases) {
+  const fs::path dir = make_plane();
+  const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  const Image gamma = rheomap::damping_vs_gamma_picture(t);
+  expect_legible_text(gamma);
+  EXPECT_TRUE(has_text(gamma, "not converged") && has_text(gamma, "□"));
+  EXPECT_TRUE(has_text(gamma, "bidirectional Leidenfrost"));
+  const auto purple = rheomap::category_colours()[5].second;  // bidirectional Leidenfrost, where the open point is
+  ASSERT_EQ(rheomap::category_colours()[5].first, "bidirectional Leidenfrost");
+  EXPECT_GT(holes_ringed_by(gamma, purple, 6), 4) << "the point not converged is not drawn open";
+
+  const Image curves = rheomap::damping_curves_picture(t, rheomap::sweep_plane(t));
+  expect_legible_text(curves);
+  for (const char* a : {"A = 1 mm", "A = 3 mm", "A = 5 mm", "not converged"}) EXPECT_TRUE(has_text(curves, a)) << a;
+  EXPECT_GT(holes_ringed_by(curves, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, 0.9), 6), 4);
+  for (const auto& [name, colour] : rheomap::category_colours()) {  // no amplitude in a phase's hue (greys are ink)
+    if (colour.r != colour.g || colour.g != colour.b) {
+      EXPECT_LT(pixels_of(curves, colour), 20) << name;
+    }
+  }
   fs::remove_all(dir);
 }
