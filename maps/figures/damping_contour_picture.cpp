@@ -132,9 +132,18 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   view.add_rectangle({x0, z0, x1, z1}, {40, 40, 40}, 1.5);
   label_plane(view, t, p, 1.0, 1.0, 16, 0.5);  // first: the labels placed below keep clear of these
   const int font = 14;
+  // A failed point has no psi: its cell is blanked, not filled from its neighbours, and says so.
+  const int failed = static_cast<int>(category_colours().size()) - 1;
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i)
+      if (cat[static_cast<std::size_t>(k) * nx + i] == failed) {
+        view.add_filled_rectangle({cut(i, x0, x1), cut(k, z0, z1), cut(i + 1.0, x0, x1), cut(k + 1.0, z0, z1)}, {225, 225, 225}, true);
+        view.add_text("failed", static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - 6, 12, {20, 20, 20}, 1);
+      }
   // Each region's phase named at its innermost cell, largest regions first; a name that would
   // cover another is left to the phase map's legend.
   for (const auto& cells : regions(cat, nx, nz)) {
+    if (cat[cells.front()] == failed) continue;  // named in its cells
     std::vector<std::pair<int, int>> inner;  // (same-region neighbours, cell): the innermost first
     for (int c : cells) {
       int same = 0;
@@ -142,9 +151,11 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
       inner.push_back({-same, c});
     }
     std::sort(inner.begin(), inner.end());
-    const std::string name = category_colours()[cat[cells.front()]].first;
+    const std::string full = category_colours()[cat[cells.front()]].first;
+    const std::string name = full.substr(0, full.find(" ("));  // "solid", where the legend says more
     for (const auto& [same, c] : inner) {
-      const double cx = c % nx + 0.5, cz = std::clamp(c / nx + 0.5, z0 + 0.2, z1 - 0.2);
+      const int i = c % nx, k = c / nx;  // at the middle of the cell's part inside the frame
+      const double cx = (cut(i, x0, x1) + cut(i + 1.0, x0, x1)) / 2, cz = (cut(k, z0, z1) + cut(k + 1.0, z0, z1)) / 2;
       const int x = static_cast<int>(view.px_x(cx)), y = static_cast<int>(view.px_y(cz)) - font / 2;
       const render::PixelRect box = render::PlaneView::estimated_box(name, x, y, font, 1);
       if (!view.clear_of_text(box) || box.left < view.px_x(x0) || box.right > view.px_x(x1)) continue;

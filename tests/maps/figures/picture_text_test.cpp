@@ -131,6 +131,10 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
     EXPECT_GT(pixels_of(img, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, (b + 0.5) / 9)), 300)
         << "band " << b << " of 9 is not drawn";
   EXPECT_TRUE(has_text(img, "Leidenfrost"));  // a region named where it is
+  EXPECT_TRUE(has_text(img, "solid"));        // short enough for its corner cell
+  // The failed point's cell blanked (a whole cell of the 5 x 5 frame: ~ (520 / 4)^2 / 2 px), not interpolated.
+  EXPECT_TRUE(has_text(img, "failed"));
+  EXPECT_GT(pixels_of(img, {225, 225, 225}), 5000);
   fs::remove_all(dir);
 }
 
