@@ -52,7 +52,11 @@ render::Image damping_vs_gamma_picture(const SweepTable& t) {
     add_point(by_phase[c], *gamma, q);
   }
   const auto series = drawn(std::move(by_phase));
-  if (series.empty()) return {};
+  // At one Gamma (a screening of design keys) every point lies on one vertical line: the ranking says more.
+  double g_lo = 1e300, g_hi = -1e300;
+  for (const auto& s : series)
+    for (double g : s.x) g_lo = std::min(g_lo, g), g_hi = std::max(g_hi, g);
+  if (series.empty() || !(g_hi > g_lo * (1 + 1e-6))) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
   return render::draw_log_log(ctx, "ψ against Γ, every point run, by phase (bars: 95 % interval; to the axis: a bound)",
                               "Γ = A ω² / g", "ψ", series);

@@ -1,5 +1,6 @@
 // The damping contour: filled bands of psi over the plane on a log scale (psi spans decades
-// between a resting bed and a bouncing one), labelled iso-lines, phase boundaries and their names.
+// between a resting bed and a bouncing one; a narrow range on even steps), labelled iso-lines,
+// phase boundaries and their names.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,21 @@ std::vector<double> log_levels(double lo, double hi) {
       if (v <= lo * (1 + 1e-9)) levels.assign(1, v);
       else if (levels.empty() || levels.back() < hi * (1 - 1e-9)) levels.push_back(v);
     }
+  return levels;
+}
+
+// Over a narrow range (a screening's candidates, all within a factor of a few) the 1-2-5 decades
+// give one or two bands: then even steps of 1, 2 or 5 x 10^n, the largest giving at least four.
+std::vector<double> even_levels(double lo, double hi) {
+  const double decade = std::pow(10.0, std::floor(std::log10(hi - lo)));
+  double step = decade / 10;
+  for (double m : {5.0, 2.0, 1.0, 0.5, 0.2, 0.1})
+    if (std::ceil(hi / (m * decade) - 1e-9) - std::floor(lo / (m * decade) + 1e-9) >= 4) {
+      step = m * decade;
+      break;
+    }
+  std::vector<double> levels;
+  for (double v = std::floor(lo / step + 1e-9) * step; v < hi + step * (1 - 1e-9); v += step) levels.push_back(std::max(v, kPsiFloor));
   return levels;
 }
 
@@ -104,7 +120,8 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   for (const auto& q : t.points)
     if (q.has_psi()) lo = std::min(lo, std::max(q.psi, kPsiFloor)), hi = std::max(hi, std::max(q.psi, kPsiFloor));
   if (!(hi > lo)) return {};
-  const std::vector<double> levels = log_levels(lo, hi);
+  const bool log_scale = log_levels(lo, hi).size() >= 4;
+  const std::vector<double> levels = log_scale ? log_levels(lo, hi) : even_levels(lo, hi);
   std::vector<double> log_psi(psi.size());
   for (std::size_t c = 0; c < psi.size(); ++c)
     log_psi[c] = std::isfinite(psi[c]) ? std::log10(std::max(psi[c], levels.front())) : std::nan("");
@@ -173,16 +190,28 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
       for (int i = 0; i < nx; ++i)
         if (const int q = p.point[static_cast<std::size_t>(k) * nx + i]; q >= 0 && t.points[q].summary)
           view.add_filled_rectangle({i + 0.47, k + 0.47, i + 0.53, k + 0.53}, {20, 20, 20});
-    view.add_text("dots: the points run (refined map)", W - 300, 120, font, {20, 20, 20}, 0);
+    view.add_text("dots: the points run (refined map)", W - 300, 95, font, {20, 20, 20}, 0);
+  }
+  // The points' typical uncertainty beside the bands: a band finer than it is noise, not design.
+  std::vector<double> relative;
+  for (int q : p.point)
+    if (q >= 0 && t.points[q].summary && t.points[q].psi > 0)
+      if (const auto hw = t.points[q].summary->psi_half_width()) relative.push_back(*hw / t.points[q].psi);
+  if (!relative.empty()) {
+    std::nth_element(relative.begin(), relative.begin() + relative.size() / 2, relative.end());
+    char b[64];
+    std::snprintf(b, sizeof b, "95 %% intervals: ±%.2g %% of ψ (median)", 100 * relative[relative.size() / 2]);
+    view.add_text(b, W - 300, 120, font, {20, 20, 20}, 0);
   }
   std::vector<render::Rgb> bands;
   std::vector<std::string> edges;
   const int n = static_cast<int>(levels.size()) - 1;
   for (int b = 0; b < n; ++b) bands.push_back(render::map_colour(render::ColourMap::Sequential, (b + 0.5) / n));
   for (double l : levels) edges.push_back(level_text(l));
-  if (lo <= levels.front()) edges.front() = "≤ " + edges.front();
-  view.add_band_bar(bands, edges, "ψ (log scale)", {W - 290, 160, W - 250, H - 160}, 15);
-  view.add_text(title, 150, H - 50, 20, {20, 20, 20});
+  if (lo <= kPsiFloor) edges.front() = "≤ " + edges.front();  // resting beds' bounds, drawn at the floor
+  const std::string scale = log_scale ? " (log scale)" : " (linear scale)";
+  view.add_band_bar(bands, edges, "ψ" + scale, {W - 290, 160, W - 250, H - 160}, 15);
+  view.add_text(title + scale + "; white lines: phase boundaries", 150, H - 50, 20, {20, 20, 20});
   return view.render();
 }
 

@@ -11,19 +11,24 @@ namespace rheomap {
 namespace fs = std::filesystem;
 namespace {
 
-// Candidates of a design sweep ranked by psi; * marks a high-damping suspended phase.
+// Candidates of a design sweep ranked by psi, each with its 95 % interval where run control gave
+// one (overlapping intervals: not told apart), and whether its phase is a high-damping suspended one.
 void print_ranking(const SweepTable& t, const std::vector<int>& ranked) {
   std::printf("\nrank  point ");
   for (const auto& a : t.axes) std::printf(" %16.16s", axis_title(a.key).c_str());
-  std::printf("  %-26s %8s\n", "phase", "psi");
+  std::printf("  %-26s %8s %8s  %s\n", "phase", "psi", "+- 95 %", "suspended");
   for (std::size_t r = 0; r < ranked.size(); ++r) {
     const auto& p = t.points[ranked[r]];
     std::printf("%4zu  %-6s", r + 1, p.folder.c_str());
     for (std::size_t a = 0; a < t.axes.size(); ++a) std::printf(" %16s", t.axes[a].text(p.values[a]).c_str());
-    std::printf("  %-26s %8.3f%s\n", p.phase ? phase_name(*p.phase).c_str() : "", p.psi,
-                is_high_damping_suspended(p.phase) ? " *" : "");
+    const auto hw = p.summary ? p.summary->psi_half_width() : std::nullopt;
+    char interval[16] = "-";
+    if (hw) std::snprintf(interval, sizeof interval, "%.3f", *hw);
+    std::printf("  %-26s %8.3f %8s  %s\n", p.phase ? phase_name(*p.phase).c_str() : "", p.psi, interval,
+                is_high_damping_suspended(p.phase) ? "yes" : "no");
   }
-  std::printf("* a high-damping suspended phase (%s)\n", high_damping_suspended_names().c_str());
+  std::printf("+- 95 %%: the half-width of psi's interval (-: none, a fixed-length run); suspended: %s\n",
+              high_damping_suspended_names().c_str());
 }
 
 // One picture per value of the third axis, side by side (or the one plane).
@@ -71,7 +76,7 @@ int write_maps(const fs::path& dir, bool quiet) {
     write_tiled(
         dir / "damping_contour.png", t,
         [&](const SweepPlane& p, const std::string& at) {
-          return damping_contour_picture(t, p, "Specific damping capacity ψ" + at + " (log scale); white lines: phase boundaries");
+          return damping_contour_picture(t, p, "Specific damping capacity ψ" + at);
         },
         quiet);
     write_tiled(
@@ -83,6 +88,8 @@ int write_maps(const fs::path& dir, bool quiet) {
     if (render::Image g = damping_vs_gamma_picture(t); !g.rgb.empty()) {
       render::write_png(g, (dir / "damping_vs_gamma.png").string());
       if (!quiet) std::printf("%s\n", (dir / "damping_vs_gamma.png").string().c_str());
+    } else {
+      std::filesystem::remove(dir / "damping_vs_gamma.png");  // an earlier map's, which this sweep no longer draws
     }
     write_tiled(
         dir / "damping_curves.png", t, [&](const SweepPlane& p, const std::string&) { return damping_curves_picture(t, p); },

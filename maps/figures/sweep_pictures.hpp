@@ -13,10 +13,11 @@ namespace rheomap {
 // A cell per point in its phase's colour, psi on it, a legend; on an (A, f) plane, lines of constant Gamma.
 render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const std::string& title);
 // Filled bands of psi with labelled iso-lines and the phase boundaries; empty when the plane has
-// fewer than 2 x 2 points or psi does not vary.
+// fewer than 2 x 2 points or psi does not vary. The title names what is drawn; the picture adds its
+// scale (log, or linear where psi spans less than a few 1-2-5 steps) and the boundaries' key.
 render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, const std::string& title);
 // psi against Gamma for every point run, one series per phase, with the points' intervals; empty
-// without points.
+// without points or where every point has one Gamma.
 render::Image damping_vs_gamma_picture(const SweepTable& t);
 // psi against f, a curve per amplitude, on an (A, f) plane; empty on another plane.
 render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p);

@@ -17,7 +17,7 @@ namespace {
 const std::vector<std::pair<std::string, std::string>>& sweep_pictures() {
   static const std::vector<std::pair<std::string, std::string>> p = {
       {"phase_map.png", "The phase of each point, ψ with its 95 % interval, lines of constant Γ."},
-      {"damping_contour.png", "ψ over the plane on a log scale, the phase boundaries in white."},
+      {"damping_contour.png", "ψ over the plane (log scale; linear over a narrow range), the phase boundaries in white."},
       {"damping_curves.png", "ψ against f at each amplitude: the damping curves."},
       {"damping_vs_gamma.png", "ψ against Γ for every point, by phase."},
       {"montage.png", "Each point's last frame, framed in its phase's colour."},

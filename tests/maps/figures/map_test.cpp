@@ -86,7 +86,8 @@ TEST(Map, StudyRanksByPsiAndOutlinesEachValuesRegion) {
   // The printed ranking: p005 (psi 9) first and marked as suspended, then by psi downwards.
   const auto first = out.find("   1  p005"), second = out.find("   2  p007"), last = out.find("   8  p000");
   ASSERT_NE(first, std::string::npos) << out;
-  EXPECT_NE(out.find('*', first), std::string::npos);
+  const std::string row = out.substr(first, out.find('\n', first) - first);
+  EXPECT_TRUE(row.ends_with("  yes")) << row;
   EXPECT_TRUE(second != std::string::npos && last != std::string::npos && first < second && second < last) << out;
   // sweep.csv carries the rank and the suspended mark.
   std::ifstream csv(dir / "sweep.csv");

@@ -26,7 +26,8 @@ namespace {
 // A 5 (A) x 5 (f) plane: solid at the lowest drive, bouncing beds, Leidenfrost, bidirectional
 // Leidenfrost at the highest, one undulation point and one failed point; psi from 0.002 to 4 over
 // the plane, its interval 2 % of it; the highest drive stopped at its maximum, not converged.
-fs::path make_plane() {
+// narrow: every point a bouncing bed with psi 1.5-1.9 (a screening's candidates), none failed.
+fs::path make_plane(bool narrow = false) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_pictures_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -41,19 +42,19 @@ fs::path make_plane() {
       sj["points"].push_back({{"index", n}, {"folder", folder}, {"values", {a[i], f[j]}}});
       fs::create_directories(dir / folder);
       const double w = 2 * M_PI * f[j], gamma = a[i] * w * w / 9.81;
-      if (n == 12) {
+      if (n == 12 && !narrow) {
         std::ofstream(dir / folder / "summary.json") << nlohmann::json{{"status", "failed"}, {"error", "overlap"}}.dump();
         continue;
       }
-      const std::string phase = n == 0 ? "solid" : n == 6 ? "undulations" : i + j <= 3 ? "bouncing_bed"
+      const std::string phase = narrow ? "bouncing_bed" : n == 0 ? "solid" : n == 6 ? "undulations" : i + j <= 3 ? "bouncing_bed"
                                                  : i + j <= 6                   ? "leidenfrost"
                                                                                 : "bidirectional_leidenfrost";
-      const double psi = n == 0 ? 0.002 : 8.0 * std::pow(0.5, i + j);
+      const double psi = narrow ? 1.5 + 0.05 * (i + j) : n == 0 ? 0.002 : 8.0 * std::pow(0.5, i + j);
       char reported[32];
       std::snprintf(reported, sizeof reported, "%.3g +- %.2g", psi, 0.02 * psi);
-      nlohmann::json psi_j = {{"value", psi}, {"half_width_95", n == 0 ? nlohmann::json(nullptr) : nlohmann::json(0.02 * psi)},
-                              {"upper_bound", n == 0 ? nlohmann::json(0.005) : nlohmann::json(nullptr)},
-                              {"reported", n == 0 ? "< 0.005" : reported}};
+      nlohmann::json psi_j = {{"value", psi}, {"half_width_95", n == 0 && !narrow ? nlohmann::json(nullptr) : nlohmann::json(0.02 * psi)},
+                              {"upper_bound", n == 0 && !narrow ? nlohmann::json(0.005) : nlohmann::json(nullptr)},
+                              {"reported", n == 0 && !narrow ? "< 0.005" : reported}};
       const nlohmann::json control = {{"stop_reason", n == 24 ? "maximum" : "converged"}};  // one point not converged
       std::ofstream(dir / folder / "summary.json") << nlohmann::json{{"status", "ok"},
                                                                      {"run_control", control},
@@ -135,6 +136,22 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
   // The failed point's cell blanked (a whole cell of the 5 x 5 frame: ~ (520 / 4)^2 / 2 px), not interpolated.
   EXPECT_TRUE(has_text(img, "failed"));
   EXPECT_GT(pixels_of(img, {225, 225, 225}), 5000);
+  EXPECT_TRUE(has_text(img, "95 % intervals: ±2 % of ψ (median)"));
+  fs::remove_all(dir);
+}
+
+TEST(Pictures, TheDampingContourOfANarrowRangeStepsEvenlyOnALinearScale) {
+  const fs::path dir = make_plane(true);
+  const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  const Image img = rheomap::damping_contour_picture(t, rheomap::sweep_plane(t), "Damping contour");
+  expect_legible_text(img);
+  EXPECT_TRUE(has_text(img, "ψ (linear scale)"));
+  // psi 1.5-1.9: the log scale's 1-2 would be one band; steps of 0.1 give four.
+  for (const char* edge : {"1.5", "1.6", "1.7", "1.8", "1.9"}) EXPECT_TRUE(has_text(img, edge)) << "no band edge " << edge;
+  for (int b = 0; b < 4; ++b)
+    EXPECT_GT(pixels_of(img, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, (b + 0.5) / 4)), 300)
+        << "band " << b << " of 4 is not drawn";
+  EXPECT_FALSE(rheomap::damping_vs_gamma_picture(t).rgb.empty());  // Gamma varies over this plane
   fs::remove_all(dir);
 }
 
