@@ -1,5 +1,7 @@
 // A parameter study (the paper's gap, diameter and container studies): for each high-damping
 // suspended phase, where on the plane it sits at each value of the third axis, as outlines.
+#include <algorithm>
+
 #include "maps/figures/sweep_pictures.hpp"
 #include "render/headless_context.hpp"
 
@@ -13,7 +15,9 @@ render::Image study_picture(const SweepTable& t) {
   const int values = static_cast<int>(param.values.size());
   std::vector<render::Image> panels;
   for (const Phase phase : kPhases) {
-    if (!is_high_damping_suspended(phase)) continue;
+    // A phase no point of the study holds gets no panel (an empty frame says nothing).
+    const bool held = std::any_of(t.points.begin(), t.points.end(), [&](const auto& q) { return q.phase == phase; });
+    if (!is_high_damping_suspended(phase) || !held) continue;
     const int W = 720, H = 640;
     render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
     render::PlaneView view(ctx, {0, 0, double(first.nx), double(first.nz)}, {130, 100, W - 30, H - 150});
@@ -22,7 +26,6 @@ render::Image study_picture(const SweepTable& t) {
     for (int k = 0; k <= first.nz; ++k) view.add_polyline({0.0, double(first.nx)}, {double(k), double(k)}, {225, 225, 225}, 1);
     std::vector<std::string> labels;
     std::vector<render::Rgb> colours;
-    int anywhere = 0;
     for (int v = 0; v < values; ++v) {
       const SweepPlane p = sweep_plane(t, v);
       const render::Rgb c = kValueColours[v % kValueColours.size()];
@@ -43,20 +46,17 @@ render::Image study_picture(const SweepTable& t) {
           if (!inside(i, k - 1)) view.add_polyline({i + d, i + 1 + d}, {k + d, k + d}, c, 3);
           if (!inside(i, k + 1)) view.add_polyline({i + d, i + 1 + d}, {k + 1 + d, k + 1 + d}, c, 3);
         }
-      anywhere += cells;
       labels.push_back(axis_title(param.key) + " = " + param.text(param.values[v]) + (cells ? "" : " (none)"));
       colours.push_back(c);
     }
     view.add_rectangle({0, 0, double(first.nx), double(first.nz)}, {40, 40, 40}, 1.5);
     label_plane(view, t, first, 1.0, 1.0, font);
-    if (!anywhere)  // say it: an empty frame reads as a drawing that failed
-      view.add_text("no point of the study is " + phase_title(phase), static_cast<int>(view.px_x(first.nx / 2.0)),
-                    static_cast<int>(view.px_y(first.nz / 2.0)), 16, {90, 90, 90}, 1, render::Rgb{255, 255, 255});
     view.add_text(phase_title(phase) + ": its region at each value", 130, H - 40, 18, {20, 20, 20});
     view.add_legend(labels, colours, W - 330, H - 60);
     panels.push_back(view.render());
   }
-  return render::tile(panels, 3);
+  if (panels.empty()) return {};
+  return render::tile(panels, std::min<int>(3, static_cast<int>(panels.size())));
 }
 
 }  // namespace rheomap

@@ -100,8 +100,14 @@ int write_maps(const fs::path& dir, bool quiet) {
         if (!quiet) std::printf("%s\n", (dir / "ranking.png").string().c_str());
       }
     if (t.axes.size() == 3) {
-      render::write_png(study_picture(t), (dir / "hdsp_regions.png").string());
-      if (!quiet) std::printf("%s\n", (dir / "hdsp_regions.png").string().c_str());
+      if (render::Image s = study_picture(t); !s.rgb.empty()) {
+        render::write_png(s, (dir / "hdsp_regions.png").string());
+        if (!quiet) std::printf("%s\n", (dir / "hdsp_regions.png").string().c_str());
+      } else {
+        std::filesystem::remove(dir / "hdsp_regions.png");  // an earlier map's: no point is in such a phase now
+        if (!quiet) std::printf("no point is in a high-damping suspended phase (%s): no hdsp_regions.png\n",
+                                high_damping_suspended_names().c_str());
+      }
     }
   });
 }

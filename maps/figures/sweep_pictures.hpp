@@ -26,8 +26,8 @@ render::Image ranking_picture(const SweepTable& t);
 // The last frame of each point, framed in its phase's colour, psi on it.
 render::Image montage_picture(const std::filesystem::path& dir, const SweepTable& t, const SweepPlane& p,
                               const std::string& title);
-// A three-axis sweep: a panel per high-damping suspended phase, the outline of its region on the
-// plane for each value of the third axis.
+// A three-axis sweep: a panel per high-damping suspended phase that some point holds, the outline
+// of its region on the plane for each value of the third axis; empty where no point holds one.
 render::Image study_picture(const SweepTable& t);
 
 }  // namespace rheomap

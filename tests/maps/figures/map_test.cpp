@@ -104,10 +104,11 @@ TEST(Map, StudyRanksByPsiAndOutlinesEachValuesRegion) {
   for (const auto& [key, value] : rheomap::render::read_png_text((dir / "phase_map.png").string())) text[key] = value;
   EXPECT_TRUE(text["Software"].starts_with("rheomap 0.")) << text["Software"];
   EXPECT_EQ(text["Comment"], "rheomap map " + dir.string());
-  // The study picture: three panels of 720 x 640; the plot of each spans x 130..690, y 100..490,
-  // 2 x 2 cells of 195 px centred at (410, 295).
+  // The study picture: a panel of 720 x 640 for Leidenfrost alone (the other high-damping phases
+  // hold no point: no empty panels); its plot spans x 130..690, y 100..490, 2 x 2 cells of 195 px
+  // centred at (410, 295).
   const auto study = rheomap::render::read_png((dir / "hdsp_regions.png").string());
-  ASSERT_EQ(study.width, 3 * 720);
+  ASSERT_EQ(study.width, 720);
   const std::array<int, 3> blue{31, 119, 180}, red{214, 39, 40};  // gap 4 mm, gap 6 mm
   const Found b = find_colour(study, blue, 130, 690, 100, 500), r = find_colour(study, red, 130, 690, 100, 500);
   ASSERT_GT(b.n, 500);
@@ -120,11 +121,17 @@ TEST(Map, StudyRanksByPsiAndOutlinesEachValuesRegion) {
   EXPECT_NEAR(r.x_min, 220, 4);
   EXPECT_NEAR(r.x_max, 610, 4);
   EXPECT_NEAR(r.y_min, 300, 4);
-  // The other two panels' plots hold no region: no outline there.
-  for (int panel : {1, 2}) {
-    EXPECT_EQ(find_colour(study, blue, panel * 720 + 130, panel * 720 + 690, 100, 500).n, 0) << panel;
-    EXPECT_EQ(find_colour(study, red, panel * 720 + 130, panel * 720 + 690, 100, 500).n, 0) << panel;
+  // Every point a bouncing bed: no such picture (the earlier one removed), and the map says why.
+  for (int n = 0; n < 8; ++n) {
+    char folder[8];
+    std::snprintf(folder, sizeof folder, "p%03d", n);
+    std::ofstream(dir / folder / "summary.json")
+        << nlohmann::json{{"phase", "bouncing_bed"}, {"specific_damping_capacity", 1.0 + n / 10.0}, {"gamma", 1.0}, {"status", "ok"}}.dump();
   }
+  const std::string again = run_and_capture(std::string(RHEOMAP_BINARY) + " map " + dir.string(), code);
+  ASSERT_EQ(code, 0) << again;
+  EXPECT_FALSE(fs::exists(dir / "hdsp_regions.png"));
+  EXPECT_NE(again.find("no point is in a high-damping suspended phase"), std::string::npos) << again;
   fs::remove_all(dir);
 }
 
