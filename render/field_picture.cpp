@@ -21,8 +21,10 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   }
   view.add_rectangle(box, {40, 40, 40}, std::max(1.5, H / 360.0));
   view.add_axes(box, "x [mm]", "z [mm]");
+  // A robust range leaves the few cells above it in the top colour: the bar says so.
+  const bool clipped = std::any_of(values.begin(), values.end(), [&](double v) { return v > s.hi; });
   view.add_colour_bar(s.map, s.lo, s.hi, s.quantity,
-                      {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20});
+                      {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, clipped);
   view.add_text(s.title, plot.left, H - std::max(28, H / 16), std::max(12, H / 36), {20, 20, 20});
   return view.render();
 }

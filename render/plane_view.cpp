@@ -404,7 +404,7 @@ void PlaneView::add_band_bar(const std::vector<Rgb>& bands, const std::vector<st
   add_text(title, where.left, where.top + font_px, font_px + 2, ink, 0);
 }
 
-void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where) {
+void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where, bool clipped) {
   auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi));
   impl_->luts.push_back(lut);
   vtkNew<vtkScalarBarActor> bar;
@@ -417,7 +417,7 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
   for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) ticks->InsertNextValue(v + 0.0);
   bar->SetUseCustomLabels(true);
   bar->SetCustomLabels(ticks);
-  bar->SetLabelFormat("%-#.3g");
+  bar->SetLabelFormat("%-.3g");  // 0.05, not 0.0500
   bar->UnconstrainedFontSizeOn();
   bar->SetBarRatio(0.25);
   bar->SetVerticalTitleSeparation(std::max(6, height_ / 40));
@@ -428,6 +428,12 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
   for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()})
     set_font(p, std::max(12, height_ / 45), 0.1, 0.1, 0.1);
   impl_->renderer->AddActor2D(bar);
+  if (clipped) {  // values beyond the range drawn in its end colours
+    char b[64];
+    if (map == ColourMap::Diverging && lo == -hi) std::snprintf(b, sizeof b, "end colours:\n|value| ≥ %.3g", hi);
+    else std::snprintf(b, sizeof b, "top colour:\n≥ %.3g", hi);
+    add_text(b, where.left, where.bottom - std::max(12, height_ / 45) - 50, std::max(kSmallestFontPx, height_ / 55), {20, 20, 20});
+  }
 }
 
 void PlaneView::add_axes(WorldRect w, const std::string& x_title, const std::string& z_title) {

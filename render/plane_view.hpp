@@ -74,7 +74,8 @@ class PlaneView {
   // added so far (for placing labels).
   static PixelRect estimated_box(const std::string& text, int x_px, int y_px, int size_px, int align);
   bool clear_of_text(const PixelRect& r) const;
-  void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where);
+  // clipped: some values lie beyond [lo, hi] and take its end colours; a note under the bar says so.
+  void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where, bool clipped = false);
   // A bar of discrete bands, bottom to top, each edge labelled (edges.size() == bands.size() + 1).
   void add_band_bar(const std::vector<Rgb>& bands, const std::vector<std::string>& edges, const std::string& title,
                     PixelRect where, int font_px);

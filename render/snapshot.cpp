@@ -20,7 +20,7 @@ SnapshotRenderer::SnapshotRenderer(HeadlessContext& ctx, const SnapshotStyle& s)
   title_ = view_->add_text("", plot.left, H - std::max(28, H / 16), std::max(12, H / 36), {20, 20, 20});
   if (!s.quantity.empty())
     view_->add_colour_bar(s.map, s.lo, s.hi, s.quantity,
-                          {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20});
+                          {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, s.clipped);
   // A round length near a fifth of the box width.
   const double target = 0.2 * s.box_width_m;
   const double p10 = std::pow(10.0, std::floor(std::log10(target)));

@@ -19,6 +19,7 @@ struct SnapshotStyle {
   ColourMap map = ColourMap::Sequential;
   double lo = 0, hi = 1;
   Rgb single_colour{70, 110, 180};
+  bool clipped = false;  // some values lie beyond [lo, hi] (a robust range): the bar says so
   bool thumbnail = false;  // the box filling the picture: no title, colour bar or scale bar (a montage's tile)
 };
 

@@ -122,6 +122,7 @@ int render_run(const RenderRequest& r) {
       if (!(m > 0)) m = 1;
       style.lo = q->map == render::ColourMap::Diverging ? -m : 0.0;
       style.hi = m;
+      style.clipped = std::any_of(all.begin(), all.end(), [&](float v) { return v > m; });
     }
     std::vector<float> x(run.particles()), z(run.particles()), radius(run.radius_m().begin(), run.radius_m().end());
     auto split = [&](const RunFrame& f) {

@@ -1,5 +1,6 @@
 // Rendering looks at its pixels: known spheres at known places in known colours, background
 // elsewhere; fields give their colours; EGL and OSMesa agree; nothing is blank.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -165,6 +166,13 @@ TEST(Render, FieldPictureShowsTheFieldItsBarAndArrows) {
     darker += with.rgb[p] + with.rgb[p + 1] + with.rgb[p + 2] + 150 < without.rgb[p] + without.rgb[p + 1] + without.rgb[p + 2];
   EXPECT_GT(darker, 500u);
   write_png(with, (std::filesystem::temp_directory_path() / "rheomap_field_test.png").string());
+  // Every value within the range: no note; one cell above it: the bar says its top colour means ≥.
+  auto noted = [](const Image& img) {
+    return std::any_of(img.texts.begin(), img.texts.end(), [](const TextBox& t) { return t.text == "top colour:\n≥ 0.5"; });
+  };
+  EXPECT_FALSE(noted(without));
+  st.hi = 0.5;  // phi reaches 0.57
+  EXPECT_TRUE(noted(draw_field(ctx, g, phi, {}, {}, st)));
 }
 
 }  // namespace
