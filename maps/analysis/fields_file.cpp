@@ -20,6 +20,16 @@ FieldsFile FieldsFile::read(const std::filesystem::path& file) {
     out.phase_binned[name] = h5::read_doubles(f, "/phase_binned/" + name);
     out.profiles[name] = h5::read_doubles(f, "/profiles/" + name);
   }
+  const std::size_t plane = static_cast<std::size_t>(out.nx) * out.nz;
+  if (h5::exists(f, "/period_binned/packing_fraction")) {
+    out.period_packing_fraction = h5::read_doubles(f, "/period_binned/packing_fraction");
+    const std::size_t bins = plane ? out.period_packing_fraction.size() / plane : 0;
+    if (out.phase_bins <= 0 || bins == 0 || bins % out.phase_bins || bins * plane != out.period_packing_fraction.size())
+      throw h5::Error(file.string() + ": /period_binned/packing_fraction is not whole cycles of the phase bins");
+    out.period_cycles = static_cast<int>(bins / out.phase_bins);
+  } else {  // written before the period's bins were kept
+    out.period_packing_fraction = out.phase_binned.at("packing_fraction");
+  }
   return out;
 }
 
@@ -52,6 +62,10 @@ void FieldsFile::write(const std::filesystem::path& file, const RunAnalysis& a, 
       }
       h5::write_array(bin, name, all, {nb, nz, nx});
     }
+    h5::Handle period = h5::create_group(f, "period_binned");
+    std::vector<double> phi;
+    for (const auto& b : a.period_binned) phi.insert(phi.end(), b.packing_fraction.begin(), b.packing_fraction.end());
+    h5::write_array(period, "packing_fraction", phi, {a.period_binned.size(), nz, nx});
   }
   std::filesystem::rename(tmp, file);
 }

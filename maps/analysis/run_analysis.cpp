@@ -252,6 +252,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   }
   a.time_averaged = cg::fields_from(cells, all);
   for (const auto& b : bins) a.phase_binned.push_back(cg::fields_from(cells, b));
+  for (const auto& b : period_bins) a.period_binned.push_back(cg::fields_from(cells, b));
 
   // Order parameters.
   OrderParameters& o = a.order;

@@ -25,6 +25,9 @@ struct RunAnalysis {
   // Bin b covers drive phase [2 pi (b - s) / B, 2 pi (b + 1 - s) / B), s = half a frame spacing in
   // bins (B / (2 fpc)), so that no recorded frame sits on an edge.
   std::vector<cg::Fields> phase_binned;
+  // The same bins over the motion's whole period (order.period_cycles cycles, period x B bins, cycle
+  // by cycle): a bed that lands every second cycle is seen landing.
+  std::vector<cg::Fields> period_binned;
   OrderParameters order;
   Phase phase = Phase::solid;
   // The phase rules read a bed under gravity along the drive; one without (weightless, or gravity

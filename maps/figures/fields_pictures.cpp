@@ -97,28 +97,39 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     st.title = titled("Mean speed |u|");
     st.hi = robust_max(speed);
     render::write_png(render::draw_field(ctx, grid, speed, {}, {}, st), (fs::path(dir) / "fields" / "speed.png").string());
-    // By drive phase: a panel per bin on one canvas and one colour range, the point named above them.
-    const auto& phi_bins = f.phase_binned.at("packing_fraction");
+    // By drive phase over the motion's period (a bed landing every second cycle is seen landing):
+    // a panel per bin, a row of four (one cycle: two rows) or a row per cycle, one colour range, the
+    // point named above them.
+    const auto& phi_bins = f.period_packing_fraction;
     {
-      const int PW = 1600, PH = 580, columns = 4, rows = (bins + columns - 1) / columns;
-      render::HeadlessContext canvas(render::parse_backend(gl), PW, PH);
+      const int period = f.period_cycles, panels = period * bins, columns = period == 1 ? 4 : bins;
+      const int rows = (panels + columns - 1) / columns;
       const double lx = s.container.size_m.x, lz = s.container.size_m.z, gx = 0.12 * lx, gz = 0.35 * lz;
+      const int PW = period == 1 ? 1600 : 2400;  // the panels' height from their width: the box's own shape
+      const int PH = 130 + static_cast<int>(rows * (PW - 200.0) / columns * (lz + gz) / (lx + gx));
+      render::HeadlessContext canvas(render::parse_backend(gl), PW, PH);
       render::PlaneView view(canvas, {0, 0, columns * (lx + gx), rows * (lz + gz)}, {30, 40, PW - 170, PH - 90});
       const int font = 16;
-      for (int b = 0; b < bins; ++b) {
+      for (int b = 0; b < panels; ++b) {
         const int col = b % columns, row = rows - 1 - b / columns;
         const double x0 = col * (lx + gx), z0 = row * (lz + gz);
         std::vector<double> one(phi_bins.begin() + static_cast<long>(b) * nx * nz, phi_bins.begin() + static_cast<long>(b + 1) * nx * nz);
         view.add_scalar_field({nx, nz, x0, z0, f.dx_m, f.dz_m}, one, render::ColourMap::Sequential, 0, 0.65);
         view.add_rectangle({x0, z0, x0 + lx, z0 + lz}, {40, 40, 40}, 1.5);
         char caption[64];
-        std::snprintf(caption, sizeof caption, "%.0f–%.0f° of the cycle", 360.0 * b / bins, 360.0 * (b + 1) / bins);
+        const int in_cycle = b % bins;
+        if (period == 1)
+          std::snprintf(caption, sizeof caption, "%.0f–%.0f° of the cycle", 360.0 * in_cycle / bins, 360.0 * (in_cycle + 1) / bins);
+        else
+          std::snprintf(caption, sizeof caption, "cycle %d of %d, %.0f–%.0f°", b / bins + 1, period, 360.0 * in_cycle / bins,
+                        360.0 * (in_cycle + 1) / bins);
         view.add_text(caption, static_cast<int>(view.px_x(x0)), static_cast<int>(view.px_y(z0 + lz)) + 6, font, {20, 20, 20});
       }
-      char head[200];
+      char head[240];
       const std::string where = summary_phase.empty() ? "" : ", " + summary_phase;
-      std::snprintf(head, sizeof head, "Packing fraction φ at each %s of the drive cycle: A = %.3g mm, f = %.3g Hz, Γ = %.3g%s",
-                    bins == 8 ? "eighth" : "phase bin", s.drive.amplitude_m * 1e3, s.drive.frequency_hz,
+      const std::string over = period == 1 ? "of the drive cycle" : "of each of the " + std::to_string(period) + " cycles of the motion's period";
+      std::snprintf(head, sizeof head, "Packing fraction φ at each %s %s: A = %.3g mm, f = %.3g Hz, Γ = %.3g%s",
+                    bins == 8 ? "eighth" : "phase bin", over.c_str(), s.drive.amplitude_m * 1e3, s.drive.frequency_hz,
                     drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)), where.c_str());
       view.add_text(head, 30, PH - 45, 20, {20, 20, 20});
       char box[96];

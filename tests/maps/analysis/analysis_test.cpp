@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "maps/analysis/fields_file.hpp"
 #include "maps/analysis/phase_classifier.hpp"
 #include "maps/analysis/roll_modes.hpp"
 #include "maps/analysis/run_analysis.hpp"
@@ -366,18 +367,29 @@ TEST(Analysis, APeriodDoubledBouncingBedIsNotLeidenfrost) {
     EXPECT_GT(a.order.flight_fraction, 0.5);
     EXPECT_GT(a.order.phi_max, 0.4);
     if (k.period > 1) {  // the trap: judged by one cycle's phase bins, the floor looks dilute
-      double floor_one_cycle = 0;
       const cg::PlaneCells cells = cg::cells_for_box(0.02, 0.006, 0.03, 0.5 * 0.002);
-      for (const auto& b : a.phase_binned) {
-        const auto prof = cg::profile_over_x(cells, b.packing_fraction);
-        double sum = 0;
-        int n = 0;
-        for (int z = 0; z < cells.nz; ++z)
-          if (cells.z_m(z) < 0.002 && std::isfinite(prof[z])) sum += prof[z], ++n;
-        if (n) floor_one_cycle = std::max(floor_one_cycle, sum / n);
-      }
+      auto densest_floor = [&](const std::vector<cg::Fields>& bins) {  // over the bins, the floor layer's phi
+        double densest = 0;
+        for (const auto& b : bins) {
+          const auto prof = cg::profile_over_x(cells, b.packing_fraction);
+          double sum = 0;
+          int n = 0;
+          for (int z = 0; z < cells.nz; ++z)
+            if (cells.z_m(z) < 0.002 && std::isfinite(prof[z])) sum += prof[z], ++n;
+          if (n) densest = std::max(densest, sum / n);
+        }
+        return densest;
+      };
+      const double floor_one_cycle = densest_floor(a.phase_binned);
       EXPECT_LE(floor_one_cycle, 0.5 * a.order.phi_max);
       EXPECT_GT(a.order.phi_floor, 0.5 * a.order.phi_max);
+      // The bins over the whole period see it land, and fields.h5 keeps them for the pictures.
+      ASSERT_EQ(a.period_binned.size(), static_cast<std::size_t>(8 * k.period)) << k.name;
+      EXPECT_GT(densest_floor(a.period_binned), 0.5 * a.order.phi_max) << k.name;
+      FieldsFile::write(dir / "fields.h5", a, AnalysisOptions{});
+      const FieldsFile f = FieldsFile::read(dir / "fields.h5");
+      EXPECT_EQ(f.period_cycles, k.period) << k.name;
+      EXPECT_EQ(f.period_packing_fraction.size(), static_cast<std::size_t>(8 * k.period) * f.nx * f.nz) << k.name;
     }
     fs::remove_all(dir);
   }
