@@ -202,18 +202,48 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   }
   // A point's label above right of it, else where it first stays inside the chart and off the texts
   // already drawn (a level line's label, another point's): above left, below right, below left.
+  // Where it can, a place that no series' line or level line crosses either: no label struck through.
   const int chart_right = static_cast<int>(f.view->px_x(kWidth));
+  std::vector<std::array<double, 4>> segments;  // the joined series' lines, in pixels
+  for (const auto& s : series) {
+    if (!s.joined) continue;
+    double last_x = 0, last_y = 0;
+    bool have_last = false;
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!(s.x[k] > 0 && s.y[k] > 0)) continue;
+      const double px = f.view->px_x(f.wx(std::log10(s.x[k]))), py = f.view->px_y(f.wy(std::log10(s.y[k])));
+      if (have_last) segments.push_back({last_x, last_y, px, py});
+      last_x = px, last_y = py, have_last = true;
+    }
+  }
+  for (const auto& l : lines)
+    if (l.y > 0) {
+      const double py = f.view->px_y(f.wy(std::log10(l.y)));
+      segments.push_back({f.view->px_x(0), py, f.view->px_x(kWidth), py});
+    }
+  auto struck = [&](const PixelRect& b) {
+    for (const auto& [x0, y0, x1, y1] : segments) {
+      // The segment clipped to the box's x range, then its y range there against the box's.
+      const double lo = std::max<double>(b.left, std::min(x0, x1)), hi = std::min<double>(b.right, std::max(x0, x1));
+      if (lo > hi) continue;
+      auto y_at = [&](double x) { return x1 == x0 ? y0 : y0 + (y1 - y0) * (x - x0) / (x1 - x0); };
+      const double ya = x1 == x0 ? std::min(y0, y1) : y_at(lo), yb = x1 == x0 ? std::max(y0, y1) : y_at(hi);
+      if (std::max(ya, yb) >= b.bottom && std::min(ya, yb) <= b.top) return true;
+    }
+    return false;
+  };
   auto label_point = [&](const std::string& t, double x, double y, const Rgb& colour) {
     const int px = static_cast<int>(f.view->px_x(x)), py = static_cast<int>(f.view->px_y(y));
     const std::array<std::array<int, 3>, 4> places = {{{px + 8, py + 4, 0}, {px - 8, py + 4, 2}, {px + 8, py - font - 6, 0},
                                                        {px - 8, py - font - 6, 2}}};
-    for (const auto& [lx, ly, align] : places) {
-      const PixelRect box = PlaneView::estimated_box(t, lx, ly, font, align);
-      if (box.right <= chart_right && f.view->clear_of_text(box)) {
-        f.view->add_text(t, lx, ly, font, colour, align);
-        return;
+    for (const bool avoid_lines : {true, false})
+      for (const auto& [lx, ly, align] : places) {
+        const PixelRect box = PlaneView::estimated_box(t, lx, ly, font, align);
+        if (box.right <= chart_right && f.view->clear_of_text(box) && !(avoid_lines && struck(box))) {
+          f.view->add_text(t, lx, ly, font, colour, align);
+          return;
+        }
       }
-    }
     f.view->add_text(t, px + 8, py + 4, font, colour);
   };
   const double mark = 0.008;

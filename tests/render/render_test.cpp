@@ -224,3 +224,27 @@ TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRange) {
   EXPECT_EQ(tick_values(30, 44), (std::vector<double>{30, 35, 40, 45}));
   EXPECT_EQ(tick_values(0.0051, 0.0062), (std::vector<double>{0.005, 0.0055, 0.006, 0.0065}));
 }
+
+namespace rheomap::render {
+namespace {
+
+// A point's label goes where no line strikes it through: beside a point just under a steep line,
+// the first place (above right) is crossed by it, and the label takes another.
+TEST(Chart, APointsLabelKeepsOffTheLines) {
+  HeadlessContext ctx(GlBackend::Egl, 1280, 800);
+  auto line = PointSeries::named("line", {214, 39, 40});
+  for (double x : {1.0, 100.0}) line.x.push_back(x), line.y.push_back(x);
+  auto point = PointSeries::named("point", {31, 119, 180}, false);
+  point.x = {10.0}, point.y = {9.3}, point.labels = {"a long label"};
+  const Image img = draw_log_log(ctx, "labels", "x", "y", {line, point});
+  const auto label = std::find_if(img.texts.begin(), img.texts.end(), [](const TextBox& t) { return t.text == "a long label"; });
+  ASSERT_NE(label, img.texts.end());
+  int struck = 0;  // the line's red inside the label's box
+  for (int y = std::max(0, label->bottom); y < std::min(img.height, label->top); ++y)
+    for (int x = std::max(0, label->left); x < std::min(img.width, label->right); ++x)
+      struck += channel_distance(img.at(x, y), {214, 39, 40}) <= 30;
+  EXPECT_EQ(struck, 0) << "the label at [" << label->left << ", " << label->right << "] x [" << label->bottom << ", " << label->top << "]";
+}
+
+}  // namespace
+}  // namespace rheomap::render
