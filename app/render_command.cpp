@@ -29,7 +29,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--range", opts->second, "lo:hi colour range, to compare runs side by side");
   cmd->add_option("--fps", req->fps, "Movie frames per second (default 25)");
   cmd->add_option("--frames-per-cycle", req->frames_per_cycle, "Movie frames per drive cycle (a divisor of the recorded)");
-  cmd->add_option("--cycles", opts->third, "FIRST:LAST drive cycles in the movie (default: all recorded)");
+  cmd->add_option("--cycles", opts->third, "FIRST:LAST drive cycles in the movie, counted from 1 as the pictures count them (default: all recorded)");
   cmd->add_flag("--quiet", req->quiet, "No progress line");
   auto fields = std::make_shared<bool>(false), energy = std::make_shared<bool>(false), series = std::make_shared<bool>(false);
   cmd->add_flag("--series", *series,

@@ -144,13 +144,14 @@ int render_run(const RenderRequest& r) {
       return fail("--frames-per-cycle " + std::to_string(r.frames_per_cycle) + ": must divide the " + std::to_string(rec_fpc) +
                   " frames per cycle the run recorded");
     const int every = r.frames_per_cycle ? rec_fpc / r.frames_per_cycle : 1;
-    const int c_first = run.cycle_of_frame(0), c_last = run.cycle_of_frame(run.frames() - 1);
+    // Cycles counted from 1, as every picture counts them (the reader's index is from 0).
+    const int c_first = run.cycle_of_frame(0) + 1, c_last = run.cycle_of_frame(run.frames() - 1) + 1;
     const int a = r.first_cycle >= 0 ? r.first_cycle : c_first, b = r.last_cycle >= 0 ? r.last_cycle : c_last;
     if (a < c_first || b > c_last || a > b)
       return fail("--cycles " + std::to_string(a) + ":" + std::to_string(b) + ": the run recorded cycles " +
                   std::to_string(c_first) + ".." + std::to_string(c_last));
     for (std::size_t k = 0; k < run.frames(); ++k) {
-      const int c = run.cycle_of_frame(k);
+      const int c = run.cycle_of_frame(k) + 1;
       if (c >= a && c <= b && (k + 1) % every == 0) movie_frames.push_back(k);
     }
     if (r.movie || r.png_frames) {

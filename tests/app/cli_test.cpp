@@ -678,8 +678,8 @@ TEST(CliRender, SnapshotAndMovieByDefault) {
     EXPECT_GT(rheomap::render::read_png(e.path().string()).non_background_fraction(), 0.01) << e.path();
   }
   EXPECT_EQ(frames, 8);
-  // A chosen number of frames per cycle, over a chosen range of cycles (the run recorded cycle 1).
-  ASSERT_EQ(run("render " + out.string() + " --movie --frames-per-cycle 2 --cycles 1:1 --quiet --size 320x180").code, 0);
+  // A chosen number of frames per cycle, over a chosen range of cycles (the run recorded the second).
+  ASSERT_EQ(run("render " + out.string() + " --movie --frames-per-cycle 2 --cycles 2:2 --quiet --size 320x180").code, 0);
   EXPECT_EQ(
       capture("ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 " + (out / "movie.mp4").string()),
       "2\n");
@@ -699,7 +699,7 @@ TEST(CliRender, BadInputIsAClearErrorNeverACrash) {
   expect_2(out.string() + " --color-by colour", "unknown quantity");
   expect_2(out.string() + " --gl glx", "egl or osmesa");
   expect_2(out.string() + " --range 1:0", "--range");
-  expect_2(out.string() + " --movie --cycles 0:1", "recorded cycles 1..1");
+  expect_2(out.string() + " --movie --cycles 1:2", "recorded cycles 2..2");  // counted from 1, as the pictures count
   expect_2(out.string() + " --movie --frames-per-cycle 3", "must divide");
   expect_2((out.parent_path() / "nothing").string(), "missing or not an HDF5 file");
   // Truncated: the first 4 kB of a real run.
