@@ -1,6 +1,7 @@
 #include "sim/host.hpp"
 
 #include <complex>
+#include <numbers>
 
 namespace rheomap {
 
@@ -11,6 +12,20 @@ HostResponse steady_response(const HostSpec& h, double mass_kg, double frequency
   const std::complex<double> ratio = h.base() ? std::complex<double>{k, c * w} / dynamic : 1.0 / dynamic;
   const double amplitude_in = h.base() ? h.base_amplitude_m : h.force_amplitude_N;
   return {amplitude_in * std::abs(ratio), -std::arg(ratio)};
+}
+
+double peak_steady_amplitude_m(const HostSpec& h, double mass_kg) {
+  // One maximum, near sqrt(k / m): golden-section search over a factor 3 either side of it.
+  const double f0 = std::sqrt(h.stiffness_N_m() / mass_kg) / (2 * std::numbers::pi);
+  const double r = (std::sqrt(5.0) - 1) / 2;
+  double a = f0 / 3, b = 3 * f0, c = b - r * (b - a), d = a + r * (b - a);
+  auto x = [&](double f) { return steady_response(h, mass_kg, f).amplitude_m; };
+  for (int k = 0; k < 100 && b - a > 1e-12 * f0; ++k) {
+    if (x(c) > x(d)) b = d;
+    else a = c;
+    c = b - r * (b - a), d = a + r * (b - a);
+  }
+  return x(0.5 * (a + b));
 }
 
 HostMotion::Excitation HostMotion::at(const HostSpec& h, double omega_rad_s, double t_s) {

@@ -36,6 +36,9 @@ struct HostResponse {
   double phase_rad = 0;  // lag behind the excitation, in [0, pi] for a force
 };
 HostResponse steady_response(const HostSpec& h, double mass_kg, double frequency_hz);
+// The largest steady amplitude of that mass on the host over all frequencies (at its resonance):
+// the peak a damper is judged against.
+double peak_steady_amplitude_m(const HostSpec& h, double mass_kg);
 
 // The host's state, stepped like the particles: kick() after the forces at t (v from t - dt/2 to
 // t + dt/2, centred dashpot: second order and stable for any damping), drift() to t + dt.

@@ -78,6 +78,35 @@ MeasuredResponse measure_host_response(const RunReader& run) {
   return m;
 }
 
+namespace {
+// The largest of the sampled amplitudes, refined by the vertex of the parabola through it and its
+// neighbours where that lies between them.
+struct Peak {
+  std::size_t top = 0;
+  double frequency_hz = 0, amplitude_m = 0;
+};
+Peak peak_of(const std::vector<double>& f, const std::vector<double>& x) {
+  Peak pk;
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (x[i] > x[pk.top]) pk.top = i;
+  const std::size_t top = pk.top;
+  pk.frequency_hz = f[top], pk.amplitude_m = x[top];
+  if (top > 0 && top + 1 < x.size()) {
+    const double x0 = f[top - 1], x1 = f[top], x2 = f[top + 1];
+    const double y0 = x[top - 1], y1 = x[top], y2 = x[top + 1];
+    const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+    const double A = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
+    const double B = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
+    const double C = (x1 * x2 * (x1 - x2) * y0 + x2 * x0 * (x2 - x0) * y1 + x0 * x1 * (x0 - x1) * y2) / d;
+    if (A < 0) {
+      const double xv = -B / (2 * A);
+      if (xv > x0 && xv < x2) pk.frequency_hz = xv, pk.amplitude_m = C - B * B / (4 * A);
+    }
+  }
+  return pk;
+}
+}  // namespace
+
 FrequencyResponse frequency_response(const HostSpec& h, double particle_mass_kg, std::vector<MeasuredResponse> points) {
   FrequencyResponse r;
   r.host = h, r.particle_mass_kg = particle_mass_kg;
@@ -86,24 +115,18 @@ FrequencyResponse frequency_response(const HostSpec& h, double particle_mass_kg,
   const double k = h.stiffness_N_m();
   r.empty_hz = std::sqrt(k / h.mass_kg) / (2 * std::numbers::pi);
   r.rigid_hz = std::sqrt(k / (h.mass_kg + particle_mass_kg)) / (2 * std::numbers::pi);
+  r.empty_peak_m = peak_steady_amplitude_m(h, h.mass_kg);
   const auto& p = r.points;
   if (p.empty()) return r;
-  std::size_t top = 0;
-  for (std::size_t i = 1; i < p.size(); ++i)
-    if (p[i].amplitude_m > p[top].amplitude_m) top = i;
-  r.peak_hz = p[top].frequency_hz, r.peak_amplitude_m = p[top].amplitude_m;
-  if (top > 0 && top + 1 < p.size()) {  // the vertex of the parabola through the top three
-    const double x0 = p[top - 1].frequency_hz, x1 = p[top].frequency_hz, x2 = p[top + 1].frequency_hz;
-    const double y0 = p[top - 1].amplitude_m, y1 = p[top].amplitude_m, y2 = p[top + 1].amplitude_m;
-    const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
-    const double A = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
-    const double B = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
-    const double C = (x1 * x2 * (x1 - x2) * y0 + x2 * x0 * (x2 - x0) * y1 + x0 * x1 * (x0 - x1) * y2) / d;
-    if (A < 0) {
-      const double xv = -B / (2 * A);
-      if (xv > x0 && xv < x2) r.peak_hz = xv, r.peak_amplitude_m = C - B * B / (4 * A);
-    }
+  std::vector<double> f, x, rigid;
+  for (const auto& q : p) {
+    f.push_back(q.frequency_hz), x.push_back(q.amplitude_m);
+    rigid.push_back(steady_response(h, h.mass_kg + particle_mass_kg, q.frequency_hz).amplitude_m);
   }
+  const Peak peak = peak_of(f, x);
+  const std::size_t top = peak.top;
+  r.peak_hz = peak.frequency_hz, r.peak_amplitude_m = peak.amplitude_m, r.peak_half_width_m = p[top].amplitude_half_width_m;
+  r.rigid_peak_m = peak_of(f, rigid).amplitude_m;  // read as the runs are: the grid's resolution cancels
   // The SDOF's peak amplification Q = 1 / (2 zeta sqrt(1 - zeta^2)), solved for zeta (a base
   // excitation's transmissibility peaks at the same Q to first order in zeta).
   r.amplification = r.peak_amplitude_m / (h.base() ? h.base_amplitude_m : h.force_amplitude_N / k);
@@ -155,9 +178,43 @@ void FrequencyResponse::write_json(const std::string& path) const {
   j["effective_damping_ratio"] = {{"from_peak", zeta_from_peak},
                                   {"from_half_power", zeta_half_power ? nlohmann::json(*zeta_half_power) : nlohmann::json()}};
   j["resonance_hz"] = {{"measured", peak_hz}, {"empty_host", empty_hz}, {"rigid_added_mass", rigid_hz}};
-  const HostResponse empty_peak = steady_response(host, host.mass_kg, empty_hz);
-  j["peak_reduction"] = {{"against_empty_host", empty_peak.amplitude_m > 0 ? 1 - peak_amplitude_m / empty_peak.amplitude_m : 0.0}};
+  j["peak_reduction"] = {{"against_empty_host", reduction_vs_empty()}, {"against_rigid_added_mass", reduction_vs_rigid()}};
+  // The rigid mass's peak read from its exact response at the runs' frequencies, as theirs is read.
+  j["reference_peak_amplitude_m"] = {{"empty_host_exact", empty_peak_m}, {"rigid_added_mass_sampled", rigid_peak_m}};
   std::ofstream(path) << j.dump(2) << '\n';
+}
+
+std::vector<int> ranked_by_reduction(const std::vector<DesignResponse>& designs) {
+  std::vector<int> order(designs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const auto& x = designs[a].response;
+    const auto& y = designs[b].response;
+    if (x.points.empty() != y.points.empty()) return y.points.empty();
+    return x.reduction_vs_rigid() > y.reduction_vs_rigid();
+  });
+  return order;
+}
+
+void write_design_ranking(const std::string& path, const std::vector<DesignResponse>& designs, const std::vector<int>& order) {
+  std::ofstream out(path);
+  out << "rank,design,peak_hz,peak_amplitude_m,peak_half_width_m,rigid_added_mass_peak_m,reduction_vs_rigid,"
+         "reduction_half_width,reduction_vs_empty,zeta_from_peak,zeta_half_power,particle_mass_kg,rigid_added_mass_hz\n";
+  out.precision(9);
+  int rank = 0;
+  for (int d : order) {
+    const FrequencyResponse& r = designs[d].response;
+    out << ++rank << ",\"" << designs[d].name << "\",";
+    if (r.points.empty()) {
+      out << ",,,,,,,,," << r.particle_mass_kg << ',' << r.rigid_hz << '\n';
+      continue;
+    }
+    out << r.peak_hz << ',' << r.peak_amplitude_m << ',' << r.peak_half_width_m << ',' << r.rigid_peak_m << ','
+        << r.reduction_vs_rigid() << ',' << (r.peak_half_width_m >= 0 ? r.peak_half_width_m / r.rigid_peak_m : -1.0) << ','
+        << r.reduction_vs_empty() << ',' << r.zeta_from_peak << ',';
+    if (r.zeta_half_power) out << *r.zeta_half_power;
+    out << ',' << r.particle_mass_kg << ',' << r.rigid_hz << '\n';
+  }
 }
 
 }  // namespace rheomap

@@ -29,10 +29,17 @@ struct FrequencyResponse {
   double particle_mass_kg = 0;
   std::vector<MeasuredResponse> points;  // by frequency
   double peak_hz = 0, peak_amplitude_m = 0;  // the largest, refined by a parabola through its neighbours
+  double peak_half_width_m = -1;             // the 95 % half-width of the largest point's amplitude (-1: none)
   double amplification = 0;                 // at the peak: X k / F0 (force) or X / Y (base)
   double zeta_from_peak = 0;                // the SDOF whose peak amplification that is
   std::optional<double> zeta_half_power;    // (f2 - f1) / (2 f_peak), where both sides fall below peak / sqrt 2
   double empty_hz = 0, rigid_hz = 0;        // sqrt(k / M) and sqrt(k / (M + m)), / (2 pi)
+  double empty_peak_m = 0;  // the empty host's exact peak
+  double rigid_peak_m = 0;  // the bed held rigid: its exact response at these frequencies, its peak read as the runs' is
+  // What the particles' motion takes off the peak: 1 - X_peak / X_peak of the same mass held rigid
+  // (the damping a design buys beyond its mass), and against the empty host.
+  double reduction_vs_rigid() const { return rigid_peak_m > 0 ? 1 - peak_amplitude_m / rigid_peak_m : 0.0; }
+  double reduction_vs_empty() const { return empty_peak_m > 0 ? 1 - peak_amplitude_m / empty_peak_m : 0.0; }
 
   // frf.csv: a row per frequency, the run's response beside the empty host's and the rigid added
   // mass's exact ones; frf.json: the host, the peak, the damping ratios and the resonances.
@@ -40,5 +47,15 @@ struct FrequencyResponse {
   void write_json(const std::string& path) const;
 };
 FrequencyResponse frequency_response(const HostSpec& h, double particle_mass_kg, std::vector<MeasuredResponse> points);
+
+// Designs of a damper compared on one host (rheomap frf --design): each one's response, ranked by
+// the peak reduction against its own mass held rigid, largest first (a design without a measured
+// point last). designs.csv: a row per design in that order, the reduction with its interval.
+struct DesignResponse {
+  std::string name;  // "particles.count = 30"
+  FrequencyResponse response;
+};
+std::vector<int> ranked_by_reduction(const std::vector<DesignResponse>& designs);
+void write_design_ranking(const std::string& path, const std::vector<DesignResponse>& designs, const std::vector<int>& order);
 
 }  // namespace rheomap

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "render/chart.hpp"
+#include "render/colour_map.hpp"
 #include "render/headless_context.hpp"
 
 namespace rheomap {
@@ -20,18 +21,52 @@ render::Image frf_picture(const FrequencyResponse& r) {
     empty.x.push_back(f), empty.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg, f).amplitude_m);
     rigid.x.push_back(f), rigid.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg + r.particle_mass_kg, f).amplitude_m);
   }
-  auto runs = render::PointSeries::named("runs, 95 % (*: drifting)", {214, 39, 40});
+  auto runs = render::PointSeries::named("runs, 95 % (open: drifting)", {214, 39, 40});
   for (const auto& q : r.points) {
     runs.x.push_back(q.frequency_hz), runs.y.push_back(1e3 * q.amplitude_m);
     const double hw = std::max(0.0, q.amplitude_half_width_m);
     runs.y_lo.push_back(1e3 * (q.amplitude_m - hw)), runs.y_hi.push_back(1e3 * (q.amplitude_m + hw));
-    runs.labels.push_back(q.stationary ? "" : "*");
+    runs.open.push_back(!q.stationary);
   }
   char title[240];
   const int n = std::snprintf(title, sizeof title, "Host response: resonance %.4g Hz, ζ_eff %.2g (peak)", r.peak_hz, r.zeta_from_peak);
   if (r.zeta_half_power && n > 0) std::snprintf(title + n, sizeof title - n, ", %.2g (half power)", *r.zeta_half_power);
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
   return render::draw_log_log(ctx, title, "f (Hz)", "host amplitude X (mm)", {empty, rigid, runs});
+}
+
+render::Image frf_designs_picture(const std::vector<DesignResponse>& designs) {
+  double lo = 1e300, hi = 0;
+  for (const auto& d : designs)
+    for (const auto& q : d.response.points) lo = std::min(lo, q.frequency_hz), hi = std::max(hi, q.frequency_hz);
+  if (!(hi > lo)) return {};
+  const HostSpec& host = designs.front().response.host;
+  auto empty = render::PointSeries::named("empty host (exact)", {120, 120, 120}, true, false);
+  constexpr int kCurve = 200;
+  for (int k = 0; k <= kCurve; ++k) {
+    const double f = lo * std::pow(hi / lo, double(k) / kCurve);
+    empty.x.push_back(f), empty.y.push_back(1e3 * steady_response(host, host.mass_kg, f).amplitude_m);
+  }
+  std::vector<render::PointSeries> series{empty};
+  const int n = static_cast<int>(designs.size());
+  for (int d = 0; d < n; ++d) {
+    const FrequencyResponse& r = designs[d].response;
+    if (r.points.empty()) continue;
+    char name[160];
+    std::snprintf(name, sizeof name, "%s: %.1f %%", designs[d].name.c_str(), 100 * r.reduction_vs_rigid());
+    // Ordered designs in ordered colours (the sequential map), as the damping curves' amplitudes.
+    auto s = render::PointSeries::named(name, render::map_colour(render::ColourMap::Sequential, n > 1 ? 0.85 * d / (n - 1) : 0.0));
+    for (const auto& q : r.points) {
+      const double hw = std::max(0.0, q.amplitude_half_width_m);
+      s.x.push_back(q.frequency_hz), s.y.push_back(1e3 * q.amplitude_m);
+      s.y_lo.push_back(1e3 * (q.amplitude_m - hw)), s.y_hi.push_back(1e3 * (q.amplitude_m + hw));
+      s.open.push_back(!q.stationary);
+    }
+    series.push_back(std::move(s));
+  }
+  render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
+  return render::draw_log_log(ctx, "Host response by design (%: peak reduction against the mass held rigid; open: drifting)",
+                              "f (Hz)", "host amplitude X (mm)", series);
 }
 
 }  // namespace rheomap

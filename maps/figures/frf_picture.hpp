@@ -8,5 +8,8 @@
 namespace rheomap {
 
 render::Image frf_picture(const FrequencyResponse& r);
+// Designs compared on one host: each design's measured response (its interval), and the empty
+// host's exact curve; the legend names each design with its peak reduction against its mass held rigid.
+render::Image frf_designs_picture(const std::vector<DesignResponse>& designs);
 
 }  // namespace rheomap

@@ -834,4 +834,55 @@ TEST(CliRender, FrfOfAHostFindsTheAddedMassResonanceAndDrawsIt) {
   fs::remove_all(dir);
 }
 
+// Designs compared on one host (--design): each is run over the frequencies and read against its
+// own mass held rigid. Two fills that ride on the floor are rigid added masses: each peaks at its
+// own sqrt(k / (M + m)), and neither takes anything off the peak (the reduction ~0), so the
+// ranking says no fill damps; the table, the per-design files and the picture name both.
+TEST(CliRender, FrfDesignsAreRankedByWhatTheirParticlesTakeOffThePeak) {
+  const fs::path dir = temp_dir("frf_designs");
+  std::ofstream(dir / "host.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\nfrequency_hz = 36\ncycles = 40\n"
+                                      "record_cycles = 4\n[particles]\ncount = 30\nseed = 3\n[host]\nmass_kg = 0.005\n"
+                                      "natural_frequency_hz = 40\ndamping_ratio = 0.05\nforce_amplitude_N = 0.0015\n";
+  const std::string scene = (dir / "host.toml").string(), out = (dir / "frf").string();
+  const Result r = run("frf " + scene + " --out " + out + " --from 33 --to 41 --points 9 --design particles.count=10,30 --cache-dir " +
+                       (dir / "cache").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream csv(fs::path(out) / "designs.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  // Columns: rank, design, peak_hz, ..., reduction_vs_rigid (6), ..., rigid_added_mass_hz (12).
+  std::set<std::string> named;
+  for (const auto& c : rows) {
+    ASSERT_EQ(c.size(), 13u) << line;
+    named.insert(c[1]);
+    const double peak_hz = std::stod(c[2]), rigid_hz = std::stod(c[12]), reduction = std::stod(c[6]);
+    EXPECT_NEAR(peak_hz, rigid_hz, 0.01 * rigid_hz) << c[1];
+    EXPECT_LT(std::abs(reduction), 0.02) << c[1] << ": a rigid added mass takes nothing off the peak";
+  }
+  EXPECT_EQ(named, (std::set<std::string>{"\"particles.count = 10\"", "\"particles.count = 30\""}));
+  EXPECT_GT(std::abs(std::stod(rows[0][12]) - std::stod(rows[1][12])), 1.5) << "the fills' resonances differ";
+  for (const char* f : {"frf_d00.csv", "frf_d00.json", "frf_d01.csv", "frf_d01.json", "frf.png"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  EXPECT_FALSE(fs::exists(fs::path(out) / "frf.csv"));  // one design's name would be ambiguous among several
+  // A design that is no scene key, a frequency as a design, or a value the key refuses: exit 2, named.
+  for (const auto& [design, says] : std::vector<std::pair<std::string, std::string>>{
+           {"particles.colour=1,2", "particles.colour"},
+           {"drive.frequency_hz=30,40", "--from, --to"},
+           {"particles.count=10,-3", "particles.count"},
+           {"particles.count", "KEY=V1,V2"}}) {
+    const Result bad = run("frf " + scene + " --out " + (dir / "bad").string() + " --from 33 --to 41 --design " + design);
+    EXPECT_EQ(bad.code, 2) << design << ": " << bad.err;
+    EXPECT_NE(bad.err.find(says), std::string::npos) << design << ": " << bad.err;
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -123,6 +123,22 @@ TEST(Host, ABaseMotionTransmitsAsTheTextbookSays) {
   EXPECT_LT(run.host_balance_residual, 1e-3);
 }
 
+// The peak a damper is judged against: for a force, F0 / (2 zeta k sqrt(1 - zeta^2)) at
+// f_n sqrt(1 - 2 zeta^2), zeta that of the mass on the host's spring and dashpot.
+TEST(Host, ThePeakSteadyAmplitudeIsTheTextbooksForAnyMass) {
+  HostSpec h;
+  h.mass_kg = 0.5, h.natural_frequency_hz = 40, h.damping_ratio = 0.05, h.force_amplitude_N = 2;
+  for (double m : {0.5, 0.8, 2.0}) {  // the empty host, and with 0.3 kg and 1.5 kg held rigid
+    const double k = h.stiffness_N_m(), zeta = h.damping_N_s_m() / (2 * std::sqrt(k * m));
+    const double X = h.force_amplitude_N / (2 * zeta * k * std::sqrt(1 - zeta * zeta));
+    EXPECT_NEAR(peak_steady_amplitude_m(h, m), X, 1e-9 * X) << "m = " << m;
+  }
+  h.excitation = "base", h.base_amplitude_m = 1e-4;  // transmissibility: no closed form this simple, but above 1 / (2 zeta)
+  const double peak = peak_steady_amplitude_m(h, h.mass_kg);
+  for (double f = 20; f < 60; f += 0.25) EXPECT_LE(steady_response(h, h.mass_kg, f).amplitude_m, peak * (1 + 1e-12));
+  EXPECT_GT(peak, 1e-4 / (2 * 0.05));
+}
+
 TEST(Host, ABedThatNeverLeavesTheFloorIsARigidAddedMass) {
   const Dir dir;
   // 30 steel spheres (about 1 g) on a 5 g host at 40 Hz: the resonance moves ~9 % down. The force
