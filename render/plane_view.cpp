@@ -493,7 +493,9 @@ void PlaneView::add_filled_contours(const PlaneGrid& g, const std::vector<double
   bands->SetInputData(surface);
   bands->SetNumberOfContours(static_cast<int>(levels.size()));
   for (std::size_t k = 0; k < levels.size(); ++k) bands->SetValue(static_cast<int>(k), levels[k]);
-  bands->SetScalarModeToValue();
+  // By index, not value: a band's value is one of its edges, which a table over the value's range
+  // puts in the wrong bin wherever the levels are unevenly spaced (1-2-5 steps on a log scale).
+  bands->SetScalarModeToIndex();
   bands->ClippingOn();
   // Each band takes the colour of its middle: the map sampled at the band centres.
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
@@ -503,13 +505,13 @@ void PlaneView::add_filled_contours(const PlaneGrid& g, const std::vector<double
     const Rgb c = map_colour(map, (b + 0.5) / n);
     lut->SetTableValue(b, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
   }
-  lut->SetTableRange(levels.front(), levels.back());
+  lut->SetTableRange(-0.5, n - 0.5);  // the band between levels b and b + 1 has index b: entry b
   lut->Build();
   impl_->luts.push_back(lut);
   vtkNew<vtkPolyDataMapper> m;
   m->SetInputConnection(bands->GetOutputPort());
   m->SetLookupTable(lut);
-  m->SetScalarRange(levels.front(), levels.back());
+  m->UseLookupTableScalarRangeOn();
   m->SetScalarModeToUseCellData();
   vtkNew<vtkActor> a;
   a->SetMapper(m);
