@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -24,6 +25,17 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+// Two MPI ranks. Under LeakSanitizer (scripts/sanitize address) Open MPI's own allocations, some
+// made in components it unloads before the report, are told apart (and suppressed by
+// tests/sanitizer/lsan.supp) only through the slow unwinder, which the whole suite cannot afford
+// (a rendering test hung under it): asked for these ranks alone.
+std::string mpirun_two() {
+  std::string cmd = "mpirun --oversubscribe --allow-run-as-root -n 2 ";
+  if (const char* asan = std::getenv("ASAN_OPTIONS"); asan && std::string(asan).find("detect_leaks=1") != std::string::npos)
+    cmd += "-x ASAN_OPTIONS=" + std::string(asan) + ":fast_unwind_on_malloc=0 ";
+  return cmd;
+}
 
 // 60 spheres in a small box: each point runs in about a second.
 fs::path make_sweep(const std::string& name, const std::string& grid, const std::string& extra_set = "") {
@@ -174,7 +186,7 @@ TEST(Sweep, TwoMpiRanksEqualTheThreadedSweep) {
   const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(), cache = (dir / "cache").string();
   ASSERT_EQ(
       shell(bin + " sweep " + sweep + " --out " + (dir / "threads").string() + " --cache-dir " + cache + " --jobs 2 --quiet"), 0);
-  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + sweep + " --out " +
+  ASSERT_EQ(shell(mpirun_two() + bin + " sweep " + sweep + " --out " +
                   (dir / "ranks").string() + " --cache-dir " + cache + " --quiet"),
             0);
   EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "threads" / "sweep.csv"));
@@ -188,7 +200,7 @@ TEST(Sweep, ReplicasRunOnEveryPointHereAndOverMpiRanksAndArePooled) {
   const std::string bin = RHEOMAP_BINARY, sweep = (dir / "sweep.toml").string(), cache = (dir / "cache").string();
   ASSERT_EQ(
       shell(bin + " sweep " + sweep + " --out " + (dir / "threads").string() + " --cache-dir " + cache + " --jobs 2 --quiet"), 0);
-  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + sweep + " --out " +
+  ASSERT_EQ(shell(mpirun_two() + bin + " sweep " + sweep + " --out " +
                   (dir / "ranks").string() + " --cache-dir " + cache + " --quiet"),
             0);
   for (const char* out : {"threads", "ranks"})
@@ -239,7 +251,7 @@ TEST(Sweep, MultistableReplicasRunOnlyWhereTheFirstRunSwitchesLevel) {
   ASSERT_EQ(wanted.size(), 2u);
   for (int k : wanted) EXPECT_EQ(candidates[k].folder.substr(0, 4), "p001");
   // Resumed over two MPI ranks: rank 0 picks the second round and deals it out.
-  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + sweep + " --out " + out.string() +
+  ASSERT_EQ(shell(mpirun_two() + bin + " sweep " + sweep + " --out " + out.string() +
                   " --cache-dir " + cache + " --quiet"),
             0);
   EXPECT_TRUE(fs::exists(out / "p001" / "replica_02" / "summary.json"));
@@ -430,7 +442,7 @@ TEST(Sweep, ARefinedMapRunsItsPlanInfersTheRestAndMatchesTheFullGrid) {
           std::abs(img.rgb[k] - c[0]) <= 2 && std::abs(img.rgb[k + 1] - c[1]) <= 2 && std::abs(img.rgb[k + 2] - c[2]) <= 2;
   EXPECT_GT(pale_pixels, 5000u * inferred / 2);
   // Over two MPI ranks: the same plan, the same table.
-  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + (dir / "sweep.toml").string() +
+  ASSERT_EQ(shell(mpirun_two() + bin + " sweep " + (dir / "sweep.toml").string() +
                   " --out " + (dir / "ranks").string() + " --cache-dir " + (dir / "cache").string() + " --quiet"),
             0);
   EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "refined" / "sweep.csv"));
@@ -489,7 +501,7 @@ TEST(Sweep, AWarmStartedSweepChainsEachLineFromItsNeighbour) {
     }
   }
   // Over two MPI ranks: the same chains, the same table.
-  ASSERT_EQ(shell("mpirun --oversubscribe --allow-run-as-root -n 2 " + bin + " sweep " + (dir / "sweep.toml").string() +
+  ASSERT_EQ(shell(mpirun_two() + bin + " sweep " + (dir / "sweep.toml").string() +
                   " --out " + (dir / "ranks").string() + " --cache-dir " + (dir / "cache").string() + " --quiet"),
             0);
   EXPECT_EQ(csv_without_times(dir / "ranks" / "sweep.csv"), csv_without_times(dir / "warm" / "sweep.csv"));
