@@ -32,11 +32,17 @@ std::vector<render::PointSeries> drawn(std::vector<render::PointSeries> series) 
     open = open || std::find(s.open.begin(), s.open.end(), 1) != s.open.end();
     if (!s.x.empty()) d.push_back(std::move(s));
   }
-  if (open) {
-    auto key = render::PointSeries::named("not converged", {20, 20, 20}, false, false);
-    key.labels = {"□"};  // listed by its glyph, no point of its own
-    d.push_back(std::move(key));
-  }
+  // The marks' key, listed by glyphs (entries with no point of their own). A log axis has no 0: a
+  // bound's bar, and an interval reaching 0, are drawn down to the axis.
+  auto key = [&](const std::string& glyph, const std::string& says) {
+    auto k = render::PointSeries::named(says, {20, 20, 20}, false, false);
+    k.labels = {glyph};
+    d.push_back(std::move(k));
+  };
+  key("I", "bar: 95 % interval");
+  key("↓", "to the axis: a bound,");
+  key(" ", "or an interval reaching 0");
+  if (open) key("□", "not converged");
   return d;
 }
 
@@ -58,11 +64,10 @@ render::Image damping_vs_gamma_picture(const SweepTable& t) {
     for (double g : s.x) g_lo = std::min(g_lo, g), g_hi = std::max(g_hi, g);
   if (series.empty() || !(g_hi > g_lo * (1 + 1e-6))) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
-  return render::draw_log_log(ctx, "ψ against Γ, every point run, by phase (bars: 95 % interval; to the axis: a bound)",
-                              "Γ = A ω² / g", "ψ", series);
+  return render::draw_log_log(ctx, "ψ against Γ, every point run, by phase", "Γ = A ω² / g", "ψ", series);
 }
 
-render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p) {
+render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, const std::string& at) {
   if (t.axes[p.ax].key != "drive.amplitude_m" || t.axes[p.az].key != "drive.frequency_hz") return {};
   std::vector<render::PointSeries> curves;
   const int na = p.nx;
@@ -82,8 +87,7 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p) {
   const auto series = drawn(std::move(curves));
   if (series.empty()) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
-  return render::draw_log_log(ctx, "Damping curves: ψ against f at each A (bars: 95 % interval; to the axis: a bound)",
-                              "f [Hz]", "ψ", series);
+  return render::draw_log_log(ctx, "Damping curves" + at + ": ψ against f at each A", "f [Hz]", "ψ", series);
 }
 
 render::Image ranking_picture(const SweepTable& t) {

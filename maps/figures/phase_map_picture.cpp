@@ -145,8 +145,9 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
   view.add_legend(names, legend, W - 300, H - 110);
   const int below = H - 110 - static_cast<int>(names.size() + 1) * (H / 40 + H / 80) - 20;
   view.add_text("ψ: specific damping capacity,", W - 300, below, 14, {25, 25, 25});
-  view.add_text("± its 95 % interval (one run)", W - 300, below - 20, 14, {25, 25, 25});
-  int note = below - 44;
+  view.add_text("± its 95 % interval (one run;", W - 300, below - 20, 14, {25, 25, 25});
+  view.add_text("none: too few steady cycles)", W - 300, below - 40, 14, {25, 25, 25});
+  int note = below - 64;
   if (any_multistable) view.add_text("white frame: two states found", W - 300, note, 14, {25, 25, 25}), note -= 20;
   if (any_unconverged) {
     view.add_text("*: stopped at the maximum cycles,", W - 300, note, 14, {25, 25, 25});

@@ -92,7 +92,7 @@ int write_maps(const fs::path& dir, bool quiet) {
       std::filesystem::remove(dir / "damping_vs_gamma.png");  // an earlier map's, which this sweep no longer draws
     }
     write_tiled(
-        dir / "damping_curves.png", t, [&](const SweepPlane& p, const std::string&) { return damping_curves_picture(t, p); },
+        dir / "damping_curves.png", t, [&](const SweepPlane& p, const std::string& at) { return damping_curves_picture(t, p, at); },
         quiet);
     if (design_sweep(t))
       if (render::Image r = ranking_picture(t); !r.rgb.empty()) {

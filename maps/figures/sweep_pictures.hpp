@@ -20,7 +20,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
 // without points or where every point has one Gamma.
 render::Image damping_vs_gamma_picture(const SweepTable& t);
 // psi against f, a curve per amplitude, on an (A, f) plane; empty on another plane.
-render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p);
+render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, const std::string& at = "");
 // A design sweep's candidates ranked by psi, each with its interval, coloured by phase.
 render::Image ranking_picture(const SweepTable& t);
 // The last frame of each point, framed in its phase's colour, psi on it.

@@ -53,7 +53,7 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
     std::vector<render::LevelLine> lines;
     const double psi_ref = s[ref].psi;
     if (panel == 0 && psi_ref > 0) {
-      lines.push_back({rule.psi_tolerance / std::abs(psi_ref), "tolerance", {214, 39, 40}});
+      lines.push_back({rule.psi_tolerance / std::abs(psi_ref), "tolerance", {20, 20, 20}});  // not the stiffness series' red
       if (rule.bed_spread > 0) {
         char b[64];
         std::snprintf(b, sizeof b, "bed-to-bed spread (%d beds)", rule.spread_beds);

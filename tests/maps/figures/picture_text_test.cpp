@@ -135,7 +135,7 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
   EXPECT_TRUE(has_text(img, "solid"));        // short enough for its corner cell
   // The failed point's cell blanked (a whole cell of the 5 x 5 frame: ~ (520 / 4)^2 / 2 px), not interpolated.
   EXPECT_TRUE(has_text(img, "failed"));
-  EXPECT_GT(pixels_of(img, {225, 225, 225}), 5000);
+  EXPECT_GT(pixels_of(img, {0, 0, 0}), 5000);  // black, as the phase map draws a failed point
   EXPECT_TRUE(has_text(img, "95 % intervals: ±2 % of ψ (median)"));
   fs::remove_all(dir);
 }
