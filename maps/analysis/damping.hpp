@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 // Damping measures of one run over its recorded steady-state cycles (docs/design.md section 4).
 #include <optional>
 #include <string>
@@ -38,6 +39,9 @@ struct DampingMeasures {
   int first_cycle = 0, last_cycle = 0;
   CycleSeries series;
   std::vector<std::string> warnings;
+  // The motion's period in drive cycles: the per-cycle series' (1-4), or 2 where alternate cycles
+  // dissipate differently; what phase bins fold over.
+  int motion_period_cycles() const { return std::max(series.period_cycles, period_two ? 2 : 1); }
 };
 
 // judged_cycles > 0: the run stopped converged after that many cycles (summary.json's

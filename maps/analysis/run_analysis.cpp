@@ -225,7 +225,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   // lands every second cycle is over a dilute floor in every bin of one cycle's phase. Two cycles
   // only where the wall work says so: the bins' noise doubles, and a floating cluster's floor
   // layer sits near the threshold.
-  const int period_cycles = std::max(a.damping.series.period_cycles, a.damping.period_two ? 2 : 1);
+  const int period_cycles = a.damping.motion_period_cycles();
   BodyOrderSums body(run.radius_m(), s.container.size_m.x, s.container.size_m.z, s.container.size_m.x * s.container.size_m.y,
                      period_cycles * opt.phase_bins);
   std::vector<cg::FieldSums> period_bins(static_cast<std::size_t>(period_cycles) * opt.phase_bins, bins[0]);

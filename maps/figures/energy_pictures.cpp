@@ -38,19 +38,24 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
     render::write_png(render::draw_stacked_bars(ctx, title, cycles, "drive cycle", "dissipated [J]", bars),
                       (fs::path(dir) / "energy" / "dissipation_by_channel.png").string());
 
-    // Over one cycle averaged over the recorded ones: powers and the bed's energies by drive phase.
-    const int bins = 32;
+    // Over the motion's period (one cycle, or the 2-4 a period-doubled bed repeats over) averaged
+    // over the recorded periods: powers and the bed's energies by drive phase.
+    const int period_cycles = d.motion_period_cycles(), bins = 32 * period_cycles;
     const auto t = run.energy("time_s");
     const double omega = drive::omega_rad_s(s.drive.frequency_hz), period = 1.0 / s.drive.frequency_hz;
     const double t0 = run.drive_start_s() + d.first_cycle * period, t1 = run.drive_start_s() + (d.last_cycle + 1) * period;
+    const double span = 2 * std::numbers::pi * period_cycles;
     auto bin_of = [&](double tm) {
-      return std::min(bins - 1, static_cast<int>(std::fmod(omega * tm, 2 * std::numbers::pi) / (2 * std::numbers::pi) * bins));
+      const double ph = std::fmod(omega * tm, span);  // as the analysis bins the period (maps/analysis/run_analysis.cpp)
+      return std::min(bins - 1, static_cast<int>(ph / span * bins));
     };
-    // Bin centres, closed over the cycle: the curves are periodic, so 0 and 360 deg take the mean of
-    // the first and last bins.
+    // Bin centres, closed over the period: the curves are periodic, so its ends take the mean of
+    // the first and last bins. One cycle in degrees; a longer period in cycles.
+    const double span_x = period_cycles == 1 ? 360.0 : period_cycles;
+    const std::string x_title = period_cycles == 1 ? "drive phase [deg]" : "drive cycles into the period";
     std::vector<double> phase_deg = {0.0};
-    for (int b = 0; b < bins; ++b) phase_deg.push_back(360.0 * (b + 0.5) / bins);
-    phase_deg.push_back(360.0);
+    for (int b = 0; b < bins; ++b) phase_deg.push_back(span_x * (b + 0.5) / bins);
+    phase_deg.push_back(span_x);
     auto closed = [](std::vector<double> v) {
       const double ends = 0.5 * (v.front() + v.back());
       v.insert(v.begin(), ends);
@@ -70,8 +75,9 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
     };
     std::vector<render::Series> power = {{"walls (input)", rate_by_phase(run.energy("wall_work_J")), {30, 30, 30}}};
     for (int q = 0; q < 4; ++q) power.push_back({labels[q], rate_by_phase(run.energy(channels[q])), colours[q]});
-    std::snprintf(title, sizeof title, "Power over one drive cycle (mean of cycles %d-%d)", d.first_cycle + 1, d.last_cycle + 1);
-    render::write_png(render::draw_lines(ctx, title, phase_deg, "drive phase [deg]  (z_box = A sin(phase))", "power [W]", power),
+    const std::string over = period_cycles == 1 ? "one drive cycle" : "the motion's period of " + std::to_string(period_cycles) + " cycles";
+    std::snprintf(title, sizeof title, "Power over %s (mean of cycles %d-%d)", over.c_str(), d.first_cycle + 1, d.last_cycle + 1);
+    render::write_png(render::draw_lines(ctx, title, phase_deg, x_title + "  (z_box = A sin(ω t))", "power [W]", power),
                       (fs::path(dir) / "energy" / "power_over_cycle.png").string());
 
     auto value_by_phase = [&](const std::vector<double>& v, double offset) {
@@ -93,9 +99,9 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
       if (t[k] >= t0 && t[k] < t1) gmin = std::min(gmin, grav[k]);
     std::vector<render::Series> energy = {{"kinetic + rotational", value_by_phase(kin, 0), {148, 103, 189}},
                                           {"potential (above min.)", value_by_phase(grav, gmin), {140, 86, 75}}};
-    std::snprintf(title, sizeof title, "The bed's energy over one drive cycle (mean of cycles %d-%d)", d.first_cycle + 1,
+    std::snprintf(title, sizeof title, "The bed's energy over %s (mean of cycles %d-%d)", over.c_str(), d.first_cycle + 1,
                   d.last_cycle + 1);
-    render::write_png(render::draw_lines(ctx, title, phase_deg, "drive phase [deg]", "energy [J]", energy),
+    render::write_png(render::draw_lines(ctx, title, phase_deg, x_title, "energy [J]", energy),
                       (fs::path(dir) / "energy" / "energy_over_cycle.png").string());
     if (!quiet) std::printf("%s/energy/: dissipation_by_channel, power_over_cycle, energy_over_cycle (.png)\n", dir.c_str());
   });
