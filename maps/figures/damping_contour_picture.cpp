@@ -194,15 +194,21 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     view.add_text("dots: the points run (refined map)", W - 300, 95, font, {20, 20, 20}, 0);
   }
   // The points' typical uncertainty beside the bands: a band finer than it is noise, not design.
-  std::vector<double> relative;
+  std::vector<double> relative, absolute;
   for (int q : p.point)
     if (q >= 0 && t.points[q].summary && t.points[q].psi > 0)
-      if (const auto hw = t.points[q].summary->psi_half_width()) relative.push_back(*hw / t.points[q].psi);
+      if (const auto hw = t.points[q].summary->psi_half_width())
+        relative.push_back(*hw / t.points[q].psi), absolute.push_back(*hw);
   if (!relative.empty()) {
-    std::nth_element(relative.begin(), relative.begin() + relative.size() / 2, relative.end());
+    const auto median = [](std::vector<double> v) {
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
     char b[64];
-    std::snprintf(b, sizeof b, "95 %% intervals: ±%.2g %% of ψ (median)", 100 * relative[relative.size() / 2]);
+    std::snprintf(b, sizeof b, "95 %% intervals: ±%.2g %% of ψ (median)", 100 * median(relative));
     view.add_text(b, W - 300, 120, font, {20, 20, 20}, 0);
+    if (!log_scale && median(absolute) > levels[1] - levels[0])  // an even step finer than the points are known
+      view.add_text("wider than a band: the bands\ndo not tell the points apart", W - 300, 100 - font, font, {214, 39, 40}, 0);
   }
   std::vector<render::Rgb> bands;
   std::vector<std::string> edges;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include "maps/figures/drawing_errors.hpp"
 #include "maps/figures/sweep_pictures.hpp"
@@ -31,6 +32,24 @@ void print_ranking(const SweepTable& t, const std::vector<int>& ranked) {
               high_damping_suspended_names().c_str());
 }
 
+// A drive that no axis varies, the same at every point: " at A = 2 mm, f = 30 Hz", for the
+// pictures' titles (a screening of design keys is read at its drive); "" where it varies.
+std::string fixed_drive(const SweepTable& t) {
+  for (const auto& a : t.axes)
+    if (a.key.starts_with("drive.") || a.key == "gamma" || a.key == "shaking_strength") return "";
+  std::optional<double> amp, hz;
+  for (const auto& q : t.points) {
+    if (!q.summary) continue;
+    const auto a = q.summary->amplitude_m(), f = q.summary->frequency_hz();
+    if (!a || !f || (amp && (*a != *amp || *f != *hz))) return "";
+    amp = a, hz = f;
+  }
+  if (!amp) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, " at A = %g mm, f = %g Hz", *amp * 1e3, *hz);
+  return b;
+}
+
 // One picture per value of the third axis, side by side (or the one plane).
 template <class Draw>
 void write_tiled(const fs::path& file, const SweepTable& t, Draw&& draw, bool quiet) {
@@ -39,8 +58,8 @@ void write_tiled(const fs::path& file, const SweepTable& t, Draw&& draw, bool qu
   std::vector<render::Image> panels;
   for (int s = 0; s < slices; ++s) {
     const SweepPlane p = sweep_plane(t, s);
-    const std::string at =
-        p.a3 < 0 ? "" : " at " + axis_title(t.axes[p.a3].key) + " = " + t.axes[p.a3].text(t.axes[p.a3].values[s]);
+    const std::string at = p.a3 < 0 ? fixed_drive(t)
+                                    : " at " + axis_title(t.axes[p.a3].key) + " = " + t.axes[p.a3].text(t.axes[p.a3].values[s]);
     render::Image img = draw(p, at);
     if (img.rgb.empty()) return;  // nothing to draw on this plane
     panels.push_back(std::move(img));

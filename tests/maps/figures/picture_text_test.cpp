@@ -27,7 +27,8 @@ namespace {
 // Leidenfrost at the highest, one undulation point and one failed point; psi from 0.002 to 4 over
 // the plane, its interval 2 % of it; the highest drive stopped at its maximum, not converged.
 // narrow: every point a bouncing bed with psi 1.5-1.9 (a screening's candidates), none failed.
-fs::path make_plane(bool narrow = false) {
+// interval: psi's 95 % half-width as a fraction of it.
+fs::path make_plane(bool narrow = false, double interval = 0.02) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_pictures_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -51,8 +52,8 @@ fs::path make_plane(bool narrow = false) {
                                                                                 : "bidirectional_leidenfrost";
       const double psi = narrow ? 1.5 + 0.05 * (i + j) : n == 0 ? 0.002 : 8.0 * std::pow(0.5, i + j);
       char reported[32];
-      std::snprintf(reported, sizeof reported, "%.3g +- %.2g", psi, 0.02 * psi);
-      nlohmann::json psi_j = {{"value", psi}, {"half_width_95", n == 0 && !narrow ? nlohmann::json(nullptr) : nlohmann::json(0.02 * psi)},
+      std::snprintf(reported, sizeof reported, "%.3g +- %.2g", psi, interval * psi);
+      nlohmann::json psi_j = {{"value", psi}, {"half_width_95", n == 0 && !narrow ? nlohmann::json(nullptr) : nlohmann::json(interval * psi)},
                               {"upper_bound", n == 0 && !narrow ? nlohmann::json(0.005) : nlohmann::json(nullptr)},
                               {"reported", n == 0 && !narrow ? "< 0.005" : reported}};
       const nlohmann::json control = {{"stop_reason", n == 24 ? "maximum" : "converged"}};  // one point not converged
@@ -152,7 +153,13 @@ TEST(Pictures, TheDampingContourOfANarrowRangeStepsEvenlyOnALinearScale) {
     EXPECT_GT(pixels_of(img, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, (b + 0.5) / 4)), 300)
         << "band " << b << " of 4 is not drawn";
   EXPECT_FALSE(rheomap::damping_vs_gamma_picture(t).rgb.empty());  // Gamma varies over this plane
+  const std::string finer = "wider than a band: the bands\ndo not tell the points apart";
+  EXPECT_FALSE(has_text(img, finer));  // intervals of +- 0.03-0.04 against steps of 0.1
   fs::remove_all(dir);
+  const fs::path wide = make_plane(true, 0.1);  // +- 0.15-0.19: the bands are finer than what is known
+  const rheomap::SweepTable w = rheomap::read_sweep_table(wide);
+  EXPECT_TRUE(has_text(rheomap::damping_contour_picture(w, rheomap::sweep_plane(w), "Damping contour"), finer));
+  fs::remove_all(wide);
 }
 
 // White pixels ringed by `colour` on all four sides within r px: an open square's hole.
