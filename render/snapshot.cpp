@@ -9,7 +9,7 @@ SnapshotRenderer::SnapshotRenderer(HeadlessContext& ctx, const SnapshotStyle& s)
   const double pad = 0.02 * s.box_width_m;
   const WorldRect world{-pad, -s.travel_m - pad, s.box_width_m + pad, s.box_height_m + s.travel_m + pad};
   if (s.thumbnail) {
-    view_ = std::make_unique<PlaneView>(ctx, world, PixelRect{2, 2, W - 2, H - 2});
+    view_ = std::make_unique<PlaneView>(ctx, world, PixelRect{10, 10, W - 10, H - 10});  // clear of a montage's frame
     outline_ = view_->add_rectangle({0, 0, s.box_width_m, s.box_height_m}, {40, 40, 40}, 1.5);
     return;
   }
