@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace rheomap::render {
 
@@ -9,7 +10,15 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
                  const std::vector<double>& vz, const FieldStyle& s) {
   const int W = ctx.width(), H = ctx.height();
   const int bar_w = std::max(90, W / 8);
-  const PixelRect plot{std::max(60, W / 14), std::max(60, H / 7), W - bar_w - std::max(20, W / 30), H - std::max(40, H / 9)};
+  // A title too long for the picture breaks after its first colon (the quantity, then the point),
+  // and the plot makes room for its second line.
+  const int font = std::max(12, H / 36);
+  std::string title = s.title;
+  const auto colon = title.find(": ");
+  const bool wrap = colon != std::string::npos && PlaneView::estimated_box(title, std::max(60, W / 14), 0, font, 0).right > W - 10;
+  if (wrap) title.replace(colon, 2, ":\n");
+  const PixelRect plot{std::max(60, W / 14), std::max(60, H / 7), W - bar_w - std::max(20, W / 30),
+                       H - std::max(40, H / 9) - (wrap ? font + 22 : 0)};
   const WorldRect box{0, 0, s.box_width_m, s.box_height_m};
   PlaneView view(ctx, box, plot);
   view.add_scalar_field(g, values, s.map, s.lo, s.hi);
@@ -25,7 +34,7 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   const bool clipped = std::any_of(values.begin(), values.end(), [&](double v) { return v > s.hi; });
   view.add_colour_bar(s.map, s.lo, s.hi, s.quantity,
                       {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, clipped);
-  view.add_text(s.title, plot.left, H - std::max(28, H / 16), std::max(12, H / 36), {20, 20, 20});
+  view.add_text(title, plot.left, H - std::max(28, H / 16) - (wrap ? font + 4 : 0), font, {20, 20, 20});
   return view.render();
 }
 

@@ -432,7 +432,8 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
     char b[64];
     if (map == ColourMap::Diverging && lo == -hi) std::snprintf(b, sizeof b, "end colours:\n|value| ≥ %.3g", hi);
     else std::snprintf(b, sizeof b, "top colour:\n≥ %.3g", hi);
-    add_text(b, where.left, where.bottom - std::max(12, height_ / 45) - 50, std::max(kSmallestFontPx, height_ / 55), {20, 20, 20});
+    const int fs = std::max(kSmallestFontPx, height_ / 55), label = std::max(12, height_ / 45);
+    add_text(b, where.left, where.bottom - label / 2 - 6 - static_cast<int>(2.4 * fs), fs, {20, 20, 20});  // two lines under the "lo" label
   }
 }
 

@@ -122,8 +122,7 @@ for n in names:
     print("| " + " | ".join(cells) + " | " + pics + " |")
 longer = [n for n in names if json.load(open(f"{work}/{n}/summary.json"))["order_parameters"]["period_cycles"] > 1]
 if longer:
-    print(f"\nThe `by phase` pictures bin one drive cycle. {', '.join(longer)} repeat only over several cycles")
-    print("(`period`): there each bin mixes different cycles' states and the picture smears what the label")
-    print("read, whose bins span the whole period (docs/phases.md).")
+    print(f"\nThe `by phase` pictures bin the motion's whole period, a row of eighths per cycle: {', '.join(longer)}")
+    print("repeat only over several cycles (`period`), as the label read them (docs/phases.md).")
 EOF
 echo "gallery/phases: ${#names[@]} runs drawn"

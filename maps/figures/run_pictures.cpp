@@ -55,11 +55,11 @@ std::vector<float> values_of(const Quantity& q, const RunFrame& f) {
   return v;
 }
 
-std::string title_of(const Scene& s, double t, const std::string& phase) {
+std::string title_of(const Scene& s, std::size_t spheres, double t, const std::string& phase) {
   char b[256];
-  std::snprintf(b, sizeof b, "A = %.3g mm   f = %.3g Hz   Γ = %.3g   t = %.3f s%s%s", s.drive.amplitude_m * 1e3,
-                s.drive.frequency_hz, drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)), t,
-                phase.empty() ? "" : "   ", phase.c_str());
+  std::snprintf(b, sizeof b, "A = %.3g mm   f = %.3g Hz   Γ = %.3g   %d spheres   t = %.3f s%s%s", s.drive.amplitude_m * 1e3,
+                s.drive.frequency_hz, drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)),
+                static_cast<int>(spheres), t, phase.empty() ? "" : "   ", phase.c_str());
   return b;
 }
 }  // namespace
@@ -133,7 +133,7 @@ int render_run(const RenderRequest& r) {
     if (r.snapshot) {
       const RunFrame f = run.frame(snap);
       split(f);
-      render::write_png(draw.draw(x, z, radius, values_of(*q, f), f.box_z_m, title_of(s, f.t_s, phase)),
+      render::write_png(draw.draw(x, z, radius, values_of(*q, f), f.box_z_m, title_of(s, run.particles(), f.t_s, phase)),
                         (fs::path(r.dir) / "snapshot.png").string());
       if (!r.quiet) std::printf("%s/snapshot.png: frame %zu, t = %.4f s\n", r.dir.c_str(), snap, f.t_s);
     }
@@ -163,7 +163,7 @@ int render_run(const RenderRequest& r) {
         const std::size_t k = movie_frames[n];
         const RunFrame f = run.frame(k);
         split(f);
-        const render::Image img = draw.draw(x, z, radius, values_of(*q, f), f.box_z_m, title_of(s, f.t_s, phase));
+        const render::Image img = draw.draw(x, z, radius, values_of(*q, f), f.box_z_m, title_of(s, run.particles(), f.t_s, phase));
         if (movie) movie->add(img);
         if (r.png_frames) {
           char name[32];
