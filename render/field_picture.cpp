@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace rheomap::render {
@@ -22,11 +23,11 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   const WorldRect box{0, 0, s.box_width_m, s.box_height_m};
   PlaneView view(ctx, box, plot);
   view.add_scalar_field(g, values, s.map, s.lo, s.hi);
+  double arrow_scale = 0, arrow_max_m_s = 0;
   if (!vx.empty()) {
-    double vmax = 0;
-    for (std::size_t k = 0; k < vx.size(); ++k) vmax = std::max(vmax, std::hypot(vx[k], vz[k]));
-    const double scale = s.arrow_m_per_unit > 0 ? s.arrow_m_per_unit : (vmax > 0 ? std::min(g.dx, g.dz) / vmax : 0);
-    view.add_arrows(g, vx, vz, scale, {20, 20, 20});
+    for (std::size_t k = 0; k < vx.size(); ++k) arrow_max_m_s = std::max(arrow_max_m_s, std::hypot(vx[k], vz[k]));
+    arrow_scale = s.arrow_m_per_unit > 0 ? s.arrow_m_per_unit : (arrow_max_m_s > 0 ? std::min(g.dx, g.dz) / arrow_max_m_s : 0);
+    view.add_arrows(g, vx, vz, arrow_scale, {20, 20, 20});
   }
   view.add_rectangle(box, {40, 40, 40}, std::max(1.5, H / 360.0));
   view.add_axes(box, "x [mm]", "z [mm]");
@@ -34,6 +35,18 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   const bool clipped = std::any_of(values.begin(), values.end(), [&](double v) { return v > s.hi; });
   view.add_colour_bar(s.map, s.lo, s.hi, s.quantity,
                       {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, clipped);
+  if (arrow_max_m_s > 0 && arrow_scale > 0) {  // the arrows' key: a round speed's arrow, right of the x axis's title
+    const double p10 = std::pow(10.0, std::floor(std::log10(arrow_max_m_s)));
+    const double key = arrow_max_m_s >= 5 * p10 ? 5 * p10 : arrow_max_m_s >= 2 * p10 ? 2 * p10 : p10;
+    const int fs = std::max(kSmallestFontPx, H / 55), y = plot.bottom - 2 * std::max(12, H / 45) - 10;
+    char b[32];
+    std::snprintf(b, sizeof b, "%g m/s", key);
+    const int text_left = plot.right - PlaneView::estimated_box(b, 0, 0, fs, 0).right;
+    const double length_px = key * arrow_scale * view.px_per_m();
+    const double wx = (text_left - 8 - length_px - view.px_x(0)) / view.px_per_m(), wz = (y + fs / 2 - view.px_y(0)) / view.px_per_m();
+    view.add_arrows({1, 1, wx, wz, 0, 0}, {key}, {0.0}, arrow_scale, {20, 20, 20});
+    view.add_text(b, text_left, y, fs, {20, 20, 20});
+  }
   view.add_text(title, plot.left, H - std::max(28, H / 16) - (wrap ? font + 4 : 0), font, {20, 20, 20});
   return view.render();
 }
