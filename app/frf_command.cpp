@@ -40,6 +40,8 @@ SweepAxis design_axis(const std::string& text) {
     throw SceneError("--design " + text + ": expected KEY=V1,V2,... (a scene key and the values compared)");
   SweepAxis a{text.substr(0, eq), {}, {}};
   if (a.key == "drive.frequency_hz") throw SceneError("--design drive.frequency_hz: the frequencies are --from, --to, --points");
+  if (a.key.starts_with("host."))  // every design's response is read against one host's
+    throw SceneError("--design " + a.key + ": the designs are of the damper on one host; run frf once per host");
   std::vector<std::string> words;
   for (std::size_t at = eq + 1; at <= text.size();) {
     const std::size_t comma = std::min(text.find(',', at), text.size());
@@ -131,12 +133,6 @@ int frf_command(const FrfArgs& a) {
   try {
     if (!(a.from_hz > 0 && a.to_hz > a.from_hz)) throw SceneError("--from and --to: 0 < from < to (Hz)");
     if (a.points < 2) throw SceneError("--points: at least 2");
-    const Scene scene = load_scene_file(a.scene, a.set);
-    if (!scene.host.present())
-      throw SceneError(a.scene + ": host.mass_kg: no host; rheomap frf needs a [host] section (docs/scene.md)");
-    if (scene.drive.record_cycles < 1)
-      throw SceneError(a.scene + ": drive.record_cycles: each frequency's bed is analysed too (its phase, its damping): "
-                                 "record at least 1 cycle");
     spec.source = a.scene + " (frequency response)";
     spec.base_path = fs::absolute(a.scene).lexically_normal().string();
     std::vector<double> f;
@@ -146,9 +142,15 @@ int frf_command(const FrfArgs& a) {
     spec.axes.push_back({"drive.frequency_hz", f, {}});  // the last axis: each design's frequencies together
     spec.set = a.set;
     expand_sweep(spec);  // every design's scene loaded and checked: a bad key or value is named here
-    for (std::size_t p = 0; p < spec.points.size(); p += a.points)
-      if (!load_scene_file(a.scene, spec.points[p].overrides).host.present())
-        throw SceneError(a.scene + ": " + design_name(spec, spec.points[p], design_axes) + ": host.mass_kg: this design has no host");
+    for (std::size_t p = 0; p < spec.points.size(); p += a.points) {  // each design's scene, as it will run
+      const Scene scene = load_scene_file(a.scene, spec.points[p].overrides);
+      const std::string which = design_axes ? a.scene + ": " + design_name(spec, spec.points[p], design_axes) : a.scene;
+      if (!scene.host.present())
+        throw SceneError(which + ": host.mass_kg: no host; rheomap frf needs a [host] section (docs/scene.md)");
+      if (scene.drive.record_cycles < 1)
+        throw SceneError(which + ": drive.record_cycles: each frequency's bed is analysed too (its phase, its damping): "
+                                 "record at least 1 cycle");
+    }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "rheomap frf: %s\n", e.what());
     return 2;

@@ -258,8 +258,8 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
         f.view->add_polyline({x, x}, {lo, f.wy(std::log10(s.y_hi[k]))}, s.colour, 1.5);
       }
       if (s.marked && k < s.open.size() && s.open[k]) {  // an open square, whole over the lines: a less sure value
-        f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour, true);
-        f.view->add_filled_rectangle({x - mark / 2, y - mark / 2, x + mark / 2, y + mark / 2}, {255, 255, 255}, true);
+        f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour, 1);
+        f.view->add_filled_rectangle({x - mark / 2, y - mark / 2, x + mark / 2, y + mark / 2}, {255, 255, 255}, 2);
       } else if (s.marked) {
         f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour);
       }

@@ -107,7 +107,6 @@ struct PlaneView::Impl {
   std::vector<vtkSmartPointer<vtkTextActor>> texts;
   std::vector<PixelRect> estimated;  // per text, before drawing
   std::vector<vtkSmartPointer<vtkLookupTable>> luts;
-  int over_lines = 0;  // marks drawn in front of the polylines so far
 };
 
 PlaneView::PlaneView(HeadlessContext& ctx, WorldRect world, PixelRect plot) : impl_(std::make_unique<Impl>()) {
@@ -261,7 +260,7 @@ void PlaneView::add_legend(const std::vector<std::string>& labels, const std::ve
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const double top = y - static_cast<double>(k) * (box + gap);
     const double x0 = x, x1 = x + box;
-    if (k < glyphs.size() && !glyphs[k].empty()) {  // the entry's mark is a character, drawn as it is on the chart
+    if (k < glyphs.size() && !glyphs[k].empty()) {  // the entry's mark is a character standing for it
       add_text(glyphs[k], x + box / 2, static_cast<int>(top - box), font + 4, colours[k], 1);
       add_text(labels[k], x + box + gap, static_cast<int>(top - box), font, {25, 25, 25});
       continue;
@@ -456,8 +455,8 @@ void PlaneView::add_polyline(const std::vector<double>& x, const std::vector<dou
   impl_->renderer->AddActor(flat_actor(pd, colour, width_px));
 }
 
-void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour, bool over_lines) {
-  const double y = over_lines ? -0.16 - 1e-4 * impl_->over_lines++ : 0.02;  // polylines lie at -0.15
+void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour, int layer) {
+  const double y = layer == 0 ? 0.02 : -0.16 - 0.001 * (layer - 1);  // polylines lie at -0.15
   const double corners[4][3] = {{r.x0, y, r.z0}, {r.x1, y, r.z0}, {r.x1, y, r.z1}, {r.x0, y, r.z1}};
   impl_->renderer->AddActor(flat_actor(quad(corners), colour, 1.0));
 }
@@ -506,7 +505,13 @@ void PlaneView::add_filled_contours(const PlaneGrid& g, const std::vector<double
     const Rgb c = map_colour(map, (b + 0.5) / n);
     lut->SetTableValue(b, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
   }
-  lut->SetTableRange(-0.5, n - 0.5);  // the band between levels b and b + 1 has index b: entry b
+  // The band between levels b and b + 1 has index b, or b + 1 where some value lies below the first
+  // level (the filter then counts the band below it, which clipping drops): entry b either way.
+  double lowest = levels.front();
+  for (double v : values)
+    if (std::isfinite(v)) lowest = std::min(lowest, v);
+  const double first = lowest < levels.front() ? 1 : 0;
+  lut->SetTableRange(first - 0.5, first + n - 0.5);
   lut->Build();
   impl_->luts.push_back(lut);
   vtkNew<vtkPolyDataMapper> m;

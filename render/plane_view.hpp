@@ -86,8 +86,8 @@ class PlaneView {
   void add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,
                 const std::string& z_title, int x_labels, int z_labels);
   void add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px);
-  // over_lines: in front of the polylines (a mark that must stay whole), stacked in call order.
-  void add_filled_rectangle(WorldRect r, Rgb colour, bool over_lines = false);
+  // layer 0: behind the polylines; 1, 2: in front of them (a mark that must stay whole), 2 over 1.
+  void add_filled_rectangle(WorldRect r, Rgb colour, int layer = 0);
   // Values at the nodes of a grid (node (i, k) at (x0 + i dx, z0 + k dz), nx x nz nodes): filled
   // bands between the levels, coloured through the map over [levels.front(), levels.back()].
   void add_filled_contours(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,

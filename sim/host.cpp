@@ -15,10 +15,12 @@ HostResponse steady_response(const HostSpec& h, double mass_kg, double frequency
 }
 
 double peak_steady_amplitude_m(const HostSpec& h, double mass_kg) {
-  // One maximum, near sqrt(k / m): golden-section search over a factor 3 either side of it.
+  // One maximum: for a force at f0 sqrt(1 - 2 zeta^2), towards 0 as zeta nears 1 / sqrt 2 (beyond,
+  // the static F0 / k as f -> 0); for a base motion within (f0 / sqrt 2, f0]. Golden-section search
+  // from f0 / 1000 (F0 / k to 1e-6) to 3 f0.
   const double f0 = std::sqrt(h.stiffness_N_m() / mass_kg) / (2 * std::numbers::pi);
   const double r = (std::sqrt(5.0) - 1) / 2;
-  double a = f0 / 3, b = 3 * f0, c = b - r * (b - a), d = a + r * (b - a);
+  double a = f0 / 1000, b = 3 * f0, c = b - r * (b - a), d = a + r * (b - a);
   auto x = [&](double f) { return steady_response(h, mass_kg, f).amplitude_m; };
   for (int k = 0; k < 100 && b - a > 1e-12 * f0; ++k) {
     if (x(c) > x(d)) b = d;

@@ -23,7 +23,7 @@ RunAnalysis analyse_run_folder(const std::filesystem::path& dir, const std::vect
   summary = std::move(*read);
   RunAnalysis a;
   AnalysisOptions opt;
-  if (summary.stop_reason() == stop_reason_name(StopReason::Converged)) opt.judged_cycles = summary.judged_at_cycle();
+  opt.judged_cycles = summary.judged_cycles();
   try {
     const RunReader run(run_file_path(dir).string());
     a = analyse_run(run, opt);

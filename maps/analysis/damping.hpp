@@ -1,6 +1,6 @@
 #pragma once
-#include <algorithm>
 // Damping measures of one run over its recorded steady-state cycles (docs/design.md section 4).
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>

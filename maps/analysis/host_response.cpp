@@ -126,7 +126,7 @@ FrequencyResponse frequency_response(const HostSpec& h, double particle_mass_kg,
   const Peak peak = peak_of(f, x);
   const std::size_t top = peak.top;
   r.peak_hz = peak.frequency_hz, r.peak_amplitude_m = peak.amplitude_m, r.peak_half_width_m = p[top].amplitude_half_width_m;
-  r.rigid_peak_m = peak_of(f, rigid).amplitude_m;  // read as the runs are: the grid's resolution cancels
+  r.rigid_peak_m = peak_of(f, rigid).amplitude_m;  // read as the runs are: most of the grid's error cancels
   // The SDOF's peak amplification Q = 1 / (2 zeta sqrt(1 - zeta^2)), solved for zeta (a base
   // excitation's transmissibility peaks at the same Q to first order in zeta).
   r.amplification = r.peak_amplitude_m / (h.base() ? h.base_amplitude_m : h.force_amplitude_N / k);
@@ -198,15 +198,17 @@ std::vector<int> ranked_by_reduction(const std::vector<DesignResponse>& designs)
 
 void write_design_ranking(const std::string& path, const std::vector<DesignResponse>& designs, const std::vector<int>& order) {
   std::ofstream out(path);
-  out << "rank,design,peak_hz,peak_amplitude_m,peak_half_width_m,rigid_added_mass_peak_m,reduction_vs_rigid,"
+  out << "rank,design,files,peak_hz,peak_amplitude_m,peak_half_width_m,rigid_added_mass_peak_m,reduction_vs_rigid,"
          "reduction_half_width,reduction_vs_empty,zeta_from_peak,zeta_half_power,particle_mass_kg,rigid_added_mass_hz\n";
   out.precision(9);
   int rank = 0;
   for (int d : order) {
     const FrequencyResponse& r = designs[d].response;
-    out << ++rank << ",\"" << designs[d].name << "\",";
-    if (r.points.empty()) {
-      out << ",,,,,,,,," << r.particle_mass_kg << ',' << r.rigid_hz << '\n';
+    char files[16];
+    std::snprintf(files, sizeof files, "frf_d%02d", d);
+    out << ++rank << ",\"" << designs[d].name << "\"," << files << ',';
+    if (r.points.empty()) {  // no frequency ran to the end: nothing measured, not even the bed's mass
+      out << ",,,,,,,,,,\n";
       continue;
     }
     out << r.peak_hz << ',' << r.peak_amplitude_m << ',' << r.peak_half_width_m << ',' << r.rigid_peak_m << ','

@@ -50,7 +50,8 @@ FrequencyResponse frequency_response(const HostSpec& h, double particle_mass_kg,
 
 // Designs of a damper compared on one host (rheomap frf --design): each one's response, ranked by
 // the peak reduction against its own mass held rigid, largest first (a design without a measured
-// point last). designs.csv: a row per design in that order, the reduction with its interval.
+// point last). designs.csv: a row per design in that order (its files frf_dNN.*), the reduction
+// with its interval.
 struct DesignResponse {
   std::string name;  // "particles.count = 30"
   FrequencyResponse response;

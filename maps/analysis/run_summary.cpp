@@ -354,6 +354,7 @@ std::optional<double> RunSummary::psi_upper_bound() const { return number_in(j_,
 std::string RunSummary::stop_reason() const { return field<std::string>(object_in(j_, "run_control"), "stop_reason", ""); }
 int RunSummary::cycles_run() const { return field(object_in(j_, "run_control"), "cycles_run", 0); }
 int RunSummary::judged_at_cycle() const { return field(object_in(j_, "run_control"), "judged_at_cycle", 0); }
+int RunSummary::judged_cycles() const { return stop_reason() == stop_reason_name(StopReason::Converged) ? judged_at_cycle() : 0; }
 std::optional<double> RunSummary::loss_factor() const { return number("loss_factor"); }
 std::optional<double> RunSummary::dissipated_per_cycle_J() const { return number("dissipated_per_cycle_J"); }
 MeanSpread RunSummary::dissipated_over_cycles() const {

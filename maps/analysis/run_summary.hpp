@@ -52,6 +52,9 @@ class RunSummary {
   std::string stop_reason() const;                // run_control's: fixed, converged, solid, maximum
   int cycles_run() const;
   int judged_at_cycle() const;  // the cycles run control had when it stopped (0: it did not)
+  // What the analysis judges psi (and the motion's period) on: those cycles for a converged stop,
+  // else 0 (all of them); damping_measures' judged_cycles.
+  int judged_cycles() const;
   // The order parameters that decided the label (summary.json's order_parameters), by name.
   static const std::vector<std::string>& order_parameter_names();
   std::optional<double> order_parameter(const std::string& name) const;

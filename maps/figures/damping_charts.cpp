@@ -32,6 +32,7 @@ std::vector<render::PointSeries> drawn(std::vector<render::PointSeries> series) 
     open = open || std::find(s.open.begin(), s.open.end(), 1) != s.open.end();
     if (!s.x.empty()) d.push_back(std::move(s));
   }
+  if (d.empty()) return d;  // nothing to draw, and so no key
   // The marks' key, listed by glyphs (entries with no point of their own). A log axis has no 0: a
   // bound's bar, and an interval reaching 0, are drawn down to the axis.
   auto key = [&](const std::string& glyph, const std::string& says) {
@@ -74,9 +75,9 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, c
   for (int i = 0; i < na; ++i) {
     // Amplitude is ordered, so its colours are too (the sequential map: dark small, light large),
     // and none is mistaken for a phase's colour in the chart beside it.
-    const double at = na > 1 ? 0.9 * i / (na - 1) : 0.0;
+    const double shade = na > 1 ? 0.9 * i / (na - 1) : 0.0;
     auto s = render::PointSeries::named("A = " + t.axes[p.ax].text(t.axes[p.ax].values[i]) + " mm",
-                                        render::map_colour(render::ColourMap::Sequential, at));
+                                        render::map_colour(render::ColourMap::Sequential, shade));
     for (int k = 0; k < p.nz; ++k) {
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
       if (q < 0 || t.points[q].inferred || !t.points[q].has_psi()) continue;

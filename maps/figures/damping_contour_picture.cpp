@@ -155,7 +155,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     for (int i = 0; i < nx; ++i)
       if (cat[static_cast<std::size_t>(k) * nx + i] == failed) {
         const render::Rgb black = category_colours().back().second;  // failed, as on the phase map
-        view.add_filled_rectangle({cut(i, x0, x1), cut(k, z0, z1), cut(i + 1.0, x0, x1), cut(k + 1.0, z0, z1)}, black, true);
+        view.add_filled_rectangle({cut(i, x0, x1), cut(k, z0, z1), cut(i + 1.0, x0, x1), cut(k + 1.0, z0, z1)}, black, 1);
         view.add_text("failed", static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - 6, 12, {255, 255, 255}, 1);
       }
   // Each region's phase named at its innermost cell, largest regions first; a name that would

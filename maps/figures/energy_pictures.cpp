@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "maps/analysis/damping.hpp"
+#include "maps/analysis/run_summary.hpp"
 #include "maps/figures/drawing_errors.hpp"
 #include "render/chart.hpp"
 #include "sim/drive.hpp"
@@ -17,7 +18,9 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
   return exit_code_of_drawing([&] {
     const RunReader run((fs::path(dir) / "run.h5").string());
     const Scene& s = run.scene();
-    const DampingMeasures d = damping_measures(run);
+    // Judged as the analysis judged it (the cycles of a converged stop): the same period as fields.h5's.
+    const auto summary = RunSummary::read(RunSummary::in(dir));
+    const DampingMeasures d = damping_measures(run, summary ? summary->judged_cycles() : 0);
     const char* channels[] = {"normal_damping_J", "tangential_damping_J", "sliding_J", "rolling_J"};
     const char* labels[] = {"normal damping", "tangential damping", "Coulomb sliding", "rolling friction"};
     const render::Rgb colours[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}};

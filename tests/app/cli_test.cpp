@@ -858,17 +858,18 @@ TEST(CliRender, FrfDesignsAreRankedByWhatTheirParticlesTakeOffThePeak) {
     rows.push_back(cells);
   }
   ASSERT_EQ(rows.size(), 2u);
-  // Columns: rank, design, peak_hz, ..., reduction_vs_rigid (6), ..., rigid_added_mass_hz (12).
+  // Columns: rank, design, files, peak_hz, ..., reduction_vs_rigid (7), ..., rigid_added_mass_hz (13).
   std::set<std::string> named;
   for (const auto& c : rows) {
-    ASSERT_EQ(c.size(), 13u) << line;
+    ASSERT_EQ(c.size(), 14u) << c[1];
     named.insert(c[1]);
-    const double peak_hz = std::stod(c[2]), rigid_hz = std::stod(c[12]), reduction = std::stod(c[6]);
+    EXPECT_TRUE(fs::exists(fs::path(out) / (c[2] + ".json"))) << c[2];
+    const double peak_hz = std::stod(c[3]), rigid_hz = std::stod(c[13]), reduction = std::stod(c[7]);
     EXPECT_NEAR(peak_hz, rigid_hz, 0.01 * rigid_hz) << c[1];
     EXPECT_LT(std::abs(reduction), 0.02) << c[1] << ": a rigid added mass takes nothing off the peak";
   }
   EXPECT_EQ(named, (std::set<std::string>{"\"particles.count = 10\"", "\"particles.count = 30\""}));
-  EXPECT_GT(std::abs(std::stod(rows[0][12]) - std::stod(rows[1][12])), 1.5) << "the fills' resonances differ";
+  EXPECT_GT(std::abs(std::stod(rows[0][13]) - std::stod(rows[1][13])), 1.5) << "the fills' resonances differ";
   for (const char* f : {"frf_d00.csv", "frf_d00.json", "frf_d01.csv", "frf_d01.json", "frf.png"})
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   EXPECT_FALSE(fs::exists(fs::path(out) / "frf.csv"));  // one design's name would be ambiguous among several
@@ -877,7 +878,9 @@ TEST(CliRender, FrfDesignsAreRankedByWhatTheirParticlesTakeOffThePeak) {
            {"particles.colour=1,2", "particles.colour"},
            {"drive.frequency_hz=30,40", "--from, --to"},
            {"particles.count=10,-3", "particles.count"},
-           {"particles.count", "KEY=V1,V2"}}) {
+           {"particles.count", "KEY=V1,V2"},
+           {"host.damping_ratio=0.02,0.05", "one host"},
+           {"drive.record_cycles=4,0", "drive.record_cycles"}}) {
     const Result bad = run("frf " + scene + " --out " + (dir / "bad").string() + " --from 33 --to 41 --design " + design);
     EXPECT_EQ(bad.code, 2) << design << ": " << bad.err;
     EXPECT_NE(bad.err.find(says), std::string::npos) << design << ": " << bad.err;

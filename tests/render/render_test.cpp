@@ -183,20 +183,24 @@ namespace {
 
 // Filled contours at unevenly spaced levels (log10 of 1, 2, 5, 10, 20: the damping contour's):
 // every band in the colour of its own middle, where the field lies within it.
+// A field below the first level too (the filter then counts one band more): it is left bare.
 TEST(Render, FilledContoursColourEachBandAsItsOwnLevelsSay) {
-  HeadlessContext ctx(GlBackend::Egl, 600, 300);
-  PlaneView v(ctx, WorldRect{0, 0, 1.0, 0.2}, PixelRect{20, 20, 580, 132});
-  const PlaneGrid g{101, 3, 0, 0, 0.01, 0.1};
-  std::vector<double> f;  // log10(psi) rising along x from log10(1) to log10(20)
-  for (int k = 0; k < 3; ++k)
-    for (int i = 0; i < 101; ++i) f.push_back(std::log10(20.0) * i / 100.0);
   const std::vector<double> levels = {0, std::log10(2.0), std::log10(5.0), 1, std::log10(20.0)};
-  v.add_filled_contours(g, f, levels, ColourMap::Sequential);
-  const Image img = v.render();
-  for (std::size_t b = 0; b + 1 < levels.size(); ++b) {
-    const double mid = 0.5 * (levels[b] + levels[b + 1]), x = mid / std::log10(20.0);  // where the field is mid-band
-    const unsigned char* p = img.at(static_cast<int>(v.px_x(x)), static_cast<int>(v.px_y(0.1)));
-    EXPECT_LE(channel_distance(p, map_colour(ColourMap::Sequential, (b + 0.5) / 4)), 3) << "band " << b;
+  for (const double from : {0.0, std::log10(0.5)}) {  // log10(psi) rising along x from log10(1 or 0.5) to log10(20)
+    HeadlessContext ctx(GlBackend::Egl, 600, 300);
+    PlaneView v(ctx, WorldRect{0, 0, 1.0, 0.2}, PixelRect{20, 20, 580, 132});
+    const PlaneGrid g{101, 3, 0, 0, 0.01, 0.1};
+    const double to = std::log10(20.0);
+    std::vector<double> f;
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 101; ++i) f.push_back(from + (to - from) * i / 100.0);
+    v.add_filled_contours(g, f, levels, ColourMap::Sequential);
+    const Image img = v.render();
+    auto at_value = [&](double value) { return img.at(static_cast<int>(v.px_x((value - from) / (to - from))), static_cast<int>(v.px_y(0.1))); };
+    for (std::size_t b = 0; b + 1 < levels.size(); ++b)  // mid-band
+      EXPECT_LE(channel_distance(at_value(0.5 * (levels[b] + levels[b + 1])), map_colour(ColourMap::Sequential, (b + 0.5) / 4)), 3)
+          << "band " << b << ", field from " << from;
+    if (from < 0) EXPECT_LE(channel_distance(at_value(0.5 * from), {255, 255, 255}), 3) << "below the first level";
   }
 }
 

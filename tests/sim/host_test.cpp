@@ -133,6 +133,12 @@ TEST(Host, ThePeakSteadyAmplitudeIsTheTextbooksForAnyMass) {
     const double X = h.force_amplitude_N / (2 * zeta * k * std::sqrt(1 - zeta * zeta));
     EXPECT_NEAR(peak_steady_amplitude_m(h, m), X, 1e-9 * X) << "m = " << m;
   }
+  HostSpec heavy = h;  // damped hard: the peak far below f_n (zeta 0.65: r = 0.39), or the static F0 / k (zeta 0.8)
+  heavy.damping_ratio = 0.65;
+  const double k = heavy.stiffness_N_m();
+  EXPECT_NEAR(peak_steady_amplitude_m(heavy, heavy.mass_kg), 2 / (2 * 0.65 * k * std::sqrt(1 - 0.65 * 0.65)), 1e-9 / k);
+  heavy.damping_ratio = 0.8;
+  EXPECT_NEAR(peak_steady_amplitude_m(heavy, heavy.mass_kg), 2 / k, 1e-5 * 2 / k);
   h.excitation = "base", h.base_amplitude_m = 1e-4;  // transmissibility: no closed form this simple, but above 1 / (2 zeta)
   const double peak = peak_steady_amplitude_m(h, h.mass_kg);
   for (double f = 20; f < 60; f += 0.25) EXPECT_LE(steady_response(h, h.mass_kg, f).amplitude_m, peak * (1 + 1e-12));

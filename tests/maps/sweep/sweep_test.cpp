@@ -33,7 +33,7 @@ namespace {
 std::string mpirun_two() {
   std::string cmd = "mpirun --oversubscribe --allow-run-as-root -n 2 ";
   if (const char* asan = std::getenv("ASAN_OPTIONS"); asan && std::string(asan).find("detect_leaks=1") != std::string::npos)
-    cmd += "-x ASAN_OPTIONS=" + std::string(asan) + ":fast_unwind_on_malloc=0 ";
+    cmd += "-x 'ASAN_OPTIONS=" + std::string(asan) + ":fast_unwind_on_malloc=0' ";  // one word for the shell
   return cmd;
 }
 
