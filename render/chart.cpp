@@ -222,7 +222,8 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
       segments.push_back({f.view->px_x(0), py, f.view->px_x(kWidth), py});
     }
   auto struck = [&](const PixelRect& b) {
-    for (const auto& [x0, y0, x1, y1] : segments) {
+    for (const auto& seg : segments) {
+      const double x0 = seg[0], y0 = seg[1], x1 = seg[2], y1 = seg[3];  // not bindings: clang 14 cannot capture those
       // The segment clipped to the box's x range, then its y range there against the box's.
       const double lo = std::max<double>(b.left, std::min(x0, x1)), hi = std::min<double>(b.right, std::max(x0, x1));
       if (lo > hi) continue;
