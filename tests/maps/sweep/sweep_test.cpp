@@ -26,14 +26,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Two MPI ranks. Under LeakSanitizer (scripts/sanitize address) Open MPI's own allocations, some
-// made in components it unloads before the report, are told apart (and suppressed by
-// tests/sanitizer/lsan.supp) only through the slow unwinder, which the whole suite cannot afford
-// (a rendering test hung under it): asked for these ranks alone.
+// Two MPI ranks. Under LeakSanitizer (scripts/sanitize address) the ranks alone run without leak
+// detection: Open MPI keeps what MPI_Init allocated past MPI_Finalize, much of it in components it
+// unloads before the report, which only the slow unwinder could attribute, and that deadlocks in
+// libgcc's unwinder under Mesa's threads (a rank drawing the maps hung). The same sweep code runs
+// with leak detection in the threaded sweeps; AddressSanitizer's other checks stay on in the ranks.
 std::string mpirun_two() {
   std::string cmd = "mpirun --oversubscribe --allow-run-as-root -n 2 ";
   if (const char* asan = std::getenv("ASAN_OPTIONS"); asan && std::string(asan).find("detect_leaks=1") != std::string::npos)
-    cmd += "-x 'ASAN_OPTIONS=" + std::string(asan) + ":fast_unwind_on_malloc=0' ";  // one word for the shell
+    cmd += "-x 'ASAN_OPTIONS=" + std::string(asan) + ":detect_leaks=0' ";  // the later setting wins; one word for the shell
   return cmd;
 }
 
