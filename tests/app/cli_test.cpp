@@ -784,14 +784,19 @@ TEST(CliRender, FieldsAndEnergyPicturesAfterAnalysis) {
   fs::remove_all(out.parent_path());
 }
 
+// 30 spheres in a small box on a 5 g host (40 Hz, zeta 0.05), shaken so gently by 1.5 mN that the
+// bed rides on the floor.
+constexpr const char* kGentleHost =
+    "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\nfrequency_hz = 36\ncycles = 40\nrecord_cycles = 4\n"
+    "[particles]\ncount = 30\nseed = 3\n[host]\nmass_kg = 0.005\nnatural_frequency_hz = 40\ndamping_ratio = 0.05\n"
+    "force_amplitude_N = 0.0015\n";
+
 // The host's frequency response: a bed resting on the floor of a host shaken gently moves the
 // resonance to the rigid added mass's, the peak's damping ratio is that of the host and bed as one
 // mass, and the picture draws the runs beside both exact curves.
 TEST(CliRender, FrfOfAHostFindsTheAddedMassResonanceAndDrawsIt) {
   const fs::path dir = temp_dir("frf");
-  std::ofstream(dir / "host.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\nfrequency_hz = 36\ncycles = 40\n"
-                                      "record_cycles = 4\n[particles]\ncount = 30\nseed = 3\n[host]\nmass_kg = 0.005\n"
-                                      "natural_frequency_hz = 40\ndamping_ratio = 0.05\nforce_amplitude_N = 0.0015\n";
+  std::ofstream(dir / "host.toml") << kGentleHost;
   const std::string scene = (dir / "host.toml").string(), out = (dir / "frf").string();
   const Result r = run("frf " + scene + " --out " + out + " --from 33 --to 40 --points 8 --quiet --cache-dir " +
                        (dir / "cache").string());
@@ -840,9 +845,7 @@ TEST(CliRender, FrfOfAHostFindsTheAddedMassResonanceAndDrawsIt) {
 // ranking says no fill damps; the table, the per-design files and the picture name both.
 TEST(CliRender, FrfDesignsAreRankedByWhatTheirParticlesTakeOffThePeak) {
   const fs::path dir = temp_dir("frf_designs");
-  std::ofstream(dir / "host.toml") << "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\nfrequency_hz = 36\ncycles = 40\n"
-                                      "record_cycles = 4\n[particles]\ncount = 30\nseed = 3\n[host]\nmass_kg = 0.005\n"
-                                      "natural_frequency_hz = 40\ndamping_ratio = 0.05\nforce_amplitude_N = 0.0015\n";
+  std::ofstream(dir / "host.toml") << kGentleHost;
   const std::string scene = (dir / "host.toml").string(), out = (dir / "frf").string();
   const Result r = run("frf " + scene + " --out " + out + " --from 33 --to 41 --points 9 --design particles.count=10,30 --cache-dir " +
                        (dir / "cache").string());
