@@ -20,6 +20,7 @@
 #include "sim/run.hpp"
 #include "sim/run_file.hpp"
 #include "sim/run_reader.hpp"
+#include "sim/stiffness_raise.hpp"
 
 namespace rheomap {
 namespace {
@@ -66,15 +67,42 @@ int replicas_after(const RunArgs& a, const Scene& scene, const std::string& scen
   return run_replicas(scene, scene_path, overrides, a.out, a.no_cache ? "" : a.cache_dir, a.quiet);
 }
 
+// The scene again with numerics.stiffness_raise = `raise` (its earlier value, given or raised, replaced).
+Scene raised_scene(const Scene& s, double raise) {
+  std::vector<std::string> overrides;
+  for (const auto& o : s.overrides)
+    if (o.rfind("numerics.stiffness_raise=", 0) != 0) overrides.push_back(o);
+  char b[64];
+  std::snprintf(b, sizeof b, "numerics.stiffness_raise=%.17g", raise);
+  overrides.push_back(b);
+  return load_scene_text(s.file_text, s.source, overrides);
+}
+
 // Drive the scene (or resume it), write summary.json and print what the run did; `recorded`: the
-// cycles its frames cover. Returns the exit code.
-int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs& a, int& recorded, RunCpu& cpu) {
+// cycles its frames cover. An overlap stop at the automatic stiffness drives it again, stiffer, from
+// the settled bed (sim/stiffness_raise.hpp): `scene` is then the one that ran. Returns the exit code.
+int drive_and_summarise(Scene& scene, const RunOptions& opt, const RunArgs& a, int& recorded, RunCpu& cpu) {
   ProgressLine progress(a.quiet);
   RunOptions o = opt;
   o.progress = [&](const RunProgress& p) { progress.update(p); };
   RunResult r;
+  std::vector<std::string> raised_after;  // the stops that raised the stiffness, in order
   try {
-    r = run_scene(scene, o);
+    for (;;) {
+      r = run_scene(scene, o);
+      const double raise = stiffness_raise_for_rerun(scene, r);
+      if (raise == 0) break;
+      progress.finish();
+      const double before = scene.numerics.stiffness_scale;
+      scene = raised_scene(scene, raise);
+      raised_after.push_back(r.error);
+      if (!a.quiet)
+        std::printf("%s: stopped at the automatic stiffness (scale %.3g): %s; driven again from the start at "
+                    "numerics.stiffness_raise = %.3g (scale %.3g)\n",
+                    a.out.c_str(), before, r.error.substr(0, r.error.find(':')).c_str(), raise,
+                    scene.numerics.stiffness_scale);
+      o.resume = false;
+    }
   } catch (const SceneError& e) {
     progress.finish();
     std::fprintf(stderr, "rheomap run: %s\n", e.what());
@@ -93,6 +121,7 @@ int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs
   cpu.before_s = r.cpu_before_s;
   RunSummary summary = RunSummary::of_run(scene, r);
   summary.set_process_cpu_s(cpu.now());
+  summary.set_stiffness_raised_after(raised_after);
   summary.write(RunSummary::in(a.out));
   if (!a.quiet) {
     std::printf("%s: %s, A = %.3g mm, f = %.3g Hz, Gamma = %.3g, S = %.3g\n", a.out.c_str(), r.status.c_str(),
@@ -101,7 +130,11 @@ int drive_and_summarise(const Scene& scene, const RunOptions& opt, const RunArgs
     std::printf(
         "  %zu spheres, stiffness scale %.3g (%s), dt = %.3g s (%s-limited), %ld steps, %.2e particle-steps/s, "
         "%.1f s wall\n",
-        r.particles, scene.numerics.stiffness_scale, scene.numerics.stiffness_automatic ? "automatic" : "set", r.time_step.dt_s,
+        r.particles, scene.numerics.stiffness_scale,
+        !scene.numerics.stiffness_automatic ? "set"
+        : scene.numerics.stiffness_raise > 1 ? "automatic, raised"
+                                             : "automatic",
+        r.time_step.dt_s,
         r.time_step.limited_by.c_str(), r.steps, r.particle_steps_per_s, r.wall_s);
     std::printf(
         "  dissipated per recorded cycle %.4g J; ledger residual %.2e; largest overlap %.3g %% of d "

@@ -28,12 +28,16 @@ std::string broken_state(const System& sys) {
 
 std::string overlap_failure(const Scene& s, const System& sys) {
   if (!(sys.ledger.max_overlap_over_d > s.numerics.max_overlap_over_d)) return "";
-  char b[400];
+  // At the automatic scale the app runs again stiffer (sim/stiffness_raise.hpp) up to the raise's cap.
+  const char* remedy = s.numerics.stiffness_automatic
+                           ? "raise numerics.max_stiffness_raise (the automatic scale is raised up to it after such a stop) "
+                             "or use a smaller numerics.overlap_target_over_d"
+                           : "raise numerics.stiffness_scale (or leave it automatic, 0)";
+  char b[480];
   std::snprintf(b, sizeof b,
                 "an overlap reached %.3g %% of d at t = %.6f s, beyond numerics.max_overlap_over_d = %g %%: the "
-                "contacts are too soft for this drive; raise numerics.stiffness_scale (or leave it automatic, "
-                "0) or use a smaller numerics.overlap_target_over_d",
-                100 * sys.ledger.max_overlap_over_d, sys.t_s, 100 * s.numerics.max_overlap_over_d);
+                "contacts are too soft for this drive; %s",
+                100 * sys.ledger.max_overlap_over_d, sys.t_s, 100 * s.numerics.max_overlap_over_d, remedy);
   return b;
 }
 

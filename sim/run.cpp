@@ -169,7 +169,7 @@ RunResult run_scene(const Scene& s, const RunOptions& given) {
   for (; step <= d.n_steps; ++step) {
     sys.forces_and_kick();
     if (const std::string stop = overlap_failure(s, sys); !stop.empty()) {
-      r.status = "failed", r.error = stop;
+      r.status = "failed", r.error = stop, r.overlap_stopped = true;
       break;
     }
     // The energy sample, false when the run must stop.

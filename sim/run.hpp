@@ -49,6 +49,7 @@ struct RunOptions {
 struct RunResult {
   std::string status = "ok";  // or "failed", with error
   std::string error;
+  bool overlap_stopped = false;  // failed because an overlap passed numerics.max_overlap_over_d (stiffer contacts mend it)
   TimeStep time_step;
   FillInfo fill;
   WarmStart warm_start;  // run_file empty: the run started from the settled bed (or explicit spheres)

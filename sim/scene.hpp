@@ -79,6 +79,8 @@ struct NumericsSpec {
   double fill_stiffness_scale = 0;  // the settling bed's: automatic at a fall from the lid (one fill serves a whole (A, f) map)
   bool stiffness_automatic = true;
   double automatic_stiffness_scale = 0;  // what automatic would choose (also where the scale is set by hand)
+  double stiffness_raise = 1;       // multiplies the automatic scale: raised by a rerun after an overlap stop
+  double max_stiffness_raise = 20;  // the largest stiffness_raise such reruns reach (each costs a run, at a smaller step)
   double overlap_target_over_d = 0.03;
   double max_overlap_over_d = 0.05;  // beyond it the run stops
   double rayleigh_fraction = 0.2;

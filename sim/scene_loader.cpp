@@ -409,8 +409,10 @@ void resolve_stiffness(const Loader& L, Scene& s) {
            "which a run stops (numerics.max_overlap_over_d = " +
                std::to_string(s.numerics.max_overlap_over_d) + ")");
   s.numerics.automatic_stiffness_scale = automatic_stiffness_scale(s, drive_impact_speed_m_s(s));
+  if (!s.numerics.stiffness_automatic && s.numerics.stiffness_raise != 1)
+    L.fail("numerics.stiffness_raise", "raises the automatic stiffness only: leave it 1 where numerics.stiffness_scale is set");
   if (s.numerics.stiffness_automatic) {
-    s.numerics.stiffness_scale = s.numerics.automatic_stiffness_scale;
+    s.numerics.stiffness_scale = std::min(1.0, s.numerics.stiffness_raise * s.numerics.automatic_stiffness_scale);
     s.numerics.fill_stiffness_scale = automatic_stiffness_scale(s, settling_impact_speed_m_s(s));
   } else {
     s.numerics.fill_stiffness_scale = s.numerics.stiffness_scale;

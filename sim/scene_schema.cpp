@@ -124,8 +124,16 @@ const std::vector<KeySpec>& scene_keys() {
        "Multiplies every Young's modulus (reduced-stiffness practice; overlaps grow as scale^-2/5). "
        "0 chooses it: the scale at which Hertz's overlap of the softer pairing at the drive's design impact "
        "speed (2 A omega + sqrt(2 g L_z)) is overlap_target_over_d, at most 1; the bed settles at the scale "
-       "for a fall from the lid. The choice and its evidence: docs/validation.md.",
+       "for a fall from the lid; an overlap stop there runs again stiffer (stiffness_raise). The choice and its evidence: "
+       "docs/validation.md.",
        key_field<&Scene::numerics, &N::stiffness_scale>},
+      {"numerics.stiffness_raise", K::Number, "", "", 1, 1e6, false, false,
+       "Multiplies the automatic scale (at most the real moduli; only with stiffness_scale = 0). A run whose automatic "
+       "stiffness lets an overlap pass max_overlap_over_d runs again from the settled bed with this raised, and says so.",
+       key_field<&Scene::numerics, &N::stiffness_raise>},
+      {"numerics.max_stiffness_raise", K::Number, "", "", 1, 1e6, false, false,
+       "The largest stiffness_raise such reruns may reach (1: a run stopped by an overlap fails at once).",
+       key_field<&Scene::numerics, &N::max_stiffness_raise>},
       {"numerics.overlap_target_over_d", K::Number, "", "", 0, 1, true, false,
        "The automatic stiffness's target: Hertz's largest overlap, in diameters.",
        key_field<&Scene::numerics, &N::overlap_target_over_d>},

@@ -91,7 +91,12 @@ StiffnessRegime stiffness_regime(const Scene& s, const RunResult& r) {
   }
   g.overlap_warning_over_d = kOverlapMargin * n.overlap_target_over_d;
   if (n.stiffness_automatic) {
-    g.name = "automatic";
+    if (n.stiffness_raise > 1) {
+      std::snprintf(b, sizeof b, "automatic x %.3g (numerics.stiffness_raise)", n.stiffness_raise);
+      g.name = b;
+    } else {
+      g.name = "automatic";
+    }
   } else if (n.stiffness_scale >= n.automatic_stiffness_scale) {
     g.name = "set by hand, at or above the automatic scale";
   } else {
@@ -137,6 +142,7 @@ RunSummary RunSummary::of_run(const Scene& s, const RunResult& r) {
                     {"limited_by", r.time_step.limited_by}};
   j["stiffness"] = {{"scale", s.numerics.stiffness_scale},
                     {"automatic", s.numerics.stiffness_automatic},
+                    {"raise", s.numerics.stiffness_raise},
                     {"fill_scale", s.numerics.fill_stiffness_scale},
                     {"overlap_target_over_d", s.numerics.overlap_target_over_d},
                     {"max_overlap_over_d", s.numerics.max_overlap_over_d}};
@@ -250,6 +256,10 @@ void RunSummary::add_lengthening(const OrderParameters& o, int recorded_cycles_b
 }
 
 void RunSummary::set_process_cpu_s(double s) { j_["process_cpu_s"] = s; }
+
+void RunSummary::set_stiffness_raised_after(const std::vector<std::string>& stops) {
+  if (!stops.empty()) j_["stiffness"]["raised_after"] = stops;
+}
 
 void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::string>& fields) {
   json& j = j_;
@@ -381,6 +391,7 @@ std::optional<double> RunSummary::drive_wall_s() const { return number("drive_wa
 std::optional<double> RunSummary::dt_s() const { return number("dt_s"); }
 std::optional<double> RunSummary::total_mass_kg() const { return number("total_mass_kg"); }
 std::optional<double> RunSummary::stiffness_scale() const { return number_in(j_, "stiffness", "scale"); }
+double RunSummary::stiffness_raise() const { return number_in(j_, "stiffness", "raise").value_or(1.0); }
 
 std::optional<CycleSeries> RunSummary::cycle_series() const {
   const json& damping = object_in(j_, "damping");

@@ -38,6 +38,8 @@ class RunSummary {
   // analysis: a point's cost in core-seconds, whatever else shared the cores. A run resumed from a
   // checkpoint counts only its last process.
   void set_process_cpu_s(double s);
+  // The overlap stops after which the run drove again stiffer (none: nothing written).
+  void set_stiffness_raised_after(const std::vector<std::string>& stops);
 
   bool failed() const;  // the run stopped on an error
   std::string error() const;
@@ -71,6 +73,7 @@ class RunSummary {
   std::string started_from() const;
   std::vector<std::string> warnings() const;
   std::optional<double> stiffness_scale() const;  // the scale the run used (automatic or set)
+  double stiffness_raise() const;                 // numerics.stiffness_raise the run used (1: the automatic scale as chosen)
   // The analysis's per-cycle series (damping.cycle_series), as add_analysis wrote it: none before
   // the analysis.
   std::optional<CycleSeries> cycle_series() const;

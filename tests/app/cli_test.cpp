@@ -20,7 +20,10 @@
 #include "sim/h5.hpp"
 #include "sim/process_cpu.hpp"
 #include "sim/run_reader.hpp"
+#include "sim/run_file.hpp"
 #include "sim/scene.hpp"
+#include "sim/stiffness_raise.hpp"
+#include "tests/sim/test_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -648,6 +651,48 @@ TEST(Cli, UnresolvedContactsStopTheRunWithTheCauseAndTheRemedy) {
   const auto j = nlohmann::json::parse(in);
   EXPECT_LT(j["max_overlap_over_d"].get<double>(), 0.05);
   EXPECT_TRUE(j["stiffness"]["automatic"].get<bool>());
+  fs::remove_all(dir);
+}
+
+// A run that an overlap stops at the automatic stiffness drives again stiffer, from the start, says
+// so on screen and in summary.json, and keeps the raise where a resumed run reads its scene; with no
+// raise allowed, or the scale set by hand, it fails as before, naming the key to change.
+TEST(Cli, AnOverlapStopAtTheAutomaticStiffnessRunsAgainStifferAndSaysSo) {
+  const fs::path dir = temp_dir("raise");
+  std::ofstream(dir / "column.toml") << rheomap::test::falling_column("");
+  const std::string scene = (dir / "column.toml").string(), no_cache = " --no-cache --checkpoint-every 0";
+  const Result r = run("run " + scene + " --out " + (dir / "raised").string() + no_cache);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("stopped at the automatic stiffness"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("driven again from the start at numerics.stiffness_raise"), std::string::npos) << r.err;
+  const auto j = read_json(dir / "raised" / "summary.json");
+  EXPECT_EQ(j["status"], "ok");
+  const auto& st = j["stiffness"];
+  EXPECT_TRUE(st["automatic"].get<bool>());
+  const double raise = st["raise"].get<double>();
+  EXPECT_GE(raise, rheomap::kLeastStiffnessRaise);
+  EXPECT_NEAR(st["scale"].get<double>(), raise * st["automatic_scale"].get<double>(), 1e-12);
+  ASSERT_GE(st["raised_after"].size(), 1u);
+  for (const auto& stop : st["raised_after"]) EXPECT_NE(stop.get<std::string>().find("overlap"), std::string::npos);
+  EXPECT_NE(st["regime"].get<std::string>().find("numerics.stiffness_raise"), std::string::npos);
+  EXPECT_LE(j["max_overlap_over_d"].get<double>(), 0.05);
+  const rheomap::RunFileScene kept = rheomap::read_run_file_scene((dir / "raised" / "run.h5").string());
+  ASSERT_FALSE(kept.overrides.empty());
+  EXPECT_EQ(std::stod(kept.overrides.back().substr(kept.overrides.back().find('=') + 1)), raise);
+
+  const Result capped = run("run " + scene + " --out " + (dir / "capped").string() + no_cache +
+                            " --set numerics.max_stiffness_raise=1");
+  EXPECT_EQ(capped.code, 3);
+  EXPECT_NE(capped.err.find("numerics.max_stiffness_raise"), std::string::npos) << capped.err;
+  EXPECT_EQ(capped.err.find("driven again"), std::string::npos) << capped.err;
+  const Result by_hand = run("run " + scene + " --out " + (dir / "by_hand").string() + no_cache + " --set numerics.stiffness_scale=" +
+                             std::to_string(st["automatic_scale"].get<double>()));
+  EXPECT_EQ(by_hand.code, 3);
+  EXPECT_NE(by_hand.err.find("raise numerics.stiffness_scale"), std::string::npos) << by_hand.err;
+  const Result both = run("run " + scene + " --out " + (dir / "both").string() + no_cache +
+                          " --set numerics.stiffness_scale=0.01 --set numerics.stiffness_raise=2");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.err.find("numerics.stiffness_raise"), std::string::npos) << both.err;
   fs::remove_all(dir);
 }
 

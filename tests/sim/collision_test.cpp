@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/stiffness_raise.hpp"
 #include "tests/sim/test_support.hpp"
 
 namespace rheomap::test {
@@ -181,6 +182,52 @@ TEST(Collision, AutomaticStiffnessPutsTheOverlapAtItsTarget) {
   EXPECT_DOUBLE_EQ(set.numerics.stiffness_scale, 2e-3);
   EXPECT_DOUBLE_EQ(set.numerics.fill_stiffness_scale, 2e-3);
   EXPECT_THROW(scene_from(text, {"numerics.overlap_target_over_d=0.06"}), SceneError);
+}
+
+// The overlap stop at the automatic stiffness says by how much to raise it: overlaps go as
+// scale^-2/5, so the raise that brings the overlap seen to the target is (seen / target)^(5/2),
+// at least kLeastStiffnessRaise, to two figures rounded up; a raised scene at that raise runs further on. No rerun
+// where the scale was set by hand or the raise is at its cap.
+TEST(Collision, AnOverlapStopAtTheAutomaticStiffnessSaysHowMuchStifferToRunAgain) {
+  const Scene soft = scene_from(falling_column(""));
+  const RunResult stopped = run_scene(soft, {});
+  ASSERT_EQ(stopped.status, "failed");
+  ASSERT_TRUE(stopped.overlap_stopped) << stopped.error;
+  EXPECT_GT(stopped.max_overlap_over_d, 0.05);
+  const double raise = stiffness_raise_for_rerun(soft, stopped);
+  const double seen = std::max(stopped.max_overlap_over_d, stopped.hertz_overlap_over_d);
+  const double exact = std::max(kLeastStiffnessRaise, std::pow(seen / 0.04, 2.5));
+  EXPECT_GE(raise, exact);
+  EXPECT_LT(raise, exact + 0.1 + 1e-9);  // two figures: 1.0 ... 9.9
+  EXPECT_NEAR(raise * 10, std::round(raise * 10), 1e-9);
+
+  const Scene raised = scene_from(falling_column(""), {"numerics.stiffness_raise=" + std::to_string(raise)});
+  EXPECT_TRUE(raised.numerics.stiffness_automatic);
+  EXPECT_NEAR(raised.numerics.stiffness_scale, raise * soft.numerics.stiffness_scale, 1e-12);
+  // Unstopped (the bound out of the way), the column's deepest overlap falls as raise^-2/5, as the
+  // rule assumes (the stopped run's overlap is where the stop cut the impact short, not its peak).
+  const std::string unbounded = "max_overlap_over_d = 0.5\n";
+  const RunResult peak = run_scene(scene_from(falling_column(unbounded)), {});
+  const RunResult peak_raised =
+      run_scene(scene_from(falling_column(unbounded), {"numerics.stiffness_raise=" + std::to_string(raise)}), {});
+  ASSERT_EQ(peak.status, "ok") << peak.error;
+  ASSERT_EQ(peak_raised.status, "ok") << peak_raised.error;
+  std::printf("column: stopped at %.3g %% of d, raise %.2g; unstopped peak %.3g %% -> %.3g %% raised (raise^-0.4 = %.3f)\n",
+              100 * stopped.max_overlap_over_d, raise, 100 * peak.max_overlap_over_d, 100 * peak_raised.max_overlap_over_d,
+              std::pow(raise, -0.4));
+  EXPECT_GT(peak.max_overlap_over_d, stopped.max_overlap_over_d);
+  EXPECT_NEAR(peak_raised.max_overlap_over_d / peak.max_overlap_over_d, std::pow(raise, -0.4), 0.05);
+
+  EXPECT_EQ(stiffness_raise_for_rerun(scene_from(falling_column("max_stiffness_raise = 1.0\n")), stopped), 0.0);
+  EXPECT_DOUBLE_EQ(stiffness_raise_for_rerun(scene_from(falling_column("max_stiffness_raise = 1.2\n")), stopped), 1.2);
+  Scene by_hand = scene_from(falling_column("stiffness_scale = 0.004\n"));
+  RunResult hand = stopped;
+  EXPECT_EQ(stiffness_raise_for_rerun(by_hand, hand), 0.0);
+  RunResult other = stopped;
+  other.overlap_stopped = false;  // a broken ledger is not mended by stiffness
+  EXPECT_EQ(stiffness_raise_for_rerun(soft, other), 0.0);
+  EXPECT_THROW(scene_from(falling_column("stiffness_scale = 0.004\nstiffness_raise = 2.0\n")), SceneError);
+  EXPECT_THROW(scene_from(falling_column("stiffness_raise = 0.5\n")), SceneError);
 }
 
 }  // namespace

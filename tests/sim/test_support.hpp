@@ -1,5 +1,6 @@
 #pragma once
 // Helpers for physics tests: scenes from TOML text, systems with the automatic step.
+#include <cstdio>
 #include <string>
 
 #include "sim/run.hpp"
@@ -32,5 +33,19 @@ inline double total_energy(const System& sys) { return sys.stored_energy().total
 // Materials written out so tests compute their expectations from the numbers, not the code.
 constexpr double kSteelE = 2.0e11, kSteelNu = 0.3, kSteelRho = 7800;
 constexpr double kPerspexE = 3.3e9, kPerspexNu = 0.35;
+
+// A column of ten touching spheres falling from near the lid: its bottom sphere is pressed into the
+// floor beyond the two-body overlap the automatic stiffness is chosen for (target 4 % of d here).
+inline std::string falling_column(const std::string& numerics) {
+  std::string t =
+      "[container]\nsize_m = [0.006, 0.006, 0.05]\n[drive]\namplitude_m = 0.0\nfrequency_hz = 40.0\ncycles = 8\n"
+      "record_cycles = 0\n[particles]\nfill = \"explicit\"\n";
+  for (int i = 0; i < 10; ++i) {
+    char b[120];
+    std::snprintf(b, sizeof b, "[[particles.explicit]]\nposition_m = [0.003, 0.003, %g]\n", 0.0305 + 0.002 * i);
+    t += b;
+  }
+  return t + "[numerics]\noverlap_target_over_d = 0.04\n" + numerics;
+}
 
 }  // namespace rheomap::test
