@@ -120,6 +120,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
   a.pod(loop.floor_sample_impulse_Ns);
   a.pod(loop.floor_sampled);
   a.pod(loop.min_floor_force_N);
+  a.pod(loop.host_fit);
   a.pod(loop.end_cycle);
   a.pod(loop.stop);
   a.pod(loop.judged_at_cycle);

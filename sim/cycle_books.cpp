@@ -30,6 +30,10 @@ void close_cycle(System& sys, const DriveSchedule& d, double weight_N, DriveLoop
                 c_d.normal_damping_J, c_d.tangential_damping_J,          c_d.sliding_J,
                 c_d.rolling_J,        sys.ledger.max_overlap_over_d,     floor_over_weight};
   loop.min_floor_force_N = INFINITY;
+  // The cycle's energy samples, its closing one included (sampled before the close in the same step).
+  if (loop.host_fit.samples > 0 && !loop.host_fit.solve(c.host_amplitude_m, c.host_lag_rad))
+    c.host_amplitude_m = c.host_lag_rad = NAN;
+  loop.host_fit = {};
   r.cycles.push_back(c);
   if (file) file->append_cycle(c);
   r.max_overlap_over_d = std::max(r.max_overlap_over_d, sys.ledger.max_overlap_over_d);

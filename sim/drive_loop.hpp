@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/energy_ledger.hpp"
+#include "sim/harmonic_fit.hpp"
 #include "sim/run_control.hpp"
 #include "sim/run_file.hpp"
 #include "sim/scene.hpp"
@@ -52,6 +53,7 @@ struct DriveLoop {
   double floor_sample_t_s = 0, floor_sample_impulse_Ns = 0;
   bool floor_sampled = false;
   double min_floor_force_N = INFINITY;
+  HarmonicFit host_fit;  // a host's motion over the cycle so far (its energy samples)
   // When the run ends (cycles driven in all: drive.cycles until run control stops it sooner) and why.
   int end_cycle = 0;
   StopReason stop = StopReason::Running;

@@ -53,6 +53,7 @@ std::string EnergyWatch::sample(const Scene& s, const System& sys, const DriveSc
   }
   r.max_kinetic_J = std::max(r.max_kinetic_J, e.kinetic_J + e.rotational_J);
   if (file) file->append_energy({sys.t_s, sys.box.synced_z_m(sys.t_s), sys.box.synced_vz_m_s(sys.t_s), e, sys.ledger});
+  if (s.host.present()) loop.host_fit.add(sys.t_s, sys.box.synced_z_m(sys.t_s), sys.box.omega());
   // The floor's mean force since the last sample: the smallest of the cycle tells a flight.
   const double floor_impulse_Ns = sys.ledger.wall_impulse_Ns[kFloorWall].z;
   if (loop.floor_sampled && sys.t_s > loop.floor_sample_t_s)

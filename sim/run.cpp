@@ -72,7 +72,8 @@ System settled_system(const Scene& s, const RunOptions& opt, const DriveSchedule
 // drive.record_cycles more cycles, inside the same stationary window, and ends.
 void apply_run_control(const Scene& s, double reference_energy_J, const RunResult& r, DriveLoop& loop, DriveSchedule& d,
                        RunFileWriter* file) {
-  const StopReason why = judge_stop(r.cycles, reference_energy_J, s.run_control);
+  const StopReason why =
+      s.host.present() ? judge_host_stop(r.cycles, s.run_control) : judge_stop(r.cycles, reference_energy_J, s.run_control);
   if (why == StopReason::Running) return;
   loop.stop = why;
   loop.judged_at_cycle = loop.cycle;
@@ -157,7 +158,8 @@ RunResult run_scene(const Scene& s, const RunOptions& given) {
   const EnergyWatch watch{weight_N * s.particles.mean_diameter_m()};
   const double reference_energy_J =
       drive::reference_energy_J(r.total_mass_kg, s.drive.driven() ? s.drive.amplitude_m : 0.0, s.drive.frequency_hz);
-  const bool controlled = s.run_control.adaptive() && reference_energy_J > 0;
+  // A host's run is judged on the host's amplitude, which needs no bed.
+  const bool controlled = s.run_control.adaptive() && (reference_energy_J > 0 || s.host.present());
   FrameRecorder frames(sys);
   const auto t_drive = Clock::now();
   auto last_report = t_drive, last_checkpoint = t_drive;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/harmonic_fit.hpp"
+
 namespace rheomap {
 
 const char* stop_reason_name(StopReason r) {
@@ -47,6 +49,17 @@ double psi_tolerance(const RunControlSpec& rc, double psi) { return std::max(rc.
 bool psi_converged(const CycleSeries& c, const RunControlSpec& rc) {
   return c.stationarity_judged && c.stationary && c.cycles - c.stationary_from_cycle >= rc.min_stationary_cycles &&
          !c.levels.two_levels && c.psi && c.psi_half_width && *c.psi_half_width <= psi_tolerance(rc, *c.psi);
+}
+
+StopReason judge_host_stop(const std::vector<CycleRecord>& cycles, const RunControlSpec& rc) {
+  if (static_cast<int>(cycles.size()) < rc.min_stationary_cycles) return StopReason::Running;
+  std::vector<double> x(cycles.size());
+  std::transform(cycles.begin(), cycles.end(), x.begin(), [](const CycleRecord& c) { return c.host_amplitude_m; });
+  const SteadyAmplitude a = steady_amplitude(x);
+  const bool known = a.cut.judged && a.cut.stationary &&
+                     static_cast<int>(x.size() - a.cut.start) >= rc.min_stationary_cycles && a.amplitude_m.half_width >= 0 &&
+                     a.amplitude_m.half_width <= rc.tolerance * std::fabs(a.amplitude_m.mean);
+  return known ? StopReason::Converged : StopReason::Running;
 }
 
 StopReason judge_stop(const std::vector<CycleRecord>& cycles, double reference_energy_J, const RunControlSpec& rc) {

@@ -51,4 +51,9 @@ bool psi_converged(const CycleSeries& c, const RunControlSpec& rc);
 // At a cycle's close, over all cycles so far: Converged, Solid, or Running (go on).
 StopReason judge_stop(const std::vector<CycleRecord>& cycles, double reference_energy_J, const RunControlSpec& rc);
 
+// A host's run is judged on what it is run for, the host's amplitude per cycle: Converged once that
+// series is judged stationary, holds min_stationary_cycles after its cut, and its mean's 95 %
+// half-width is within tolerance x the mean (rheomap frf reads the same series the same way).
+StopReason judge_host_stop(const std::vector<CycleRecord>& cycles, const RunControlSpec& rc);
+
 }  // namespace rheomap

@@ -9,7 +9,8 @@ const char* kEnergyNames[] = {"time_s",           "container_z_m",        "conta
                               "rotational_J",     "gravitational_J",      "elastic_J",        "wall_work_J",
                               "normal_damping_J", "tangential_damping_J", "sliding_J",        "rolling_J"};
 const char* kCycleNames[] = {"index",     "t_start_s", "wall_work_J",        "normal_damping_J",           "tangential_damping_J",
-                             "sliding_J", "rolling_J", "max_overlap_over_d", "min_floor_force_over_weight"};
+                             "sliding_J", "rolling_J", "max_overlap_over_d", "min_floor_force_over_weight",
+                             "host_amplitude_m", "host_lag_rad"};
 }  // namespace
 
 RunFileWriter::RunFileWriter(const std::string& path, const RunFileHeader& h) : rotation_(h.rotation) {
@@ -115,7 +116,7 @@ void RunFileWriter::append_energy(const EnergySample& e) {
 void RunFileWriter::append_cycle(const CycleRecord& c) {
   const double values[] = {static_cast<double>(c.index), c.t_start_s, c.wall_work_J, c.normal_damping_J,
                            c.tangential_damping_J,       c.sliding_J, c.rolling_J,   c.max_overlap_over_d,
-                           c.min_floor_force_over_weight};
+                           c.min_floor_force_over_weight, c.host_amplitude_m, c.host_lag_rad};
   for (std::size_t k = 0; k < cycles_.size(); ++k) cycles_[k].second.append(&values[k]);
 }
 

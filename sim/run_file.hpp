@@ -46,6 +46,8 @@ struct CycleRecord {
   // The floor's smallest force on the bed over the cycle (each an energy sample's mean), over the
   // bed's weight: 0 when the bed flew.
   double min_floor_force_over_weight = 0;
+  // A host's motion over the cycle, fitted (sim/harmonic_fit.hpp): amplitude and lag; 0 without a host.
+  double host_amplitude_m = 0, host_lag_rad = 0;
   double dissipated_J() const { return normal_damping_J + tangential_damping_J + sliding_J + rolling_J; }
 };
 

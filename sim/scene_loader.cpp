@@ -384,9 +384,6 @@ void check_host(const toml::value& root, const Loader& L, Scene& s) {
     L.fail("drive.amplitude_m",
            "a scene with a host (host.mass_kg > 0) is driven through it: the box's motion follows from host.excitation, "
            "not from a prescribed amplitude");
-  if (Loader::lookup(root, "run_control.mode") && s.run_control.adaptive())
-    L.fail("run_control.mode", "a host's run lasts drive.cycles (\"fixed\"): its stationarity is judged by rheomap frf");
-  s.run_control.mode = "fixed";
   if (std::abs(s.gravity_m_s2.x) + std::abs(s.gravity_m_s2.y) > 0)
     L.fail("gravity.g_m_s2", "a host moves the box along z: gravity must be along z too");
   // The bed's mass as designed (the run weighs its actual spheres).

@@ -9,58 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/cycle_statistics.hpp"
+#include "sim/harmonic_fit.hpp"
 
 namespace rheomap {
-namespace {
-
-// a sin + b cos + c by least squares over the samples given (3 x 3 normal equations, Cramer).
-struct CycleFit {
-  double amplitude_m, lag_rad;
-  bool ok;
-};
-CycleFit fit_cycle(const std::vector<double>& t, const std::vector<double>& z, std::size_t lo, std::size_t hi, double w) {
-  double S[3][3] = {}, r[3] = {};
-  for (std::size_t k = lo; k < hi; ++k) {
-    const double f[3] = {std::sin(w * t[k]), std::cos(w * t[k]), 1};
-    for (int i = 0; i < 3; ++i) {
-      r[i] += f[i] * z[k];
-      for (int j = 0; j < 3; ++j) S[i][j] += f[i] * f[j];
-    }
-  }
-  auto det = [](const double m[3][3]) {
-    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  };
-  const double d = det(S);
-  if (hi - lo < 8 || !(std::fabs(d) > 0)) return {0, 0, false};
-  double x[2];
-  for (int c = 0; c < 2; ++c) {
-    double m[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) m[i][j] = j == c ? r[i] : S[i][j];
-    x[c] = det(m) / d;
-  }
-  // z = X sin(w t - lag) = X cos(lag) sin(w t) - X sin(lag) cos(w t).
-  return {std::hypot(x[0], x[1]), std::atan2(-x[1], x[0]), true};
-}
-
-}  // namespace
-
 MeasuredResponse measure_host_response(const RunReader& run) {
   MeasuredResponse m;
   m.frequency_hz = run.scene().drive.frequency_hz;
-  const auto t = run.energy("time_s"), z = run.energy("container_z_m");
-  const double period = 1 / m.frequency_hz, w = drive::omega_rad_s(m.frequency_hz), t0 = run.drive_start_s();
+  const auto fitted = run.cycles("host_amplitude_m"), fitted_lag = run.cycles("host_lag_rad");
   std::vector<double> amplitude, lag;
-  std::size_t lo = 0;
-  for (int cycle = 0;; ++cycle) {
-    const double end = t0 + (cycle + 1) * period;
-    std::size_t hi = lo;
-    while (hi < t.size() && t[hi] < end - 1e-9 * period) ++hi;
-    if (hi >= t.size()) break;  // the last cycle, unfinished or not sampled to its end, is left out
-    if (const CycleFit f = fit_cycle(t, z, lo, hi, w); f.ok) amplitude.push_back(f.amplitude_m), lag.push_back(f.lag_rad);
-    lo = hi;
-  }
+  for (std::size_t c = 0; c < fitted.size() && c < fitted_lag.size(); ++c)
+    if (std::isfinite(fitted[c]) && std::isfinite(fitted_lag[c])) amplitude.push_back(fitted[c]), lag.push_back(fitted_lag[c]);
   m.cycles = static_cast<int>(amplitude.size());
   if (amplitude.empty()) return m;
   // Each lag taken within pi of the last cycle's: while the ringing beats against the drive the
@@ -68,12 +26,11 @@ MeasuredResponse measure_host_response(const RunReader& run) {
   constexpr double kTurn = 2 * std::numbers::pi;
   const double last = lag.back();
   for (double& l : lag) l += kTurn * std::round((last - l) / kTurn);
-  const WarmUpCut cut = mser5_cut(amplitude);
-  m.warm_up_cycles = static_cast<int>(cut.start);
-  m.stationary = cut.judged && cut.stationary;
-  const std::vector<double> a(amplitude.begin() + cut.start, amplitude.end()), l(lag.begin() + cut.start, lag.end());
-  const MeanInterval ai = batch_means_interval(a), li = batch_means_interval(l);
-  m.amplitude_m = ai.mean, m.amplitude_half_width_m = ai.half_width;
+  const SteadyAmplitude steady = steady_amplitude(amplitude);
+  m.warm_up_cycles = static_cast<int>(steady.cut.start);
+  m.stationary = steady.cut.judged && steady.cut.stationary;
+  const MeanInterval li = batch_means_interval(std::vector<double>(lag.begin() + steady.cut.start, lag.end()));
+  m.amplitude_m = steady.amplitude_m.mean, m.amplitude_half_width_m = steady.amplitude_m.half_width;
   m.lag_rad = li.mean - kTurn * std::round(li.mean / kTurn), m.lag_half_width_rad = li.half_width;  // in [-pi, pi]
   return m;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // A host's steady response read from its runs, and the frequency response it makes: per drive
 // cycle, the box's z(t) over that cycle fitted as a sin(w t) + b cos(w t) + c (amplitude and lag
-// behind the excitation); the warm-up cut of the amplitude series (MSER-5) and 95 % intervals of the
-// mean amplitude and lag over the stationary cycles (batch means, sim/cycle_statistics.hpp). Over
+// behind the excitation, fitted by the run: sim/harmonic_fit.hpp); the warm-up cut of the amplitude
+// series (MSER-5) and 95 % intervals of the mean amplitude and lag over the stationary cycles (batch
+// means, sim/cycle_statistics.hpp), as the host's run control judged them. Over
 // frequencies: the peak, the effective damping ratio from the peak's amplification and from the
 // half-power bandwidth, the resonance against the empty host's and the rigid added mass's.
 #include <optional>
@@ -21,7 +22,8 @@ struct MeasuredResponse {
   int cycles = 0, warm_up_cycles = 0;
   bool stationary = false;  // the amplitude series no longer drifts after the cut
 };
-// From run.h5's box series (/energy/container_z_m). Throws h5::Error for a file without one.
+// From run.h5's per-cycle fits (/cycles/host_amplitude_m, host_lag_rad). Throws h5::Error for a file
+// without them (a run from before 2026-12-21: run it again).
 MeasuredResponse measure_host_response(const RunReader& run);
 
 struct FrequencyResponse {

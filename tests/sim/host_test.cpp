@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/harmonic_fit.hpp"
 #include "sim/host.hpp"
 #include "sim/run.hpp"
 #include "sim/run_file.hpp"
@@ -179,6 +180,40 @@ TEST(Host, ABedThatNeverLeavesTheFloorIsARigidAddedMass) {
   }
 }
 
+// A host's run under run control stops once the host's amplitude is known: the per-cycle fits the
+// run makes (run.h5 /cycles/host_amplitude_m, the series rheomap frf reads) are the textbook's steady
+// amplitude once the ringing has died, and the run stops well before its maximum with the mean of
+// its stationary cycles within the tolerance of it.
+TEST(Host, RunControlStopsOnceTheHostsAmplitudeIsKnown) {
+  Dir dir;
+  const std::string host = "mass_kg = 0.5\nnatural_frequency_hz = 30\ndamping_ratio = 0.05\nforce_amplitude_N = 1";
+  const double f = 28;
+  const Scene s = test::scene_from(host_scene("count = 0", host, f, 400), {"run_control.tolerance=0.01"});
+  ASSERT_TRUE(s.run_control.adaptive());
+  const RunResult r = run_in(s, dir.path / "adaptive", dir.path / "cache");
+  ASSERT_EQ(r.status, "ok") << r.error;
+  const double exact = steady_response(s.host, s.host.mass_kg, f).amplitude_m;
+  EXPECT_EQ(r.stop, StopReason::Converged);
+  EXPECT_LT(r.cycles.size(), 200u);
+  EXPECT_GE(static_cast<int>(r.cycles.size()), s.run_control.min_stationary_cycles);
+  std::vector<double> x;
+  for (const auto& c : r.cycles) x.push_back(c.host_amplitude_m);
+  // The ringing decays as exp(-zeta w t): after 30 cycles below 1e-4 of its start.
+  EXPECT_NEAR(x.back(), exact, 1e-3 * exact);
+  const SteadyAmplitude a = steady_amplitude(x);
+  ASSERT_GE(a.amplitude_m.half_width, 0);
+  EXPECT_LE(a.amplitude_m.half_width, 0.01 * a.amplitude_m.mean);
+  EXPECT_NEAR(a.amplitude_m.mean, exact, 0.01 * exact);
+  const RunReader file(run_file_path((dir.path / "adaptive").string()).string());
+  EXPECT_EQ(file.cycles("host_amplitude_m"), x);
+  // The same run at fixed length runs all its cycles, the fits the same cycle by cycle.
+  const RunResult fixed =
+      run_in(test::scene_from(host_scene("count = 0", host, f, 60), {"run_control.mode=\"fixed\""}), dir.path / "fixed",
+             dir.path / "cache");
+  ASSERT_EQ(fixed.cycles.size(), 60u);
+  for (std::size_t c = 0; c < r.cycles.size() && c < 60; ++c) EXPECT_NEAR(fixed.cycles[c].host_amplitude_m, x[c], 1e-9 * exact);
+}
+
 TEST(Host, ASectionThatContradictsItselfOrTheDriveNamesTheKey) {
   const std::string good = "mass_kg = 1\nnatural_frequency_hz = 40\nforce_amplitude_N = 1";
   EXPECT_NO_THROW(test::scene_from(host_scene("count = 0", good, 30, 4)));
@@ -186,7 +221,6 @@ TEST(Host, ASectionThatContradictsItselfOrTheDriveNamesTheKey) {
     std::string particles, host, extra, key;
   };
   for (const Case& c : {Case{"count = 0", good, "drive.amplitude_m=0.002", "drive.amplitude_m"},
-                        Case{"count = 0", good, "run_control.mode=\"adaptive\"", "run_control.mode"},
                         Case{"count = 0", good, "host.base_amplitude_m=1e-4", "host.base_amplitude_m"},
                         Case{"count = 0", "mass_kg = 1\nforce_amplitude_N = 1", "", "host.natural_frequency_hz"},
                         Case{"count = 0", "mass_kg = 1\nnatural_frequency_hz = 40", "", "host.force_amplitude_N"},

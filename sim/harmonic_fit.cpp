@@ -1,0 +1,42 @@
+#include "sim/harmonic_fit.hpp"
+
+#include <cmath>
+
+namespace rheomap {
+
+void HarmonicFit::add(double t_s, double z_m, double omega_rad_s) {
+  const double f[3] = {std::sin(omega_rad_s * t_s), std::cos(omega_rad_s * t_s), 1};
+  for (int i = 0; i < 3; ++i) {
+    r[i] += f[i] * z_m;
+    for (int j = 0; j < 3; ++j) S[i][j] += f[i] * f[j];
+  }
+  ++samples;
+}
+
+bool HarmonicFit::solve(double& amplitude_m, double& lag_rad) const {
+  auto det = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double d = det(S);
+  if (samples < 8 || !(std::fabs(d) > 0)) return false;
+  double x[2];  // Cramer's rule for a and b
+  for (int c = 0; c < 2; ++c) {
+    double m[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = j == c ? r[i] : S[i][j];
+    x[c] = det(m) / d;
+  }
+  // z = X sin(w t - lag) = X cos(lag) sin(w t) - X sin(lag) cos(w t).
+  amplitude_m = std::hypot(x[0], x[1]), lag_rad = std::atan2(-x[1], x[0]);
+  return true;
+}
+
+SteadyAmplitude steady_amplitude(const std::vector<double>& amplitude_m) {
+  SteadyAmplitude s;
+  s.cut = mser5_cut(amplitude_m);
+  s.amplitude_m = batch_means_interval(std::vector<double>(amplitude_m.begin() + s.cut.start, amplitude_m.end()));
+  return s;
+}
+
+}  // namespace rheomap
