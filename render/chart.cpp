@@ -7,7 +7,10 @@
 
 namespace rheomap::render {
 namespace {
-constexpr double kWidth = 1.6, kHeight = 1.0;  // the chart's own world units
+constexpr double kHeight = 1.0;  // the chart's own world units: the width follows the plot's aspect
+
+// The world width that fills `plot` at kHeight (PlaneView keeps the world's aspect).
+double world_width(const PixelRect& plot) { return kHeight * (plot.right - plot.left) / double(plot.top - plot.bottom); }
 
 // A range covering [lo, hi] in whole steps of 1, 2 or 5 x 10^n, with about 5 intervals.
 void nice_range(double& lo, double& hi, int& labels) {
@@ -22,7 +25,8 @@ void nice_range(double& lo, double& hi, int& labels) {
 struct Frame {
   std::unique_ptr<PlaneView> view;
   double x_lo, x_hi, y_lo, y_hi;
-  double wx(double x) const { return (x - x_lo) / (x_hi - x_lo) * kWidth; }
+  double width;  // the world's, kHeight high
+  double wx(double x) const { return (x - x_lo) / (x_hi - x_lo) * width; }
   double wy(double y) const { return (y - y_lo) / (y_hi - y_lo) * kHeight; }
 };
 
@@ -40,8 +44,9 @@ Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double 
   const double quarter = (x_hi - x_lo) / 4;
   if (x_labels > 0 && !(quarter == std::round(quarter) && x_lo == std::round(x_lo))) nice_range(x_lo, x_hi, x_labels);
   x_lo += 0.0, x_hi += 0.0, y_lo += 0.0, y_hi += 0.0;  // ceil(-1e-9) is -0, which the axis would label "-0"
-  Frame f{std::make_unique<PlaneView>(ctx, WorldRect{0, 0, kWidth, kHeight}, plot), x_lo, x_hi, y_lo, y_hi};
-  f.view->add_axes({0, 0, kWidth, kHeight}, x_lo, x_hi, y_lo, y_hi, "", "", numbers ? x_labels : 0, numbers ? y_labels : 0);
+  const double width = world_width(plot);
+  Frame f{std::make_unique<PlaneView>(ctx, WorldRect{0, 0, width, kHeight}, plot), x_lo, x_hi, y_lo, y_hi, width};
+  f.view->add_axes({0, 0, width, kHeight}, x_lo, x_hi, y_lo, y_hi, "", "", numbers ? x_labels : 0, numbers ? y_labels : 0);
   // The titles drawn here, clear of the tick labels: under the x axis, above the y axis (beside
   // it, a long title would leave the picture).
   const int font = std::max(kSmallestFontPx, H / 45);
@@ -67,7 +72,7 @@ Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vect
     for (double v : s.y)
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   Frame f = frame(ctx, title, x.front(), x.back(), lo, hi, x_title, y_title, series, 5);
-  if (lo < 0 && hi > 0) f.view->add_polyline({0, kWidth}, {f.wy(0), f.wy(0)}, {160, 160, 160}, 1);  // the zero line
+  if (lo < 0 && hi > 0) f.view->add_polyline({0, f.width}, {f.wy(0), f.wy(0)}, {160, 160, 160}, 1);  // the zero line
   for (const auto& s : series) {
     // A NaN ends a piece of the line: a series drawn only where it is defined.
     std::vector<double> wx, wy;
@@ -191,19 +196,19 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   }
   for (double v : yt) {
     const double y = f.wy(v);
-    if (v > yl && v < yh) f.view->add_polyline({0, kWidth}, {y, y}, grid, 1);
+    if (v > yl && v < yh) f.view->add_polyline({0, f.width}, {y, y}, grid, 1);
     f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(0)) - 8, static_cast<int>(f.view->px_y(y)) - font / 2, font, ink, 2);
   }
   for (const auto& l : lines) {
     if (!(l.y > 0)) continue;
     const double y = f.wy(std::log10(l.y));
-    f.view->add_polyline({0, kWidth}, {y, y}, l.colour, 2);
-    f.view->add_text(l.label, static_cast<int>(f.view->px_x(kWidth)) - 6, static_cast<int>(f.view->px_y(y)) + 4, font, l.colour, 2);
+    f.view->add_polyline({0, f.width}, {y, y}, l.colour, 2);
+    f.view->add_text(l.label, static_cast<int>(f.view->px_x(f.width)) - 6, static_cast<int>(f.view->px_y(y)) + 4, font, l.colour, 2);
   }
   // A point's label above right of it, else where it first stays inside the chart and off the texts
   // already drawn (a level line's label, another point's): above left, below right, below left.
   // Where it can, a place that no series' line or level line crosses either: no label struck through.
-  const int chart_right = static_cast<int>(f.view->px_x(kWidth));
+  const int chart_right = static_cast<int>(f.view->px_x(f.width));
   std::vector<std::array<double, 4>> segments;  // the joined series' lines, in pixels
   for (const auto& s : series) {
     if (!s.joined) continue;
@@ -219,7 +224,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   for (const auto& l : lines)
     if (l.y > 0) {
       const double py = f.view->px_y(f.wy(std::log10(l.y)));
-      segments.push_back({f.view->px_x(0), py, f.view->px_x(kWidth), py});
+      segments.push_back({f.view->px_x(0), py, f.view->px_x(f.width), py});
     }
   auto struck = [&](const PixelRect& b) {
     for (const auto& seg : segments) {
@@ -288,17 +293,18 @@ Image draw_ranking(HeadlessContext& ctx, const std::string& title, const std::st
   nice_range(lo, hi, labels);
   const int n = std::max<int>(1, static_cast<int>(rows.size()));
   const PixelRect plot{std::max(300, W / 4), std::max(70, H / 8), W - std::max(260, W / 4), H - std::max(60, H / 9)};
-  PlaneView view(ctx, WorldRect{0, 0, kWidth, kHeight}, plot);
-  view.add_axes({0, 0, kWidth, kHeight}, lo, hi, 0, 1, "", "", labels, 0);
+  const double width = world_width(plot);
+  PlaneView view(ctx, WorldRect{0, 0, width, kHeight}, plot);
+  view.add_axes({0, 0, width, kHeight}, lo, hi, 0, 1, "", "", labels, 0);
   const int font = std::max(kSmallestFontPx, H / 50);
   const double row_h = kHeight / n;
-  auto wx = [&](double v) { return (v - lo) / (hi - lo) * kWidth; };
+  auto wx = [&](double v) { return (v - lo) / (hi - lo) * width; };
   for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
     const RankedEntry& r = rows[k];
     const double y = kHeight - (k + 0.5) * row_h;
     view.add_polyline({wx(std::max(lo, r.lo)), wx(r.hi)}, {y, y}, r.colour, 3);
     view.add_filled_rectangle({wx(r.value) - 0.008, y - 0.3 * row_h, wx(r.value) + 0.008, y + 0.3 * row_h}, r.colour);
-    view.add_text(r.label, plot.left - 10, static_cast<int>(view.px_y(y)) - font / 2, font, {25, 25, 25}, 2);
+    view.add_text(r.label, static_cast<int>(view.px_x(0)) - 10, static_cast<int>(view.px_y(y)) - font / 2, font, {25, 25, 25}, 2);
   }
   view.add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 22, font, {25, 25, 25}, 1);
   view.add_text(title, 30, H - std::max(30, H / 16), std::max(14, H / 40), {20, 20, 20});
