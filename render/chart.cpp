@@ -279,6 +279,43 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
     }
     if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
   }
+  // Direct labels: each at its series' last point, moved up or down only as far as it takes to clear
+  // its neighbours (a line of labels spread by at least a text's height, kept inside the chart),
+  // tied to its point by a short leader.
+  struct End {
+    double x, y, label_y;  // world units
+    const PointSeries* s;
+  };
+  std::vector<End> ends;
+  for (const auto& s : series) {
+    if (s.end_label.empty()) continue;
+    for (std::size_t k = s.x.size(); k-- > 0;)
+      if (s.x[k] > 0 && s.y[k] > 0) {
+        const double y = f.wy(std::log10(s.y[k]));
+        ends.push_back({f.wx(std::log10(s.x[k])), y, y, &s});
+        break;
+      }
+  }
+  if (!ends.empty()) {
+    std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.y < b.y; });
+    const double gap = (font + 3) / (f.view->px_y(kHeight) - f.view->px_y(0)) * kHeight;
+    for (std::size_t i = 1; i < ends.size(); ++i) ends[i].label_y = std::max(ends[i].label_y, ends[i - 1].label_y + gap);
+    const double top = kHeight - 0.5 * gap;
+    if (ends.back().label_y > top) {  // pushed out of the chart: the line of labels moved down from the top
+      ends.back().label_y = top;
+      for (std::size_t i = ends.size() - 1; i-- > 0;) ends[i].label_y = std::min(ends[i].label_y, ends[i + 1].label_y - gap);
+    }
+    const double px = f.width / (f.view->px_x(f.width) - f.view->px_x(0));  // a pixel, in world units
+    for (const End& e : ends) {
+      // Out of the point level, then across to the label: the leader leaves from where the line ends.
+      f.view->add_polyline({e.x, e.x + 8 * px, e.x + 28 * px}, {e.y, e.y, e.label_y}, e.s->colour, 1);
+      // The text a shade darker than the line: the light end of the sequential map is faint on white.
+      const Rgb ink{static_cast<unsigned char>(0.75 * e.s->colour.r), static_cast<unsigned char>(0.75 * e.s->colour.g),
+                    static_cast<unsigned char>(0.75 * e.s->colour.b)};
+      f.view->add_text(e.s->end_label, static_cast<int>(f.view->px_x(e.x + 28 * px)) + 3,
+                       static_cast<int>(f.view->px_y(e.label_y)) - font / 2, font, ink, 0);
+    }
+  }
   return f.view->render();
 }
 

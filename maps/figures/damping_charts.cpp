@@ -76,8 +76,9 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, c
     // Amplitude is ordered, so its colours are too (the sequential map: dark small, light large),
     // and none is mistaken for a phase's colour in the chart beside it.
     const double shade = na > 1 ? 0.9 * i / (na - 1) : 0.0;
-    auto s = render::PointSeries::named("A = " + t.axes[p.ax].text(t.axes[p.ax].values[i]) + " mm",
-                                        render::map_colour(render::ColourMap::Sequential, shade));
+    const std::string mm = t.axes[p.ax].text(t.axes[p.ax].values[i]);
+    auto s = render::PointSeries::named("A = " + mm + " mm", render::map_colour(render::ColourMap::Sequential, shade));
+    s.end_label = mm;  // ten curves of one hue family are told apart by their names at their ends
     for (int k = 0; k < p.nz; ++k) {
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
       if (q < 0 || t.points[q].inferred || !t.points[q].has_psi()) continue;
@@ -88,7 +89,8 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, c
   const auto series = drawn(std::move(curves));
   if (series.empty()) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
-  return render::draw_log_log(ctx, "Damping curves" + at + ": ψ against f at each A", "f [Hz]", "ψ", series);
+  return render::draw_log_log(ctx, "Damping curves" + at + ": ψ against f at each A (A in mm at each curve's end)", "f [Hz]",
+                              "ψ", series);
 }
 
 render::Image ranking_picture(const SweepTable& t) {

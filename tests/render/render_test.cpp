@@ -269,5 +269,39 @@ TEST(Chart, APointsLabelKeepsOffTheLines) {
   EXPECT_EQ(struck, 0) << "the label at [" << label->left << ", " << label->right << "] x [" << label->bottom << ", " << label->top << "]";
 }
 
+// Curves that end close together are named at their ends: each name right of its curve's last
+// point, none over another, all inside the picture, in the curves' own order bottom to top, and the
+// one curve alone keeps its name level with its end.
+TEST(Chart, CurvesNamedAtTheirEndsSpreadTheirNamesClearOfEachOther) {
+  HeadlessContext ctx(GlBackend::Egl, 1280, 800);
+  std::vector<PointSeries> curves;
+  for (int i = 0; i < 10; ++i) {  // ten ends within 3 % of each other at x = 100
+    auto s = PointSeries::named("curve " + std::to_string(i), {static_cast<unsigned char>(20 * i), 60, 120});
+    s.x = {1.0, 100.0}, s.y = {1.0 + i, 0.2 * (1 + 0.003 * i)}, s.end_label = "c" + std::to_string(i);
+    curves.push_back(std::move(s));
+  }
+  auto alone = PointSeries::named("alone", {200, 30, 30});
+  alone.x = {1.0, 100.0}, alone.y = {0.01, 0.02}, alone.end_label = "by itself";
+  curves.push_back(alone);
+  const Image img = draw_log_log(ctx, "ends", "x", "y", curves);
+  std::vector<TextBox> names;
+  for (const auto& t : img.texts)
+    if (t.text[0] == 'c' && t.text.size() == 2) names.push_back(t);
+  ASSERT_EQ(names.size(), 10u);
+  std::sort(names.begin(), names.end(), [](const TextBox& a, const TextBox& b) { return a.bottom < b.bottom; });
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(names[i].text, "c" + std::to_string(i)) << "bottom to top in the ends' order";
+    EXPECT_GE(names[i].bottom, 0);
+    EXPECT_LE(names[i].top, img.height);
+    if (i > 0) EXPECT_GE(names[i].bottom, names[i - 1].top) << names[i].text << " over " << names[i - 1].text;
+  }
+  const auto a = std::find_if(img.texts.begin(), img.texts.end(), [](const TextBox& t) { return t.text == "by itself"; });
+  ASSERT_NE(a, img.texts.end());
+  // The lone curve ends a decade below the others: its name stays beside its end, below theirs.
+  EXPECT_LT(a->top, names.front().bottom);
+  EXPECT_GT(a->left, names.front().left - 2);
+  EXPECT_LT(a->left, names.front().left + 2);  // every name starts the same distance right of x = 100
+}
+
 }  // namespace
 }  // namespace rheomap::render
