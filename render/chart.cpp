@@ -176,9 +176,13 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
       }
   for (const auto& l : lines) take_y(l.y);
   if (!(xh >= xl)) xl = 0, xh = 1, yl = 0, yh = 1;  // nothing to draw: empty axes
-  // Ends and ticks on the 1-2-5 values around the points.
+  // Ends and ticks on the 1-2-5 values around the points; names at the curves' ends need room right
+  // of the last points, inside the chart (beyond it is the legend).
+  const bool end_labels = std::any_of(series.begin(), series.end(), [](const PointSeries& s) { return !s.end_label.empty(); });
   const std::vector<double> xt = log_ticks(xl, xh), yt = log_ticks(yl, yh);
+  const double last_x = xh;
   xl = xt.front(), xh = xt.back(), yl = yt.front(), yh = yt.back();
+  if (end_labels) xh = std::max(xh, last_x + 0.1 * (xh - xl));  // past the last tick where it must be
   std::vector<Series> legend;
   std::vector<std::string> glyphs;  // a series with neither marks nor a line is listed by its first label
   for (const auto& s : series) {
