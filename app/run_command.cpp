@@ -86,11 +86,14 @@ int drive_and_summarise(Scene& scene, const RunOptions& opt, const RunArgs& a, i
   RunOptions o = opt;
   o.progress = [&](const RunProgress& p) { progress.update(p); };
   RunResult r;
-  std::vector<std::string> raised_after;  // the stops that raised the stiffness, in order
+  // The stops that raised the stiffness, in order: a lengthened run's earlier summary's first.
+  std::vector<std::string> raised_after;
+  if (const auto earlier = RunSummary::read(RunSummary::in(a.out))) raised_after = earlier->stiffness_raised_after();
   try {
     for (;;) {
       r = run_scene(scene, o);
-      const double raise = stiffness_raise_for_rerun(scene, r);
+      // A lengthened recording continues a finished run: driven again from the start it would not be one.
+      const double raise = o.recording_extension_cycles > 0 ? 0.0 : stiffness_raise_for_rerun(scene, r);
       if (raise == 0) break;
       progress.finish();
       const double before = scene.numerics.stiffness_scale;
@@ -250,7 +253,8 @@ int run_command(RunArgs a) {
     s->write(RunSummary::in(a.out));
   }
   std::filesystem::remove(checkpoint);  // nothing more to record
-  if (const int code = replicas_after(a, scene, scene_path, overrides); code != 0) return code;
+  // The replicas start at the stiffness the point's run ended at (its raise, where an overlap stop raised it).
+  if (const int code = replicas_after(a, scene, scene_path, scene.overrides); code != 0) return code;
   // Pictures only when asked for, and only what the scene's [output] names.
   if (a.render && (pictures.snapshot || pictures.movie)) {
     RenderRequest req;

@@ -30,12 +30,18 @@ struct Frame {
   double wy(double y) const { return (y - y_lo) / (y_hi - y_lo) * kHeight; }
 };
 
+// Where a chart's axes go in a picture of W x H: room left for the tick labels and the y title,
+// right for the legend.
+PixelRect chart_plot(int W, int H) {
+  return {std::max(160, W / 7), std::max(60, H / 7), W - std::max(260, W / 4), H - std::max(50, H / 9)};
+}
+
 // numbers: the axes label their ticks (a log chart labels its decades itself).
 Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double x_hi, double y_lo, double y_hi,
             const std::string& x_title, const std::string& y_title, const std::vector<Series>& series, int x_labels,
             bool numbers = true, const std::vector<std::string>& glyphs = {}) {
   const int W = ctx.width(), H = ctx.height();
-  const PixelRect plot{std::max(160, W / 7), std::max(60, H / 7), W - std::max(260, W / 4), H - std::max(50, H / 9)};
+  const PixelRect plot = chart_plot(W, H);
   if (!(y_hi > y_lo)) y_hi = y_lo + 1;
   int y_labels = 6;
   if (numbers) nice_range(y_lo, y_hi, y_labels);
@@ -182,7 +188,17 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   const std::vector<double> xt = log_ticks(xl, xh), yt = log_ticks(yl, yh);
   const double last_x = xh;
   xl = xt.front(), xh = xt.back(), yl = yt.front(), yh = yt.back();
-  if (end_labels) xh = std::max(xh, last_x + 0.1 * (xh - xl));  // past the last tick where it must be
+  if (end_labels) {  // past the last tick where it must be: the leader and the widest name right of the last point
+    const int font = std::max(kSmallestFontPx, ctx.height() / 50);
+    int widest = 0;
+    for (const auto& s : series) {
+      const PixelRect b = PlaneView::estimated_box(s.end_label, 0, 0, font, 0);
+      widest = std::max(widest, b.right - b.left);
+    }
+    const PixelRect plot = chart_plot(ctx.width(), ctx.height());
+    const double room = std::min(0.5, (28 + 3 + widest + 6) / double(plot.right - plot.left));  // of the axis' width
+    xh = std::max(xh, (last_x - room * xl) / (1 - room));
+  }
   std::vector<Series> legend;
   std::vector<std::string> glyphs;  // a series with neither marks nor a line is listed by its first label
   for (const auto& s : series) {
@@ -284,8 +300,8 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
     if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
   }
   // Direct labels: each at its series' last point, moved up or down only as far as it takes to clear
-  // its neighbours (a line of labels spread by at least a text's height, kept inside the chart),
-  // tied to its point by a short leader.
+  // its neighbours (a line of labels spread by at least a text's height, kept between the chart's
+  // bottom and top where they fit, the top first), tied to its point by a short leader.
   struct End {
     double x, y, label_y;  // world units
     const PointSeries* s;
@@ -303,6 +319,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   if (!ends.empty()) {
     std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.y < b.y; });
     const double gap = (font + 3) / (f.view->px_y(kHeight) - f.view->px_y(0)) * kHeight;
+    ends.front().label_y = std::max(ends.front().label_y, 0.5 * gap);
     for (std::size_t i = 1; i < ends.size(); ++i) ends[i].label_y = std::max(ends[i].label_y, ends[i - 1].label_y + gap);
     const double top = kHeight - 0.5 * gap;
     if (ends.back().label_y > top) {  // pushed out of the chart: the line of labels moved down from the top

@@ -154,7 +154,7 @@ void visit(Archive& a, Sys& sys, Loop& loop, Result& r) {
 }
 
 // Raised whenever visit() changes what it stores.
-constexpr int kLayout = 8;  // 8: the run's CPU time; 7: a checksum, a set-aside cache, the host's motion; 6: a weightless fill; 5: run control's end cycle
+constexpr int kLayout = 9;  // 9: the host's per-cycle fit; 8: the run's CPU time; 7: a checksum, a set-aside cache, the host's motion; 6: a weightless fill; 5: run control's end cycle
 
 // What ties a checkpoint to its run: the version, the scene as loaded, and the step.
 std::string identity(const Scene& s, double dt_s) {

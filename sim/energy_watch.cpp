@@ -29,7 +29,10 @@ std::string broken_state(const System& sys) {
 std::string overlap_failure(const Scene& s, const System& sys) {
   if (!(sys.ledger.max_overlap_over_d > s.numerics.max_overlap_over_d)) return "";
   // At the automatic scale the app runs again stiffer (sim/stiffness_raise.hpp) up to the raise's cap.
-  const char* remedy = s.numerics.stiffness_automatic
+  const char* remedy = s.numerics.stiffness_scale >= 1
+                           ? "the contacts already have the materials' real moduli: the drive presses them that far (raise "
+                             "numerics.max_overlap_over_d to accept it)"
+                       : s.numerics.stiffness_automatic
                            ? "raise numerics.max_stiffness_raise (the automatic scale is raised up to it after such a stop) "
                              "or use a smaller numerics.overlap_target_over_d"
                            : "raise numerics.stiffness_scale (or leave it automatic, 0)";

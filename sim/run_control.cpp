@@ -53,8 +53,9 @@ bool psi_converged(const CycleSeries& c, const RunControlSpec& rc) {
 
 StopReason judge_host_stop(const std::vector<CycleRecord>& cycles, const RunControlSpec& rc) {
   if (static_cast<int>(cycles.size()) < rc.min_stationary_cycles) return StopReason::Running;
-  std::vector<double> x(cycles.size());
-  std::transform(cycles.begin(), cycles.end(), x.begin(), [](const CycleRecord& c) { return c.host_amplitude_m; });
+  std::vector<double> x;  // the cycles fitted (rheomap frf leaves out the same)
+  for (const auto& c : cycles)
+    if (std::isfinite(c.host_amplitude_m) && std::isfinite(c.host_lag_rad)) x.push_back(c.host_amplitude_m);
   const SteadyAmplitude a = steady_amplitude(x);
   const bool known = a.cut.judged && a.cut.stationary &&
                      static_cast<int>(x.size() - a.cut.start) >= rc.min_stationary_cycles && a.amplitude_m.half_width >= 0 &&

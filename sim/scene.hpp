@@ -93,7 +93,8 @@ struct NumericsSpec {
 
 // How long a driven run lasts and how many beds a point gets (docs/design.md section 4, run
 // control): "adaptive" stops once psi is known to max(tolerance |psi|, psi_floor) or the bed rests
-// on the floor; "fixed" runs drive.cycles, which is the adaptive run's maximum too.
+// on the floor (a host's run: once the host's amplitude is known to tolerance); "fixed" runs
+// drive.cycles, which is the adaptive run's maximum too.
 struct RunControlSpec {
   std::string mode = "adaptive";
   double tolerance = 0.03;           // relative, on psi's 95 % half-width

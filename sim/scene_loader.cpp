@@ -375,6 +375,8 @@ void check_host(const toml::value& root, const Loader& L, Scene& s) {
     return;
   }
   if (!(h.natural_frequency_hz > 0)) L.fail("host.natural_frequency_hz", "required with a host (host.mass_kg > 0), > 0");
+  if (s.recording.energy_samples_per_cycle < 8)  // the per-cycle fit of the host's motion needs them
+    L.fail("output.energy_samples_per_cycle", "at least 8 with a host (host.mass_kg > 0): each cycle's motion is fitted from them");
   const char* used = h.base() ? "host.base_amplitude_m" : "host.force_amplitude_N";
   const char* other = h.base() ? "host.force_amplitude_N" : "host.base_amplitude_m";
   if (!((h.base() ? h.base_amplitude_m : h.force_amplitude_N) > 0))
@@ -410,6 +412,7 @@ void resolve_stiffness(const Loader& L, Scene& s) {
     L.fail("numerics.stiffness_raise", "raises the automatic stiffness only: leave it 1 where numerics.stiffness_scale is set");
   if (s.numerics.stiffness_automatic) {
     s.numerics.stiffness_scale = std::min(1.0, s.numerics.stiffness_raise * s.numerics.automatic_stiffness_scale);
+    if (s.numerics.stiffness_scale > 1 - 1e-12) s.numerics.stiffness_scale = 1;  // raised to 1 / scale: the real moduli
     s.numerics.fill_stiffness_scale = automatic_stiffness_scale(s, settling_impact_speed_m_s(s));
   } else {
     s.numerics.fill_stiffness_scale = s.numerics.stiffness_scale;

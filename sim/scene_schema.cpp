@@ -169,12 +169,12 @@ const std::vector<KeySpec>& scene_keys() {
        false,
        "\"adaptive\": a driven run stops once psi's 95 % half-width is within max(tolerance |psi|, psi_floor) over at "
        "least min_stationary_cycles stationary cycles, or once the bed rests on the floor (psi then a bound, < psi_floor), "
-       "or at drive.cycles; then it records drive.record_cycles more. \"fixed\": drive.cycles, the last record_cycles "
-       "recorded.",
+       "or at drive.cycles; then it records drive.record_cycles more. A host's run is judged on the host's amplitude "
+       "instead (its 95 % half-width within tolerance x it). \"fixed\": drive.cycles, the last record_cycles recorded.",
        key_field<&Scene::run_control, &Rc::mode>,
        {"adaptive", "fixed"}},
       {"run_control.tolerance", K::Number, "", "", 0, 1, true, false,
-       "Relative 95 % half-width on psi at which an adaptive run stops.", key_field<&Scene::run_control, &Rc::tolerance>},
+       "Relative 95 % half-width on psi (a host's run: on the host's amplitude) at which an adaptive run stops.", key_field<&Scene::run_control, &Rc::tolerance>},
       {"run_control.psi_floor", K::Number, "", "", 0, 1, false, false,
        "Absolute half-width on psi that is always enough; a resting bed's psi is reported as below it.",
        key_field<&Scene::run_control, &Rc::psi_floor>},

@@ -14,7 +14,8 @@ double stiffness_raise_for_rerun(const Scene& s, const RunResult& r) {
   double raise = n.stiffness_raise * factor;
   const double unit = std::pow(10.0, std::floor(std::log10(raise)) - 1);  // two figures, rounded up
   raise = std::ceil(raise / unit - 1e-9) * unit;
-  return std::min({raise, n.max_stiffness_raise, 1.0 / n.automatic_stiffness_scale});
+  raise = std::min({raise, n.max_stiffness_raise, 1.0 / n.automatic_stiffness_scale});
+  return raise > n.stiffness_raise ? raise : 0.0;  // no higher: every rerun must be stiffer than the last
 }
 
 }  // namespace rheomap

@@ -391,7 +391,16 @@ std::optional<double> RunSummary::drive_wall_s() const { return number("drive_wa
 std::optional<double> RunSummary::dt_s() const { return number("dt_s"); }
 std::optional<double> RunSummary::total_mass_kg() const { return number("total_mass_kg"); }
 std::optional<double> RunSummary::stiffness_scale() const { return number_in(j_, "stiffness", "scale"); }
-double RunSummary::stiffness_raise() const { return number_in(j_, "stiffness", "raise").value_or(1.0); }
+std::vector<std::string> RunSummary::stiffness_raised_after() const {
+  std::vector<std::string> stops;
+  const auto st = j_.find("stiffness");
+  if (st == j_.end() || !st->is_object()) return stops;
+  const auto r = st->find("raised_after");
+  if (r == st->end() || !r->is_array()) return stops;
+  for (const auto& s : *r)
+    if (s.is_string()) stops.push_back(s.get<std::string>());
+  return stops;
+}
 
 std::optional<CycleSeries> RunSummary::cycle_series() const {
   const json& damping = object_in(j_, "damping");

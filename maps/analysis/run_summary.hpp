@@ -73,7 +73,7 @@ class RunSummary {
   std::string started_from() const;
   std::vector<std::string> warnings() const;
   std::optional<double> stiffness_scale() const;  // the scale the run used (automatic or set)
-  double stiffness_raise() const;                 // numerics.stiffness_raise the run used (1: the automatic scale as chosen)
+  std::vector<std::string> stiffness_raised_after() const;  // the overlap stops that raised it (none: empty)
   // The analysis's per-cycle series (damping.cycle_series), as add_analysis wrote it: none before
   // the analysis.
   std::optional<CycleSeries> cycle_series() const;

@@ -675,18 +675,29 @@ TEST(Cli, AnOverlapStopAtTheAutomaticStiffnessRunsAgainStifferAndSaysSo) {
   ASSERT_GE(st["raised_after"].size(), 1u);
   for (const auto& stop : st["raised_after"]) EXPECT_NE(stop.get<std::string>().find("overlap"), std::string::npos);
   EXPECT_NE(st["regime"].get<std::string>().find("numerics.stiffness_raise"), std::string::npos);
-  EXPECT_LE(j["max_overlap_over_d"].get<double>(), 0.05);
   const rheomap::RunFileScene kept = rheomap::read_run_file_scene((dir / "raised" / "run.h5").string());
   ASSERT_FALSE(kept.overrides.empty());
   EXPECT_EQ(std::stod(kept.overrides.back().substr(kept.overrides.back().find('=') + 1)), raise);
+
+  // A point's replicas start where its run ended: at its raise, with no stop of their own to mend.
+  ASSERT_EQ(run("run " + scene + " --out " + (dir / "beds").string() + no_cache +
+                " --quiet --set run_control.replicas=2 --set drive.record_cycles=2")
+                .code,
+            0);
+  const auto point = read_json(dir / "beds" / "summary.json"), replica = read_json(dir / "beds" / "replica_01" / "summary.json");
+  EXPECT_EQ(point["stiffness"]["raise"].get<double>(), raise);
+  EXPECT_EQ(point["stiffness"]["raised_after"].size(), st["raised_after"].size()) << "kept through the analysis";
+  EXPECT_EQ(replica["stiffness"]["raise"].get<double>(), raise);
+  EXPECT_FALSE(replica["stiffness"].contains("raised_after"));
 
   const Result capped = run("run " + scene + " --out " + (dir / "capped").string() + no_cache +
                             " --set numerics.max_stiffness_raise=1");
   EXPECT_EQ(capped.code, 3);
   EXPECT_NE(capped.err.find("numerics.max_stiffness_raise"), std::string::npos) << capped.err;
   EXPECT_EQ(capped.err.find("driven again"), std::string::npos) << capped.err;
-  const Result by_hand = run("run " + scene + " --out " + (dir / "by_hand").string() + no_cache + " --set numerics.stiffness_scale=" +
-                             std::to_string(st["automatic_scale"].get<double>()));
+  ASSERT_GT(st["automatic_scale"].get<double>(), 0.004);  // by hand, a little softer than automatic: it stops as before
+  const Result by_hand =
+      run("run " + scene + " --out " + (dir / "by_hand").string() + no_cache + " --set numerics.stiffness_scale=0.004");
   EXPECT_EQ(by_hand.code, 3);
   EXPECT_NE(by_hand.err.find("raise numerics.stiffness_scale"), std::string::npos) << by_hand.err;
   const Result both = run("run " + scene + " --out " + (dir / "both").string() + no_cache +

@@ -293,6 +293,11 @@ TEST(Chart, CurvesNamedAtTheirEndsSpreadTheirNamesClearOfEachOther) {
     EXPECT_EQ(names[i].text, "c" + std::to_string(i)) << "bottom to top in the ends' order";
     EXPECT_GE(names[i].bottom, 0);
     EXPECT_LE(names[i].top, img.height);
+    EXPECT_LE(names[i].right, img.width);
+    for (const auto& t : img.texts)  // the legend's entries beside the chart
+      if (t.text.rfind("curve ", 0) == 0)
+        EXPECT_TRUE(names[i].right <= t.left || names[i].left >= t.right || names[i].top <= t.bottom || names[i].bottom >= t.top)
+            << names[i].text << " over the legend's " << t.text;
     if (i > 0) EXPECT_GE(names[i].bottom, names[i - 1].top) << names[i].text << " over " << names[i - 1].text;
   }
   const auto a = std::find_if(img.texts.begin(), img.texts.end(), [](const TextBox& t) { return t.text == "by itself"; });

@@ -62,7 +62,9 @@ Fit fit_last_cycles(const std::string& run_dir, double frequency_hz, int cycles)
 std::string host_scene(const std::string& particles, const std::string& host, double frequency_hz, int cycles) {
   return "[container]\nsize_m = [0.02, 0.006, 0.02]\n[drive]\nfrequency_hz = " + std::to_string(frequency_hz) +
          "\ncycles = " + std::to_string(cycles) + "\nrecord_cycles = 0\n[particles]\n" + particles + "\n[host]\n" + host +
-         "\n[output]\nenergy_samples_per_cycle = 64\n";
+         "\n[output]\nenergy_samples_per_cycle = 64\n"
+         // The textbook limits fit the last cycles of a run whose ringing has died: every cycle run.
+         "[run_control]\nmode = \"fixed\"\n";
 }
 
 struct Dir {
@@ -188,7 +190,8 @@ TEST(Host, RunControlStopsOnceTheHostsAmplitudeIsKnown) {
   Dir dir;
   const std::string host = "mass_kg = 0.5\nnatural_frequency_hz = 30\ndamping_ratio = 0.05\nforce_amplitude_N = 1";
   const double f = 28;
-  const Scene s = test::scene_from(host_scene("count = 0", host, f, 400), {"run_control.tolerance=0.01"});
+  const Scene s =
+      test::scene_from(host_scene("count = 0", host, f, 400), {"run_control.mode=\"adaptive\"", "run_control.tolerance=0.01"});
   ASSERT_TRUE(s.run_control.adaptive());
   const RunResult r = run_in(s, dir.path / "adaptive", dir.path / "cache");
   ASSERT_EQ(r.status, "ok") << r.error;
@@ -208,8 +211,7 @@ TEST(Host, RunControlStopsOnceTheHostsAmplitudeIsKnown) {
   EXPECT_EQ(file.cycles("host_amplitude_m"), x);
   // The same run at fixed length runs all its cycles, the fits the same cycle by cycle.
   const RunResult fixed =
-      run_in(test::scene_from(host_scene("count = 0", host, f, 60), {"run_control.mode=\"fixed\""}), dir.path / "fixed",
-             dir.path / "cache");
+      run_in(test::scene_from(host_scene("count = 0", host, f, 60)), dir.path / "fixed", dir.path / "cache");
   ASSERT_EQ(fixed.cycles.size(), 60u);
   for (std::size_t c = 0; c < r.cycles.size() && c < 60; ++c) EXPECT_NEAR(fixed.cycles[c].host_amplitude_m, x[c], 1e-9 * exact);
 }
@@ -222,6 +224,7 @@ TEST(Host, ASectionThatContradictsItselfOrTheDriveNamesTheKey) {
   };
   for (const Case& c : {Case{"count = 0", good, "drive.amplitude_m=0.002", "drive.amplitude_m"},
                         Case{"count = 0", good, "host.base_amplitude_m=1e-4", "host.base_amplitude_m"},
+                        Case{"count = 0", good, "output.energy_samples_per_cycle=4", "output.energy_samples_per_cycle"},
                         Case{"count = 0", "mass_kg = 1\nforce_amplitude_N = 1", "", "host.natural_frequency_hz"},
                         Case{"count = 0", "mass_kg = 1\nnatural_frequency_hz = 40", "", "host.force_amplitude_N"},
                         Case{"count = 0", "mass_kg = 1\nnatural_frequency_hz = 40\nexcitation = \"base\"", "",
