@@ -86,9 +86,11 @@ int drive_and_summarise(Scene& scene, const RunOptions& opt, const RunArgs& a, i
   RunOptions o = opt;
   o.progress = [&](const RunProgress& p) { progress.update(p); };
   RunResult r;
-  // The stops that raised the stiffness, in order: a lengthened run's earlier summary's first.
+  // The stops that raised the stiffness, in order: a lengthened recording's run's first (its summary
+  // is this run's; any other summary in the folder is an earlier run's, removed as this one starts).
   std::vector<std::string> raised_after;
-  if (const auto earlier = RunSummary::read(RunSummary::in(a.out))) raised_after = earlier->stiffness_raised_after();
+  if (opt.recording_extension_cycles > 0)
+    if (const auto earlier = RunSummary::read(RunSummary::in(a.out))) raised_after = earlier->stiffness_raised_after();
   try {
     for (;;) {
       r = run_scene(scene, o);
