@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/round_numbers.hpp"
+
 namespace rheomap::render {
 namespace {
 constexpr double kHeight = 1.0;  // the chart's own world units: the width follows the plot's aspect
@@ -14,9 +16,7 @@ double world_width(const PixelRect& plot) { return kHeight * (plot.right - plot.
 
 // A range covering [lo, hi] in whole steps of 1, 2 or 5 x 10^n, with about 5 intervals.
 void nice_range(double& lo, double& hi, int& labels) {
-  const double raw = (hi - lo) / 5;
-  const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
-  const double step = raw / p10 <= 1 ? p10 : raw / p10 <= 2 ? 2 * p10 : raw / p10 <= 5 ? 5 * p10 : 10 * p10;
+  const double step = one_two_five_at_least((hi - lo) / 5);
   lo = std::floor(lo / step + 1e-9) * step;
   hi = std::ceil(hi / step - 1e-9) * step;
   labels = static_cast<int>(std::lround((hi - lo) / step)) + 1;

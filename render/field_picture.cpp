@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "render/round_numbers.hpp"
+
 namespace rheomap::render {
 
 Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<double>& values, const std::vector<double>& vx,
@@ -36,8 +38,7 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   view.add_colour_bar(s.map, s.lo, s.hi, s.quantity,
                       {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, clipped);
   if (arrow_max_m_s > 0 && arrow_scale > 0) {  // the arrows' key: a round speed's arrow, right of the x axis's title
-    const double p10 = std::pow(10.0, std::floor(std::log10(arrow_max_m_s)));
-    const double key = arrow_max_m_s >= 5 * p10 ? 5 * p10 : arrow_max_m_s >= 2 * p10 ? 2 * p10 : p10;
+    const double key = one_two_five_at_most(arrow_max_m_s);
     const int fs = std::max(kSmallestFontPx, H / 55), y = plot.bottom - 2 * std::max(12, H / 45) - 10;
     char b[32];
     std::snprintf(b, sizeof b, "%g m/s", key);

@@ -42,6 +42,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "render/round_numbers.hpp"
+
 namespace rheomap::render {
 
 namespace {
@@ -410,8 +412,7 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
   bar->SetLookupTable(lut);
   bar->SetTitle(title.c_str());
   // Ticks at round values (1, 2 or 5 x 10^n steps, about five), not at fifths of the range.
-  const double raw = (hi - lo) / 5, p10 = std::pow(10.0, std::floor(std::log10(raw > 0 ? raw : 1.0)));
-  const double step = raw / p10 <= 1 ? p10 : raw / p10 <= 2 ? 2 * p10 : raw / p10 <= 5 ? 5 * p10 : 10 * p10;
+  const double raw = (hi - lo) / 5, step = one_two_five_at_least(raw > 0 ? raw : 1.0);
   vtkNew<vtkDoubleArray> ticks;
   for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) ticks->InsertNextValue(v + 0.0);
   bar->SetUseCustomLabels(true);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "render/round_numbers.hpp"
+
 namespace rheomap::render {
 
 SnapshotRenderer::SnapshotRenderer(HeadlessContext& ctx, const SnapshotStyle& s) : style_(s) {
@@ -22,9 +24,7 @@ SnapshotRenderer::SnapshotRenderer(HeadlessContext& ctx, const SnapshotStyle& s)
     view_->add_colour_bar(s.map, s.lo, s.hi, s.quantity,
                           {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, s.clipped);
   // A round length near a fifth of the box width.
-  const double target = 0.2 * s.box_width_m;
-  const double p10 = std::pow(10.0, std::floor(std::log10(target)));
-  const double len = target / p10 >= 5 ? 5 * p10 : target / p10 >= 2 ? 2 * p10 : p10;
+  const double len = one_two_five_at_most(0.2 * s.box_width_m);
   char label[32];
   std::snprintf(label, sizeof label, "%g mm", len * 1e3);
   view_->add_scale_bar(len, label);

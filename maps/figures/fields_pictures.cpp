@@ -12,12 +12,32 @@
 #include "maps/figures/drawing_errors.hpp"
 #include "render/field_picture.hpp"
 #include "render/plane_view.hpp"
+#include "render/round_numbers.hpp"
 #include "sim/drive.hpp"
 #include "sim/h5.hpp"
 #include "sim/run_reader.hpp"
 
 namespace rheomap {
 namespace fs = std::filesystem;
+
+namespace {
+// A colour range's top: the 99th percentile of the finite cells (a few spheres thrown fast at the
+// lid would otherwise put the whole bed in one shade); 1 where there is none.
+double robust_max(const std::vector<double>& v) {
+  std::vector<double> f;
+  for (double x : v)
+    if (std::isfinite(x)) f.push_back(x);
+  if (f.empty()) return 1.0;
+  const std::size_t at = static_cast<std::size_t>(0.99 * (f.size() - 1));
+  std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(at), f.end());
+  return f[at] > 0 ? f[at] : 1.0;
+}
+}  // namespace
+
+double packing_colour_top(const std::vector<double>& phi) {
+  const double top = robust_max(phi);
+  return top < kDilutePackingFraction ? render::one_two_five_at_least(top) : kPackingColourTop;
+}
 
 int draw_fields(const std::string& dir, const std::string& gl, int W, int H, bool quiet) {
   const fs::path path = FieldsFile::in(dir);
@@ -28,17 +48,6 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     const FieldsFile f = FieldsFile::read(path);
     const int nx = f.nx, nz = f.nz, bins = f.phase_bins;
     const render::PlaneGrid grid{nx, nz, 0, 0, f.dx_m, f.dz_m};
-    // The colour range's top: the 99th percentile of the finite cells (a few spheres thrown fast at
-    // the lid would otherwise put the whole bed in one shade).
-    auto robust_max = [](const std::vector<double>& v) {
-      std::vector<double> f;
-      for (double x : v)
-        if (std::isfinite(x)) f.push_back(x);
-      if (f.empty()) return 1.0;
-      const std::size_t at = static_cast<std::size_t>(0.99 * (f.size() - 1));
-      std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(at), f.end());
-      return f[at] > 0 ? f[at] : 1.0;
-    };
     // Arrows every few cells, so they can be read.
     auto thin = [&](std::vector<double> v) {
       const int step = std::max(1, nx / 25);
@@ -47,13 +56,13 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
           if (i % step != step / 2 || k % step != step / 2 || !std::isfinite(v[k * nx + i])) v[k * nx + i] = 0;
       return v;
     };
-    char title[200];
+    char title[280];
     std::string phase, summary_phase;
     if (const auto summary = RunSummary::read(RunSummary::in(dir)); summary && summary->phase())
       summary_phase = phase_title(*summary->phase()), phase = ", " + summary_phase;
-    auto titled = [&](const char* what) {
-      std::snprintf(title, sizeof title, "%s, time-averaged over %zu frames: A = %.3g mm, f = %.3g Hz%s", what, run.frames(),
-                    s.drive.amplitude_m * 1e3, s.drive.frequency_hz, phase.c_str());
+    auto titled = [&](const char* what, const std::string& after = "") {
+      std::snprintf(title, sizeof title, "%s, time-averaged over %zu frames: A = %.3g mm, f = %.3g Hz%s%s", what, run.frames(),
+                    s.drive.amplitude_m * 1e3, s.drive.frequency_hz, phase.c_str(), after.c_str());
       return std::string(title);
     };
     fs::create_directories(fs::path(dir) / "fields");
@@ -61,11 +70,15 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     render::FieldStyle st;
     st.box_width_m = s.container.size_m.x;
     st.box_height_m = s.container.size_m.z;
-    st.title = titled("Packing fraction φ and the mean flow");
     const auto& phi = f.time_averaged.at("packing_fraction");
+    // One scale for every bed, but a dilute gas (one dark shade on it) to its own top, said in the title.
+    const double phi_hi = packing_colour_top(phi);
+    const bool dilute = phi_hi < kPackingColourTop;
+    const std::string dilute_note = dilute ? "; dilute, coloured to its own top" : "";
     st.quantity = "φ [-]";
     st.lo = 0;
-    st.hi = 0.65;
+    st.hi = phi_hi;
+    st.title = titled("Packing fraction φ and the mean flow", dilute_note);
     // The mean flow: each drive-phase bin's mean velocity, bins weighted alike (a mass-weighted time
     // average would credit each cell with the velocity the bouncing bed has when it fills the cell).
     auto bin_mean = [&](const char* name) {
@@ -114,7 +127,7 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
         const int col = b % columns, row = rows - 1 - b / columns;
         const double x0 = col * (lx + gx), z0 = row * (lz + gz);
         std::vector<double> one(phi_bins.begin() + static_cast<long>(b) * nx * nz, phi_bins.begin() + static_cast<long>(b + 1) * nx * nz);
-        view.add_scalar_field({nx, nz, x0, z0, f.dx_m, f.dz_m}, one, render::ColourMap::Sequential, 0, 0.65);
+        view.add_scalar_field({nx, nz, x0, z0, f.dx_m, f.dz_m}, one, render::ColourMap::Sequential, 0, phi_hi);
         view.add_rectangle({x0, z0, x0 + lx, z0 + lz}, {40, 40, 40}, 1.5);
         char caption[64];
         const int in_cycle = b % bins;
@@ -125,17 +138,18 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
                         360.0 * (in_cycle + 1) / bins);
         view.add_text(caption, static_cast<int>(view.px_x(x0)), static_cast<int>(view.px_y(z0 + lz)) + 6, font, {20, 20, 20});
       }
-      char head[240];
+      char head[320];
       const std::string where = summary_phase.empty() ? "" : ", " + summary_phase;
       const std::string over = period == 1 ? "of the drive cycle" : "of each of the " + std::to_string(period) + " cycles of the motion's period";
-      std::snprintf(head, sizeof head, "Packing fraction φ at each %s %s: A = %.3g mm, f = %.3g Hz, Γ = %.3g%s",
+      std::snprintf(head, sizeof head, "Packing fraction φ at each %s %s: A = %.3g mm, f = %.3g Hz, Γ = %.3g%s%s",
                     bins == 8 ? "eighth" : "phase bin", over.c_str(), s.drive.amplitude_m * 1e3, s.drive.frequency_hz,
-                    drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)), where.c_str());
+                    drive::gamma(s.drive.amplitude_m, s.drive.frequency_hz, norm(s.gravity_m_s2)), where.c_str(),
+                    dilute_note.c_str());
       view.add_text(head, 30, PH - 45, 20, {20, 20, 20});
       char box[96];
       std::snprintf(box, sizeof box, "each panel: the box, %.0f mm x %.0f mm (x across, z up), in its own frame", lx * 1e3, lz * 1e3);
       view.add_text(box, 30, 12, 15, {60, 60, 60});
-      view.add_colour_bar(render::ColourMap::Sequential, 0, 0.65, "φ [-]", {PW - 140, 80, PW - 60, PH - 110});
+      view.add_colour_bar(render::ColourMap::Sequential, 0, phi_hi, "φ [-]", {PW - 140, 80, PW - 60, PH - 110});
       render::write_png(view.render(), (fs::path(dir) / "fields" / "packing_fraction_by_phase.png").string());
     }
     if (!quiet) std::printf("%s/fields/: packing_fraction, temperature, speed, packing_fraction_by_phase (.png)\n", dir.c_str());

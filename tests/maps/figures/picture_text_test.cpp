@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "maps/figures/fields_pictures.hpp"
 #include "maps/figures/plane_labels.hpp"
 #include "maps/figures/sweep_pictures.hpp"
 #include "maps/sweep/sweep_table.hpp"
@@ -102,6 +103,24 @@ bool has_text(const Image& img, const std::string& s) {
 }
 
 }  // namespace
+
+// Packing fraction is coloured on one scale for every bed (0-0.65), so beds compare picture to
+// picture; a gas below 0.15 (its 99th percentile) would be one dark shade there and gets the round
+// top above its own: a 200-sphere gas of the paper's box (phi up to ~0.08) to 0.1.
+TEST(Pictures, ADiluteBedsPackingFractionIsColouredToItsOwnTop) {
+  std::vector<double> dense(1000), gas(1000);
+  for (int k = 0; k < 1000; ++k) dense[k] = 0.6 * k / 999.0, gas[k] = 0.08 * k / 999.0;
+  EXPECT_EQ(rheomap::packing_colour_top(dense), rheomap::kPackingColourTop);
+  EXPECT_NEAR(rheomap::packing_colour_top(gas), 0.1, 1e-12);
+  gas[999] = 0.5;  // one cell of a landing cluster does not set the scale
+  EXPECT_NEAR(rheomap::packing_colour_top(gas), 0.1, 1e-12);
+  for (double& v : gas) v *= 0.1;  // 0.008: to 0.01
+  EXPECT_NEAR(rheomap::packing_colour_top(gas), 0.01, 1e-12);
+  std::vector<double> edge(1000, 0.149);
+  EXPECT_NEAR(rheomap::packing_colour_top(edge), 0.2, 1e-12);
+  edge.assign(1000, 0.15);
+  EXPECT_EQ(rheomap::packing_colour_top(edge), rheomap::kPackingColourTop);
+}
 
 TEST(Pictures, ThePhaseMapNamesEveryPhaseInItsColourAndItsTextsAreLegibleAndApart) {
   const fs::path dir = make_plane();
