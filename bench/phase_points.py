@@ -49,13 +49,20 @@ def main():
         ranges(rows)
         return
     wanted = [tuple(float(x) for x in p.split("/")) for p in sys.argv[2:]]
-    print("| A [mm] | f [Hz] | S | " + " | ".join(h for _, h in COLUMNS) + " |")
-    print("|---" * (len(COLUMNS) + 3) + "|")
+    # The sweep's other axes (a wall friction, a fill), each a column before A: the columns between
+    # the point's name and gamma.
+    names = list(rows[0].keys()) if rows else []
+    axes = [k for k in names[1:names.index("gamma")] if k not in ("drive.amplitude_m", "drive.frequency_hz")] if rows else []
+    print("| " + "".join(f"{k} | " for k in axes) + "A [mm] | f [Hz] | S | " + " | ".join(h for _, h in COLUMNS) + " |")
+    print("|---" * (len(axes) + len(COLUMNS) + 3) + "|")
     for r in rows:
-        a_mm, f_hz = 1000 * float(r["drive.amplitude_m"]), float(r["drive.frequency_hz"])
+        f_hz = float(r["drive.frequency_hz"])
+        # An amplitude set for the whole sweep is no axis: from Gamma = A omega^2 / g.
+        a_mm = 1000 * (float(r["drive.amplitude_m"]) if "drive.amplitude_m" in r
+                       else float(r["gamma"]) * 9.81 / (2 * 3.141592653589793 * f_hz) ** 2)
         if wanted and not any(abs(a_mm - a) < 1e-6 and abs(f_hz - f) < 1e-6 for a, f in wanted):
             continue
-        cells = [f"{a_mm:g}", f"{f_hz:g}", number(r["shaking_strength"])]
+        cells = [number(r[k]) for k in axes] + [f"{a_mm:.3g}", f"{f_hz:g}", number(r["shaking_strength"])]
         cells += [number(r[c]) if r[c] else "-" for c, _ in COLUMNS]
         print("| " + " | ".join(cells) + " |")
 
