@@ -70,6 +70,11 @@ std::string axis_title(const std::string& key) {
   if (key == "particles.count") return "spheres";
   if (key == "particles.material") return "material";
   if (key == "container.wall_material") return "wall material";
+  if (key == "contact.friction") return "friction μ";
+  if (key == "contact.wall.friction") return "wall friction μ_w";
+  if (key == "contact.restitution") return "restitution e";
+  if (key == "contact.wall.restitution") return "wall restitution e_w";
+  if (key == "contact.rolling_friction") return "rolling friction μ_r";
   const bool metres = key.size() > 2 && (key.ends_with("_m") || key.find("_m[") != std::string::npos);
   return metres ? key + " [mm]" : key;
 }
