@@ -15,9 +15,26 @@ extern char** environ;
 
 namespace rheomap {
 
-// This very program, by its real path, so `ps` shows what runs.
+namespace {
+
+// The program that runs this sweep: its path can be replaced or removed by a rebuild while the sweep
+// runs, the file the kernel loaded cannot, so every point runs the same build (and reads its checkpoints).
+constexpr const char* kThisProgram = "/proc/self/exe";
+
+// The program's path as `ps` should show it, without the " (deleted)" the kernel adds once it is gone.
+std::string this_program_name() {
+  std::error_code ec;
+  std::string name = std::filesystem::read_symlink(kThisProgram, ec).string();
+  if (ec) return "rheomap";
+  const std::string deleted = " (deleted)";
+  if (name.ends_with(deleted)) name.resize(name.size() - deleted.size());
+  return name;
+}
+
+}  // namespace
+
 pid_t start_point_process(const PointJob& job) {
-  static const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string self = this_program_name();
   std::vector<std::string> args = {self,
                                    "run",
                                    job.scene,
@@ -46,7 +63,7 @@ pid_t start_point_process(const PointJob& job) {
   const std::string log = point_log_path(job.dir).string();
   posix_spawn_file_actions_addopen(&files, 2, log.c_str(), O_WRONLY | O_CREAT | (job.resume ? O_APPEND : O_TRUNC), 0644);
   pid_t pid = 0;
-  const int failed = posix_spawn(&pid, self.c_str(), &files, nullptr, argv.data(), environ);
+  const int failed = posix_spawn(&pid, kThisProgram, &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   if (failed) std::fprintf(stderr, "rheomap: cannot start the run in %s (%s)\n", job.dir.string().c_str(), std::strerror(failed));
   return failed ? -1 : pid;

@@ -444,6 +444,36 @@ TEST(Cli, AReplicaSetPoolsIndependentBedsAndResumesLikeASweep) {
   fs::remove_all(dir);
 }
 
+// A rebuild replaces the binary under a sweep that is running: the points still to start run the same
+// build as the first (the one that wrote their checkpoints), not "cannot start the run".
+TEST(Cli, ASweepRunsAllItsPointsWhenItsProgramIsRemovedMidway) {
+  const fs::path dir = temp_dir("gone");
+  std::ofstream(dir / "scene.toml") << kSmall;
+  std::ofstream(dir / "sweep.toml") << "base = \"" << (dir / "scene.toml").string()
+                                    << "\"\n[grid]\n\"drive.frequency_hz\" = [40.0, 50.0]\n";
+  const fs::path copy = dir / "rheomap", out = dir / "sweep";
+  fs::copy_file(RHEOMAP_BINARY, copy);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string sweep = (dir / "sweep.toml").string(), o = out.string(), c = (dir / "cache").string();
+    ::execl(copy.c_str(), copy.c_str(), "sweep", sweep.c_str(), "--out", o.c_str(), "--jobs", "1", "--quiet",
+            "--cache-dir", c.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // The first point's log is opened as it starts; the second starts only after it ends.
+  for (int k = 0; k < 3000 && !fs::exists(out / "p000" / "run.log"); ++k) ::usleep(10 * 1000);
+  ASSERT_TRUE(fs::exists(out / "p000" / "run.log"));
+  ASSERT_FALSE(fs::exists(out / "p001" / "summary.json")) << "the test must remove the program before the last point";
+  fs::remove(copy);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_TRUE(fs::exists(out / "p000" / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "p001" / "summary.json"));
+  fs::remove_all(dir);
+}
+
 // The CPU time of this process's children that have ended and been waited for.
 double children_cpu_s() {
   rusage u{};
