@@ -14,11 +14,14 @@ constexpr double kHeight = 1.0;  // the chart's own world units: the width follo
 // The world width that fills `plot` at kHeight (PlaneView keeps the world's aspect).
 double world_width(const PixelRect& plot) { return kHeight * (plot.right - plot.left) / double(plot.top - plot.bottom); }
 
-// A range covering [lo, hi] in whole steps of 1, 2 or 5 x 10^n, with about 5 intervals.
+// A range covering [lo, hi] in whole steps of 1, 2 or 5 x 10^n, with about 5 intervals. An end
+// within a thousandth of a step past a tick stops at it (a run's last sample a step past its last
+// cycle, a force of -1e-6 M g): a whole step more of axis for less than a pixel of line.
 void nice_range(double& lo, double& hi, int& labels) {
+  constexpr double kPastATick = 1e-3;
   const double step = one_two_five_at_least((hi - lo) / 5);
-  lo = std::floor(lo / step + 1e-9) * step;
-  hi = std::ceil(hi / step - 1e-9) * step;
+  lo = std::floor(lo / step + kPastATick) * step;
+  hi = std::ceil(hi / step - kPastATick) * step;
   labels = static_cast<int>(std::lround((hi - lo) / step)) + 1;
 }
 

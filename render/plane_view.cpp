@@ -585,28 +585,49 @@ void PlaneView::add_image(WorldRect r, const Image& img) {
 
 void PlaneView::add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,
                          const std::string& z_title, int x_labels, int z_labels) {
-  const int font = std::max(12, height_ / 45);
-  auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi, const std::string& title, int labels) {
+  const int font = std::max(kSmallestFontPx, height_ / 45);
+  constexpr int kTick = 5;  // vtkAxisActor2D's tick length, px
+  // The line and its ticks only: VTK 9.1's axis sizes its labels to the window (~1.5 x the pictures'
+  // text at 1280 x 720), so the labels and title are this view's own text, in its size and boxes.
+  auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi, int labels) {
     vtkNew<vtkAxisActor2D> a;
     a->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
     a->GetPositionCoordinate()->SetValue(x0, y0);
     a->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
     a->GetPosition2Coordinate()->SetValue(x1, y1);
     a->SetRange(lo, hi);
-    a->SetTitle(title.c_str());
-    a->SetNumberOfLabels(labels);
+    a->SetNumberOfLabels(std::max(labels, 2));
     a->AdjustLabelsOff();  // "nice" labels would be placed on an axis that keeps its data range
-    a->SetLabelFormat("%.3g");
-    a->SetLabelVisibility(labels > 0);
-    a->SetFontFactor(1.0);
+    a->SetTickVisibility(labels > 0);
+    a->SetLabelVisibility(false);
+    a->SetTitleVisibility(false);
+    a->SetTickLength(kTick);
     a->GetProperty()->SetColor(0.1, 0.1, 0.1);
-    for (vtkTextProperty* p : {a->GetTitleTextProperty(), a->GetLabelTextProperty()}) set_font(p, font, 0.1, 0.1, 0.1);
-    a->UseFontSizeFromPropertyOn();
     impl_->renderer->AddActor2D(a);
   };
   // vtkAxisActor2D puts its ticks on the right of the direction point1 -> point2.
-  axis(px_x(w.x0), px_y(w.z0), px_x(w.x1), px_y(w.z0), x_lo, x_hi, x_title, x_labels);
-  axis(px_x(w.x0), px_y(w.z1), px_x(w.x0), px_y(w.z0), z_hi, z_lo, z_title, z_labels);
+  axis(px_x(w.x0), px_y(w.z0), px_x(w.x1), px_y(w.z0), x_lo, x_hi, x_labels);
+  axis(px_x(w.x0), px_y(w.z1), px_x(w.x0), px_y(w.z0), z_hi, z_lo, z_labels);
+  auto label = [](double v, double lo, double hi) {
+    if (std::fabs(v) < 1e-9 * std::fabs(hi - lo)) v = 0;  // lo + k step can miss zero by a rounding
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return std::string(b);
+  };
+  const Rgb ink{25, 25, 25};
+  const int x_axis = static_cast<int>(px_y(w.z0)), z_axis = static_cast<int>(px_x(w.x0));
+  for (int k = 0; k < x_labels && x_labels > 1; ++k) {
+    const double u = double(k) / (x_labels - 1);
+    add_text(label(x_lo + u * (x_hi - x_lo), x_lo, x_hi), static_cast<int>(px_x(w.x0 + u * (w.x1 - w.x0))),
+             x_axis - kTick - 4 - font, font, ink, 1);
+  }
+  for (int k = 0; k < z_labels && z_labels > 1; ++k) {
+    const double u = double(k) / (z_labels - 1);
+    add_text(label(z_lo + u * (z_hi - z_lo), z_lo, z_hi), z_axis - kTick - 6,
+             static_cast<int>(px_y(w.z0 + u * (w.z1 - w.z0))) - font / 2, font, ink, 2);
+  }
+  if (!x_title.empty()) add_text(x_title, static_cast<int>(px_x(0.5 * (w.x0 + w.x1))), x_axis - kTick - 2 * font - 14, font, ink, 1);
+  if (!z_title.empty()) add_text(z_title, z_axis - 10, static_cast<int>(px_y(w.z1)) + 10, font, ink, 1);
 }
 
 void PlaneView::add_scale_bar(double length_m, const std::string& label) {

@@ -1,8 +1,10 @@
 // Rendering looks at its pixels: known spheres at known places in known colours, background
 // elsewhere; fields give their colours; EGL and OSMesa agree; nothing is blank.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -267,6 +269,35 @@ TEST(Chart, APointsLabelKeepsOffTheLines) {
     for (int x = std::max(0, label->left); x < std::min(img.width, label->right); ++x)
       struck += channel_distance(img.at(x, y), {214, 39, 40}) <= 30;
   EXPECT_EQ(struck, 0) << "the label at [" << label->left << ", " << label->right << "] x [" << label->bottom << ", " << label->top << "]";
+}
+
+// A run's last sample a hair past cycle 20 and a force of -1e-6 M g do not add a step of axis; the
+// tick labels are the chart's own text (VTK 9.1's axis drew them ~1.5 x larger), clear of each other
+// and of the titles.
+TEST(Chart, TickLabelsAreTheChartsTextAndAnEndAHairPastATickStopsThere) {
+  HeadlessContext ctx(GlBackend::Egl, 1280, 720);
+  std::vector<double> x, y;
+  for (int k = 0; k <= 400; ++k) x.push_back(16 + 4.00003 * k / 400), y.push_back(k == 7 ? -1e-6 : 10.0 * k / 400);
+  const Image img = draw_lines(ctx, "ticks", x, "drive cycle", "force / M g", {{"series", y, {31, 119, 180}}});
+  std::set<std::string> numbers;
+  int tallest_number = 0;
+  for (const auto& t : img.texts)
+    if (!t.text.empty() && (std::isdigit(static_cast<unsigned char>(t.text[0])) || t.text[0] == '-')) {
+      numbers.insert(t.text);
+      tallest_number = std::max(tallest_number, t.top - t.bottom);
+    }
+  EXPECT_TRUE(numbers.count("16") && numbers.count("20")) << "the x axis's ends";
+  EXPECT_FALSE(numbers.count("21")) << "a sample 3e-5 of a cycle past 20 adds no tick";
+  EXPECT_FALSE(numbers.count("-2") || numbers.count("-5")) << "a value of -1e-6 adds no tick below 0";
+  const auto title = std::find_if(img.texts.begin(), img.texts.end(), [](const TextBox& t) { return t.text == "drive cycle"; });
+  ASSERT_NE(title, img.texts.end());
+  EXPECT_GT(tallest_number, 0);
+  EXPECT_LE(tallest_number, title->top - title->bottom) << "tick labels no taller than the axis title";
+  for (std::size_t i = 0; i < img.texts.size(); ++i)
+    for (std::size_t j = i + 1; j < img.texts.size(); ++j) {
+      const auto &a = img.texts[i], &b = img.texts[j];
+      EXPECT_TRUE(a.right <= b.left || b.right <= a.left || a.top <= b.bottom || b.top <= a.bottom) << a.text << " over " << b.text;
+    }
 }
 
 // Curves that end close together are named at their ends: each name right of its curve's last
