@@ -25,11 +25,24 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   const WorldRect box{0, 0, s.box_width_m, s.box_height_m};
   PlaneView view(ctx, box, plot);
   view.add_scalar_field(g, values, s.map, s.lo, s.hi);
+  // Arrows about kArrowSpacingPx apart on the screen whatever the box's shape (a count per box
+  // drew a tall box's arrows as dots), the longest as long as their spacing.
+  constexpr double kArrowSpacingPx = 36;
   double arrow_scale = 0, arrow_max_m_s = 0;
   if (!vx.empty()) {
-    for (std::size_t k = 0; k < vx.size(); ++k) arrow_max_m_s = std::max(arrow_max_m_s, std::hypot(vx[k], vz[k]));
-    arrow_scale = s.arrow_m_per_unit > 0 ? s.arrow_m_per_unit : (arrow_max_m_s > 0 ? std::min(g.dx, g.dz) / arrow_max_m_s : 0);
-    view.add_arrows(g, vx, vz, arrow_scale, {20, 20, 20});
+    const double cell_px = std::min(g.dx, g.dz) * view.px_per_m();
+    const int step = std::max(1, static_cast<int>(std::lround(kArrowSpacingPx / cell_px)));
+    std::vector<double> ax(vx.size(), 0.0), az(vz.size(), 0.0);
+    for (int k = step / 2; k < g.nz; k += step)
+      for (int i = step / 2; i < g.nx; i += step) {
+        const std::size_t c = static_cast<std::size_t>(k) * g.nx + i;
+        if (!std::isfinite(vx[c]) || !std::isfinite(vz[c])) continue;
+        ax[c] = vx[c], az[c] = vz[c];
+        arrow_max_m_s = std::max(arrow_max_m_s, std::hypot(vx[c], vz[c]));
+      }
+    arrow_scale = s.arrow_m_per_unit > 0 ? s.arrow_m_per_unit
+                                         : (arrow_max_m_s > 0 ? 0.9 * step * std::min(g.dx, g.dz) / arrow_max_m_s : 0);
+    view.add_arrows(g, ax, az, arrow_scale, {20, 20, 20});
   }
   view.add_rectangle(box, {40, 40, 40}, std::max(1.5, H / 360.0));
   view.add_axes(box, "x [mm]", "z [mm]");
@@ -42,9 +55,10 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
     const int fs = std::max(kSmallestFontPx, H / 55), y = plot.bottom - 2 * std::max(12, H / 45) - 10;
     char b[32];
     std::snprintf(b, sizeof b, "%g m/s", key);
-    const int text_left = plot.right - PlaneView::estimated_box(b, 0, 0, fs, 0).right;
-    const double length_px = key * arrow_scale * view.px_per_m();
-    const double wx = (text_left - 8 - length_px - view.px_x(0)) / view.px_per_m(), wz = (y + fs / 2 - view.px_y(0)) / view.px_per_m();
+    // Under the box's right end (a tall box is drawn narrow in the middle of the picture).
+    const int text_left = static_cast<int>(view.px_x(box.x1)) - PlaneView::estimated_box(b, 0, 0, fs, 0).right;
+    const double length_px = key * arrow_scale * view.px_per_m();  // the arrow centred on its point
+    const double wx = (text_left - 8 - length_px / 2 - view.px_x(0)) / view.px_per_m(), wz = (y + fs / 2 - view.px_y(0)) / view.px_per_m();
     view.add_arrows({1, 1, wx, wz, 0, 0}, {key}, {0.0}, arrow_scale, {20, 20, 20});
     view.add_text(b, text_left, y, fs, {20, 20, 20});
   }

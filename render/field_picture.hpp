@@ -14,10 +14,10 @@ struct FieldStyle {
   ColourMap map = ColourMap::Sequential;
   double lo = 0, hi = 1;
   std::string title;
-  double arrow_m_per_unit = 0;  // 0: longest arrow = one cell
+  double arrow_m_per_unit = 0;  // 0: the longest arrow drawn as long as the arrows' spacing
 };
 
-// vx, vz empty: no arrows.
+// vx, vz empty: no arrows; else one arrow every few cells (zero or non-finite: none there).
 Image draw_field(HeadlessContext& ctx, const PlaneGrid& grid, const std::vector<double>& values, const std::vector<double>& vx,
                  const std::vector<double>& vz, const FieldStyle& style);
 

@@ -301,6 +301,7 @@ void PlaneView::add_arrows(const PlaneGrid& g, const std::vector<double>& vx, co
   arrow->SetShaftRadius(0.04);
   arrow->SetTipRadius(0.12);
   arrow->SetTipLength(0.3);
+  arrow->SetArrowOriginToCenter();  // each arrow centred on its cell: one by a wall stays inside the box
   vtkNew<vtkGlyph3D> glyph;
   glyph->SetInputData(pd);
   glyph->SetSourceConnection(arrow->GetOutputPort());

@@ -48,14 +48,6 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     const FieldsFile f = FieldsFile::read(path);
     const int nx = f.nx, nz = f.nz, bins = f.phase_bins;
     const render::PlaneGrid grid{nx, nz, 0, 0, f.dx_m, f.dz_m};
-    // Arrows every few cells, so they can be read.
-    auto thin = [&](std::vector<double> v) {
-      const int step = std::max(1, nx / 25);
-      for (int k = 0; k < nz; ++k)
-        for (int i = 0; i < nx; ++i)
-          if (i % step != step / 2 || k % step != step / 2 || !std::isfinite(v[k * nx + i])) v[k * nx + i] = 0;
-      return v;
-    };
     char title[280];
     std::string phase, summary_phase;
     if (const auto summary = RunSummary::read(RunSummary::in(dir)); summary && summary->phase())
@@ -91,15 +83,11 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
       return out;
     };
     // Arrows where there is a bed (phi >= 0.1): a few ballistic spheres make no mean flow.
-    auto vx = thin(bin_mean("velocity_x")), vz = thin(bin_mean("velocity_z"));
+    auto vx = bin_mean("velocity_x"), vz = bin_mean("velocity_z");
     for (std::size_t k = 0; k < vx.size(); ++k)
       if (!(phi[k] >= 0.1)) vx[k] = vz[k] = 0;
-    double vmax = 0;
-    for (std::size_t k = 0; k < vx.size(); ++k) vmax = std::max(vmax, std::hypot(vx[k], vz[k]));
-    st.arrow_m_per_unit = vmax > 0 ? 0.9 * std::max(1, nx / 25) * grid.dx / vmax : 0;  // longest = arrow spacing
     render::write_png(render::draw_field(ctx, grid, phi, vx, vz, st),
                       (fs::path(dir) / "fields" / "packing_fraction.png").string());
-    st.arrow_m_per_unit = 0;
     const auto& temp = f.time_averaged.at("temperature");
     st.quantity = "T [m²/s²]";
     st.title = titled("Granular temperature T");
