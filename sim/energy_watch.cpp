@@ -30,17 +30,17 @@ std::string overlap_failure(const Scene& s, const System& sys) {
   if (!(sys.ledger.max_overlap_over_d > s.numerics.max_overlap_over_d)) return "";
   // At the automatic scale the app runs again stiffer (sim/stiffness_raise.hpp) up to the raise's cap.
   const char* remedy = s.numerics.stiffness_scale >= 1
-                           ? "the contacts already have the materials' real moduli: the drive presses them that far (raise "
-                             "numerics.max_overlap_over_d to accept it)"
+                           ? "the contacts already have the materials' real moduli (raise numerics.max_overlap_over_d to "
+                             "accept it)"
                        : s.numerics.stiffness_automatic
                            ? "raise numerics.max_stiffness_raise (the automatic scale is raised up to it after such a stop) "
                              "or use a smaller numerics.overlap_target_over_d"
                            : "raise numerics.stiffness_scale (or leave it automatic, 0)";
+  // Scaled contacts are too soft for the drive; the real moduli are what they are.
+  const char* why = s.numerics.stiffness_scale >= 1 ? "the drive presses the spheres that hard" : "the contacts are too soft for this drive";
   char b[480];
-  std::snprintf(b, sizeof b,
-                "an overlap reached %.3g %% of d at t = %.6f s, beyond numerics.max_overlap_over_d = %g %%: the "
-                "contacts are too soft for this drive; %s",
-                100 * sys.ledger.max_overlap_over_d, sys.t_s, 100 * s.numerics.max_overlap_over_d, remedy);
+  std::snprintf(b, sizeof b, "an overlap reached %.3g %% of d at t = %.6f s, beyond numerics.max_overlap_over_d = %g %%: %s; %s",
+                100 * sys.ledger.max_overlap_over_d, sys.t_s, 100 * s.numerics.max_overlap_over_d, why, remedy);
   return b;
 }
 

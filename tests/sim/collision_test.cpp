@@ -228,6 +228,12 @@ TEST(Collision, AnOverlapStopAtTheAutomaticStiffnessSaysHowMuchStifferToRunAgain
   EXPECT_EQ(stiffness_raise_for_rerun(soft, other), 0.0);
   EXPECT_THROW(scene_from(falling_column("stiffness_scale = 0.004\nstiffness_raise = 2.0\n")), SceneError);
   EXPECT_THROW(scene_from(falling_column("stiffness_raise = 0.5\n")), SceneError);
+  // The stop's words fit the contacts: scaled ones are too soft; the real moduli are not.
+  EXPECT_NE(stopped.error.find("too soft"), std::string::npos) << stopped.error;
+  const RunResult real = run_scene(scene_from(falling_column("stiffness_scale = 1.0\nmax_overlap_over_d = 0.0005\n")), {});
+  ASSERT_TRUE(real.overlap_stopped) << real.error;
+  EXPECT_NE(real.error.find("real moduli"), std::string::npos) << real.error;
+  EXPECT_EQ(real.error.find("too soft"), std::string::npos) << real.error;
 }
 
 }  // namespace
