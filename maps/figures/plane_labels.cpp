@@ -83,13 +83,14 @@ void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane&
                  double inset) {
   const render::Rgb ink{25, 25, 25};
   const auto& ax = t.axes[p.ax];
-  const auto& az = t.axes[p.az];
   const int left = static_cast<int>(view.px_x(inset * cw)), bottom = static_cast<int>(view.px_y(inset * ch));
   for (int i = 0; i < p.nx; ++i)
     view.add_text(ax.text(ax.values[i]), static_cast<int>(view.px_x((i + 0.5) * cw)), bottom - 28, font, ink, 1);
+  view.add_text(axis_title(ax.key), static_cast<int>(view.px_x(p.nx * cw / 2)), bottom - 62, font + 2, ink, 1);
+  if (p.az < 0) return;  // a row of points: no vertical axis
+  const auto& az = t.axes[p.az];
   for (int k = 0; k < p.nz; ++k)
     view.add_text(az.text(az.values[k]), left - 12, static_cast<int>(view.px_y((k + 0.5) * ch)) - font / 2, font, ink, 2);
-  view.add_text(axis_title(ax.key), static_cast<int>(view.px_x(p.nx * cw / 2)), bottom - 62, font + 2, ink, 1);
   // Above the value column: a long title (S = ...) has no room beside the axis.
   view.add_text(axis_title(az.key), std::max(10, left - 120), static_cast<int>(view.px_y((p.nz - inset) * ch)) + 12, font + 2,
                 ink, 0);

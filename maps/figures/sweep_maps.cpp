@@ -67,6 +67,14 @@ void write_tiled(const fs::path& file, const SweepTable& t, Draw&& draw, bool qu
   render::write_png(render::tile(panels, std::min(slices, 3)), file.string());
   if (!quiet) std::printf("%s\n", file.string().c_str());
 }
+void write_damping_vs_gamma(const fs::path& dir, const SweepTable& t, bool quiet) {
+  if (render::Image g = damping_vs_gamma_picture(t); !g.rgb.empty()) {
+    render::write_png(g, (dir / "damping_vs_gamma.png").string());
+    if (!quiet) std::printf("%s\n", (dir / "damping_vs_gamma.png").string().c_str());
+  } else {
+    std::filesystem::remove(dir / "damping_vs_gamma.png");  // an earlier map's, which this sweep no longer draws
+  }
+}
 }  // namespace
 
 int write_maps(const fs::path& dir, bool quiet) {
@@ -81,8 +89,18 @@ int write_maps(const fs::path& dir, bool quiet) {
   write_sweep_csv(dir, t);
   if (!quiet) std::printf("%s\n", (dir / SweepTable::kCsvName).string().c_str());
   if (!quiet && design_sweep(t)) print_ranking(t, ranked);
-  if (t.axes.size() < 2 || t.axes.size() > 3) {
-    if (!quiet) std::printf("(maps need two grid axes, or three for a parameter study)\n");
+  if (t.axes.size() == 1)  // a line of points: their montage and their damping, no plane to map
+    return exit_code_of_drawing([&] {
+      write_tiled(
+          dir / "montage.png", t,
+          [&](const SweepPlane& p, const std::string& at) {
+            return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
+          },
+          quiet);
+      write_damping_vs_gamma(dir, t, quiet);
+    });
+  if (t.axes.size() > 3) {
+    if (!quiet) std::printf("(maps need one to three grid axes)\n");
     return 0;
   }
   return exit_code_of_drawing([&] {
@@ -104,12 +122,7 @@ int write_maps(const fs::path& dir, bool quiet) {
           return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
         },
         quiet);
-    if (render::Image g = damping_vs_gamma_picture(t); !g.rgb.empty()) {
-      render::write_png(g, (dir / "damping_vs_gamma.png").string());
-      if (!quiet) std::printf("%s\n", (dir / "damping_vs_gamma.png").string().c_str());
-    } else {
-      std::filesystem::remove(dir / "damping_vs_gamma.png");  // an earlier map's, which this sweep no longer draws
-    }
+    write_damping_vs_gamma(dir, t, quiet);
     write_tiled(
         dir / "damping_curves.png", t, [&](const SweepPlane& p, const std::string& at) { return damping_curves_picture(t, p, at); },
         quiet);

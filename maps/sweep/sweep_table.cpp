@@ -149,21 +149,21 @@ bool design_sweep(const SweepTable& t) {
 
 SweepPlane sweep_plane(const SweepTable& t, int i3) {
   const int n = static_cast<int>(t.axes.size());
-  if (n < 2 || n > 3) throw std::runtime_error("a map needs two or three grid axes");
+  if (n < 1 || n > 3) throw std::runtime_error("a map needs one to three grid axes");
   auto find = [&](const char* key) {
     for (int a = 0; a < n; ++a)
       if (t.axes[a].key == key) return a;
     return -1;
   };
   SweepPlane p;
-  p.ax = 0, p.az = 1;
+  p.ax = 0, p.az = n == 1 ? -1 : 1;  // one axis: a line of points, one row
   if (const int a = find("drive.amplitude_m"), f = find("drive.frequency_hz"); a >= 0 && f >= 0)
     p.ax = a, p.az = f;
   else if (const int g = find("gamma"), s = find("shaking_strength"); g >= 0 && s >= 0)
     p.ax = g, p.az = s;
   if (n == 3) p.a3 = 3 - p.ax - p.az, p.i3 = i3;
   p.nx = static_cast<int>(t.axes[p.ax].values.size());
-  p.nz = static_cast<int>(t.axes[p.az].values.size());
+  p.nz = p.az < 0 ? 1 : static_cast<int>(t.axes[p.az].values.size());
   p.point.assign(static_cast<std::size_t>(p.nx) * p.nz, -1);
   // A point's grid indices from its number: the last axis varies fastest.
   for (std::size_t q = 0; q < t.points.size(); ++q) {
@@ -175,7 +175,7 @@ SweepPlane sweep_plane(const SweepTable& t, int i3) {
       rest /= size;
     }
     if (p.a3 >= 0 && idx[p.a3] != i3) continue;
-    p.point[static_cast<std::size_t>(idx[p.az]) * p.nx + idx[p.ax]] = static_cast<int>(q);
+    p.point[static_cast<std::size_t>(p.az < 0 ? 0 : idx[p.az]) * p.nx + idx[p.ax]] = static_cast<int>(q);
   }
   return p;
 }

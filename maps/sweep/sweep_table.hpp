@@ -57,7 +57,7 @@ struct SweepPlane {
   std::vector<int> point;  // per cell (k * nx + i): index into SweepTable::points, or -1
 };
 // The plane's axes: A across and f up when both are swept (or gamma across, S up), else the first two;
-// a third axis, if any, is the study parameter. Needs 2 or 3 axes.
+// a third axis, if any, is the study parameter; one axis alone is a row of points (az = -1).
 SweepPlane sweep_plane(const SweepTable& t, int i3 = 0);
 
 double axis_scale(const std::string& key);  // metres shown in mm

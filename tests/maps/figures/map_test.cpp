@@ -135,6 +135,56 @@ TEST(Map, StudyRanksByPsiAndOutlinesEachValuesRegion) {
   fs::remove_all(dir);
 }
 
+// A line of points (one axis, a search along f): their montage in one row and psi against Gamma,
+// no plane maps. Each point's tile as a sweep keeps it (montage_tile.png), here one flat colour.
+TEST(Map, ALineOfPointsGetsItsMontageInOneRowAndItsDamping) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_map_line_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  nlohmann::json sj;
+  sj["axes"] = {{{"key", "drive.frequency_hz"}, {"values", {30.0, 60.0, 90.0}}}};
+  rheomap::render::Image tile;
+  tile.width = 336, tile.height = 200;  // the montage's tile size
+  tile.rgb.assign(static_cast<std::size_t>(tile.width) * tile.height * 3, 0);
+  for (std::size_t k = 0; k < tile.rgb.size(); k += 3) tile.rgb[k] = 10, tile.rgb[k + 1] = 200, tile.rgb[k + 2] = 10;
+  for (int n = 0; n < 3; ++n) {
+    const std::string folder = "p00" + std::to_string(n);
+    sj["points"].push_back({{"index", n}, {"folder", folder}, {"values", {30.0 * (n + 1)}}});
+    fs::create_directories(dir / folder);
+    std::ofstream(dir / folder / "summary.json") << nlohmann::json{{"phase", "leidenfrost"},
+                                                                   {"specific_damping_capacity", 0.3 - 0.05 * n},
+                                                                   {"gamma", 20.0 * (n + 1)},
+                                                                   {"amplitude_m", 0.004},
+                                                                   {"frequency_hz", 30.0 * (n + 1)},
+                                                                   {"status", "ok"}}
+                                                        .dump();
+    rheomap::render::write_png(tile, (dir / folder / "montage_tile.png").string());
+  }
+  std::ofstream(dir / "sweep.json") << sj.dump();
+  int code = 0;
+  const std::string out = run_and_capture(std::string(RHEOMAP_BINARY) + " map " + dir.string(), code);
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_TRUE(fs::exists(dir / "damping_vs_gamma.png")) << out;
+  EXPECT_FALSE(fs::exists(dir / "phase_map.png")) << "no plane to map";
+  const auto montage = rheomap::render::read_png((dir / "montage.png").string());
+  // The three tiles side by side on one row: three runs of their colour across the picture's middle band.
+  int runs = 0, y_lo = montage.height, y_hi = 0;
+  for (int y = 0; y < montage.height; ++y)
+    for (int x = 0; x < montage.width; ++x)
+      if (const unsigned char* p = montage.at(x, y); p[0] == 10 && p[1] == 200 && p[2] == 10) y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+  ASSERT_LT(y_lo, y_hi) << "the tiles are drawn";
+  const int y = (y_lo + y_hi) / 2;
+  bool inside = false;
+  for (int x = 0; x < montage.width; ++x) {
+    const unsigned char* p = montage.at(x, y);
+    const bool tile_colour = p[0] == 10 && p[1] == 200 && p[2] == 10;
+    runs += tile_colour && !inside;
+    inside = tile_colour;
+  }
+  EXPECT_EQ(runs, 3);
+  fs::remove_all(dir);
+}
+
 TEST(Map, NotASweepFolderIsBadInput) {
   int code = 0;
   const std::string out = run_and_capture(std::string(RHEOMAP_BINARY) + " map " + fs::temp_directory_path().string(), code);
