@@ -33,10 +33,44 @@ struct Frame {
   double wy(double y) const { return (y - y_lo) / (y_hi - y_lo) * kHeight; }
 };
 
-// Where a chart's axes go in a picture of W x H: room left for the tick labels and the y title,
-// right for the legend.
-PixelRect chart_plot(int W, int H) {
-  return {std::max(160, W / 7), std::max(60, H / 7), W - std::max(260, W / 4), H - std::max(50, H / 9)};
+// Where a chart's parts go in a picture of W x H: the axes with room left for the tick labels and
+// the y title, right for the legend's widest entry, and the title above, broken after its first
+// colon onto a second line (the axes lowered for it) where one line would leave the picture.
+struct ChartLayout {
+  PixelRect plot;
+  std::string title;
+  int title_y = 0, title_font = 0;
+};
+
+ChartLayout chart_layout(int W, int H, const std::string& title, const std::vector<std::string>& legend) {
+  ChartLayout c;
+  const int legend_font = std::max(kSmallestFontPx, H / 52);
+  int widest = 0;
+  for (const auto& l : legend) widest = std::max(widest, PlaneView::text_width_px(l, legend_font));
+  const int swatch = legend_font + 4, legend_room = 30 + swatch + swatch / 2 + widest + 20;
+  c.plot = {std::max(100, W / 7), std::max(60, H / 7), W - std::max(W / 4, legend_room), H - std::max(50, H / 9)};
+  c.title = title;
+  c.title_font = std::max(12, H / 36);
+  c.title_y = H - std::max(30, H / 16);
+  const auto colon = title.find(": ");
+  if (colon != std::string::npos && c.plot.left + PlaneView::text_width_px(title, c.title_font) > W - 10) {
+    c.title.replace(colon, 2, ":\n");
+    const int line = static_cast<int>(1.2 * c.title_font);
+    c.title_y = H - 6 - 2 * line;
+    c.plot.top -= line + 4;
+  }
+  // The y title sits 12 px above the axes' top: below the title's lowest line.
+  const int axis_font = std::max(kSmallestFontPx, H / 45);
+  c.plot.top = std::min(c.plot.top, c.title_y - 2 - 12 - static_cast<int>(std::ceil(1.2 * axis_font)));
+  return c;
+}
+
+template <class AnySeries>
+std::vector<std::string> legend_names(const std::vector<AnySeries>& series) {
+  std::vector<std::string> names;
+  for (const auto& s : series)
+    if (!s.name.empty()) names.push_back(s.name);
+  return names;
 }
 
 // numbers: the axes label their ticks (a log chart labels its decades itself).
@@ -44,7 +78,8 @@ Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double 
             const std::string& x_title, const std::string& y_title, const std::vector<Series>& series, int x_labels,
             bool numbers = true, const std::vector<std::string>& glyphs = {}) {
   const int W = ctx.width(), H = ctx.height();
-  const PixelRect plot = chart_plot(W, H);
+  const ChartLayout layout = chart_layout(W, H, title, legend_names(series));
+  const PixelRect plot = layout.plot;
   if (!(y_hi > y_lo)) y_hi = y_lo + 1;
   int y_labels = 6;
   if (numbers) nice_range(y_lo, y_hi, y_labels);
@@ -61,7 +96,7 @@ Frame frame(HeadlessContext& ctx, const std::string& title, double x_lo, double 
   const int font = std::max(kSmallestFontPx, H / 45);
   f.view->add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 26, font, {25, 25, 25}, 1);
   f.view->add_text(y_title, plot.left - 40, plot.top + 12, font, {25, 25, 25}, 0);
-  f.view->add_text(title, plot.left, H - std::max(30, H / 16), std::max(12, H / 36), {20, 20, 20});
+  f.view->add_text(layout.title, plot.left, layout.title_y, layout.title_font, {20, 20, 20});
   std::vector<std::string> names, listed_glyphs;
   std::vector<Rgb> colours;
   for (std::size_t k = 0; k < series.size(); ++k)
@@ -198,7 +233,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
       const PixelRect b = PlaneView::estimated_box(s.end_label, 0, 0, font, 0);
       widest = std::max(widest, b.right - b.left);
     }
-    const PixelRect plot = chart_plot(ctx.width(), ctx.height());
+    const PixelRect plot = chart_layout(ctx.width(), ctx.height(), title, legend_names(series)).plot;
     const double room = std::min(0.5, (28 + 3 + widest + 6) / double(plot.right - plot.left));  // of the axis' width
     xh = std::max(xh, (last_x - room * xl) / (1 - room));
   }

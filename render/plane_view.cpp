@@ -32,6 +32,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 #include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
@@ -348,6 +349,16 @@ PixelRect PlaneView::estimated_box(const std::string& text, int x, int y, int si
   const int w = static_cast<int>(0.62 * size * longest) + 4, h = static_cast<int>(1.2 * size * lines);
   const int left = align == 0 ? x : align == 1 ? x - w / 2 : x - w;
   return {left, y - 2, left + w, y + h};
+}
+
+int PlaneView::text_width_px(const std::string& text, int size_px) {
+  vtkNew<vtkTextProperty> p;
+  set_font(p, size_px, 0, 0, 0);
+  int bbox[4] = {0, 0, 0, 0};
+  vtkTextRenderer* r = vtkTextRenderer::GetInstance();
+  if (r && r->GetBoundingBox(p, text, bbox, 72)) return bbox[1] - bbox[0] + 1;  // 72: the windows' DPI
+  const PixelRect e = estimated_box(text, 0, 0, size_px, 0);
+  return e.right - e.left;
 }
 
 bool PlaneView::clear_of_text(const PixelRect& r) const {

@@ -73,6 +73,9 @@ class PlaneView {
   // Before drawing: about where add_text would put a text, and whether that is clear of the texts
   // added so far (for placing labels).
   static PixelRect estimated_box(const std::string& text, int x_px, int y_px, int size_px, int align);
+  // The width in pixels a single line of text will take in the pictures' font (measured by VTK's
+  // text renderer; the estimate above where it cannot measure).
+  static int text_width_px(const std::string& text, int size_px);
   bool clear_of_text(const PixelRect& r) const;
   // clipped: some values lie beyond [lo, hi] and take its end colours; a note under the bar says so.
   void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where, bool clipped = false);

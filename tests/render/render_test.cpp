@@ -300,6 +300,28 @@ TEST(Chart, TickLabelsAreTheChartsTextAndAnEndAHairPastATickStopsThere) {
     }
 }
 
+// A small chart (640 x 360) with a long title and a long legend entry: the title breaks after its
+// colon, and no text leaves the picture or lies over another.
+TEST(Chart, ASmallChartKeepsItsTextInsideAndApart) {
+  HeadlessContext ctx(GlBackend::Egl, 640, 360);
+  std::vector<double> x, y;
+  for (int k = 0; k <= 40; ++k) x.push_back(k), y.push_back(0.001 * k);
+  const Image img = draw_lines(ctx, "Wall work per cycle: stationary from cycle 1, period 1 cycle, mean 0.000743 J ± 0.00065 (95 %)", x,
+                               "drive cycle", "wall work [J]", {{"bed's centre of mass", y, {31, 119, 180}}});
+  ASSERT_FALSE(img.texts.empty());
+  for (std::size_t i = 0; i < img.texts.size(); ++i) {
+    const auto& a = img.texts[i];
+    EXPECT_GE(a.left, 0) << a.text;
+    EXPECT_LE(a.right, img.width) << a.text;
+    EXPECT_GE(a.bottom, 0) << a.text;
+    EXPECT_LE(a.top, img.height) << a.text;
+    for (std::size_t j = i + 1; j < img.texts.size(); ++j) {
+      const auto& b = img.texts[j];
+      EXPECT_TRUE(a.right <= b.left || b.right <= a.left || a.top <= b.bottom || b.top <= a.bottom) << a.text << " over " << b.text;
+    }
+  }
+}
+
 // Curves that end close together are named at their ends: each name right of its curve's last
 // point, none over another, all inside the picture, in the curves' own order bottom to top, and the
 // one curve alone keeps its name level with its end.
