@@ -403,7 +403,15 @@ Image draw_ranking(HeadlessContext& ctx, const std::string& title, const std::st
     view.add_text(r.label, static_cast<int>(view.px_x(0)) - 10, static_cast<int>(view.px_y(y)) - font / 2, font, {25, 25, 25}, 2);
   }
   view.add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 22, font, {25, 25, 25}, 1);
-  view.add_text(title, 30, H - std::max(30, H / 16), std::max(14, H / 40), {20, 20, 20});
+  // A title too long for one line breaks after its first colon.
+  const int title_font = std::max(14, H / 40);
+  std::string t = title;
+  int title_y = H - std::max(30, H / 16);
+  if (const auto colon = t.find(": "); colon != std::string::npos && 30 + PlaneView::text_width_px(t, title_font) > W - 10) {
+    t.replace(colon, 2, ":\n");
+    title_y = H - 6 - 2 * static_cast<int>(1.2 * title_font);
+  }
+  view.add_text(t, 30, title_y, title_font, {20, 20, 20});
   view.add_legend(legend_names, legend_colours, plot.right + 30, plot.top, std::max(kSmallestFontPx, H / 52));
   return view.render();
 }

@@ -17,10 +17,10 @@ namespace {
 // a point not converged drawn as an open square.
 void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
   const auto bound = q.summary ? q.summary->psi_upper_bound() : std::nullopt;
-  const auto hw = q.summary ? q.summary->psi_half_width() : std::nullopt;
+  const double hw = q.summary ? q.summary->psi_half_width().value_or(0.0) : 0.0;  // none: no bar
   s.x.push_back(x), s.y.push_back(bound ? *bound : q.psi);
-  s.y_lo.push_back(bound ? 0.0 : hw ? q.psi - *hw : q.psi);
-  s.y_hi.push_back(bound ? *bound : hw ? q.psi + *hw : q.psi);
+  s.y_lo.push_back(bound ? 0.0 : q.psi - hw);
+  s.y_hi.push_back(bound ? *bound : q.psi + hw);
   s.open.push_back(not_converged(q));
 }
 
@@ -49,7 +49,7 @@ std::vector<render::PointSeries> drawn(std::vector<render::PointSeries> series) 
 
 }  // namespace
 
-render::Image damping_vs_gamma_picture(const SweepTable& t) {
+render::Image damping_vs_gamma_picture(const SweepTable& t, const std::string& at) {
   std::vector<render::PointSeries> by_phase;
   for (const auto& [name, colour] : category_colours()) by_phase.push_back(render::PointSeries::named(name, colour, false));
   for (const auto& q : t.points) {
@@ -57,6 +57,8 @@ render::Image damping_vs_gamma_picture(const SweepTable& t) {
     const auto gamma = q.summary ? q.summary->gamma() : std::nullopt;
     if (c < 0 || q.inferred || !q.has_psi() || !gamma) continue;
     add_point(by_phase[c], *gamma, q);
+    // A design or study axis is not on the chart: each point named by its value there.
+    if (const std::string named = design_values_phrase(t, q); !named.empty()) by_phase[c].labels.push_back(named);
   }
   const auto series = drawn(std::move(by_phase));
   // At one Gamma (a screening of design keys) every point lies on one vertical line: the ranking says more.
@@ -65,7 +67,9 @@ render::Image damping_vs_gamma_picture(const SweepTable& t) {
     for (double g : s.x) g_lo = std::min(g_lo, g), g_hi = std::max(g_hi, g);
   if (series.empty() || !(g_hi > g_lo * (1 + 1e-6))) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
-  return render::draw_log_log(ctx, "ψ against Γ, every point run, by phase", "Γ = A ω² / g", "ψ", series);
+  const std::string named = design_axes_name(t);
+  return render::draw_log_log(ctx, "ψ against Γ" + at + ", every point run, by phase" + (named.empty() ? "" : ", labelled by " + named),
+                              "Γ = A ω² / g", "ψ [-]", series);
 }
 
 render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, const std::string& at) {
@@ -90,22 +94,17 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, c
   if (series.empty()) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
   return render::draw_log_log(ctx, "Damping curves" + at + ": ψ against f at each A (A in mm at each curve's end)", "f [Hz]",
-                              "ψ", series);
+                              "ψ [-]", series);
 }
 
-render::Image ranking_picture(const SweepTable& t) {
+render::Image ranking_picture(const SweepTable& t, const std::string& at) {
   std::vector<render::RankedEntry> rows;
   std::vector<char> used(category_colours().size(), 0);
   for (int q : t.ranked_by_psi()) {
     const SweepTable::Point& p = t.points[q];
     std::string label;
-    for (std::size_t a = 0; a < t.axes.size(); ++a) {  // "d = 2.2 mm", "spheres = 2000"
-      const std::string title = axis_title(t.axes[a].key), value = t.axes[a].text(p.values[a]);
-      const auto unit = title.find(" [");
-      label += (a ? ", " : "") + (unit == std::string::npos ? title + " = " + value
-                                                             : title.substr(0, unit) + " = " + value + " " +
-                                                                   title.substr(unit + 2, title.size() - unit - 3));
-    }
+    for (std::size_t a = 0; a < t.axes.size(); ++a)  // "d = 2.2 mm", "spheres = 2000"
+      label += (a ? ", " : "") + axis_value_phrase(t.axes[a].key, t.axes[a].text(p.values[a]));
     const double hw = p.summary ? p.summary->psi_half_width().value_or(0.0) : 0.0;  // none: no bar
     const int c = map_category(p);
     if (c >= 0) used[c] = 1;
@@ -119,8 +118,10 @@ render::Image ranking_picture(const SweepTable& t) {
     if (used[c]) names.push_back(category_colours()[c].first), colours.push_back(category_colours()[c].second);
   const int H = std::max(500, 160 + 34 * static_cast<int>(rows.size()));
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, H);
-  return render::draw_ranking(ctx, "Candidates ranked by ψ (bars: 95 % interval; overlapping bars: not told apart)",
-                              "ψ, specific damping capacity", rows, names, colours);
+  return render::draw_ranking(ctx,
+                              "Candidates ranked by ψ" + at +
+                                  ": bars 95 % intervals (overlapping: not told apart; no bar: too few stationary cycles)",
+                              "ψ [-], specific damping capacity", rows, names, colours);
 }
 
 }  // namespace rheomap

@@ -70,7 +70,6 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     st.quantity = "φ [-]";
     st.lo = 0;
     st.hi = phi_hi;
-    st.title = titled("Packing fraction φ and the mean flow", dilute_note);
     // The mean flow: each drive-phase bin's mean velocity, bins weighted alike (a mass-weighted time
     // average would credit each cell with the velocity the bouncing bed has when it fills the cell).
     auto bin_mean = [&](const char* name) {
@@ -84,8 +83,13 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     };
     // Arrows where there is a bed (phi >= 0.1): a few ballistic spheres make no mean flow.
     auto vx = bin_mean("velocity_x"), vz = bin_mean("velocity_z");
+    bool flow = false;
     for (std::size_t k = 0; k < vx.size(); ++k)
       if (!(phi[k] >= 0.1)) vx[k] = vz[k] = 0;
+      else flow = flow || vx[k] != 0 || vz[k] != 0;
+    // A gas has no cell dense enough for a mean flow: the title says so, rather than promise arrows.
+    st.title = titled(flow ? "Packing fraction φ and the mean flow" : "Packing fraction φ (no cell dense enough for a mean flow)",
+                      dilute_note);
     render::write_png(render::draw_field(ctx, grid, phi, vx, vz, st),
                       (fs::path(dir) / "fields" / "packing_fraction.png").string());
     const auto& temp = f.time_averaged.at("temperature");

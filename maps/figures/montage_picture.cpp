@@ -87,17 +87,20 @@ render::Image montage_picture(const fs::path& dir, const SweepTable& t, const Sw
   render::PlaneView view(ctx, {0, 0, nx * cw, nz * ch}, {150, 110, W - 400, H - 90});
   const int font = std::max(render::kSmallestFontPx, static_cast<int>(std::min(view.px_per_m() * 0.17, 18.0)));
   std::vector<char> used(category_colours().size(), 0);
+  bool any_unconverged = false, any_inferred = false;
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i) {
       const std::size_t cell = static_cast<std::size_t>(k) * nx + i;
       if (p.point[cell] >= 0 && t.points[p.point[cell]].failed)
         view.add_text("failed: no result", static_cast<int>(view.px_x(i * cw + 0.05 + tw / 2)), static_cast<int>(view.px_y(k * ch + th / 2)),
                       font, {20, 20, 20}, 1);
+      if (p.point[cell] >= 0 && t.points[p.point[cell]].inferred) any_inferred = true;
       if (thumbs[cell].rgb.empty()) continue;
       view.add_image({i * cw + 0.05, k * ch + 0.05, i * cw + 0.05 + tw, k * ch + 0.05 + th}, thumbs[cell]);
       const auto& q = t.points[p.point[cell]];
       if (const int c = map_category(q); c >= 0) used[c] = 1;
       if (!q.has_psi()) continue;
+      any_unconverged = any_unconverged || not_converged(q);
       view.add_text(psi_label(q), static_cast<int>(view.px_x(i * cw + 0.05 + tw / 2)), static_cast<int>(view.px_y(k * ch + th + 0.1)),
                     font, {20, 20, 20}, 1);
     }
@@ -121,6 +124,9 @@ render::Image montage_picture(const fs::path& dir, const SweepTable& t, const Sw
   view.add_band_bar(bands, edges, "spheres: |v − v_box| / (A ω)", {W - 370, 200, W - 330, H / 2 - 60}, 17);
   view.add_text("each tile: the point's last frame", W - 370, 150, 16, {20, 20, 20});
   view.add_text("(the box and its travel ± A)", W - 370, 128, 16, {20, 20, 20});
+  int note_y = 100;  // what the marks mean, where the montage has them
+  if (any_unconverged) view.add_text("ψ*: not converged (at its maximum)", W - 370, note_y, 16, {20, 20, 20}), note_y -= 24;
+  if (any_inferred) view.add_text("no tile: inferred, not run", W - 370, note_y, 16, {20, 20, 20});
   return view.render();
 }
 

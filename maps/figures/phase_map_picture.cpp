@@ -122,16 +122,18 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
       const SweepTable::Point& pt = t.points[q];
       const render::Rgb ink = pt.inferred ? render::Rgb{30, 30, 30} : render::Rgb{255, 255, 255};
       const render::Rgb box = cat[c] >= 0 ? palette[cat[c]] : render::Rgb{255, 255, 255};
-      const std::optional<double> hw = pt.summary ? pt.summary->psi_half_width() : std::nullopt;
-      const int x = static_cast<int>(view.px_x(i + 0.5)), y = static_cast<int>(view.px_y(k + 0.5));
       const std::string value = psi_value_label(pt);
+      // A bound ("< 0.005") is the whole statement: no interval beside it.
+      const double hw_or_0 = pt.summary && value.front() != '<' ? pt.summary->psi_half_width().value_or(-1.0) : -1.0;
+      const std::optional<double> hw = hw_or_0 >= 0 ? std::optional<double>(hw_or_0) : std::nullopt;
+      const int x = static_cast<int>(view.px_x(i + 0.5)), y = static_cast<int>(view.px_y(k + 0.5));
       any_unconverged = any_unconverged || not_converged(pt);
       const int size = value.size() > 5 ? small : font;  // "< 0.005" in the cell's width
       view.add_text(value, x, hw ? y + 1 : y - size / 2, size, ink, 1, box);
       if (hw) {
         char b[32];
         if (*hw < 0.001) std::snprintf(b, sizeof b, "±<0.001");
-        else std::snprintf(b, sizeof b, "±%.1g", *hw);
+        else std::snprintf(b, sizeof b, "±%.2g", *hw);  // two figures: 1.6 is not "2"
         view.add_text(b, x, y - small - 3, small, ink, 1, box);
       }
       if (pt.replicas && pt.replicas->multistable()) {

@@ -79,6 +79,39 @@ std::string axis_title(const std::string& key) {
   return metres ? key + " [mm]" : key;
 }
 
+std::string axis_value_phrase(const std::string& key, const std::string& value) {
+  const std::string title = axis_title(key);
+  const auto unit = title.find(" [");
+  return unit == std::string::npos ? title + " = " + value
+                                   : title.substr(0, unit) + " = " + value + " " + title.substr(unit + 2, title.size() - unit - 3);
+}
+
+namespace {
+bool drive_axis(const std::string& key) { return key.starts_with("drive.") || key == "gamma" || key == "shaking_strength"; }
+std::string without_unit(const std::string& title) { return title.substr(0, title.find(" [")); }
+}  // namespace
+
+std::string design_values_phrase(const SweepTable& t, const SweepTable::Point& p) {
+  std::vector<std::size_t> design;
+  for (std::size_t a = 0; a < t.axes.size() && a < p.values.size(); ++a)
+    if (!drive_axis(t.axes[a].key)) design.push_back(a);
+  std::string out;
+  for (std::size_t a : design) {
+    const std::string phrase = axis_value_phrase(t.axes[a].key, t.axes[a].text(p.values[a]));
+    // One axis: its value and unit alone (the title names the axis).
+    const std::string said = design.size() == 1 ? phrase.substr(phrase.find(" = ") + 3) : phrase;
+    out += (out.empty() ? "" : ", ") + said;
+  }
+  return out;
+}
+
+std::string design_axes_name(const SweepTable& t) {
+  std::string out;
+  for (const auto& a : t.axes)
+    if (!drive_axis(a.key)) out += (out.empty() ? "" : ", ") + without_unit(axis_title(a.key));
+  return out;
+}
+
 void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, double cw, double ch, int font,
                  double inset) {
   const render::Rgb ink{25, 25, 25};

@@ -17,6 +17,14 @@ const std::vector<std::pair<std::string, render::Rgb>>& category_colours();
 int map_category(const SweepTable::Point& p);
 
 std::string axis_title(const std::string& key);  // "A [mm]", "f [Hz]", "Gamma", ... or the key
+// An axis at one of its values, as a title says it: "gap Ly = 5 mm", "spheres = 2000".
+std::string axis_value_phrase(const std::string& key, const std::string& value);
+// Where a non-drive axis is varied, a point's values on those axes, for naming the points of a
+// chart whose x is Gamma: the value alone where one such axis is ("0.6", "5 mm"), else each axis
+// named ("gap Ly = 5 mm, d = 2 mm"); "" where every axis is the drive.
+std::string design_values_phrase(const SweepTable& t, const SweepTable::Point& p);
+// The non-drive axes' names, for the chart's title ("wall friction μ_w"); "" where there are none.
+std::string design_axes_name(const SweepTable& t);
 
 // A point's psi as the maps print it: "ψ 0.48", "ψ 0.92*" (not converged), or a resting bed's bound "ψ < 0.005".
 std::string psi_label(const SweepTable::Point& p);

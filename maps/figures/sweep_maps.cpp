@@ -32,34 +32,46 @@ void print_ranking(const SweepTable& t, const std::vector<int>& ranked) {
               high_damping_suspended_names().c_str());
 }
 
-// A drive that no axis varies, the same at every point: " at A = 2 mm, f = 30 Hz", for the
-// pictures' titles (a screening of design keys is read at its drive); "" where it varies.
-std::string fixed_drive(const SweepTable& t) {
-  for (const auto& a : t.axes)
-    if (a.key.starts_with("drive.") || a.key == "gamma" || a.key == "shaking_strength") return "";
+// The drive that no axis varies, the same at every point, and the sweep's name: " at A = 4 mm
+// (sweep convection_search_friction)", for the pictures' titles (a search or a screening is read
+// at its drive, and beside its neighbours' pictures by its name).
+std::string fixed_drive(const fs::path& dir, const SweepTable& t) {
+  bool amplitude_axis = false, frequency_axis = false;
+  for (const auto& a : t.axes) {
+    amplitude_axis = amplitude_axis || a.key == "drive.amplitude_m" || a.key == "gamma" || a.key == "shaking_strength";
+    frequency_axis = frequency_axis || a.key == "drive.frequency_hz" || a.key == "gamma" || a.key == "shaking_strength";
+  }
   std::optional<double> amp, hz;
+  bool same_amp = !amplitude_axis, same_hz = !frequency_axis;
   for (const auto& q : t.points) {
     if (!q.summary) continue;
     const auto a = q.summary->amplitude_m(), f = q.summary->frequency_hz();
-    if (!a || !f || (amp && (*a != *amp || *f != *hz))) return "";
-    amp = a, hz = f;
+    if (!a || (amp && *a != *amp)) same_amp = false;
+    if (!f || (hz && *f != *hz)) same_hz = false;
+    if (a) amp = a;
+    if (f) hz = f;
   }
-  if (!amp) return "";
+  std::string at;
   char b[64];
-  std::snprintf(b, sizeof b, " at A = %g mm, f = %g Hz", *amp * 1e3, *hz);
-  return b;
+  if (same_amp && amp) std::snprintf(b, sizeof b, "A = %g mm", *amp * 1e3), at += b;
+  if (same_hz && hz) std::snprintf(b, sizeof b, "%sf = %g Hz", at.empty() ? "" : ", ", *hz), at += b;
+  if (!at.empty()) at = " at " + at;
+  const std::string name = dir.lexically_normal().filename().empty() ? dir.lexically_normal().parent_path().filename().string()
+                                                                      : dir.lexically_normal().filename().string();
+  return name.empty() ? at : at + " (sweep " + name + ")";
 }
 
 // One picture per value of the third axis, side by side (or the one plane).
 template <class Draw>
-void write_tiled(const fs::path& file, const SweepTable& t, Draw&& draw, bool quiet) {
+void write_tiled(const fs::path& file, const fs::path& dir, const SweepTable& t, Draw&& draw, bool quiet) {
   const SweepPlane first = sweep_plane(t, 0);
   const int slices = first.a3 < 0 ? 1 : static_cast<int>(t.axes[first.a3].values.size());
   std::vector<render::Image> panels;
   for (int s = 0; s < slices; ++s) {
     const SweepPlane p = sweep_plane(t, s);
-    const std::string at = p.a3 < 0 ? fixed_drive(t)
-                                    : " at " + axis_title(t.axes[p.a3].key) + " = " + t.axes[p.a3].text(t.axes[p.a3].values[s]);
+    const std::string at = p.a3 < 0 ? fixed_drive(dir, t)
+                                    : " at " + axis_value_phrase(t.axes[p.a3].key, t.axes[p.a3].text(t.axes[p.a3].values[s])) +
+                                          fixed_drive(dir, t);
     render::Image img = draw(p, at);
     if (img.rgb.empty()) return;  // nothing to draw on this plane
     panels.push_back(std::move(img));
@@ -68,7 +80,7 @@ void write_tiled(const fs::path& file, const SweepTable& t, Draw&& draw, bool qu
   if (!quiet) std::printf("%s\n", file.string().c_str());
 }
 void write_damping_vs_gamma(const fs::path& dir, const SweepTable& t, bool quiet) {
-  if (render::Image g = damping_vs_gamma_picture(t); !g.rgb.empty()) {
+  if (render::Image g = damping_vs_gamma_picture(t, fixed_drive(dir, t)); !g.rgb.empty()) {
     render::write_png(g, (dir / "damping_vs_gamma.png").string());
     if (!quiet) std::printf("%s\n", (dir / "damping_vs_gamma.png").string().c_str());
   } else {
@@ -92,7 +104,7 @@ int write_maps(const fs::path& dir, bool quiet) {
   if (t.axes.size() == 1)  // a line of points: their montage and their damping, no plane to map
     return exit_code_of_drawing([&] {
       write_tiled(
-          dir / "montage.png", t,
+        dir / "montage.png", dir, t,
           [&](const SweepPlane& p, const std::string& at) {
             return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
           },
@@ -105,29 +117,29 @@ int write_maps(const fs::path& dir, bool quiet) {
   }
   return exit_code_of_drawing([&] {
     write_tiled(
-        dir / "phase_map.png", t,
+        dir / "phase_map.png", dir, t,
         [&](const SweepPlane& p, const std::string& at) {
           return phase_map_picture(t, p, "Phase map" + at);
         },
         quiet);
     write_tiled(
-        dir / "damping_contour.png", t,
+        dir / "damping_contour.png", dir, t,
         [&](const SweepPlane& p, const std::string& at) {
           return damping_contour_picture(t, p, "Specific damping capacity ψ" + at);
         },
         quiet);
     write_tiled(
-        dir / "montage.png", t,
+        dir / "montage.png", dir, t,
         [&](const SweepPlane& p, const std::string& at) {
           return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
         },
         quiet);
     write_damping_vs_gamma(dir, t, quiet);
     write_tiled(
-        dir / "damping_curves.png", t, [&](const SweepPlane& p, const std::string& at) { return damping_curves_picture(t, p, at); },
+        dir / "damping_curves.png", dir, t, [&](const SweepPlane& p, const std::string& at) { return damping_curves_picture(t, p, at); },
         quiet);
     if (design_sweep(t))
-      if (render::Image r = ranking_picture(t); !r.rgb.empty()) {
+      if (render::Image r = ranking_picture(t, fixed_drive(dir, t)); !r.rgb.empty()) {
         render::write_png(r, (dir / "ranking.png").string());
         if (!quiet) std::printf("%s\n", (dir / "ranking.png").string().c_str());
       }

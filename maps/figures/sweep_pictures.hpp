@@ -16,13 +16,14 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
 // fewer than 2 x 2 points or psi does not vary. The title names what is drawn; the picture adds its
 // scale (log, or linear where psi spans less than a few 1-2-5 steps) and the boundaries' key.
 render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, const std::string& title);
-// psi against Gamma for every point run, one series per phase, with the points' intervals; empty
-// without points or where every point has one Gamma.
-render::Image damping_vs_gamma_picture(const SweepTable& t);
+// psi against Gamma for every point run, one series per phase, with the points' intervals, each
+// point named by its values on any design or study axis; empty without points or where every
+// point has one Gamma. `at`: what the title adds (" at A = 4 mm (sweep x)").
+render::Image damping_vs_gamma_picture(const SweepTable& t, const std::string& at = "");
 // psi against f, a curve per amplitude, on an (A, f) plane; empty on another plane.
 render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, const std::string& at = "");
 // A design sweep's candidates ranked by psi, each with its interval, coloured by phase.
-render::Image ranking_picture(const SweepTable& t);
+render::Image ranking_picture(const SweepTable& t, const std::string& at = "");
 // The last frame of each point, framed in its phase's colour, psi on it.
 render::Image montage_picture(const std::filesystem::path& dir, const SweepTable& t, const SweepPlane& p,
                               const std::string& title);

@@ -222,3 +222,39 @@ TEST(Pictures, TheDampingChartsMarkThePointNotConvergedOpenAndColourAmplitudesAp
   }
   fs::remove_all(dir);
 }
+
+// A design axis (wall friction) is not on the psi-Gamma chart: each point carries its value there,
+// the title says which axis the labels are, and the drive no axis varies.
+TEST(Pictures, PsiAgainstGammaNamesEachPointsDesignValue) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_pictures_design_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  nlohmann::json sj;
+  sj["axes"] = {{{"key", "contact.wall.friction"}, {"values", {0.0, 0.6}}}, {{"key", "drive.frequency_hz"}, {"values", {60.0, 90.0}}}};
+  for (int n = 0; n < 4; ++n) {
+    const double mu = n / 2 ? 0.6 : 0.0, f = n % 2 ? 90.0 : 60.0, w = 2 * M_PI * f, psi = (n / 2 ? 0.4 : 0.15) * (n % 2 ? 0.7 : 1.0);
+    const std::string folder = "p00" + std::to_string(n);
+    sj["points"].push_back({{"index", n}, {"folder", folder}, {"values", {mu, f}}});
+    fs::create_directories(dir / folder);
+    std::ofstream(dir / folder / "summary.json") << nlohmann::json{{"status", "ok"},
+                                                                   {"phase", "leidenfrost"},
+                                                                   {"specific_damping_capacity", psi},
+                                                                   {"psi", {{"value", psi}, {"half_width_95", 0.01 * psi}}},
+                                                                   {"gamma", 0.004 * w * w / 9.81},
+                                                                   {"amplitude_m", 0.004},
+                                                                   {"frequency_hz", f}}
+                                                        .dump();
+  }
+  std::ofstream(dir / "sweep.json") << sj.dump();
+  const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  const Image img = rheomap::damping_vs_gamma_picture(t, " at A = 4 mm");
+  expect_legible_text(img);
+  int zeros = 0, sixes = 0;
+  for (const auto& tb : img.texts) zeros += tb.text == "0", sixes += tb.text == "0.6";
+  EXPECT_GE(zeros, 2) << "the two frictionless points named (beside any tick labelled 0)";
+  EXPECT_EQ(sixes, 2);
+  EXPECT_TRUE(std::any_of(img.texts.begin(), img.texts.end(), [](const TextBox& tb) {
+    return tb.text.find("at A = 4 mm") != std::string::npos && tb.text.find("labelled by wall friction μ_w") != std::string::npos;
+  }));
+  fs::remove_all(dir);
+}
