@@ -205,7 +205,7 @@ std::string tick_text(double log_value) {
 }  // namespace
 
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
-                   const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines) {
+                   const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines, std::pair<double, double> y_covers) {
   double xl = 1e300, xh = -1e300, yl = 1e300, yh = -1e300;
   auto take_y = [&](double v) {
     if (v > 0) yl = std::min(yl, std::log10(v)), yh = std::max(yh, std::log10(v));
@@ -219,6 +219,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
         if (k < s.y_lo.size()) take_y(s.y_lo[k]);
       }
   for (const auto& l : lines) take_y(l.y);
+  if (xh >= xl) take_y(y_covers.first), take_y(y_covers.second);
   if (!(xh >= xl)) xl = 0, xh = 1, yl = 0, yh = 1;  // nothing to draw: empty axes
   // Ends and ticks on the 1-2-5 values around the points; names at the curves' ends need room right
   // of the last points, inside the chart (beyond it is the legend).
@@ -273,6 +274,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
     double last_x = 0, last_y = 0;
     bool have_last = false;
     for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (std::isnan(s.y[k])) have_last = false;  // a break in the line
       if (!(s.x[k] > 0 && s.y[k] > 0)) continue;
       const double px = f.view->px_x(f.wx(std::log10(s.x[k]))), py = f.view->px_y(f.wy(std::log10(s.y[k])));
       if (have_last) segments.push_back({last_x, last_y, px, py});
@@ -313,7 +315,12 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   const double mark = 0.008;
   for (const auto& s : series) {
     std::vector<double> wx, wy;
+    auto line = [&] {
+      if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
+      wx.clear(), wy.clear();
+    };
     for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (std::isnan(s.y[k])) line();  // a break: the points either side are not joined
       if (!(s.x[k] > 0 && s.y[k] > 0)) continue;
       const double x = f.wx(std::log10(s.x[k])), y = f.wy(std::log10(s.y[k]));
       wx.push_back(x), wy.push_back(y);
@@ -335,7 +342,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
                            s.colour, 1);
       }
     }
-    if (s.joined && wx.size() > 1) f.view->add_polyline(wx, wy, s.colour, std::max(2, ctx.height() / 300));
+    line();
   }
   // Direct labels: each at its series' last point, moved up or down only as far as it takes to clear
   // its neighbours (a line of labels spread by at least a text's height, kept between the chart's

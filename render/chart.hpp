@@ -23,7 +23,7 @@ Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const st
                         const std::string& y_title, const std::vector<Series>& stacks);
 
 // Points (x, y) joined in order, each marked and labelled, on log axes labelled in the values
-// themselves (0.01, 0.1, 1, ...; both > 0, others left out); an interval [y_lo, y_hi] per point
+// themselves (0.01, 0.1, 1, ...; both > 0, others left out, a NaN y breaking the line there); an interval [y_lo, y_hi] per point
 // drawn as a bar where given (y_lo <= 0: down to the axis, a bound).
 struct PointSeries {
   std::string name;
@@ -52,8 +52,10 @@ struct LevelLine {
 // values (1, 2, 5, 10, ...) from the largest at or below 10^lo to the smallest at or above 10^hi,
 // over more than two decades the decades alone, within a factor of 2.5 even 1-2-5 x 10^n steps.
 std::vector<double> log_ticks(double lo, double hi);
+// y_covers: values the y axis covers besides the points' (panels side by side on one range); <= 0: none.
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
-                   const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {});
+                   const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {},
+                   std::pair<double, double> y_covers = {0, 0});
 
 // A ranking: one row per entry, top to bottom in the order given, its value marked and its
 // interval [lo, hi] drawn as a bar, the label left of the axis, on a linear x axis from 0.

@@ -3,6 +3,7 @@
 // resting bed's bound drawn down to the axis.
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <utility>
 
 #include "maps/figures/sweep_pictures.hpp"
@@ -85,16 +86,30 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, c
     s.end_label = mm;  // ten curves of one hue family are told apart by their names at their ends
     for (int k = 0; k < p.nz; ++k) {
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
-      if (q < 0 || t.points[q].inferred || !t.points[q].has_psi()) continue;
+      if (q >= 0 && t.points[q].inferred) {  // inferred, not run: the curve broken there, not bridged
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        s.x.push_back(t.axes[p.az].values[k]), s.y.push_back(nan), s.y_lo.push_back(nan), s.y_hi.push_back(nan), s.open.push_back(0);
+        continue;
+      }
+      if (q < 0 || !t.points[q].has_psi()) continue;
       add_point(s, t.axes[p.az].values[k], t.points[q]);
     }
     curves.push_back(std::move(s));
   }
   const auto series = drawn(std::move(curves));
   if (series.empty()) return {};
+  // Every point of the sweep, so that the panels of a study (one per gap) share one range.
+  double lo = 0, hi = 0;
+  for (const auto& q : t.points) {
+    if (q.inferred || !q.has_psi()) continue;
+    auto s = render::PointSeries::named("", {0, 0, 0});
+    add_point(s, 1.0, q);
+    for (double v : {s.y_lo[0], s.y_hi[0], s.y[0]})
+      if (v > 0) lo = lo > 0 ? std::min(lo, v) : v, hi = std::max(hi, v);
+  }
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
   return render::draw_log_log(ctx, "Damping curves" + at + ": ψ against f at each A (A in mm at each curve's end)", "f [Hz]",
-                              "ψ [-]", series);
+                              "ψ [-]", series, {}, {lo, hi});
 }
 
 render::Image ranking_picture(const SweepTable& t, const std::string& at) {

@@ -20,7 +20,9 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
 // point named by its values on any design or study axis; empty without points or where every
 // point has one Gamma. `at`: what the title adds (" at A = 4 mm (sweep x)").
 render::Image damping_vs_gamma_picture(const SweepTable& t, const std::string& at = "");
-// psi against f, a curve per amplitude, on an (A, f) plane; empty on another plane.
+// psi against f, a curve per amplitude, on an (A, f) plane; empty on another plane. The y axis
+// covers every point of the sweep (its planes side by side compare on one range); a point not run
+// (inferred) breaks its curve.
 render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, const std::string& at = "");
 // A design sweep's candidates ranked by psi, each with its interval, coloured by phase.
 render::Image ranking_picture(const SweepTable& t, const std::string& at = "");
