@@ -322,6 +322,26 @@ TEST(Chart, ASmallChartKeepsItsTextInsideAndApart) {
   }
 }
 
+// A NaN in a joined series breaks its line: the points either side are not bridged.
+TEST(Chart, ANanBreaksTheLineThere) {
+  HeadlessContext ctx(GlBackend::Egl, 1280, 800);
+  auto joined = [](std::vector<double> y) {
+    auto s = PointSeries::named("curve", {214, 39, 40});
+    s.x = {1.0, 3.0, 10.0}, s.y = std::move(y);
+    return s;
+  };
+  auto red_in_middle = [](const Image& img) {  // the line's red well clear of the marks, across the chart
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = img.width * 3 / 10; x < img.width * 4 / 10; ++x) n += channel_distance(img.at(x, y), {214, 39, 40}) <= 30;
+    return n;
+  };
+  const Image whole = draw_log_log(ctx, "whole", "x", "y", {joined({1.0, 1.0, 1.0})});
+  const Image broken = draw_log_log(ctx, "broken", "x", "y", {joined({1.0, std::nan(""), 1.0})});
+  EXPECT_GT(red_in_middle(whole), 50);
+  EXPECT_EQ(red_in_middle(broken), 0);
+}
+
 // Curves that end close together are named at their ends: each name right of its curve's last
 // point, none over another, all inside the picture, in the curves' own order bottom to top, and the
 // one curve alone keeps its name level with its end.
