@@ -35,19 +35,15 @@ int map_category(const SweepTable::Point& p) {
   return static_cast<int>(std::find(kPhases.begin(), kPhases.end(), *p.phase) - kPhases.begin());
 }
 
-std::string psi_label(const SweepTable::Point& p) {
-  const std::string reported = p.summary ? p.summary->psi_reported() : "";
-  if (!reported.empty() && reported.front() == '<') return "ψ " + reported;
-  char b[32];
-  std::snprintf(b, sizeof b, p.inferred ? "ψ ~%.2f" : "ψ %.2f%s", p.psi, not_converged(p) ? "*" : "");  // ~: interpolated, not run
-  return b;
-}
+std::string psi_label(const SweepTable::Point& p) { return "ψ " + psi_value_label(p); }
 
 std::string psi_value_label(const SweepTable::Point& p) {
   const std::string reported = p.summary ? p.summary->psi_reported() : "";
   if (!reported.empty() && reported.front() == '<') return reported;
-  char b[32];
-  std::snprintf(b, sizeof b, p.inferred ? "~%.2f" : "%.2f%s", p.psi, not_converged(p) ? "*" : "");
+  // Two figures at least: 3.45, 0.48, 0.079 (two decimals would leave 0.08 one).
+  char v[32], b[40];
+  std::snprintf(v, sizeof v, p.psi >= 1 ? "%.2f" : "%.2g", p.psi);
+  std::snprintf(b, sizeof b, "%s%s%s", p.inferred ? "~" : "", v, !p.inferred && not_converged(p) ? "*" : "");  // ~: interpolated, not run
   return b;
 }
 
