@@ -10,7 +10,7 @@ import csv
 import sys
 
 COLUMNS = [("phase", "phase"), ("lid_contact", "lid"), ("psi_reported", "psi"), ("stop_reason", "stop"),
-           ("period_cycles", "P"), ("flight_fraction", "flight"), ("phi_max", "phi max"),
+           ("motion_period_cycles", "P"), ("flight_fraction", "flight"), ("phi_max", "phi max"),
            ("phi_floor", "phi floor"), ("phi_lid", "phi lid"), ("z_at_max_over_d", "z max [d]"),
            ("collective_motion", "CM / fluct."), ("lid_impulse", "lid J / MAw"),
            ("lid_power_share", "lid work share"), ("lid_temperature_ratio", "T lid / T peak"),
@@ -45,6 +45,11 @@ def ranges(rows):
 
 def main():
     rows = list(csv.DictReader(open(sys.argv[1])))
+    if rows and "motion_period_cycles" not in rows[0]:  # written before the motion's period had its own column
+        print(f"{sys.argv[1]}: an older sweep.csv (its last period_cycles is the motion's); `rheomap map` rewrites it",
+              file=sys.stderr)
+        for r in rows:
+            r["motion_period_cycles"] = r["period_cycles"]  # DictReader keeps the last of a repeated name
     if sys.argv[2:] == ["--ranges"]:
         ranges(rows)
         return

@@ -49,12 +49,11 @@ ChartLayout chart_layout(int W, int H, const std::string& title, const std::vect
   for (const auto& l : legend) widest = std::max(widest, PlaneView::text_width_px(l, legend_font));
   const int swatch = legend_font + 4, legend_room = 30 + swatch + swatch / 2 + widest + 20;
   c.plot = {std::max(100, W / 7), std::max(60, H / 7), W - std::max(W / 4, legend_room), H - std::max(50, H / 9)};
-  c.title = title;
-  c.title_font = std::max(12, H / 36);
+  c.title_font = std::max(kSmallestFontPx, H / 36);
+  const PlaneView::FittedTitle fitted = PlaneView::fitted_title(title, c.plot.left, W, c.title_font);
+  c.title = fitted.text;
   c.title_y = H - std::max(30, H / 16);
-  const auto colon = title.find(": ");
-  if (colon != std::string::npos && c.plot.left + PlaneView::text_width_px(title, c.title_font) > W - 10) {
-    c.title.replace(colon, 2, ":\n");
+  if (fitted.lines == 2) {
     const int line = static_cast<int>(1.2 * c.title_font);
     c.title_y = H - 6 - 2 * line;
     c.plot.top -= line + 4;
@@ -410,15 +409,10 @@ Image draw_ranking(HeadlessContext& ctx, const std::string& title, const std::st
     view.add_text(r.label, static_cast<int>(view.px_x(0)) - 10, static_cast<int>(view.px_y(y)) - font / 2, font, {25, 25, 25}, 2);
   }
   view.add_text(x_title, (plot.left + plot.right) / 2, plot.bottom - 2 * font - 22, font, {25, 25, 25}, 1);
-  // A title too long for one line breaks after its first colon.
   const int title_font = std::max(14, H / 40);
-  std::string t = title;
-  int title_y = H - std::max(30, H / 16);
-  if (const auto colon = t.find(": "); colon != std::string::npos && 30 + PlaneView::text_width_px(t, title_font) > W - 10) {
-    t.replace(colon, 2, ":\n");
-    title_y = H - 6 - 2 * static_cast<int>(1.2 * title_font);
-  }
-  view.add_text(t, 30, title_y, title_font, {20, 20, 20});
+  const PlaneView::FittedTitle t = PlaneView::fitted_title(title, 30, W, title_font);
+  const int title_y = t.lines == 2 ? H - 6 - 2 * static_cast<int>(1.2 * title_font) : H - std::max(30, H / 16);
+  view.add_text(t.text, 30, title_y, title_font, {20, 20, 20});
   view.add_legend(legend_names, legend_colours, plot.right + 30, plot.top, std::max(kSmallestFontPx, H / 52));
   return view.render();
 }

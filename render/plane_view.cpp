@@ -361,6 +361,13 @@ int PlaneView::text_width_px(const std::string& text, int size_px) {
   return e.right - e.left;
 }
 
+PlaneView::FittedTitle PlaneView::fitted_title(const std::string& title, int left_px, int W, int size_px) {
+  FittedTitle t{title, 1};
+  const auto colon = title.find(": ");
+  if (colon != std::string::npos && left_px + text_width_px(title, size_px) > W - 10) t.text.replace(colon, 2, ":\n"), t.lines = 2;
+  return t;
+}
+
 bool PlaneView::clear_of_text(const PixelRect& r) const {
   return std::none_of(impl_->estimated.begin(), impl_->estimated.end(), [&](const PixelRect& q) {
     return r.left < q.right && q.left < r.right && r.bottom < q.top && q.bottom < r.top;
@@ -451,10 +458,7 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
 
 void PlaneView::add_axes(WorldRect w, const std::string& x_title, const std::string& z_title) {
   // Labels every fifth (or tenth) of the box: round numbers of mm for the usual sizes.
-  add_axes(w, w.x0 * 1e3, w.x1 * 1e3, w.z0 * 1e3, w.z1 * 1e3, x_title, "", 6, 6);
-  // The vertical axis's title above it: beside it, it would leave the picture.
-  add_text(z_title, static_cast<int>(px_x(w.x0)) - 10, static_cast<int>(px_y(w.z1)) + 10, std::max(kSmallestFontPx, height_ / 45),
-           {25, 25, 25}, 1);
+  add_axes(w, w.x0 * 1e3, w.x1 * 1e3, w.z0 * 1e3, w.z1 * 1e3, x_title, z_title, 6, 6);
 }
 
 void PlaneView::add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px) {
@@ -595,10 +599,20 @@ void PlaneView::add_image(WorldRect r, const Image& img) {
   impl_->renderer->AddActor(a);
 }
 
+namespace {
+constexpr int kTick = 5;  // vtkAxisActor2D's tick length, px
+}  // namespace
+
+PixelRect PlaneView::x_title_box(WorldRect w, const std::string& x_title) const {
+  const int font = std::max(kSmallestFontPx, height_ / 45);
+  const int x = static_cast<int>(px_x(0.5 * (w.x0 + w.x1))), y = static_cast<int>(px_y(w.z0)) - kTick - 2 * font - 14;
+  const int width = text_width_px(x_title, font);
+  return {x - width / 2, y, x + width / 2, y + static_cast<int>(1.2 * font)};
+}
+
 void PlaneView::add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, double z_hi, const std::string& x_title,
                          const std::string& z_title, int x_labels, int z_labels) {
   const int font = std::max(kSmallestFontPx, height_ / 45);
-  constexpr int kTick = 5;  // vtkAxisActor2D's tick length, px
   // The line and its ticks only: VTK 9.1's axis sizes its labels to the window (~1.5 x the pictures'
   // text at 1280 x 720), so the labels and title are this view's own text, in its size and boxes.
   auto axis = [&](double x0, double y0, double x1, double y1, double lo, double hi, int labels) {
@@ -638,7 +652,8 @@ void PlaneView::add_axes(WorldRect w, double x_lo, double x_hi, double z_lo, dou
     add_text(label(z_lo + u * (z_hi - z_lo), z_lo, z_hi), z_axis - kTick - 6,
              static_cast<int>(px_y(w.z0 + u * (w.z1 - w.z0))) - font / 2, font, ink, 2);
   }
-  if (!x_title.empty()) add_text(x_title, static_cast<int>(px_x(0.5 * (w.x0 + w.x1))), x_axis - kTick - 2 * font - 14, font, ink, 1);
+  if (!x_title.empty()) add_text(x_title, static_cast<int>(px_x(0.5 * (w.x0 + w.x1))), x_title_box(w, x_title).bottom, font, ink, 1);
+  // The vertical axis's title above it: beside it, it would leave the picture.
   if (!z_title.empty()) add_text(z_title, z_axis - 10, static_cast<int>(px_y(w.z1)) + 10, font, ink, 1);
 }
 

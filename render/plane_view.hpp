@@ -76,12 +76,21 @@ class PlaneView {
   // The width in pixels a single line of text will take in the pictures' font (measured by VTK's
   // text renderer; the estimate above where it cannot measure).
   static int text_width_px(const std::string& text, int size_px);
+  // A title from left_px that fits the picture's width W on one line, else broken after its first
+  // ": " onto a second: the text to draw and its lines (1 or 2).
+  struct FittedTitle {
+    std::string text;
+    int lines = 1;
+  };
+  static FittedTitle fitted_title(const std::string& title, int left_px, int W, int size_px);
   bool clear_of_text(const PixelRect& r) const;
   // clipped: some values lie beyond [lo, hi] and take its end colours; a note under the bar says so.
   void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where, bool clipped = false);
   // A bar of discrete bands, bottom to top, each edge labelled (edges.size() == bands.size() + 1).
   void add_band_bar(const std::vector<Rgb>& bands, const std::vector<std::string>& edges, const std::string& title,
                     PixelRect where, int font_px);
+  // Where add_axes writes the x axis's title under the world rectangle w (its box, pixels).
+  PixelRect x_title_box(WorldRect w, const std::string& x_title) const;
   // Axes along the bottom and left of the world rectangle, ticks in mm.
   void add_axes(WorldRect w, const std::string& x_title, const std::string& z_title);
   // Axes along the world rectangle labelled with the given data ranges (charts).

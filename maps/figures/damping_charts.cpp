@@ -69,7 +69,8 @@ render::Image damping_vs_gamma_picture(const SweepTable& t, const std::string& a
   if (series.empty() || !(g_hi > g_lo * (1 + 1e-6))) return {};
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
   const std::string named = design_axes_name(t);
-  return render::draw_log_log(ctx, "ψ against Γ" + at + ", every point run, by phase" + (named.empty() ? "" : ", labelled by " + named),
+  // A colon after the point's context: where the title is too long, it breaks there.
+  return render::draw_log_log(ctx, "ψ against Γ" + at + ": every point run, by phase" + (named.empty() ? "" : ", labelled by " + named),
                               "Γ = A ω² / g", "ψ [-]", series);
 }
 

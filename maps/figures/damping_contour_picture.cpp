@@ -138,13 +138,14 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   // to the nodes' extent [0.5, n - 0.5], where the bands end: beyond it the paper is bare.
   const double x0 = 0.5, x1 = nx - 0.5, z0 = 0.5, z1 = nz - 0.5;
   auto cut = [](double v, double lo, double hi) { return std::clamp(v, lo, hi); };
+  bool boundaries = false;  // the title's key names them only where some are drawn
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i) {
       const int c = cat[static_cast<std::size_t>(k) * nx + i];
       if (i + 1 < nx && cat[static_cast<std::size_t>(k) * nx + i + 1] != c)
-        view.add_polyline({i + 1.0, i + 1.0}, {cut(k, z0, z1), cut(k + 1.0, z0, z1)}, {255, 255, 255}, 4);
+        view.add_polyline({i + 1.0, i + 1.0}, {cut(k, z0, z1), cut(k + 1.0, z0, z1)}, {255, 255, 255}, 4), boundaries = true;
       if (k + 1 < nz && cat[static_cast<std::size_t>(k + 1) * nx + i] != c)
-        view.add_polyline({cut(i, x0, x1), cut(i + 1.0, x0, x1)}, {k + 1.0, k + 1.0}, {255, 255, 255}, 4);
+        view.add_polyline({cut(i, x0, x1), cut(i + 1.0, x0, x1)}, {k + 1.0, k + 1.0}, {255, 255, 255}, 4), boundaries = true;
     }
   view.add_rectangle({x0, z0, x1, z1}, {40, 40, 40}, 1.5);
   label_plane(view, t, p, 1.0, 1.0, 16, 0.5);  // first: the labels placed below keep clear of these
@@ -218,7 +219,8 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   if (lo <= kPsiFloor) edges.front() = "≤ " + edges.front();  // resting beds' bounds, drawn at the floor
   const std::string scale = log_scale ? " (log scale)" : " (linear scale)";
   view.add_band_bar(bands, edges, "ψ" + scale, {W - 290, 160, W - 250, H - 160}, 15);
-  view.add_text(title + scale + "; white lines: phase boundaries", 150, H - 50, 20, {20, 20, 20});
+  view.add_text(title + scale + (boundaries ? "; white lines: phase boundaries" : "; one phase throughout"), 150, H - 50, 20,
+                {20, 20, 20});
   return view.render();
 }
 

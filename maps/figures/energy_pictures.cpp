@@ -36,8 +36,10 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
       const auto v = run.cycles(channels[q]);
       bars.push_back({labels[q], std::vector<double>(v.begin() + d.first_cycle, v.begin() + d.last_cycle + 1), colours[q]});
     }
-    std::snprintf(title, sizeof title, "Dissipation per cycle by channel   A = %.3g mm, f = %.3g Hz   (dissipated %.3g J/cycle)",
-                  s.drive.amplitude_m * 1e3, s.drive.frequency_hz, d.dissipated_per_cycle_J.mean);
+    // The window said: series.png's mean wall work is over the stationary cycles, this over the recorded ones.
+    std::snprintf(title, sizeof title,
+                  "Dissipation per cycle by channel   A = %.3g mm, f = %.3g Hz   (dissipated %.3g J/cycle over cycles %d-%d)",
+                  s.drive.amplitude_m * 1e3, s.drive.frequency_hz, d.dissipated_per_cycle_J.mean, d.first_cycle + 1, d.last_cycle + 1);
     render::write_png(render::draw_stacked_bars(ctx, title, cycles, "drive cycle", "dissipated [J]", bars),
                       (fs::path(dir) / "energy" / "dissipation_by_channel.png").string());
 
@@ -79,7 +81,8 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
     std::vector<render::Series> power = {{"walls (input)", rate_by_phase(run.energy("wall_work_J")), {30, 30, 30}}};
     for (int q = 0; q < 4; ++q) power.push_back({labels[q], rate_by_phase(run.energy(channels[q])), colours[q]});
     const std::string over = period_cycles == 1 ? "one drive cycle" : "the motion's period of " + std::to_string(period_cycles) + " cycles";
-    std::snprintf(title, sizeof title, "Power over %s (mean of cycles %d-%d)", over.c_str(), d.first_cycle + 1, d.last_cycle + 1);
+    std::snprintf(title, sizeof title, "Power over %s (mean of cycles %d-%d): A = %.3g mm, f = %.3g Hz", over.c_str(),
+                  d.first_cycle + 1, d.last_cycle + 1, s.drive.amplitude_m * 1e3, s.drive.frequency_hz);
     render::write_png(render::draw_lines(ctx, title, phase_deg, x_title + "  (z_box = A sin(ω t))", "power [W]", power),
                       (fs::path(dir) / "energy" / "power_over_cycle.png").string());
 
@@ -102,8 +105,8 @@ int draw_energy(const std::string& dir, const std::string& gl, int W, int H, boo
       if (t[k] >= t0 && t[k] < t1) gmin = std::min(gmin, grav[k]);
     std::vector<render::Series> energy = {{"kinetic + rotational", value_by_phase(kin, 0), {148, 103, 189}},
                                           {"potential (above min.)", value_by_phase(grav, gmin), {140, 86, 75}}};
-    std::snprintf(title, sizeof title, "The bed's energy over %s (mean of cycles %d-%d)", over.c_str(), d.first_cycle + 1,
-                  d.last_cycle + 1);
+    std::snprintf(title, sizeof title, "The bed's energy over %s (mean of cycles %d-%d): A = %.3g mm, f = %.3g Hz", over.c_str(),
+                  d.first_cycle + 1, d.last_cycle + 1, s.drive.amplitude_m * 1e3, s.drive.frequency_hz);
     render::write_png(render::draw_lines(ctx, title, phase_deg, x_title, "energy [J]", energy),
                       (fs::path(dir) / "energy" / "energy_over_cycle.png").string());
     if (!quiet) std::printf("%s/energy/: dissipation_by_channel, power_over_cycle, energy_over_cycle (.png)\n", dir.c_str());

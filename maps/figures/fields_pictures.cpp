@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -83,12 +84,26 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     };
     // Arrows where there is a bed (phi >= 0.1): a few ballistic spheres make no mean flow.
     auto vx = bin_mean("velocity_x"), vz = bin_mean("velocity_z");
-    bool flow = false;
+    bool dense = false;
+    double fastest = 0;
     for (std::size_t k = 0; k < vx.size(); ++k)
       if (!(phi[k] >= 0.1)) vx[k] = vz[k] = 0;
-      else flow = flow || vx[k] != 0 || vz[k] != 0;
-    // A gas has no cell dense enough for a mean flow: the title says so, rather than promise arrows.
-    st.title = titled(flow ? "Packing fraction φ and the mean flow" : "Packing fraction φ (no cell dense enough for a mean flow)",
+      else if (std::isfinite(vx[k]) && std::isfinite(vz[k])) dense = true, fastest = std::max(fastest, std::hypot(vx[k], vz[k]));
+    // Arrows scaled to the fastest would draw a resting bed's 1e-6 m/s like a roll: below a hundredth
+    // of the drive's speed A omega (undriven: of sqrt(g d), a sphere's fall by its size) no arrows,
+    // and the title says why (a gas has no cell dense enough at all).
+    constexpr double kFlowShown = 0.01;
+    const bool driven = s.drive.driven();
+    const double drive_speed = driven ? drive::peak_box_speed_m_s(s.drive.amplitude_m, s.drive.frequency_hz)
+                                      : std::sqrt(norm(s.gravity_m_s2) * s.particles.mean_diameter_m());
+    const bool flow = dense && fastest > kFlowShown * drive_speed;
+    if (!flow) std::fill(vx.begin(), vx.end(), 0.0), std::fill(vz.begin(), vz.end(), 0.0);
+    char slow[96];
+    std::snprintf(slow, sizeof slow, "Packing fraction φ (its mean flow below %g %% of %s: no arrows)", 100 * kFlowShown,
+                  driven ? "A ω" : "√(g d)");
+    st.title = titled(flow    ? "Packing fraction φ and the mean flow"
+                      : dense ? slow
+                              : "Packing fraction φ (no cell dense enough for a mean flow)",
                       dilute_note);
     render::write_png(render::draw_field(ctx, grid, phi, vx, vz, st),
                       (fs::path(dir) / "fields" / "packing_fraction.png").string());

@@ -40,9 +40,9 @@ std::string psi_label(const SweepTable::Point& p) { return "ψ " + psi_value_lab
 std::string psi_value_label(const SweepTable::Point& p) {
   const std::string reported = p.summary ? p.summary->psi_reported() : "";
   if (!reported.empty() && reported.front() == '<') return reported;
-  // Two figures at least: 3.45, 0.48, 0.079 (two decimals would leave 0.08 one).
+  // Two figures at least: 3.45, 0.48, 0.50, 0.079 (two decimals would leave 0.08 one).
   char v[32], b[40];
-  std::snprintf(v, sizeof v, p.psi >= 1 ? "%.2f" : "%.2g", p.psi);
+  std::snprintf(v, sizeof v, p.psi >= 1 ? "%.2f" : "%#.2g", p.psi);
   std::snprintf(b, sizeof b, "%s%s%s", p.inferred ? "~" : "", v, !p.inferred && not_converged(p) ? "*" : "");  // ~: interpolated, not run
   return b;
 }
@@ -83,14 +83,13 @@ std::string axis_value_phrase(const std::string& key, const std::string& value) 
 }
 
 namespace {
-bool drive_axis(const std::string& key) { return key.starts_with("drive.") || key == "gamma" || key == "shaking_strength"; }
 std::string without_unit(const std::string& title) { return title.substr(0, title.find(" [")); }
 }  // namespace
 
 std::string design_values_phrase(const SweepTable& t, const SweepTable::Point& p) {
   std::vector<std::size_t> design;
   for (std::size_t a = 0; a < t.axes.size() && a < p.values.size(); ++a)
-    if (!drive_axis(t.axes[a].key)) design.push_back(a);
+    if (!is_drive_axis(t.axes[a].key)) design.push_back(a);
   std::string out;
   for (std::size_t a : design) {
     const std::string phrase = axis_value_phrase(t.axes[a].key, t.axes[a].text(p.values[a]));
@@ -104,7 +103,7 @@ std::string design_values_phrase(const SweepTable& t, const SweepTable::Point& p
 std::string design_axes_name(const SweepTable& t) {
   std::string out;
   for (const auto& a : t.axes)
-    if (!drive_axis(a.key)) out += (out.empty() ? "" : ", ") + without_unit(axis_title(a.key));
+    if (!is_drive_axis(a.key)) out += (out.empty() ? "" : ", ") + without_unit(axis_title(a.key));
   return out;
 }
 

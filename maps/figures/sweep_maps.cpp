@@ -38,8 +38,9 @@ void print_ranking(const SweepTable& t, const std::vector<int>& ranked) {
 std::string fixed_drive(const fs::path& dir, const SweepTable& t) {
   bool amplitude_axis = false, frequency_axis = false;
   for (const auto& a : t.axes) {
-    amplitude_axis = amplitude_axis || a.key == "drive.amplitude_m" || a.key == "gamma" || a.key == "shaking_strength";
-    frequency_axis = frequency_axis || a.key == "drive.frequency_hz" || a.key == "gamma" || a.key == "shaking_strength";
+    const bool both = is_drive_axis(a.key) && !a.key.starts_with("drive.");  // Gamma, S: A and f together
+    amplitude_axis = amplitude_axis || both || a.key == "drive.amplitude_m";
+    frequency_axis = frequency_axis || both || a.key == "drive.frequency_hz";
   }
   std::optional<double> amp, hz;
   bool same_amp = !amplitude_axis, same_hz = !frequency_axis;
@@ -56,8 +57,10 @@ std::string fixed_drive(const fs::path& dir, const SweepTable& t) {
   if (same_amp && amp) std::snprintf(b, sizeof b, "A = %g mm", *amp * 1e3), at += b;
   if (same_hz && hz) std::snprintf(b, sizeof b, "%sf = %g Hz", at.empty() ? "" : ", ", *hz), at += b;
   if (!at.empty()) at = " at " + at;
-  const std::string name = dir.lexically_normal().filename().empty() ? dir.lexically_normal().parent_path().filename().string()
-                                                                      : dir.lexically_normal().filename().string();
+  // The folder's own name, also for "." or "runs/quick/" (absolute, then without a trailing slash).
+  fs::path whole = fs::absolute(dir).lexically_normal();
+  if (whole.filename().empty()) whole = whole.parent_path();
+  const std::string name = whole.filename().string();
   return name.empty() ? at : at + " (sweep " + name + ")";
 }
 
@@ -87,6 +90,14 @@ void write_damping_vs_gamma(const fs::path& dir, const SweepTable& t, bool quiet
     std::filesystem::remove(dir / "damping_vs_gamma.png");  // an earlier map's, which this sweep no longer draws
   }
 }
+// A design sweep's candidates in order of psi.
+void write_ranking(const fs::path& dir, const SweepTable& t, bool quiet) {
+  if (!design_sweep(t)) return;
+  if (render::Image r = ranking_picture(t, fixed_drive(dir, t)); !r.rgb.empty()) {
+    render::write_png(r, (dir / "ranking.png").string());
+    if (!quiet) std::printf("%s\n", (dir / "ranking.png").string().c_str());
+  }
+}
 }  // namespace
 
 int write_maps(const fs::path& dir, bool quiet) {
@@ -101,15 +112,16 @@ int write_maps(const fs::path& dir, bool quiet) {
   write_sweep_csv(dir, t);
   if (!quiet) std::printf("%s\n", (dir / SweepTable::kCsvName).string().c_str());
   if (!quiet && design_sweep(t)) print_ranking(t, ranked);
-  if (t.axes.size() == 1)  // a line of points: their montage and their damping, no plane to map
+  if (t.axes.size() == 1)  // a line of points: their montage, their damping (a design key's: its ranking), no plane
     return exit_code_of_drawing([&] {
       write_tiled(
-        dir / "montage.png", dir, t,
+          dir / "montage.png", dir, t,
           [&](const SweepPlane& p, const std::string& at) {
             return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
           },
           quiet);
       write_damping_vs_gamma(dir, t, quiet);
+      write_ranking(dir, t, quiet);
     });
   if (t.axes.size() > 3) {
     if (!quiet) std::printf("(maps need one to three grid axes)\n");
@@ -138,11 +150,7 @@ int write_maps(const fs::path& dir, bool quiet) {
     write_tiled(
         dir / "damping_curves.png", dir, t, [&](const SweepPlane& p, const std::string& at) { return damping_curves_picture(t, p, at); },
         quiet);
-    if (design_sweep(t))
-      if (render::Image r = ranking_picture(t, fixed_drive(dir, t)); !r.rgb.empty()) {
-        render::write_png(r, (dir / "ranking.png").string());
-        if (!quiet) std::printf("%s\n", (dir / "ranking.png").string().c_str());
-      }
+    write_ranking(dir, t, quiet);
     if (t.axes.size() == 3) {
       if (render::Image s = study_picture(t); !s.rgb.empty()) {
         render::write_png(s, (dir / "hdsp_regions.png").string());

@@ -18,11 +18,12 @@ void draw_work_precision(const std::filesystem::path& file, const std::vector<Ac
   for (int panel = 0; panel < 2; ++panel) {
     auto error = [&](const AccuracySetting& x) { return panel == 0 ? x.psi_error : x.profile_error; };
     char a[64], b[64];
-    std::snprintf(a, sizeof a, "step (stiffness %.3g)", stiff);
-    std::snprintf(b, sizeof b, "stiffness (step x%g)", fine);
+    // The legend says what the points' labels are: the step's multiplier, the stiffness scale, both.
+    std::snprintf(a, sizeof a, "step multiplier x (stiffness %.3g)", stiff);
+    std::snprintf(b, sizeof b, "stiffness scale (step x%g)", fine);
     auto steps = render::PointSeries::named(a, {31, 119, 180});
     auto stiffs = render::PointSeries::named(b, {214, 39, 40});
-    auto rest = render::PointSeries::named("other settings", {150, 150, 150}, false);
+    auto rest = render::PointSeries::named("others: stiffness scale, x step", {150, 150, 150}, false);
     auto twin = render::PointSeries::named("reference's twin", {44, 160, 44}, false);
     auto flipped = render::PointSeries::named("phase differs from the reference's", {20, 20, 20}, false);
     for (const auto& x : s) {

@@ -79,6 +79,25 @@ std::string number_text(const std::optional<double>& x) {
 }
 }  // namespace
 
+namespace {
+// The order parameters as sweep.csv's columns: Gamma and S are columns of their own already, and the
+// motion's period (the label's) is not run control's period of the wall work, which may differ.
+struct OrderColumn {
+  std::string name, column;
+};
+const std::vector<OrderColumn>& order_columns() {
+  static const std::vector<OrderColumn> columns = [] {
+    std::vector<OrderColumn> c;
+    for (const auto& name : RunSummary::order_parameter_names()) {
+      if (name == "gamma" || name == "shaking_strength") continue;
+      c.push_back({name, name == "period_cycles" ? "motion_period_cycles" : name});
+    }
+    return c;
+  }();
+  return columns;
+}
+}  // namespace
+
 void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
   const std::vector<int> ranked = t.ranked_by_psi();
   std::vector<int> rank(t.points.size(), 0);
@@ -86,13 +105,20 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
   std::ofstream csv(dir / (std::string(SweepTable::kCsvName) + ".tmp"));
   csv << "point";
   for (const auto& a : t.axes) csv << "," << a.key;
-  csv << ",gamma,shaking_strength,phase,specific_damping_capacity,loss_factor,dissipated_per_cycle_J,"
+  // Gamma and S as measured, unless an axis is one already (its column holds them).
+  const auto axis_is = [&](const char* key) {
+    return std::any_of(t.axes.begin(), t.axes.end(), [&](const SweepTable::Axis& a) { return a.key == key; });
+  };
+  const bool gamma_column = !axis_is("gamma"), s_column = !axis_is("shaking_strength");
+  if (gamma_column) csv << ",gamma";
+  if (s_column) csv << ",shaking_strength";
+  csv << ",phase,specific_damping_capacity,loss_factor,dissipated_per_cycle_J,"
          "energy_balance_residual,psi_rank,high_damping_suspended,wall_s,status,stiffness_scale,cycles,"
          "stationary_from_cycle,period_cycles,psi_stationary,psi_half_width_95,two_levels,stop_reason,psi_reported,"
          "replicas,psi_replicas_mean,psi_replicas_half_width_95,psi_replicas_spread,states,multistable,lid_contact,start";
-  for (const auto& name : RunSummary::order_parameter_names()) csv << "," << name;
+  for (const auto& c : order_columns()) csv << "," << c.column;
   csv << "\n";
-  const std::string no_order_parameters(RunSummary::order_parameter_names().size(), ',');
+  const std::string no_order_parameters(order_columns().size(), ',');
   for (std::size_t q = 0; q < t.points.size(); ++q) {
     const auto& p = t.points[q];
     csv << p.folder;
@@ -102,7 +128,7 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
       else
         csv << "," << t.axes[a].text(p.values[a]);
     if (!p.summary) {  // not run: a refined map's inferred phase and psi, or nothing yet
-      csv << ",,," << (p.inferred && p.phase ? phase_name(*p.phase) : "") << ","
+      csv << (gamma_column ? "," : "") << (s_column ? "," : "") << "," << (p.inferred && p.phase ? phase_name(*p.phase) : "") << ","
           << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,," << (rank[q] ? std::to_string(rank[q]) : "") << ","
           << (is_high_damping_suspended(p.phase) ? "yes" : "no") << ",," << (p.inferred ? "inferred" : "missing") << ",,,,,,,,,"
           << (p.inferred && p.has_psi() ? number_text(p.psi) : "") << ",,,,,,,," << no_order_parameters << "\n";
@@ -110,7 +136,9 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
     }
     const RunSummary& j = *p.summary;
     const auto label = j.phase();
-    csv << "," << number_text(j.gamma()) << "," << number_text(j.shaking_strength()) << "," << (label ? phase_name(*label) : "")
+    if (gamma_column) csv << "," << number_text(j.gamma());
+    if (s_column) csv << "," << number_text(j.shaking_strength());
+    csv << "," << (label ? phase_name(*label) : "")
         << "," << number_text(j.psi()) << "," << number_text(j.loss_factor()) << "," << number_text(j.dissipated_per_cycle_J())
         << "," << number_text(j.energy_balance_residual()) << "," << (rank[q] ? std::to_string(rank[q]) : "") << ","
         << (is_high_damping_suspended(p.phase) ? "yes" : "no") << "," << number_text(j.wall_s()) << "," << j.status() << ","
@@ -134,17 +162,17 @@ void write_sweep_csv(const fs::path& dir, const SweepTable& t) {
     const std::string from = j.started_from();
     const fs::path run_dir = fs::path(from).parent_path();
     csv << "," << (from.ends_with(".h5") && fs::exists(run_dir) ? fs::relative(run_dir, dir).string() : from);
-    for (const auto& name : RunSummary::order_parameter_names()) csv << "," << number_text(j.order_parameter(name));
+    for (const auto& c : order_columns()) csv << "," << number_text(j.order_parameter(c.name));
     csv << "\n";
   }
   csv.close();
   fs::rename(dir / (std::string(SweepTable::kCsvName) + ".tmp"), dir / SweepTable::kCsvName);
 }
 
+bool is_drive_axis(const std::string& key) { return key.starts_with("drive.") || key == "gamma" || key == "shaking_strength"; }
+
 bool design_sweep(const SweepTable& t) {
-  for (const auto& a : t.axes)
-    if (!a.key.starts_with("drive.") && a.key != "gamma" && a.key != "shaking_strength") return true;
-  return false;
+  return std::any_of(t.axes.begin(), t.axes.end(), [](const SweepTable::Axis& a) { return !is_drive_axis(a.key); });
 }
 
 SweepPlane sweep_plane(const SweepTable& t, int i3) {

@@ -61,6 +61,8 @@ struct SweepPlane {
 SweepPlane sweep_plane(const SweepTable& t, int i3 = 0);
 
 double axis_scale(const std::string& key);  // metres shown in mm
+// An axis of the drive: A, f, or Gamma and S (which set both).
+bool is_drive_axis(const std::string& key);
 // A design sweep varies the damper (container, fill, material), not only the drive.
 bool design_sweep(const SweepTable& t);
 

@@ -460,13 +460,20 @@ TEST(Cli, ASweepRunsAllItsPointsWhenItsProgramIsRemovedMidway) {
             "--cache-dir", c.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // The first point's log is opened as it starts; the second starts only after it ends.
+  struct Reaped {  // the sweep is never left running, whatever the test's outcome
+    pid_t pid;
+    ~Reaped() {
+      if (pid > 0) ::kill(pid, SIGKILL), ::waitpid(pid, nullptr, 0);
+    }
+  } sweep{pid};
+  // A point's log is opened as it starts; the second starts only after the first ends.
   for (int k = 0; k < 3000 && !fs::exists(out / "p000" / "run.log"); ++k) ::usleep(10 * 1000);
   ASSERT_TRUE(fs::exists(out / "p000" / "run.log"));
-  ASSERT_FALSE(fs::exists(out / "p001" / "summary.json")) << "the test must remove the program before the last point";
+  ASSERT_FALSE(fs::exists(out / "p001" / "run.log")) << "the test must remove the program before the last point starts";
   fs::remove(copy);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  sweep.pid = 0;
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
   EXPECT_TRUE(fs::exists(out / "p000" / "summary.json"));

@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
     (void)t.ranked_by_psi();
-    if (t.axes.size() == 2 || t.axes.size() == 3) (void)rheomap::sweep_plane(t);
+    if (!t.axes.empty() && t.axes.size() <= 3) (void)rheomap::sweep_plane(t);  // a line, a plane or a study
   } catch (const std::runtime_error&) {
   }
   return 0;

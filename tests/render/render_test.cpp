@@ -202,7 +202,9 @@ TEST(Render, FilledContoursColourEachBandAsItsOwnLevelsSay) {
     for (std::size_t b = 0; b + 1 < levels.size(); ++b)  // mid-band
       EXPECT_LE(channel_distance(at_value(0.5 * (levels[b] + levels[b + 1])), map_colour(ColourMap::Sequential, (b + 0.5) / 4)), 3)
           << "band " << b << ", field from " << from;
-    if (from < 0) EXPECT_LE(channel_distance(at_value(0.5 * from), {255, 255, 255}), 3) << "below the first level";
+    if (from < 0) {
+      EXPECT_LE(channel_distance(at_value(0.5 * from), {255, 255, 255}), 3) << "below the first level";
+    }
   }
 }
 
@@ -367,11 +369,15 @@ TEST(Chart, CurvesNamedAtTheirEndsSpreadTheirNamesClearOfEachOther) {
     EXPECT_GE(names[i].bottom, 0);
     EXPECT_LE(names[i].top, img.height);
     EXPECT_LE(names[i].right, img.width);
-    for (const auto& t : img.texts)  // the legend's entries beside the chart
-      if (t.text.rfind("curve ", 0) == 0)
+    for (const auto& t : img.texts) {  // the legend's entries beside the chart
+      if (t.text.rfind("curve ", 0) == 0) {
         EXPECT_TRUE(names[i].right <= t.left || names[i].left >= t.right || names[i].top <= t.bottom || names[i].bottom >= t.top)
             << names[i].text << " over the legend's " << t.text;
-    if (i > 0) EXPECT_GE(names[i].bottom, names[i - 1].top) << names[i].text << " over " << names[i - 1].text;
+      }
+    }
+    if (i > 0) {
+      EXPECT_GE(names[i].bottom, names[i - 1].top) << names[i].text << " over " << names[i - 1].text;
+    }
   }
   const auto a = std::find_if(img.texts.begin(), img.texts.end(), [](const TextBox& t) { return t.text == "by itself"; });
   ASSERT_NE(a, img.texts.end());

@@ -247,7 +247,8 @@ TEST(Pictures, PsiAgainstGammaNamesEachPointsDesignValue) {
   }
   std::ofstream(dir / "sweep.json") << sj.dump();
   const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
-  const Image img = rheomap::damping_vs_gamma_picture(t, " at A = 4 mm");
+  // The title as `rheomap map` writes it: long enough to need its second line.
+  const Image img = rheomap::damping_vs_gamma_picture(t, " at A = 4 mm (sweep convection_search_friction)");
   expect_legible_text(img);
   int zeros = 0, sixes = 0;
   for (const auto& tb : img.texts) zeros += tb.text == "0", sixes += tb.text == "0.6";

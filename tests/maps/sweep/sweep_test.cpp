@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
@@ -91,6 +92,9 @@ TEST(Sweep, GridCompletesAndMapsOneColouredCellPerPoint) {
   std::string line;
   int rows = 0;
   std::getline(csv, line);
+  std::set<std::string> columns;  // each column once: a reader by name gets the one it asks for
+  for (const auto& c : csv_fields(line)) EXPECT_TRUE(columns.insert(c).second) << "sweep.csv has two columns named " << c;
+  EXPECT_TRUE(columns.count("period_cycles") && columns.count("motion_period_cycles"));
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 9);
   // The map's cells: the layout of write_maps (1280 x 800, plot x 150..890, y 110..710, 3 x 3 cells).
