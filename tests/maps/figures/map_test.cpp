@@ -185,6 +185,29 @@ TEST(Map, ALineOfPointsGetsItsMontageInOneRowAndItsDamping) {
   fs::remove_all(dir);
 }
 
+// A sweep.json written by someone else is read as untrusted: a folder out of the sweep, an index
+// outside the grid or an axis with no values is exit 2 naming the file, before anything reads with it.
+TEST(Map, AHostileManifestIsRefusedBeforeAnythingIndexesWithIt) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_map_hostile_" + std::to_string(::getpid()));
+  const std::vector<std::pair<std::string, nlohmann::json>> cases = {
+      {"a folder outside the sweep", {{"axes", {{{"key", "drive.frequency_hz"}, {"values", {30.0}}}}},
+                                      {"points", {{{"index", 0}, {"folder", "../elsewhere"}, {"values", {30.0}}}}}}},
+      {"an index outside the grid", {{"axes", {{{"key", "drive.frequency_hz"}, {"values", {30.0}}}}},
+                                     {"points", {{{"index", 7}, {"folder", "p007"}, {"values", {30.0}}}}}}},
+      {"an axis without values", {{"axes", {{{"key", "drive.frequency_hz"}, {"values", nlohmann::json::array()}}}},
+                                  {"points", {{{"index", 0}, {"folder", "p000"}, {"values", {30.0}}}}}}}};
+  for (const auto& [what, manifest] : cases) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "sweep.json") << manifest.dump();
+    int code = 0;
+    const std::string out = run_and_capture(std::string(RHEOMAP_BINARY) + " map " + dir.string(), code);
+    EXPECT_EQ(code, 2) << what << ": " << out;
+    EXPECT_NE(out.find("sweep.json"), std::string::npos) << what << ": " << out;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Map, NotASweepFolderIsBadInput) {
   int code = 0;
   const std::string out = run_and_capture(std::string(RHEOMAP_BINARY) + " map " + fs::temp_directory_path().string(), code);
