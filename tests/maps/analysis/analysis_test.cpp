@@ -73,13 +73,11 @@ TEST(Analysis, BadInputExitsTwo) {
 }
 
 // The paper scene below Gamma = 1 moves with the floor: solid, no damping, the whole mass, no lag.
-// At twice the automatic step, which the accuracy study found within its tolerance at this very
-// point (docs/validation.md 4.6): half the cost of the suite's longest test.
 TEST(Analysis, PaperSceneBelowGammaOneIsSolid) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_an_solid_" + std::to_string(::getpid()));
   const Scene s = load_scene_file(std::string(RHEOMAP_SOURCE_DIR) + "/gallery/scenes/paper.toml",
                                   {"drive.amplitude_m=0.0005", "drive.frequency_hz=15", "drive.cycles=8", "drive.record_cycles=4",
-                                   "output.frames_per_cycle=8", "numerics.step_scale=2"});
+                                   "output.frames_per_cycle=8"});
   RunOptions opt;
   opt.out_dir = dir.string();
   opt.fill.cache_dir = (fs::temp_directory_path() / "rheomap_test_cache").string();
