@@ -62,17 +62,13 @@ std::optional<SweepManifest> SweepManifest::read(const std::filesystem::path& di
     if (sj->contains("warm_start"))
       m.warm_start = SweepWarmStart{sj->at("warm_start").at("along").get<std::string>(),
                                     sj->at("warm_start").at("direction").get<std::string>() == "up"};
-    // A manifest written by someone else: every index a cell of the grid, every folder a name in
-    // this one (never a path out of it), before any reader indexes with them.
-    constexpr double kLargestGrid = 1e7;
-    double cells = 1;
-    for (const auto& a : m.axes) {
+    // A manifest written by someone else: every axis with values, every index a number the grid's
+    // layout can take (an accuracy study's twin and replicas lie past its grid), every folder a
+    // name in this one (never a path out of it), before any reader indexes with them.
+    for (const auto& a : m.axes)
       if (a.values.empty()) throw std::runtime_error("axis " + a.key + " has no values");
-      cells *= static_cast<double>(a.values.size());
-    }
-    if (cells > kLargestGrid) throw std::runtime_error("a grid of more than 1e7 points");
     for (const auto& p : m.points) {
-      if (p.index < 0 || p.index >= cells) throw std::runtime_error("point " + p.folder + ": index outside the grid");
+      if (p.index < 0) throw std::runtime_error("point " + p.folder + ": a negative index");
       if (p.values.size() != m.axes.size()) throw std::runtime_error("point " + p.folder + ": not one value per axis");
       if (p.folder.empty() || p.folder == "." || p.folder == ".." || p.folder.find('/') != std::string::npos)
         throw std::runtime_error("point folder \"" + p.folder + "\" is not a name in the sweep's folder");

@@ -185,15 +185,15 @@ TEST(Map, ALineOfPointsGetsItsMontageInOneRowAndItsDamping) {
   fs::remove_all(dir);
 }
 
-// A sweep.json written by someone else is read as untrusted: a folder out of the sweep, an index
-// outside the grid or an axis with no values is exit 2 naming the file, before anything reads with it.
+// A sweep.json written by someone else is read as untrusted: a folder out of the sweep, a negative
+// index or an axis with no values is exit 2 naming the file, before anything reads with it.
 TEST(Map, AHostileManifestIsRefusedBeforeAnythingIndexesWithIt) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_map_hostile_" + std::to_string(::getpid()));
   const std::vector<std::pair<std::string, nlohmann::json>> cases = {
       {"a folder outside the sweep", {{"axes", {{{"key", "drive.frequency_hz"}, {"values", {30.0}}}}},
                                       {"points", {{{"index", 0}, {"folder", "../elsewhere"}, {"values", {30.0}}}}}}},
-      {"an index outside the grid", {{"axes", {{{"key", "drive.frequency_hz"}, {"values", {30.0}}}}},
-                                     {"points", {{{"index", 7}, {"folder", "p007"}, {"values", {30.0}}}}}}},
+      {"a negative index", {{"axes", {{{"key", "drive.frequency_hz"}, {"values", {30.0}}}}},
+                            {"points", {{{"index", -3}, {"folder", "p000"}, {"values", {30.0}}}}}}},
       {"an axis without values", {{"axes", {{{"key", "drive.frequency_hz"}, {"values", nlohmann::json::array()}}}},
                                   {"points", {{{"index", 0}, {"folder", "p000"}, {"values", {30.0}}}}}}}};
   for (const auto& [what, manifest] : cases) {
