@@ -73,6 +73,13 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
     view.add_arrows({1, 1, wx, wz, 0, 0}, {key}, {0.0}, arrow_scale, {20, 20, 20});
     view.add_text(b, text_left, y, fs, {20, 20, 20});
   }
+  if (!(arrow_max_m_s > 0 && arrow_scale > 0) && !s.no_arrows_note.empty()) {  // the key's place says why it is empty
+    const int fs = std::max(kSmallestFontPx, H / 55);
+    const PixelRect x_title = view.x_title_box(box, "x [mm]");
+    const int left = static_cast<int>(view.px_x(box.x1)) - PlaneView::text_width_px(s.no_arrows_note, fs);
+    const int y = left > x_title.right + 10 ? x_title.bottom + 2 : x_title.bottom - static_cast<int>(1.2 * fs) - 4;
+    view.add_text(s.no_arrows_note, left, y, fs, {20, 20, 20});
+  }
   view.add_text(title, plot.left, H - std::max(28, H / 16) - (wrap ? font + 4 : 0), font, {20, 20, 20});
   return view.render();
 }

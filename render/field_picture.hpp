@@ -15,6 +15,7 @@ struct FieldStyle {
   double lo = 0, hi = 1;
   std::string title;
   double arrow_m_per_unit = 0;  // 0: the longest arrow drawn as long as the arrows' spacing
+  std::string no_arrows_note;   // where no arrows are drawn, why, in the key's place ("" : nothing)
 };
 
 // vx, vz empty: no arrows; else one arrow every few cells (zero or non-finite: none there).

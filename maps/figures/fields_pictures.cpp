@@ -99,14 +99,12 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     const bool flow = dense && fastest > kFlowShown * drive_speed;
     if (!flow) std::fill(vx.begin(), vx.end(), 0.0), std::fill(vz.begin(), vz.end(), 0.0);
     char slow[96];
-    std::snprintf(slow, sizeof slow, "Packing fraction φ (its mean flow below %g %% of %s: no arrows)", 100 * kFlowShown,
-                  driven ? "A ω" : "√(g d)");
-    st.title = titled(flow    ? "Packing fraction φ and the mean flow"
-                      : dense ? slow
-                              : "Packing fraction φ (no cell dense enough for a mean flow)",
-                      dilute_note);
+    std::snprintf(slow, sizeof slow, "no arrows: mean flow < %g %% of %s", 100 * kFlowShown, driven ? "A ω" : "√(g d)");
+    st.title = titled(flow ? "Packing fraction φ and the mean flow" : "Packing fraction φ", dilute_note);
+    st.no_arrows_note = flow ? "" : dense ? slow : "no arrows: no cell dense enough";
     render::write_png(render::draw_field(ctx, grid, phi, vx, vz, st),
                       (fs::path(dir) / "fields" / "packing_fraction.png").string());
+    st.no_arrows_note.clear();  // the other fields have no arrows to explain
     const auto& temp = f.time_averaged.at("temperature");
     st.quantity = "T [m²/s²]";
     st.title = titled("Granular temperature T");

@@ -90,6 +90,16 @@ void write_damping_vs_gamma(const fs::path& dir, const SweepTable& t, bool quiet
     std::filesystem::remove(dir / "damping_vs_gamma.png");  // an earlier map's, which this sweep no longer draws
   }
 }
+// Each point's last frame on the plane (or the line), framed in its phase's colour.
+void write_montage(const fs::path& dir, const SweepTable& t, bool quiet) {
+  write_tiled(
+      dir / "montage.png", dir, t,
+      [&](const SweepPlane& p, const std::string& at) {
+        return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
+      },
+      quiet);
+}
+
 // A design sweep's candidates in order of psi.
 void write_ranking(const fs::path& dir, const SweepTable& t, bool quiet) {
   if (!design_sweep(t)) return;
@@ -114,12 +124,7 @@ int write_maps(const fs::path& dir, bool quiet) {
   if (!quiet && design_sweep(t)) print_ranking(t, ranked);
   if (t.axes.size() == 1)  // a line of points: their montage, their damping (a design key's: its ranking), no plane
     return exit_code_of_drawing([&] {
-      write_tiled(
-          dir / "montage.png", dir, t,
-          [&](const SweepPlane& p, const std::string& at) {
-            return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
-          },
-          quiet);
+      write_montage(dir, t, quiet);
       write_damping_vs_gamma(dir, t, quiet);
       write_ranking(dir, t, quiet);
     });
@@ -140,12 +145,7 @@ int write_maps(const fs::path& dir, bool quiet) {
           return damping_contour_picture(t, p, "Specific damping capacity ψ" + at);
         },
         quiet);
-    write_tiled(
-        dir / "montage.png", dir, t,
-        [&](const SweepPlane& p, const std::string& at) {
-          return montage_picture(dir, t, p, "Montage" + at + ": each point's last frame, framed in its phase's colour");
-        },
-        quiet);
+    write_montage(dir, t, quiet);
     write_damping_vs_gamma(dir, t, quiet);
     write_tiled(
         dir / "damping_curves.png", dir, t, [&](const SweepPlane& p, const std::string& at) { return damping_curves_picture(t, p, at); },
