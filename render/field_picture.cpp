@@ -63,12 +63,13 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
     const int fs = std::max(kSmallestFontPx, H / 55);
     char b[32];
     std::snprintf(b, sizeof b, "%g m/s", key);
-    // Under the box's right end (a tall box is drawn narrow in the middle of the picture), on the x
-    // title's line, or a line lower where the box is too narrow for both.
-    const int text_left = static_cast<int>(view.px_x(box.x1)) - PlaneView::text_width_px(b, fs);
+    // On the x title's line, ending under the box's right end (a tall box is drawn narrow in the
+    // middle of the picture), or just right of the title where the box is too narrow for both.
     const double length_px = key * arrow_scale * view.px_per_m();
     const PixelRect x_title = view.x_title_box(box, "x [mm]");
-    const int y = text_left - 8 - length_px > x_title.right + 10 ? x_title.bottom + 2 : x_title.bottom - static_cast<int>(1.2 * fs) - 4;
+    const int text_left = std::max(static_cast<int>(view.px_x(box.x1)) - PlaneView::text_width_px(b, fs),
+                                   x_title.right + 16 + static_cast<int>(length_px) + 8);
+    const int y = x_title.bottom + 2;
     const double wx = (text_left - 8 - length_px / 2 - view.px_x(0)) / view.px_per_m(), wz = (y + fs / 2 - view.px_y(0)) / view.px_per_m();
     view.add_arrows({1, 1, wx, wz, 0, 0}, {key}, {0.0}, arrow_scale, {20, 20, 20});
     view.add_text(b, text_left, y, fs, {20, 20, 20});
@@ -76,9 +77,8 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   if (!(arrow_max_m_s > 0 && arrow_scale > 0) && !s.no_arrows_note.empty()) {  // the key's place says why it is empty
     const int fs = std::max(kSmallestFontPx, H / 55);
     const PixelRect x_title = view.x_title_box(box, "x [mm]");
-    const int left = static_cast<int>(view.px_x(box.x1)) - PlaneView::text_width_px(s.no_arrows_note, fs);
-    const int y = left > x_title.right + 10 ? x_title.bottom + 2 : x_title.bottom - static_cast<int>(1.2 * fs) - 4;
-    view.add_text(s.no_arrows_note, left, y, fs, {20, 20, 20});
+    const int left = std::max(static_cast<int>(view.px_x(box.x1)) - PlaneView::text_width_px(s.no_arrows_note, fs), x_title.right + 16);
+    view.add_text(s.no_arrows_note, left, x_title.bottom + 2, fs, {20, 20, 20});
   }
   view.add_text(title, plot.left, H - std::max(28, H / 16) - (wrap ? font + 4 : 0), font, {20, 20, 20});
   return view.render();
