@@ -58,27 +58,28 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   const bool clipped = std::any_of(values.begin(), values.end(), [&](double v) { return v > s.hi; });
   view.add_colour_bar(s.map, s.lo, s.hi, s.quantity,
                       {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, clipped);
-  if (arrow_max_m_s > 0 && arrow_scale > 0) {  // the arrows' key: a round speed's arrow, right of the x axis's title
+  // The key's place, on the x title's line: a text (and left of it `lead_px` for the key's arrow)
+  // ending under the box's right end (a tall box is drawn narrow in the middle of the picture), or
+  // just right of the title where the box is too narrow for both. Returns the text's left end.
+  const int key_font = std::max(kSmallestFontPx, H / 55);
+  const PixelRect x_title = view.x_title_box(box, "x [mm]");
+  const int key_y = x_title.bottom + 2;
+  auto key_text = [&](const std::string& text, int lead_px) {
+    const int left = std::max(static_cast<int>(view.px_x(box.x1)) - PlaneView::text_width_px(text, key_font), x_title.right + 16 + lead_px);
+    view.add_text(text, left, key_y, key_font, {20, 20, 20});
+    return left;
+  };
+  if (arrow_max_m_s > 0 && arrow_scale > 0) {  // the arrows' key: a round speed's arrow
     const double key = one_two_five_at_most(arrow_max_m_s);
-    const int fs = std::max(kSmallestFontPx, H / 55);
     char b[32];
     std::snprintf(b, sizeof b, "%g m/s", key);
-    // On the x title's line, ending under the box's right end (a tall box is drawn narrow in the
-    // middle of the picture), or just right of the title where the box is too narrow for both.
     const double length_px = key * arrow_scale * view.px_per_m();
-    const PixelRect x_title = view.x_title_box(box, "x [mm]");
-    const int text_left = std::max(static_cast<int>(view.px_x(box.x1)) - PlaneView::text_width_px(b, fs),
-                                   x_title.right + 16 + static_cast<int>(length_px) + 8);
-    const int y = x_title.bottom + 2;
-    const double wx = (text_left - 8 - length_px / 2 - view.px_x(0)) / view.px_per_m(), wz = (y + fs / 2 - view.px_y(0)) / view.px_per_m();
+    const int text_left = key_text(b, static_cast<int>(length_px) + 8);
+    const double wx = (text_left - 8 - length_px / 2 - view.px_x(0)) / view.px_per_m(),
+                 wz = (key_y + key_font / 2 - view.px_y(0)) / view.px_per_m();
     view.add_arrows({1, 1, wx, wz, 0, 0}, {key}, {0.0}, arrow_scale, {20, 20, 20});
-    view.add_text(b, text_left, y, fs, {20, 20, 20});
-  }
-  if (!(arrow_max_m_s > 0 && arrow_scale > 0) && !s.no_arrows_note.empty()) {  // the key's place says why it is empty
-    const int fs = std::max(kSmallestFontPx, H / 55);
-    const PixelRect x_title = view.x_title_box(box, "x [mm]");
-    const int left = std::max(static_cast<int>(view.px_x(box.x1)) - PlaneView::text_width_px(s.no_arrows_note, fs), x_title.right + 16);
-    view.add_text(s.no_arrows_note, left, x_title.bottom + 2, fs, {20, 20, 20});
+  } else if (!s.no_arrows_note.empty()) {  // the key's place says why it is empty
+    key_text(s.no_arrows_note, 0);
   }
   view.add_text(title, plot.left, H - std::max(28, H / 16) - (wrap ? font + 4 : 0), font, {20, 20, 20});
   return view.render();
