@@ -29,9 +29,10 @@ Rgb map_colour(ColourMap map, double t) {
   return map == ColourMap::Sequential ? interpolate(kViridis, t) : interpolate(kDiverging, t);
 }
 
-vtkLookupTable* new_lookup_table(ColourMap map, double lo, double hi) {
+vtkLookupTable* new_lookup_table(ColourMap map, double lo, double hi, bool log) {
   vtkLookupTable* lut = vtkLookupTable::New();
   lut->SetNumberOfTableValues(256);
+  if (log) lut->SetScaleToLog10();
   lut->SetTableRange(lo, hi);
   for (int i = 0; i < 256; ++i) {
     const Rgb c = map_colour(map, i / 255.0);

@@ -15,7 +15,7 @@ struct Rgb {
 };
 
 Rgb map_colour(ColourMap map, double t);  // t in [0, 1], clamped
-// A VTK lookup table over [lo, hi] with 256 entries of the map.
-vtkLookupTable* new_lookup_table(ColourMap map, double lo, double hi);
+// A VTK lookup table over [lo, hi] with 256 entries of the map; log: spaced evenly in log10 (lo > 0).
+vtkLookupTable* new_lookup_table(ColourMap map, double lo, double hi, bool log = false);
 
 }  // namespace rheomap::render

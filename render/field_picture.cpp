@@ -23,7 +23,7 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
                        H - std::max(40, H / 9) - (wrap ? font + 22 : 0)};
   const WorldRect box{0, 0, s.box_width_m, s.box_height_m};
   PlaneView view(ctx, box, plot);
-  view.add_scalar_field(g, values, s.map, s.lo, s.hi);
+  view.add_scalar_field(g, values, s.map, s.lo, s.hi, s.log_scale);
   // Arrows about kArrowSpacingPx apart on the screen whatever the box's shape (a count per box
   // drew a tall box's arrows as dots), the longest as long as 0.9 of their spacing; the lattice
   // centred in the box, on cells where such an arrow (centred on its cell) stays inside it.
@@ -55,9 +55,9 @@ Image draw_field(HeadlessContext& ctx, const PlaneGrid& g, const std::vector<dou
   view.add_rectangle(box, {40, 40, 40}, std::max(1.5, H / 360.0));
   view.add_axes(box, "x [mm]", "z [mm]");
   // A robust range leaves the few cells above it in the top colour: the bar says so.
-  const bool clipped = std::any_of(values.begin(), values.end(), [&](double v) { return v > s.hi; });
+  const bool clipped = std::any_of(values.begin(), values.end(), [&](double v) { return v > s.hi || (s.log_scale && v < s.lo); });
   view.add_colour_bar(s.map, s.lo, s.hi, s.quantity,
-                      {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, clipped);
+                      {W - bar_w + 5, plot.bottom + H / 20, W - std::max(10, W / 60), plot.top - H / 20}, clipped, s.log_scale);
   // The key's place, on the x title's line: a text (and left of it `lead_px` for the key's arrow)
   // ending under the box's right end (a tall box is drawn narrow in the middle of the picture), or
   // just right of the title where the box is too narrow for both. Returns the text's left end.

@@ -13,6 +13,7 @@ struct FieldStyle {
   std::string quantity;  // colour-bar title with its unit, e.g. "packing fraction [-]"
   ColourMap map = ColourMap::Sequential;
   double lo = 0, hi = 1;
+  bool log_scale = false;  // colours spaced in log10 over [lo, hi] (0 < lo): a field spanning decades
   std::string title;
   double arrow_m_per_unit = 0;  // 0: the longest arrow drawn as long as the arrows' spacing
   std::string no_arrows_note;   // where no arrows are drawn, why, in the key's place ("" : nothing)

@@ -203,7 +203,8 @@ void PlaneView::move_rectangle(int i, WorldRect w) {
   p->Modified();
 }
 
-void PlaneView::add_scalar_field(const PlaneGrid& g, const std::vector<double>& values, ColourMap map, double lo, double hi) {
+void PlaneView::add_scalar_field(const PlaneGrid& g, const std::vector<double>& values, ColourMap map, double lo, double hi,
+                                 bool log) {
   vtkNew<vtkImageData> img;
   img->SetDimensions(g.nx + 1, 1, g.nz + 1);
   img->SetOrigin(g.x0, 0.05, g.z0);  // behind the spheres and arrows
@@ -215,7 +216,7 @@ void PlaneView::add_scalar_field(const PlaneGrid& g, const std::vector<double>& 
     for (int i = 0; i < g.nx; ++i)
       v->SetValue(static_cast<vtkIdType>(k) * g.nx + i, values[static_cast<std::size_t>(k) * g.nx + i]);
   img->GetCellData()->SetScalars(v);
-  auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi));
+  auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi, log));
   lut->SetNanColor(1, 1, 1, 1);
   impl_->luts.push_back(lut);
   vtkNew<vtkDataSetMapper> m;
@@ -424,16 +425,25 @@ void PlaneView::add_band_bar(const std::vector<Rgb>& bands, const std::vector<st
   add_text(title, where.left, where.top + font_px, font_px + 2, ink, 0);
 }
 
-void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where, bool clipped) {
-  auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi));
+void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where, bool clipped,
+                               bool log) {
+  auto lut = vtkSmartPointer<vtkLookupTable>::Take(new_lookup_table(map, lo, hi, log));
   impl_->luts.push_back(lut);
   vtkNew<vtkScalarBarActor> bar;
   bar->SetLookupTable(lut);
   bar->SetTitle(title.c_str());
   // Ticks at round values (1, 2 or 5 x 10^n steps, about five), not at fifths of the range.
-  const double raw = (hi - lo) / 5, step = one_two_five_at_least(raw > 0 ? raw : 1.0);
   vtkNew<vtkDoubleArray> ticks;
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) ticks->InsertNextValue(v + 0.0);
+  if (log) {
+    const bool decades = std::log10(hi / lo) > 2.01;
+    for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi))); ++e)
+      for (double m : {1.0, 2.0, 5.0})
+        if (const double v = m * std::pow(10.0, e); (m == 1 || !decades) && v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9))
+          ticks->InsertNextValue(v);
+  } else {
+    const double raw = (hi - lo) / 5, step = one_two_five_at_least(raw > 0 ? raw : 1.0);
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) ticks->InsertNextValue(v + 0.0);
+  }
   bar->SetUseCustomLabels(true);
   bar->SetCustomLabels(ticks);
   bar->SetLabelFormat("%-.3g");  // 0.05, not 0.0500
@@ -450,6 +460,7 @@ void PlaneView::add_colour_bar(ColourMap map, double lo, double hi, const std::s
   if (clipped) {  // values beyond the range drawn in its end colours
     char b[64];
     if (map == ColourMap::Diverging && lo == -hi) std::snprintf(b, sizeof b, "end colours:\n|value| ≥ %.3g", hi);
+    else if (log) std::snprintf(b, sizeof b, "end colours:\n≤ %.3g, ≥ %.3g", lo, hi);
     else std::snprintf(b, sizeof b, "top colour:\n≥ %.3g", hi);
     const int fs = std::max(kSmallestFontPx, height_ / 55), label = std::max(12, height_ / 45);
     add_text(b, where.left, where.bottom - label / 2 - 6 - static_cast<int>(2.4 * fs), fs, {20, 20, 20});  // two lines under the "lo" label

@@ -49,8 +49,10 @@ class PlaneView {
   // An outline that can be moved later (the container): returns its index.
   int add_rectangle(WorldRect r, Rgb colour, double width_px);
   void move_rectangle(int index, WorldRect r);
-  // Cell values on a grid, coloured through the map over [lo, hi]; NaN cells are left empty.
-  void add_scalar_field(const PlaneGrid& g, const std::vector<double>& values, ColourMap map, double lo, double hi);
+  // Cell values on a grid, coloured through the map over [lo, hi] (log: in log10, 0 < lo); values
+  // beyond take its end colours; NaN cells are left empty.
+  void add_scalar_field(const PlaneGrid& g, const std::vector<double>& values, ColourMap map, double lo, double hi,
+                        bool log = false);
   // One category per cell (index into palette; -1 leaves the cell empty), drawn in exact colours.
   void add_category_field(const PlaneGrid& g, const std::vector<int>& category, const std::vector<Rgb>& palette);
   // A legend of coloured squares with labels, top-left corner at (x_px, y_px), one row per entry.
@@ -85,7 +87,9 @@ class PlaneView {
   static FittedTitle fitted_title(const std::string& title, int left_px, int W, int size_px);
   bool clear_of_text(const PixelRect& r) const;
   // clipped: some values lie beyond [lo, hi] and take its end colours; a note under the bar says so.
-  void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where, bool clipped = false);
+  // log: the bar in log10, ticked at the 1-2-5 values (or the decades) inside [lo, hi].
+  void add_colour_bar(ColourMap map, double lo, double hi, const std::string& title, PixelRect where, bool clipped = false,
+                      bool log = false);
   // A bar of discrete bands, bottom to top, each edge labelled (edges.size() == bands.size() + 1).
   void add_band_bar(const std::vector<Rgb>& bands, const std::vector<std::string>& edges, const std::string& title,
                     PixelRect where, int font_px);

@@ -22,18 +22,30 @@ namespace rheomap {
 namespace fs = std::filesystem;
 
 namespace {
-// A colour range's top: the 99th percentile of the finite cells (a few spheres thrown fast at the
-// lid would otherwise put the whole bed in one shade); 1 where there is none.
-double robust_max(const std::vector<double>& v) {
+// The value below which a fraction q of the finite cells lie; nan where there is none.
+double percentile(const std::vector<double>& v, double q) {
   std::vector<double> f;
   for (double x : v)
     if (std::isfinite(x)) f.push_back(x);
-  if (f.empty()) return 1.0;
-  const std::size_t at = static_cast<std::size_t>(0.99 * (f.size() - 1));
+  if (f.empty()) return std::nan("");
+  const std::size_t at = static_cast<std::size_t>(q * (f.size() - 1));
   std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(at), f.end());
-  return f[at] > 0 ? f[at] : 1.0;
+  return f[at];
+}
+// A colour range's top: the 99th percentile of the finite cells (a few spheres thrown fast at the
+// lid would otherwise put the whole bed in one shade); 1 where there is none.
+double robust_max(const std::vector<double>& v) {
+  const double top = percentile(v, 0.99);
+  return top > 0 ? top : 1.0;
 }
 }  // namespace
+
+FieldScale field_colour_scale(const std::vector<double>& v) {
+  const double hi = robust_max(v), lo = percentile(v, 0.01);
+  // A hot floor under a cold cluster spans decades: a linear scale draws the cluster in one shade.
+  if (lo > 0 && hi / lo > kLogScaleSpan) return {std::max(lo, hi * 1e-4), hi, true};
+  return {0.0, hi, false};
+}
 
 double packing_colour_top(const std::vector<double>& phi) {
   const double top = robust_max(phi);
@@ -105,16 +117,16 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     render::write_png(render::draw_field(ctx, grid, phi, vx, vz, st),
                       (fs::path(dir) / "fields" / "packing_fraction.png").string());
     st.no_arrows_note.clear();  // the other fields have no arrows to explain
-    const auto& temp = f.time_averaged.at("temperature");
-    st.quantity = "T [m²/s²]";
-    st.title = titled("Granular temperature T");
-    st.hi = robust_max(temp);
-    render::write_png(render::draw_field(ctx, grid, temp, {}, {}, st), (fs::path(dir) / "fields" / "temperature.png").string());
-    const auto& speed = f.time_averaged.at("speed");
-    st.quantity = "|u| [m/s]";
-    st.title = titled("Mean speed |u|");
-    st.hi = robust_max(speed);
-    render::write_png(render::draw_field(ctx, grid, speed, {}, {}, st), (fs::path(dir) / "fields" / "speed.png").string());
+    // Temperature and speed each on its own robust range, on a log scale where that spans decades.
+    auto draw_scaled = [&](const std::vector<double>& v, const char* quantity, const char* what, const char* file) {
+      const FieldScale scale = field_colour_scale(v);
+      st.quantity = quantity;
+      st.lo = scale.lo, st.hi = scale.hi, st.log_scale = scale.log;
+      st.title = titled(scale.log ? (std::string(what) + " (log scale)").c_str() : what);
+      render::write_png(render::draw_field(ctx, grid, v, {}, {}, st), (fs::path(dir) / "fields" / file).string());
+    };
+    draw_scaled(f.time_averaged.at("temperature"), "T [m²/s²]", "Granular temperature T", "temperature.png");
+    draw_scaled(f.time_averaged.at("speed"), "|u| [m/s]", "Mean speed |u|", "speed.png");
     // By drive phase over the motion's period (a bed landing every second cycle is seen landing):
     // a panel per bin, a row of four (one cycle: two rows) or a row per cycle, one colour range, the
     // point named above them.

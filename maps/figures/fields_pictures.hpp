@@ -9,6 +9,15 @@ namespace rheomap {
 constexpr double kPackingColourTop = 0.65, kDilutePackingFraction = 0.15;
 double packing_colour_top(const std::vector<double>& phi);
 
+// A temperature's or speed's colour scale: 0 to the 99th percentile of the cells; where the 1st
+// percentile is more than kLogScaleSpan below that, log10 from it (at most four decades down).
+constexpr double kLogScaleSpan = 100;
+struct FieldScale {
+  double lo, hi;
+  bool log;
+};
+FieldScale field_colour_scale(const std::vector<double>& values);
+
 // DIR/fields.h5 -> DIR/fields/*.png. Returns the exit code (2: no fields.h5, with a message).
 int draw_fields(const std::string& dir, const std::string& gl, int width, int height, bool quiet);
 }  // namespace rheomap

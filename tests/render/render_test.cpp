@@ -177,6 +177,40 @@ TEST(Render, FieldPictureShowsTheFieldItsBarAndArrows) {
   EXPECT_TRUE(noted(draw_field(ctx, g, phi, {}, {}, st)));
 }
 
+// On a log scale a field of four decades, one per band of columns (1e-4, 1e-3, 1e-2, 1e-1), shows
+// each decade in the colour a quarter further along the map; linearly the first three are one shade.
+TEST(Render, ALogScaleFieldGivesEachDecadeItsOwnColour) {
+  HeadlessContext ctx(GlBackend::Egl, 800, 450);
+  const PlaneGrid g{20, 10, 0, 0, 0.005, 0.005};
+  std::vector<double> v(200);
+  for (int k = 0; k < 10; ++k)
+    for (int i = 0; i < 20; ++i) v[k * 20 + i] = std::pow(10.0, -4 + i / 5);
+  FieldStyle st;
+  st.quantity = "T [m²/s²]";
+  st.lo = 1e-4, st.hi = 1, st.log_scale = true;
+  st.title = "synthetic, log scale";
+  auto seen = [](const Image& img, double t) {
+    const Rgb c = map_colour(ColourMap::Sequential, t);
+    std::size_t n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width * 3 / 4; ++x) n += channel_distance(img.at(x, y), c) <= 3;
+    return n;
+  };
+  const Image log = draw_field(ctx, g, v, {}, {}, st);
+  write_png(log, (std::filesystem::temp_directory_path() / "rheomap_log_field_test.png").string());
+  for (double t : {0.0, 0.25, 0.5, 0.75}) EXPECT_GT(seen(log, t), 2000u) << "the decade at " << t << " of the map";
+  st.lo = 0, st.log_scale = false;
+  const Image linear = draw_field(ctx, g, v, {}, {}, st);
+  EXPECT_LT(seen(linear, 0.25) + seen(linear, 0.5), 100u);  // linearly 1e-3 and 1e-2 are both near the bottom
+  // The bar says where both ends clip, on the log scale only.
+  auto ends_noted = [](const Image& img) {
+    return std::any_of(img.texts.begin(), img.texts.end(), [](const TextBox& t) { return t.text.rfind("end colours:", 0) == 0; });
+  };
+  st.lo = 1e-3, st.log_scale = true;
+  EXPECT_TRUE(ends_noted(draw_field(ctx, g, v, {}, {}, st)));
+  EXPECT_FALSE(ends_noted(log));
+}
+
 }  // namespace
 }  // namespace rheomap::render
 

@@ -122,6 +122,27 @@ TEST(Pictures, ADiluteBedsPackingFractionIsColouredToItsOwnTop) {
   EXPECT_EQ(rheomap::packing_colour_top(edge), rheomap::kPackingColourTop);
 }
 
+// Temperature and speed take a log scale where their cells span more than two decades (a hot floor
+// under a cold Leidenfrost cluster: linear, the cluster is one shade), from the 1st percentile to
+// the 99th but at most four decades down; an even field keeps 0 to its 99th percentile.
+TEST(Pictures, AFieldSpanningDecadesIsColouredOnALogScale) {
+  std::vector<double> even(1000), cluster(1000);
+  for (int k = 0; k < 1000; ++k) even[k] = 0.01 + 0.01 * k / 999.0, cluster[k] = 1e-5 * std::pow(1e4, k / 999.0);
+  const rheomap::FieldScale linear = rheomap::field_colour_scale(even);
+  EXPECT_FALSE(linear.log);
+  EXPECT_EQ(linear.lo, 0.0);
+  EXPECT_NEAR(linear.hi, 0.0199, 1e-4);
+  const rheomap::FieldScale log = rheomap::field_colour_scale(cluster);
+  EXPECT_TRUE(log.log);
+  EXPECT_NEAR(std::log10(log.hi), -1.04, 0.01);  // the 99th percentile, 10^(-5 + 4 x 0.99)
+  EXPECT_NEAR(std::log10(log.lo), -4.96, 0.01);  // the 1st
+  for (int k = 0; k <= 10; ++k) cluster[k] = 1e-12;  // the coldest cells, below its 1st percentile
+  EXPECT_NEAR(rheomap::field_colour_scale(cluster).lo, rheomap::field_colour_scale(cluster).hi * 1e-4, 1e-12);  // four decades at most
+  std::vector<double> resting(1000, 0.0);
+  resting[999] = 1;  // a resting bed's zeros: no log scale without a positive 1st percentile
+  EXPECT_FALSE(rheomap::field_colour_scale(resting).log);
+}
+
 TEST(Pictures, ThePhaseMapNamesEveryPhaseInItsColourAndItsTextsAreLegibleAndApart) {
   const fs::path dir = make_plane();
   const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
