@@ -172,6 +172,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     std::sort(inner.begin(), inner.end());
     const std::string full = category_colours()[cat[cells.front()]].first;
     const std::string name = full.substr(0, full.find(" ("));  // "solid", where the legend says more
+    bool named = false;
     for (const auto& [same, c] : inner) {
       const int i = c % nx, k = c / nx;  // at the middle of the cell's part inside the frame
       const double cx = (cut(i, x0, x1) + cut(i + 1.0, x0, x1)) / 2, cz = (cut(k, z0, z1) + cut(k + 1.0, z0, z1)) / 2;
@@ -179,7 +180,19 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
       const render::PixelRect box = render::PlaneView::estimated_box(name, x, y, font, 1);
       if (!view.clear_of_text(box) || box.left < view.px_x(x0) || box.right > view.px_x(x1)) continue;
       view.add_text(name, x, y, font, {20, 20, 20}, 1, render::Rgb{255, 255, 255});
+      named = true;
       break;
+    }
+    // A region too small for its name inside the frame (a corner's quarter cell) is named right of
+    // the frame at its height, a leader from its middle to the name.
+    for (int c : cells) {
+      if (named || c % nx != nx - 1) continue;
+      const double cz = (cut(c / nx, z0, z1) + cut(c / nx + 1.0, z0, z1)) / 2, cx = (cut(nx - 1, x0, x1) + x1) / 2;
+      const int x = static_cast<int>(view.px_x(x1)) + 14, y = static_cast<int>(view.px_y(cz)) - font / 2;
+      if (!view.clear_of_text(render::PlaneView::estimated_box(name, x, y, font, 0))) continue;
+      view.add_polyline({cx, x1 + 10 / view.px_per_m()}, {cz, cz}, {20, 20, 20}, 1.5);
+      view.add_text(name, x, y, font, {20, 20, 20}, 0);
+      named = true;
     }
   }
   // Iso-lines at the inner levels, each labelled where it is free of the names.

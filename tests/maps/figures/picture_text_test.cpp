@@ -181,6 +181,32 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
   fs::remove_all(dir);
 }
 
+// A region whose only cell is a corner (a quarter cell inside the frame, too small for its name)
+// is named right of the frame, at its height, with a leader to it.
+TEST(Pictures, TheDampingContourNamesACornerRegionBesideTheFrame) {
+  const fs::path dir = make_plane();
+  nlohmann::json corner = nlohmann::json::parse(std::ifstream(dir / "p024" / "summary.json"));
+  corner["phase"] = "undulations";  // the highest drive's cell alone in its phase
+  std::ofstream(dir / "p024" / "summary.json") << corner.dump();
+  const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  const Image img = rheomap::damping_contour_picture(t, rheomap::sweep_plane(t), "Damping contour");
+  expect_legible_text(img);
+  // The frame ends at the last column's middle (under the label "5"), the band bar's title beyond.
+  auto text = [&](const std::string& s) {
+    return *std::find_if(img.texts.begin(), img.texts.end(), [&](const TextBox& b) { return b.text == s; });
+  };
+  const int frame_right = (text("5").left + text("5").right) / 2, bar_left = text("ψ (log scale)").left;
+  const auto beside = std::find_if(img.texts.begin(), img.texts.end(), [&](const TextBox& b) {
+    return b.text == "undulations" && b.left > frame_right && b.right < bar_left;
+  });
+  ASSERT_NE(beside, img.texts.end()) << "the corner's region is not named beside the frame";
+  // At the top row's height: between the rows f = 80 Hz and f = 100 Hz (its label the frame's top).
+  const int middle = (beside->bottom + beside->top) / 2;
+  EXPECT_GT(middle, (text("80").bottom + text("80").top) / 2);
+  EXPECT_LT(middle, (text("100").bottom + text("100").top) / 2);
+  fs::remove_all(dir);
+}
+
 TEST(Pictures, TheDampingContourOfANarrowRangeStepsEvenlyOnALinearScale) {
   const fs::path dir = make_plane(true);
   const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
