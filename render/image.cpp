@@ -8,6 +8,7 @@
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -38,6 +39,10 @@ Image tile(const std::vector<Image>& panels, int columns) {
       std::memcpy(&out.rgb[((static_cast<std::size_t>(row) * h + y) * out.width + col * w) * 3], panels[p].at(0, y), w * 3);
   }
   return out;
+}
+
+int columns_within(int panel_width_px, int count, int most) {
+  return std::max(1, std::min({most, count, kWidestPicturePx / std::max(1, panel_width_px)}));
 }
 
 namespace {

@@ -26,6 +26,10 @@ struct Image {
 
 // Panels side by side (rows of `columns`), on white; all panels the same size.
 Image tile(const std::vector<Image>& panels, int columns);
+// How many panels of panel_width_px go side by side (at least one, at most `most` and `count`) in a
+// picture no wider than a screen shows at full size: a 2560-px pair fitted to a screen halves its text.
+constexpr int kWidestPicturePx = 2000;
+int columns_within(int panel_width_px, int count, int most = 3);
 
 // What every PNG written from now on carries in its text chunks: "Software" (the program and its
 // version) and "Comment" (the command that drew it). Set once by the program.

@@ -11,20 +11,6 @@
 namespace rheomap {
 namespace {
 
-// The cell coordinate of value v on an axis whose cell k is centred at k + 0.5: piecewise linear
-// between the centres, extended past the ends by the end spacings. The axis must be increasing.
-double cell_coordinate(const std::vector<double>& vals, double v) {
-  const std::size_t n = vals.size();
-  std::size_t k = 0;
-  while (k + 2 < n && v > vals[k + 1]) ++k;
-  return k + 0.5 + (v - vals[k]) / (vals[k + 1] - vals[k]);
-}
-// Its inverse: the value at cell coordinate c.
-double value_at(const std::vector<double>& vals, double c) {
-  const std::size_t n = vals.size();
-  const std::size_t k = static_cast<std::size_t>(std::clamp(std::floor(c - 0.5), 0.0, static_cast<double>(n - 2)));
-  return vals[k] + (c - 0.5 - k) * (vals[k + 1] - vals[k]);
-}
 bool increasing(const std::vector<double>& v) {
   if (v.size() < 2) return false;
   for (std::size_t k = 1; k < v.size(); ++k)
@@ -58,9 +44,9 @@ void add_gamma_lines(render::PlaneView& view, const SweepTable& t, const SweepPl
       if (G <= lo || G >= hi) continue;
       std::vector<double> xs, zs;
       for (int s = 0; s <= 400; ++s) {
-        const double z = p.nz * s / 400.0, hz = value_at(f, z);
+        const double z = p.nz * s / 400.0, hz = axis_value_at(f, z);
         if (hz <= 0) continue;
-        const double x = cell_coordinate(a, drive::amplitude_for_gamma(G, hz, g));
+        const double x = axis_cell_coordinate(a, drive::amplitude_for_gamma(G, hz, g));
         if (x >= 0 && x <= p.nx) xs.push_back(x), zs.push_back(z);
       }
       if (xs.size() < 2) continue;

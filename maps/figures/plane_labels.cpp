@@ -1,6 +1,7 @@
 #include "maps/figures/plane_labels.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace rheomap {
@@ -124,4 +125,32 @@ void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane&
                 ink, 0);
 }
 
+// Fritsch and Carlson (1980)'s slopes for unit spacing: the harmonic mean of the secants beside a
+// centre keeps the cubic from overshooting between increasing values.
+double axis_value_at(const std::vector<double>& vals, double c) {
+  const int n = static_cast<int>(vals.size());
+  auto secant = [&](int k) { return vals[k + 1] - vals[k]; };  // per cell: the centres are 1 apart
+  auto slope = [&](int k) {  // at centre k
+    if (k == 0) return secant(0);
+    if (k == n - 1) return secant(n - 2);
+    const double l = secant(k - 1), r = secant(k);
+    return 2 / (1 / l + 1 / r);  // the harmonic mean: no overshoot between increasing values
+  };
+  const double u = c - 0.5;
+  if (u <= 0) return vals[0] + u * slope(0);
+  if (u >= n - 1) return vals[n - 1] + (u - (n - 1)) * slope(n - 1);
+  const int k = std::min(static_cast<int>(u), n - 2);
+  const double t = u - k, h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t), h01 = t * t * (3 - 2 * t),
+               h11 = t * t * (t - 1);
+  return h00 * vals[k] + h10 * slope(k) + h01 * vals[k + 1] + h11 * slope(k + 1);
+}
+// value_at increases, so bisection finds its inverse.
+double axis_cell_coordinate(const std::vector<double>& vals, double v) {
+  double lo = -1, hi = static_cast<double>(vals.size()) + 1;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = (lo + hi) / 2;
+    (axis_value_at(vals, mid) < v ? lo : hi) = mid;
+  }
+  return (lo + hi) / 2;
+}
 }  // namespace rheomap

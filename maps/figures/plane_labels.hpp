@@ -36,6 +36,14 @@ bool not_converged(const SweepTable::Point& p);
 // A colour paled towards white: a refined map's inferred cells.
 render::Rgb pale(render::Rgb c);
 
+// An axis's value at cell coordinate c (cell k centred at k + 0.5, its value vals[k]): a monotone
+// cubic through the centres, so a line of constant Gamma crosses uneven steps (20, 30, 60 Hz)
+// smoothly (straight pieces between the centres kinked it at each), straight past the ends at the
+// end slopes, and straight between centres of even steps. vals must increase.
+double axis_value_at(const std::vector<double>& vals, double c);
+// Its inverse: the cell coordinate of value v.
+double axis_cell_coordinate(const std::vector<double>& vals, double v);
+
 // Under each column and beside each row of the plane's cells (cell (i, k) spans [i cw, (i+1) cw) x
 // [k ch, (k+1) ch) in the view): the axis values, and the axes' titles.
 // inset: the frame's margin inside the cells' extent, in cells (the damping contour's frame ends at

@@ -56,7 +56,7 @@ render::Image study_picture(const SweepTable& t) {
     panels.push_back(view.render());
   }
   if (panels.empty()) return {};
-  return render::tile(panels, std::min<int>(3, static_cast<int>(panels.size())));
+  return render::tile(panels, render::columns_within(panels.front().width, static_cast<int>(panels.size())));
 }
 
 }  // namespace rheomap

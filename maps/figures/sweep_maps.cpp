@@ -64,7 +64,8 @@ std::string fixed_drive(const fs::path& dir, const SweepTable& t) {
   return name.empty() ? at : at + " (sweep " + name + ")";
 }
 
-// One picture per value of the third axis, side by side (or the one plane).
+// One picture per value of the third axis, side by side as far as a screen's width allows, else
+// one under another (or the one plane).
 template <class Draw>
 void write_tiled(const fs::path& file, const fs::path& dir, const SweepTable& t, Draw&& draw, bool quiet) {
   const SweepPlane first = sweep_plane(t, 0);
@@ -79,7 +80,7 @@ void write_tiled(const fs::path& file, const fs::path& dir, const SweepTable& t,
     if (img.rgb.empty()) return;  // nothing to draw on this plane
     panels.push_back(std::move(img));
   }
-  render::write_png(render::tile(panels, std::min(slices, 3)), file.string());
+  render::write_png(render::tile(panels, render::columns_within(panels.front().width, slices)), file.string());
   if (!quiet) std::printf("%s\n", file.string().c_str());
 }
 void write_damping_vs_gamma(const fs::path& dir, const SweepTable& t, bool quiet) {

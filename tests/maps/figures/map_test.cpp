@@ -95,10 +95,11 @@ TEST(Map, StudyRanksByPsiAndOutlinesEachValuesRegion) {
   while (std::getline(csv, line))
     if (line.starts_with("p005,")) p005 = line;
   EXPECT_NE(p005.find(",1,yes,"), std::string::npos) << p005;
-  // Side by side: one phase map per gap value.
+  // One phase map per gap value, one under the other: side by side (2560 px) a screen would
+  // show them at half size, their text under 11 px.
   const auto map = rheomap::render::read_png((dir / "phase_map.png").string());
-  EXPECT_EQ(map.width, 2 * 1280);
-  EXPECT_EQ(map.height, 800);
+  EXPECT_EQ(map.width, 1280);
+  EXPECT_EQ(map.height, 2 * 800);
   // Each picture says what made it: the program's version and the command.
   std::map<std::string, std::string> text;
   for (const auto& [key, value] : rheomap::render::read_png_text((dir / "phase_map.png").string())) text[key] = value;

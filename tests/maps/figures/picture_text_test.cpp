@@ -306,3 +306,24 @@ TEST(Pictures, PsiAgainstGammaNamesEachPointsDesignValue) {
   }));
   fs::remove_all(dir);
 }
+
+// A line of constant Gamma through a plane of uneven steps (f = 20, 30, 60 Hz) crosses the row
+// centres without a kink: the axis's mapping from cell coordinate to value is smooth and monotone
+// through the centres; on even steps it stays straight (the paper's map drawn as before).
+TEST(Pictures, AnUnevenAxisMapsCellsToValuesSmoothlyThroughTheCentres) {
+  const std::vector<double> f{20, 30, 60}, even{15, 30, 45, 60};
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(rheomap::axis_value_at(f, k + 0.5), f[k]);
+  const double h = 1e-6;
+  auto slope = [&](double c) { return (rheomap::axis_value_at(f, c + h) - rheomap::axis_value_at(f, c - h)) / (2 * h); };
+  // At the middle centre the slope is the same from both sides (straight pieces: 10 below, 30 above).
+  EXPECT_NEAR(slope(1.5 - 1e-3), slope(1.5 + 1e-3), 0.2);
+  EXPECT_NEAR(slope(1.5), 15.0, 1e-3);  // the harmonic mean of 10 and 30
+  double last = -1e300;
+  for (double c = 0; c <= 3; c += 0.01) {
+    const double v = rheomap::axis_value_at(f, c);
+    EXPECT_GT(v, last) << "not increasing at " << c;
+    last = v;
+    EXPECT_NEAR(rheomap::axis_cell_coordinate(f, v), c, 1e-9);
+  }
+  for (double c = 0; c <= 4; c += 0.125) EXPECT_NEAR(rheomap::axis_value_at(even, c), 15 * (c + 0.5), 1e-9);
+}
