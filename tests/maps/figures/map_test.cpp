@@ -183,6 +183,10 @@ TEST(Map, ALineOfPointsGetsItsMontageInOneRowAndItsDamping) {
     inside = tile_colour;
   }
   EXPECT_EQ(runs, 3);
+  // The picture as tall as its one row and the key need: the tiles fill a quarter of its height or
+  // more (on the 1300 px of a full plane they filled a fifth, the rest white).
+  EXPECT_LT(montage.height, 1000);
+  EXPECT_GT(y_hi - y_lo, montage.height / 4);
   fs::remove_all(dir);
 }
 
