@@ -15,6 +15,7 @@
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGlyph3D.h>
+#include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
@@ -554,7 +555,13 @@ void PlaneView::add_filled_contours(const PlaneGrid& g, const std::vector<double
 }
 
 void PlaneView::add_iso_lines(const PlaneGrid& g, const std::vector<double>& values, const std::vector<double>& levels,
-                              const std::vector<std::string>& labels, Rgb colour, int font_px) {
+                              const std::vector<std::string>& labels, Rgb colour, int font_px, const std::vector<char>& hidden) {
+  auto hidden_at = [&](const double* p) {
+    if (hidden.empty()) return false;
+    const int i = std::clamp(static_cast<int>(std::lround((p[0] - g.x0) / g.dx)), 0, g.nx - 1),
+              k = std::clamp(static_cast<int>(std::lround((p[2] - g.z0) / g.dz)), 0, g.nz - 1);
+    return hidden[static_cast<std::size_t>(k) * g.nx + i] != 0;
+  };
   auto surface = node_surface(g, values, -0.12);
   const double mx = g.x0 + 0.5 * (g.nx - 1) * g.dx, mz = g.z0 + 0.5 * (g.nz - 1) * g.dz;
   for (std::size_t l = 0; l < levels.size(); ++l) {
@@ -567,6 +574,22 @@ void PlaneView::add_iso_lines(const PlaneGrid& g, const std::vector<double>& val
     auto copy = vtkSmartPointer<vtkPolyData>::New();
     copy->DeepCopy(lines);
     copy->GetPointData()->SetScalars(nullptr);
+    if (!hidden.empty()) {  // the segments kept: both ends outside the hidden nodes' cells
+      vtkNew<vtkCellArray> kept;
+      vtkNew<vtkIdList> ids;
+      double a[3], b[3];
+      for (vtkIdType c = 0; c < copy->GetNumberOfCells(); ++c) {
+        copy->GetCellPoints(c, ids);
+        for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k) {
+          copy->GetPoint(ids->GetId(k), a), copy->GetPoint(ids->GetId(k + 1), b);
+          if (hidden_at(a) || hidden_at(b)) continue;
+          const vtkIdType segment[2] = {ids->GetId(k), ids->GetId(k + 1)};
+          kept->InsertNextCell(2, segment);
+        }
+      }
+      copy->SetLines(kept);
+      if (kept->GetNumberOfCells() == 0) continue;
+    }
     impl_->renderer->AddActor(flat_actor(copy, colour, 1.5));
     if (l >= labels.size()) continue;
     // The line's points nearest the middle first; the first whose label is clear of the others.
@@ -574,6 +597,7 @@ void PlaneView::add_iso_lines(const PlaneGrid& g, const std::vector<double>& val
     double p[3];
     for (vtkIdType k = 0; k < copy->GetNumberOfPoints(); ++k) {
       copy->GetPoint(k, p);
+      if (hidden_at(p)) continue;
       along.push_back({(p[0] - mx) * (p[0] - mx) + (p[2] - mz) * (p[2] - mz), {p[0], p[2]}});
     }
     std::sort(along.begin(), along.end(), [](const auto& u, const auto& v) { return u.first < v.first; });

@@ -12,7 +12,8 @@ namespace rheomap {
 namespace {
 
 constexpr double kPsiFloor = 0.005;  // run control's absolute floor: a resting bed reads "< 0.005"
-constexpr int kUpsample = 8;         // nodes per cell: bands follow bilinear psi, not a triangulation
+constexpr int kUpsample = 15;  // nodes per cell: bands follow bilinear psi, not a triangulation; odd: a
+                               // boundary between cells falls between nodes, where the solid bed's step is
 
 // The 1-2-5 levels from the largest at or below lo to the smallest at or above hi.
 std::vector<double> log_levels(double lo, double hi) {
@@ -132,7 +133,24 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
   render::PlaneView view(ctx, {0, 0, double(nx), double(nz)}, {150, 110, W - 330, H - 90});
   const render::PlaneGrid nodes{(nx - 1) * kUpsample + 1, (nz - 1) * kUpsample + 1, 0.5, 0.5, 1.0 / kUpsample, 1.0 / kUpsample};
-  const std::vector<double> fine = upsampled(log_psi, nx, nz);
+  // A resting bed's psi is a bound, and its boundary a phase transition: its cells keep their own
+  // value up to the boundary and the moving beds' bands are interpolated among themselves, so no
+  // band is drawn where the bed rests and none of the moving beds' is pulled towards the bound.
+  const int solid = static_cast<int>(std::find(kPhases.begin(), kPhases.end(), Phase::solid) - kPhases.begin());
+  std::vector<double> moving = log_psi;
+  bool any_solid = false;
+  for (std::size_t c = 0; c < moving.size(); ++c)
+    if (cat[c] == solid) moving[c] = std::nan(""), any_solid = true;
+  fill_missing(moving, nx, nz);
+  const std::vector<double> lines = upsampled(any_solid && std::isfinite(moving.front()) ? moving : log_psi, nx, nz);
+  std::vector<double> fine = lines;
+  std::vector<char> resting(fine.size(), 0);  // the nodes inside a resting bed's cell: no iso-line there
+  const int mx = (nx - 1) * kUpsample + 1;
+  for (std::size_t n = 0; any_solid && n < fine.size(); ++n) {
+    const int i = std::min(nx - 1, static_cast<int>(0.5 + double(n % mx) / kUpsample)),
+              k = std::min(nz - 1, static_cast<int>(0.5 + double(n / mx) / kUpsample));
+    if (cat[static_cast<std::size_t>(k) * nx + i] == solid) fine[n] = log_psi[static_cast<std::size_t>(k) * nx + i], resting[n] = 1;
+  }
   view.add_filled_contours(nodes, fine, log_levels_, render::ColourMap::Sequential);
   // Phase boundaries: the edges between cells of different phases (cells [i, i+1] x [k, k+1]), cut
   // to the nodes' extent [0.5, n - 0.5], where the bands end: beyond it the paper is bare.
@@ -199,7 +217,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   const std::vector<double> inner(log_levels_.begin() + 1, log_levels_.end() - 1);
   std::vector<std::string> inner_labels;
   for (std::size_t l = 1; l + 1 < levels.size(); ++l) inner_labels.push_back(level_text(levels[l]));
-  view.add_iso_lines(nodes, fine, inner, inner_labels, {20, 20, 20}, font);
+  view.add_iso_lines(nodes, lines, inner, inner_labels, {20, 20, 20}, font, resting);
   if (t.refined) {  // a refined map's bands are interpolated between the points it ran: mark them
     for (int k = 0; k < nz; ++k)
       for (int i = 0; i < nx; ++i)

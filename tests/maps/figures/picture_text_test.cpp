@@ -181,6 +181,31 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
   fs::remove_all(dir);
 }
 
+// A resting bed's psi is a bound and its edge a phase transition: its cell is one band up to the
+// boundary (bilinear bands from 0.002 to the neighbours' 4 crossed it with six) and no iso-line or
+// its label lies inside it.
+TEST(Pictures, TheDampingContourDrawsARestingBedInItsOwnBandUpToItsBoundary) {
+  const fs::path dir = make_plane();
+  const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  const Image img = rheomap::damping_contour_picture(t, rheomap::sweep_plane(t), "Damping contour");
+  const auto solid = std::find_if(img.texts.begin(), img.texts.end(), [](const TextBox& b) { return b.text == "solid"; });
+  ASSERT_NE(solid, img.texts.end());
+  // Around the name, inside the corner's quarter cell (120 px a cell here): the lowest band's colour.
+  const rheomap::render::Rgb lowest = rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, 0.5 / 9);
+  const int cx = (solid->left + solid->right) / 2, cy = (solid->bottom + solid->top) / 2;
+  int same = 0, all = 0;
+  for (int y = cy - 22; y <= cy + 22; ++y)
+    for (int x = cx - 22; x <= cx + 22; ++x) {
+      if (x >= solid->left - 3 && x <= solid->right + 3 && y >= solid->bottom - 3 && y <= solid->top + 3) continue;  // the name
+      const unsigned char* p = img.at(x, y);
+      ++all;
+      same += std::abs(p[0] - lowest.r) <= 2 && std::abs(p[1] - lowest.g) <= 2 && std::abs(p[2] - lowest.b) <= 2;
+    }
+  ASSERT_GT(all, 200);
+  EXPECT_GT(same, 0.95 * all) << same << " of " << all << " pixels in the resting bed's band";
+  fs::remove_all(dir);
+}
+
 // A region whose only cell is a corner (a quarter cell inside the frame, too small for its name)
 // is named right of the frame, at its height, with a leader to it.
 TEST(Pictures, TheDampingContourNamesACornerRegionBesideTheFrame) {
