@@ -64,8 +64,10 @@ int accuracy_command(AccuracyArgs a) {
   const int code = run_sweep(spec, a.out, sweep_run_options(a.cache_dir, a.jobs, a.quiet), report);
   if (!report || code == 2) return code;
   std::vector<AccuracySetting> s;
+  // A study here without its run files (a fresh clone) is judged again from what its table kept.
+  const KeptProfiles kept = read_kept_profiles(fs::path(a.out) / "accuracy.csv");
   for (const auto& p : spec.points) {
-    s.push_back(read_accuracy_setting(fs::path(a.out) / p.folder, p.values[1], p.values[0]));
+    s.push_back(read_accuracy_setting(fs::path(a.out) / p.folder, p.values[1], p.values[0], kept));
     s.back().twin = s.size() > ladder;
   }
   const int ref = accuracy_reference(s);

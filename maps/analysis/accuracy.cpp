@@ -1,8 +1,10 @@
 #include "maps/analysis/accuracy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "maps/analysis/fields_file.hpp"
 #include "maps/analysis/run_summary.hpp"
@@ -25,16 +27,17 @@ int accuracy_reference(const std::vector<AccuracySetting>& s) {
 void compare_to_reference(std::vector<AccuracySetting>& s, int reference) {
   if (reference < 0) return;
   const AccuracySetting& r = s[reference];
-  const double peak = *std::max_element(r.phi_profile.begin(), r.phi_profile.end());
+  const double peak = r.phi_profile.empty() ? 0 : *std::max_element(r.phi_profile.begin(), r.phi_profile.end());
   for (auto& x : s) {
     if (!x.ok) continue;
     x.psi_error = r.psi != 0 ? std::fabs(x.psi - r.psi) / std::fabs(r.psi) : std::fabs(x.psi);
+    x.phase_changed = x.phase != r.phase;
+    if (x.profile_kept || r.profile_kept) continue;  // the kept errors stand: they were taken against this reference
     x.height_error = std::fabs(x.mean_height_m - r.mean_height_m) / r.mean_height_m;
     double sum = 0;
     const std::size_t n = std::min(x.phi_profile.size(), r.phi_profile.size());
     for (std::size_t k = 0; k < n; ++k) sum += std::pow(x.phi_profile[k] - r.phi_profile[k], 2);
     x.profile_error = n && peak > 0 ? std::sqrt(sum / n) / peak : 0;
-    x.phase_changed = x.phase != r.phase;
   }
 }
 
@@ -99,7 +102,7 @@ double profile_centroid_m(const std::vector<double>& phi, double dz_m) {
   return m > 0 ? mz / m : 0;
 }
 
-AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double stiffness, double step) {
+AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double stiffness, double step, const KeptProfiles& kept) {
   AccuracySetting a;
   a.stiffness_scale = stiffness, a.step_scale = step, a.folder = dir.filename().string();
   if (!std::filesystem::exists(RunSummary::in(dir))) {
@@ -126,11 +129,20 @@ AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double s
   a.steps = j->steps().value_or(0.0);
   a.dt_s = j->dt_s().value_or(0.0);
   a.max_overlap_over_d = j->max_overlap_over_d().value_or(0.0), a.residual = j->energy_balance_residual().value_or(0.0);
+  if (const auto row = kept.find(a.folder); row != kept.end()) {  // what stands where the reference's profile is not here
+    a.mean_height_m = row->second.mean_height_m, a.height_error = row->second.height_error;
+    a.profile_error = row->second.profile_error;
+    if (!std::filesystem::exists(FieldsFile::in(dir))) {
+      a.profile_kept = a.ok = true;
+      return a;
+    }
+  }
   try {
     const FieldsFile f = FieldsFile::read(FieldsFile::in(dir));
     a.phi_profile = f.profiles.at("packing_fraction");
     a.mean_height_m = profile_centroid_m(a.phi_profile, f.dz_m);
   } catch (const h5::Error&) {
+    a.failure = "no fields.h5 (and accuracy.csv does not keep its profile)";
     return a;
   }
   a.ok = true;
@@ -156,6 +168,37 @@ void write_accuracy_csv(const std::filesystem::path& file, const std::vector<Acc
   }
   csv.close();
   std::filesystem::rename(file.string() + ".tmp", file);
+}
+
+KeptProfiles read_kept_profiles(const std::filesystem::path& file) {
+  KeptProfiles out;
+  std::ifstream csv(file);
+  std::string line;
+  if (!std::getline(csv, line)) return out;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const std::vector<std::string> header = split(line);
+  auto column = [&](const char* name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    return at == header.end() ? -1 : static_cast<int>(at - header.begin());
+  };
+  const int folder = column("folder"), height = column("mean_height_mm"), height_error = column("height_error"),
+            profile_error = column("profile_error");
+  if (folder < 0 || height < 0 || height_error < 0 || profile_error < 0) return out;
+  const int last = std::max({folder, height, height_error, profile_error});
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> row = split(line);
+    if (static_cast<int>(row.size()) <= last) continue;
+    try {
+      out[row[folder]] = {1e-3 * std::stod(row[height]), std::stod(row[height_error]), std::stod(row[profile_error])};
+    } catch (const std::exception&) {  // a damaged row keeps nothing: that setting needs its fields.h5
+    }
+  }
+  return out;
 }
 
 }  // namespace rheomap

@@ -171,6 +171,21 @@ TEST(Accuracy, CommandWritesTheTableAndThePicture) {
   EXPECT_GT(blue, 50);
   EXPECT_GT(red, 50);
   EXPECT_GT(green, 50);
+  // Without the run files (a fresh clone keeps the summaries and the table) the same command runs
+  // nothing, judges the settings again from the table's profile columns and draws the picture again.
+  auto text_of = [](const fs::path& f) {
+    std::stringstream b;
+    b << std::ifstream(f).rdbuf();
+    return b.str();
+  };
+  const std::string table = text_of(dir / "study" / "accuracy.csv");
+  for (const auto& e : fs::recursive_directory_iterator(dir / "study"))
+    if (e.path().extension() == ".h5" || e.path().extension() == ".xdmf" || e.path().filename() == "checkpoint.bin") fs::remove(e.path());
+  fs::remove(dir / "study" / "work_precision.png");
+  ASSERT_EQ(shell(base + " --out " + (dir / "study").string() + " --stiffness 1e-2,3e-2 --step 2,1"), 0);
+  EXPECT_EQ(text_of(dir / "study" / "accuracy.csv"), table);
+  EXPECT_TRUE(fs::exists(dir / "study" / "work_precision.png"));
+  for (const auto& e : fs::recursive_directory_iterator(dir / "study")) EXPECT_NE(e.path().extension(), ".h5") << "ran again: " << e.path();
   // Bad input stops before anything runs.
   EXPECT_EQ(shell(base + " --out " + (dir / "bad1").string() + " --stiffness 0,1e-3"), 2);
   EXPECT_EQ(shell(base + " --out " + (dir / "bad2").string() + " --set numerics.stifness_scale=1"), 2);
