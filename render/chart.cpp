@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 
 #include "render/round_numbers.hpp"
 
@@ -167,14 +168,28 @@ std::vector<double> log_ticks(double lo, double hi) {
     for (int k = 0; k < n && a > 0; ++k) t.push_back(std::log10(a + k * (b - a) / (n - 1)));
     if (t.size() >= 2) return t;
   }
-  std::vector<double> all;
-  for (int e = static_cast<int>(std::floor(lo)) - 1; e <= static_cast<int>(std::ceil(hi)); ++e)
-    for (double m : {1.0, 2.0, 5.0}) all.push_back(std::log10(m) + e);
-  std::vector<double> t;
-  for (double v : all)
-    if (v <= lo + 1e-9) t.assign(1, v);
-    else if (t.back() < hi - 1e-9) t.push_back(v);
-  if (t.size() < 2) t.push_back(t.front() + std::log10(2.0));
+  // The ends on the round values nearest outside the data and a margin (a point on the axis line is
+  // half hidden; 15-150 Hz ends on 12-200, not 10-200), the ticks between them on the 1-2-5 values.
+  const double margin = 0.03 * std::max(hi - lo, 0.3);
+  lo -= margin, hi += margin;
+  auto values = [&](std::initializer_list<double> mantissas) {
+    std::vector<double> all;
+    for (int e = static_cast<int>(std::floor(lo)) - 1; e <= static_cast<int>(std::ceil(hi)); ++e)
+      for (double m : mantissas) all.push_back(std::log10(m) + e);
+    return all;
+  };
+  double first = 0, last = 0;
+  for (double v : values({1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0})) {
+    if (v <= lo + 1e-9) first = v;
+    if (v >= hi - 1e-9) {
+      last = v;
+      break;
+    }
+  }
+  std::vector<double> t{first};
+  for (double v : values({1.0, 2.0, 5.0}))
+    if (v > first + 1e-9 && v < last - 1e-9) t.push_back(v);
+  t.push_back(last > first ? last : first + std::log10(1.5));
   if (t.back() - t.front() > 2.01) {  // decades only, still covering the ends
     std::vector<double> d{std::floor(t.front() + 1e-9)};
     while (d.back() < t.back() - 1e-9) d.push_back(d.back() + 1);

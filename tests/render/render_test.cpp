@@ -279,7 +279,10 @@ std::vector<double> tick_values(double lo, double hi) {
 }  // namespace
 
 TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRange) {
-  EXPECT_EQ(tick_values(0.003, 0.04), (std::vector<double>{0.002, 0.005, 0.01, 0.02, 0.05}));
+  EXPECT_EQ(tick_values(0.003, 0.04), (std::vector<double>{0.0025, 0.005, 0.01, 0.02, 0.05}));
+  // The paper's frequencies: the axis ends a little beyond them, not a sixth of a decade (10).
+  EXPECT_EQ(tick_values(15, 150), (std::vector<double>{12, 20, 50, 100, 200}));
+  EXPECT_EQ(tick_values(0.009, 0.6), (std::vector<double>{0.007, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 0.7}));
   EXPECT_EQ(tick_values(0.4, 450), (std::vector<double>{0.1, 1, 10, 100, 1000}));  // three decades: decades only
   // A frequency sweep of 30-44 Hz: its own steps, not 20-50.
   EXPECT_EQ(tick_values(30, 44), (std::vector<double>{30, 35, 40, 45}));
