@@ -190,12 +190,18 @@ std::vector<double> log_ticks(double lo, double hi) {
   for (double v : values({1.0, 2.0, 5.0}))
     if (v > first + 1e-9 && v < last - 1e-9) t.push_back(v);
   t.push_back(last > first ? last : first + std::log10(1.5));
-  if (t.back() - t.front() > 2.01) {  // decades only, still covering the ends
-    std::vector<double> d{std::floor(t.front() + 1e-9)};
-    while (d.back() < t.back() - 1e-9) d.push_back(d.back() + 1);
+  if (t.back() - t.front() > 2.01) {  // the same ends, the decades alone between them
+    std::vector<double> d{t.front()};
+    for (double e = std::floor(t.front() + 1e-9) + 1; e < t.back() - 1e-9; e += 1) d.push_back(e);
+    d.push_back(t.back());
     t = d;
   }
   return t;
+}
+bool end_label_crowded(const std::vector<double>& ticks, std::size_t k) {
+  constexpr double kNearest = 0.15;  // decades: closer, an end's label touches its neighbour's
+  if (ticks.size() < 3 || (k != 0 && k + 1 != ticks.size())) return false;
+  return k == 0 ? ticks[1] - ticks[0] < kNearest : ticks[k] - ticks[k - 1] < kNearest;
 }
 namespace {
 // A tick's value as written: plainly from 0.001 to 10^4, else as 2×10⁶ (`%g`'s 2e+06 reads poorly).
@@ -262,15 +268,17 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   // The ticks labelled with their values, a light grid line at each.
   const int font = std::max(kSmallestFontPx, ctx.height() / 50);
   const Rgb grid{215, 215, 215}, ink{25, 25, 25};
-  for (double v : xt) {
-    const double x = f.wx(v);
+  for (std::size_t k = 0; k < xt.size(); ++k) {
+    const double v = xt[k], x = f.wx(v);
     if (v > xl && v < xh) f.view->add_polyline({x, x}, {0, kHeight}, grid, 1);
-    f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(0)) - font - 10, font, ink, 1);
+    if (!end_label_crowded(xt, k))
+      f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(0)) - font - 10, font, ink, 1);
   }
-  for (double v : yt) {
-    const double y = f.wy(v);
+  for (std::size_t k = 0; k < yt.size(); ++k) {
+    const double v = yt[k], y = f.wy(v);
     if (v > yl && v < yh) f.view->add_polyline({0, f.width}, {y, y}, grid, 1);
-    f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(0)) - 8, static_cast<int>(f.view->px_y(y)) - font / 2, font, ink, 2);
+    if (!end_label_crowded(yt, k))
+      f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(0)) - 8, static_cast<int>(f.view->px_y(y)) - font / 2, font, ink, 2);
   }
   for (const auto& l : lines) {
     if (!(l.y > 0)) continue;

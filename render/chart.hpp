@@ -49,10 +49,13 @@ struct LevelLine {
   Rgb colour;
 };
 // A log axis's ends and ticks, as log10 values, around the data's [lo, hi] (log10 too): the ends the
-// round values (1, 1.2, 1.5, 2, 2.5, 3, 4, ... 8 x 10^n) nearest outside the data and a margin of 3 %
-// of its span, the ticks between them the 1-2-5 values (1, 2, 5, 10, ...); over more than two
-// decades the decades alone, within a factor of 2.5 even 1-2-5 x 10^n steps.
+// round values (1, 1.2, 1.5, 2, 2.5, 3, 4, ... 8 x 10^n) nearest outside the data and a margin (3 %
+// of its span, or of 0.3 decade if less), the ticks between them the 1-2-5 values (1, 2, 5, 10, ...);
+// over more than two decades the decades alone between those ends; within a factor of 2.5 even
+// 1-2-5 x 10^n steps.
 std::vector<double> log_ticks(double lo, double hi);
+// Whether tick k, an end, lies too near its neighbour for both labels (the end's is left out).
+bool end_label_crowded(const std::vector<double>& ticks, std::size_t k);
 // y_covers: values the y axis covers besides the points' (panels side by side on one range); <= 0: none.
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
                    const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {},

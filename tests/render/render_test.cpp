@@ -283,7 +283,16 @@ TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRange) {
   // The paper's frequencies: the axis ends a little beyond them, not a sixth of a decade (10).
   EXPECT_EQ(tick_values(15, 150), (std::vector<double>{12, 20, 50, 100, 200}));
   EXPECT_EQ(tick_values(0.009, 0.6), (std::vector<double>{0.007, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 0.7}));
-  EXPECT_EQ(tick_values(0.4, 450), (std::vector<double>{0.1, 1, 10, 100, 1000}));  // three decades: decades only
+  EXPECT_EQ(tick_values(0.4, 450), (std::vector<double>{0.3, 1, 10, 100, 600}));  // three decades: decades only between the ends
+  // Data on decades: the ends just beyond them, not a whole decade further (0.1-1000).
+  EXPECT_EQ(tick_values(1, 100), (std::vector<double>{0.8, 1, 10, 100, 120}));
+  EXPECT_EQ(tick_values(1e-4, 0.1), (std::vector<double>{8e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.15}));
+  // An end a hair from a tick keeps its place but not its label (120 beside 100).
+  const std::vector<double> decades{std::log10(0.8), 0, 1, 2, std::log10(120)};
+  EXPECT_TRUE(rheomap::render::end_label_crowded(decades, 0) && rheomap::render::end_label_crowded(decades, 4));
+  EXPECT_FALSE(rheomap::render::end_label_crowded(decades, 1) || rheomap::render::end_label_crowded(decades, 2));
+  const std::vector<double> paper{std::log10(12), std::log10(20), std::log10(50), 2, std::log10(200)};
+  EXPECT_FALSE(rheomap::render::end_label_crowded(paper, 0) || rheomap::render::end_label_crowded(paper, 4));
   // A frequency sweep of 30-44 Hz: its own steps, not 20-50.
   EXPECT_EQ(tick_values(30, 44), (std::vector<double>{30, 35, 40, 45}));
   EXPECT_EQ(tick_values(0.0051, 0.0062), (std::vector<double>{0.005, 0.0055, 0.006, 0.0065}));
