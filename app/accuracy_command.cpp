@@ -70,6 +70,11 @@ int accuracy_command(AccuracyArgs a) {
     s.push_back(read_accuracy_setting(fs::path(a.out) / p.folder, p.values[1], p.values[0], kept));
     s.back().twin = s.size() > ladder;
   }
+  for (const auto& x : s)
+    if (x.failure == kNoProfile) {  // judged without it, the table and picture would be rewritten as failed
+      std::fprintf(stderr, "rheomap accuracy: %s/%s: %s: the study is left as it is\n", a.out.c_str(), x.folder.c_str(), kNoProfile);
+      return 3;
+    }
   const int ref = accuracy_reference(s);
   if (ref < 0) {
     std::fprintf(stderr, "rheomap accuracy: no setting ran to the end (see %s/pNNN)\n", a.out.c_str());

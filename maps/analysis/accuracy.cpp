@@ -1,6 +1,7 @@
 #include "maps/analysis/accuracy.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -32,7 +33,10 @@ void compare_to_reference(std::vector<AccuracySetting>& s, int reference) {
     if (!x.ok) continue;
     x.psi_error = r.psi != 0 ? std::fabs(x.psi - r.psi) / std::fabs(r.psi) : std::fabs(x.psi);
     x.phase_changed = x.phase != r.phase;
-    if (x.profile_kept || r.profile_kept) continue;  // the kept errors stand: they were taken against this reference
+    if (x.profile_kept || r.profile_kept) {  // only the kept errors stand, where they were taken against this reference
+      if (x.kept_reference != r.folder) x.height_error = x.profile_error = std::nan("");  // unknown: no tolerance accepts it
+      continue;
+    }
     x.height_error = std::fabs(x.mean_height_m - r.mean_height_m) / r.mean_height_m;
     double sum = 0;
     const std::size_t n = std::min(x.phi_profile.size(), r.phi_profile.size());
@@ -129,9 +133,11 @@ AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double s
   a.steps = j->steps().value_or(0.0);
   a.dt_s = j->dt_s().value_or(0.0);
   a.max_overlap_over_d = j->max_overlap_over_d().value_or(0.0), a.residual = j->energy_balance_residual().value_or(0.0);
-  if (const auto row = kept.find(a.folder); row != kept.end()) {  // what stands where the reference's profile is not here
+  const auto same = [](double u, double v) { return std::fabs(u - v) <= 1e-5 * std::fabs(v); };  // the table's %g
+  if (const auto row = kept.by_folder.find(a.folder);  // what stands where the reference's profile is not here
+      row != kept.by_folder.end() && same(row->second.stiffness_scale, stiffness) && same(row->second.step_scale, step)) {
     a.mean_height_m = row->second.mean_height_m, a.height_error = row->second.height_error;
-    a.profile_error = row->second.profile_error;
+    a.profile_error = row->second.profile_error, a.kept_reference = kept.reference;
     if (!std::filesystem::exists(FieldsFile::in(dir))) {
       a.profile_kept = a.ok = true;
       return a;
@@ -142,19 +148,28 @@ AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double s
     a.phi_profile = f.profiles.at("packing_fraction");
     a.mean_height_m = profile_centroid_m(a.phi_profile, f.dz_m);
   } catch (const h5::Error&) {
-    a.failure = "no fields.h5 (and accuracy.csv does not keep its profile)";
+    a.failure = kNoProfile;
     return a;
   }
   a.ok = true;
   return a;
 }
 
+namespace {
+// accuracy.csv's columns, in order: the writer's header and the names the reader looks up.
+constexpr const char* kColumns[] = {"stiffness_scale", "step_scale", "dt_s", "wall_s", "psi", "psi_standard_error", "psi_error",
+                                    "mean_height_mm", "height_error", "profile_error", "phase", "phase_changed",
+                                    "max_overlap_over_d", "energy_balance_residual", "folder", "role", "verdict", "cpu_s", "steps"};
+constexpr const char* kReferenceRole = "reference";  // the role column's word for the reference
+enum Column { kStiffness = 0, kStep = 1, kHeight = 7, kHeightError = 8, kProfileError = 9, kFolder = 14, kRole = 15, kVerdict = 16 };
+}  // namespace
+
 void write_accuracy_csv(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int ref) {
   std::ofstream csv(file.string() + ".tmp");
-  csv << "stiffness_scale,step_scale,dt_s,wall_s,psi,psi_standard_error,psi_error,mean_height_mm,height_error,"
-         "profile_error,phase,phase_changed,max_overlap_over_d,energy_balance_residual,folder,role,verdict,cpu_s,steps\n";
+  for (const char* c : kColumns) csv << (c == kColumns[0] ? "" : ",") << c;
+  csv << "\n";
   for (const auto& x : s) {
-    const char* role = x.twin ? "twin" : &x == &s[ref] ? "reference" : "ladder";
+    const char* role = x.twin ? "twin" : &x == &s[ref] ? kReferenceRole : "ladder";
     char cpu_b[32] = "";
     if (x.cpu_s >= 0) std::snprintf(cpu_b, sizeof cpu_b, "%.4g", x.cpu_s);
     const std::string cpu = cpu_b;
@@ -182,21 +197,29 @@ KeptProfiles read_kept_profiles(const std::filesystem::path& file) {
     return cells;
   };
   const std::vector<std::string> header = split(line);
-  auto column = [&](const char* name) {
-    const auto at = std::find(header.begin(), header.end(), name);
+  auto column = [&](Column c) {
+    const auto at = std::find(header.begin(), header.end(), kColumns[c]);
     return at == header.end() ? -1 : static_cast<int>(at - header.begin());
   };
-  const int folder = column("folder"), height = column("mean_height_mm"), height_error = column("height_error"),
-            profile_error = column("profile_error");
-  if (folder < 0 || height < 0 || height_error < 0 || profile_error < 0) return out;
-  const int last = std::max({folder, height, height_error, profile_error});
+  const int stiffness = column(kStiffness), step = column(kStep), height = column(kHeight), height_error = column(kHeightError),
+            profile_error = column(kProfileError), folder = column(kFolder), role = column(kRole), verdict = column(kVerdict);
+  if (std::min({stiffness, step, height, height_error, profile_error, folder}) < 0) return out;
+  const int last = std::max({stiffness, step, height, height_error, profile_error, folder, role, verdict});
+  auto number = [](const std::string& cell, double& v) {  // the whole cell, a finite number
+    const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+    return error == std::errc() && end == cell.data() + cell.size() && std::isfinite(v);
+  };
   while (std::getline(csv, line)) {
     const std::vector<std::string> row = split(line);
-    if (static_cast<int>(row.size()) <= last) continue;
-    try {
-      out[row[folder]] = {1e-3 * std::stod(row[height]), std::stod(row[height_error]), std::stod(row[profile_error])};
-    } catch (const std::exception&) {  // a damaged row keeps nothing: that setting needs its fields.h5
-    }
+    if (static_cast<int>(row.size()) <= last || (verdict >= 0 && row[verdict] == verdict_name(Verdict::Failed))) continue;
+    KeptProfile k;
+    double height_mm = 0;
+    if (!number(row[stiffness], k.stiffness_scale) || !number(row[step], k.step_scale) || !number(row[height], height_mm) ||
+        !number(row[height_error], k.height_error) || !number(row[profile_error], k.profile_error))
+      continue;
+    k.mean_height_m = 1e-3 * height_mm;
+    out.by_folder[row[folder]] = k;
+    if (role >= 0 && row[role] == kReferenceRole) out.reference = row[folder];
   }
   return out;
 }

@@ -29,7 +29,8 @@ struct AccuracySetting {
   double psi = 0, psi_standard_error = 0;  // specific damping capacity and its error over the cycles
   double mean_height_m = 0;                // centre of mass of the time-averaged phi(z) above the floor
   std::vector<double> phi_profile;         // time-averaged phi(z)
-  bool profile_kept = false;  // no fields.h5 here: the height and profile errors as accuracy.csv kept them
+  bool profile_kept = false;   // no fields.h5 here: the height and profile errors as accuracy.csv kept them
+  std::string kept_reference;  // the folder those kept errors were taken against ("" : none kept)
   Phase phase = Phase::solid;
   double wall_s = 0, dt_s = 0, max_overlap_over_d = 0, residual = 0;
   double cpu_s = -1;    // the run's CPU time (summary.json's process_cpu_s), -1: not recorded
@@ -73,13 +74,18 @@ double run_to_run_spread(const std::vector<AccuracySetting>& s);
 // The height of the centroid of phi(z) sampled at z_k = (k + 0.5) dz.
 double profile_centroid_m(const std::vector<double>& phi, double dz_m);
 
-// What accuracy.csv keeps of a setting's profile against the reference, by folder: a study whose
-// fields.h5 files are not here (a fresh clone keeps the summaries and the table) is judged and
-// drawn again from it.
+// What accuracy.csv keeps of each setting's profile against the reference: a study whose fields.h5
+// files are not here (a fresh clone keeps the summaries and the table) is judged and drawn again
+// from it, where the setting and the reference are the ones the table was written for.
 struct KeptProfile {
-  double mean_height_m = 0, height_error = 0, profile_error = 0;
+  double stiffness_scale = 0, step_scale = 0, mean_height_m = 0, height_error = 0, profile_error = 0;
 };
-using KeptProfiles = std::map<std::string, KeptProfile>;
+struct KeptProfiles {
+  std::map<std::string, KeptProfile> by_folder;  // the settings that ran
+  std::string reference;                         // the reference's folder ("" : the table does not say)
+};
+// The failure of a setting whose profile is neither here nor kept: the study cannot be judged here.
+inline constexpr const char* kNoProfile = "no fields.h5, and accuracy.csv keeps no profile of this setting";
 
 // One setting's measurements from its run folder (summary.json and fields.h5, else its row of
 // `kept`): ok false, with the failure, when the run failed or was not analysed.
@@ -88,8 +94,8 @@ AccuracySetting read_accuracy_setting(const std::filesystem::path& dir, double s
 
 // accuracy.csv: a row per setting, `reference` its index; written aside and renamed.
 void write_accuracy_csv(const std::filesystem::path& file, const std::vector<AccuracySetting>& s, int reference);
-// Its profile columns, by folder (by the header's names: older tables have fewer columns); empty
-// where there is no table or it lacks them.
+// Its profile columns (by the header's names: older tables have fewer columns); a row with a cell
+// that is not a finite number, or of a failed setting, keeps nothing; empty where there is no table.
 KeptProfiles read_kept_profiles(const std::filesystem::path& file);
 
 }  // namespace rheomap

@@ -115,6 +115,48 @@ TEST(Accuracy, TheCheapestIsByItsStepsNotItsWallTime) {
   EXPECT_EQ(cheapest_within(s), 1);
 }
 
+// accuracy.csv read back for its profile columns, as untrusted text: by the header's names, a row
+// whose cells are not whole finite numbers (or of a failed setting) keeping nothing.
+TEST(Accuracy, TheTablesProfileColumnsAreReadByNameAndOddRowsKeepNothing) {
+  const fs::path file = fs::temp_directory_path() / ("rheomap_kept_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(file) << "folder,stiffness_scale,step_scale,mean_height_mm,height_error,profile_error,role,verdict\n"
+                         "p000,0.1,2,20.5,0.01,0.02,ladder,within\n"
+                         "p001,0.2,1,20.6,0,0,reference,within\n"
+                         "p002,0.1,1,20.4,0.01abc,0.02,ladder,within\n"  // text after the number
+                         "p003,0.1,0.5,nan,0.01,0.02,ladder,within\n"
+                         "p004,0.1,4,20.4,0.01,0.02,ladder,failed\n"
+                         "p005,0.1,8\n";  // short
+  const KeptProfiles k = read_kept_profiles(file);
+  EXPECT_EQ(k.reference, "p001");
+  ASSERT_EQ(k.by_folder.size(), 2u);
+  EXPECT_NEAR(k.by_folder.at("p000").mean_height_m, 0.0205, 1e-12);
+  EXPECT_EQ(k.by_folder.at("p000").profile_error, 0.02);
+  std::ofstream(file) << "folder,stiffness_scale,step_scale,mean_height_mm\np000,0.1,2,20.5\n";  // no error columns
+  EXPECT_TRUE(read_kept_profiles(file).by_folder.empty());
+  EXPECT_TRUE(read_kept_profiles(file.string() + ".missing").by_folder.empty());
+  fs::remove(file);
+}
+
+// Kept errors stand only against the reference they were taken against; against another they are
+// unknown, and no tolerance accepts an unknown.
+TEST(Accuracy, KeptErrorsAgainstAnotherReferenceAreUnknown) {
+  const std::vector<double> phi = {0.5, 0.5, 0.2, 0.0};
+  std::vector<AccuracySetting> s = {setting(1e-3, 1, 1.00, 2, {}), setting(1e-2, 0.5, 1.00, 10, {})};
+  for (auto& x : s) x.profile_kept = true, x.height_error = x.profile_error = 0.001;
+  s[0].folder = "p000", s[1].folder = "p001";
+  s[0].kept_reference = s[1].kept_reference = "p001";
+  std::vector<AccuracySetting> stale = s;
+  compare_to_reference(s, 1);
+  EXPECT_EQ(s[0].profile_error, 0.001);
+  judge_settings(s, 1, 0.03, 0.005);
+  EXPECT_EQ(s[0].verdict, Verdict::Within);
+  stale[0].kept_reference = "p009";  // written when another setting was the reference
+  compare_to_reference(stale, 1);
+  EXPECT_TRUE(std::isnan(stale[0].profile_error));
+  judge_settings(stale, 1, 0.03, 0.005);
+  EXPECT_NE(stale[0].verdict, Verdict::Within);
+}
+
 TEST(Accuracy, CommandWritesTheTableAndThePicture) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_accuracy_" + std::to_string(::getpid()));
   fs::remove_all(dir);
