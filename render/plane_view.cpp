@@ -42,6 +42,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <filesystem>
 
 #include "render/round_numbers.hpp"
@@ -556,6 +557,8 @@ void PlaneView::add_filled_contours(const PlaneGrid& g, const std::vector<double
 
 void PlaneView::add_iso_lines(const PlaneGrid& g, const std::vector<double>& values, const std::vector<double>& levels,
                               const std::vector<std::string>& labels, Rgb colour, int font_px, const std::vector<char>& hidden) {
+  if (!hidden.empty() && hidden.size() != static_cast<std::size_t>(g.nx) * g.nz)
+    throw std::invalid_argument("add_iso_lines: the hidden mask is not one value per node");
   auto hidden_at = [&](const double* p) {
     if (hidden.empty()) return false;
     const int i = std::clamp(static_cast<int>(std::lround((p[0] - g.x0) / g.dx)), 0, g.nx - 1),

@@ -110,7 +110,7 @@ class PlaneView {
                            ColourMap map);
   // Iso-lines at the levels, each labelled (labels[k], on a white box) where it passes nearest the
   // middle with its label clear of every text drawn so far. hidden: empty, or per node 1 where no
-  // line is drawn (a stretch whose nearer end is nearest such a node is left out).
+  // line is drawn (a segment with an end nearest such a node is left out).
   void add_iso_lines(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,
                      const std::vector<std::string>& labels, Rgb colour, int font_px, const std::vector<char>& hidden = {});
   // A picture shown on the world rectangle (thumbnails in a montage).

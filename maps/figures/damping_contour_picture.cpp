@@ -126,10 +126,9 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   std::vector<double> log_psi(psi.size());
   for (std::size_t c = 0; c < psi.size(); ++c)
     log_psi[c] = std::isfinite(psi[c]) ? std::log10(std::max(psi[c], levels.front())) : std::nan("");
-  fill_missing(log_psi, nx, nz);
   std::vector<double> log_levels_;
   for (double l : levels) log_levels_.push_back(std::log10(l));
-  const int W = 1280, H = 800;
+  const int W = 1280, H = 800, key_left = W - 300;  // the key's column: the band bar and the notes
   render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
   render::PlaneView view(ctx, {0, 0, double(nx), double(nz)}, {150, 110, W - 330, H - 90});
   const render::PlaneGrid nodes{(nx - 1) * kUpsample + 1, (nz - 1) * kUpsample + 1, 0.5, 0.5, 1.0 / kUpsample, 1.0 / kUpsample};
@@ -141,7 +140,8 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   bool any_solid = false;
   for (std::size_t c = 0; c < moving.size(); ++c)
     if (cat[c] == solid) moving[c] = std::nan(""), any_solid = true;
-  fill_missing(moving, nx, nz);
+  fill_missing(moving, nx, nz);  // a cell without psi (failed) filled from the moving beds beside it
+  fill_missing(log_psi, nx, nz);
   const std::vector<double> lines = upsampled(any_solid && std::isfinite(moving.front()) ? moving : log_psi, nx, nz);
   std::vector<double> fine = lines;
   std::vector<char> resting(fine.size(), 0);  // the nodes inside a resting bed's cell: no iso-line there
@@ -177,8 +177,8 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
         view.add_filled_rectangle({cut(i, x0, x1), cut(k, z0, z1), cut(i + 1.0, x0, x1), cut(k + 1.0, z0, z1)}, black, 1);
         view.add_text("failed", static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - 6, 12, {255, 255, 255}, 1);
       }
-  // Each region's phase named at its innermost cell, largest regions first; a name that would
-  // cover another is left to the phase map's legend.
+  // Each region's phase named at its innermost cell, largest regions first, else (a region of the
+  // last column) beside the frame; a name that would cover another is left to the phase map's legend.
   for (const auto& cells : regions(cat, nx, nz)) {
     if (cat[cells.front()] == failed) continue;  // named in its cells
     std::vector<std::pair<int, int>> inner;  // (same-region neighbours, cell): the innermost first
@@ -207,7 +207,8 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
       if (named || c % nx != nx - 1) continue;
       const double cz = (cut(c / nx, z0, z1) + cut(c / nx + 1.0, z0, z1)) / 2, cx = (cut(nx - 1, x0, x1) + x1) / 2;
       const int x = static_cast<int>(view.px_x(x1)) + 14, y = static_cast<int>(view.px_y(cz)) - font / 2;
-      if (!view.clear_of_text(render::PlaneView::estimated_box(name, x, y, font, 0))) continue;
+      const render::PixelRect box = render::PlaneView::estimated_box(name, x, y, font, 0);
+      if (!view.clear_of_text(box) || box.right >= key_left) continue;  // clear of the band bar and notes drawn later
       view.add_polyline({cx, x1 + 10 / view.px_per_m()}, {cz, cz}, {20, 20, 20}, 1.5);
       view.add_text(name, x, y, font, {20, 20, 20}, 0);
       named = true;
@@ -223,7 +224,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
       for (int i = 0; i < nx; ++i)
         if (const int q = p.point[static_cast<std::size_t>(k) * nx + i]; q >= 0 && t.points[q].summary)
           view.add_filled_rectangle({i + 0.47, k + 0.47, i + 0.53, k + 0.53}, {20, 20, 20});
-    view.add_text("dots: the points run (refined map)", W - 300, 95, font, {20, 20, 20}, 0);
+    view.add_text("dots: the points run (refined map)", key_left, 95, font, {20, 20, 20}, 0);
   }
   // The points' typical uncertainty beside the bands: a band finer than it is noise, not design.
   std::vector<double> relative, absolute;
@@ -238,9 +239,9 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     };
     char b[64];
     std::snprintf(b, sizeof b, "95 %% intervals: ±%.2g %% of ψ (median)", 100 * median(relative));
-    view.add_text(b, W - 300, 120, font, {20, 20, 20}, 0);
+    view.add_text(b, key_left, 120, font, {20, 20, 20}, 0);
     if (!log_scale && median(absolute) > levels[1] - levels[0])  // an even step finer than the points are known
-      view.add_text("wider than a band: the bands\ndo not tell the points apart", W - 300, 100 - font, font, {214, 39, 40}, 0);
+      view.add_text("wider than a band: the bands\ndo not tell the points apart", key_left, 100 - font, font, {214, 39, 40}, 0);
   }
   std::vector<render::Rgb> bands;
   std::vector<std::string> edges;
@@ -249,7 +250,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   for (double l : levels) edges.push_back(level_text(l));
   if (lo <= kPsiFloor) edges.front() = "≤ " + edges.front();  // resting beds' bounds, drawn at the floor
   const std::string scale = log_scale ? " (log scale)" : " (linear scale)";
-  view.add_band_bar(bands, edges, "ψ" + scale, {W - 290, 160, W - 250, H - 160}, 15);
+  view.add_band_bar(bands, edges, "ψ" + scale, {key_left + 10, 160, key_left + 50, H - 160}, 15);
   view.add_text(title + scale + (boundaries ? "; white lines: phase boundaries" : "; one phase throughout"), 150, H - 50, 20,
                 {20, 20, 20});
   return view.render();

@@ -43,7 +43,7 @@ double robust_max(const std::vector<double>& v) {
 FieldScale field_colour_scale(const std::vector<double>& v) {
   const double hi = robust_max(v), lo = percentile(v, 0.01);
   // A hot floor under a cold cluster spans decades: a linear scale draws the cluster in one shade.
-  if (lo > 0 && hi / lo > kLogScaleSpan) return {std::max(lo, hi * 1e-4), hi, true};
+  if (lo > 0 && hi / lo > kLogScaleSpan) return {std::max(lo, hi / kLogScaleDepth), hi, true};
   return {0.0, hi, false};
 }
 

@@ -82,13 +82,13 @@ render::Image montage_picture(const fs::path& dir, const SweepTable& t, const Sw
   }
   const double tw = 1.65, th = tw * kTileH / kTileW;  // a tile in world units; above it, its psi
   const double cw = tw + 0.1, ch = th + 0.3;
-  // The picture as tall as its rows need (a line of points left two thirds of 1300 px white), but
+  // The picture as tall as its rows need (a line of points is one row, not a plane's height), but
   // tall enough for the key beside them.
-  const int W = 2000, margins = 110 + 90;
-  const double scale = std::min((W - 550) / (nx * cw), (1300.0 - margins) / (nz * ch));
-  const int H = std::clamp(static_cast<int>(std::ceil(nz * ch * scale)) + margins, 860, 1300);
+  const int W = 2000, left = 150, bottom = 110, right = 400, top = 90, tallest = 1300;
+  const double scale = std::min((W - left - right) / (nx * cw), double(tallest - bottom - top) / (nz * ch));
+  const int H = std::clamp(static_cast<int>(std::ceil(nz * ch * scale)) + bottom + top, 860, tallest);
   render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
-  render::PlaneView view(ctx, {0, 0, nx * cw, nz * ch}, {150, 110, W - 400, H - 90});
+  render::PlaneView view(ctx, {0, 0, nx * cw, nz * ch}, {left, bottom, W - right, H - top});
   const int font = std::max(render::kSmallestFontPx, static_cast<int>(std::min(view.px_per_m() * 0.17, 18.0)));
   std::vector<char> used(category_colours().size(), 0);
   bool any_unconverged = false, any_inferred = false;

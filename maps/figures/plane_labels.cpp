@@ -125,10 +125,11 @@ void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane&
                 ink, 0);
 }
 
-// Fritsch and Carlson (1980)'s slopes for unit spacing: the harmonic mean of the secants beside a
-// centre keeps the cubic from overshooting between increasing values.
+// Fritsch and Butland (1984)'s slopes for unit spacing: the harmonic mean of the secants beside a
+// centre keeps the cubic within Fritsch and Carlson (1980)'s monotone region.
 double axis_value_at(const std::vector<double>& vals, double c) {
   const int n = static_cast<int>(vals.size());
+  if (n < 2) return n ? vals[0] : std::nan("");  // no steps to follow
   auto secant = [&](int k) { return vals[k + 1] - vals[k]; };  // per cell: the centres are 1 apart
   auto slope = [&](int k) {  // at centre k
     if (k == 0) return secant(0);

@@ -39,7 +39,7 @@ render::Rgb pale(render::Rgb c);
 // An axis's value at cell coordinate c (cell k centred at k + 0.5, its value vals[k]): a monotone
 // cubic through the centres, so a line of constant Gamma crosses uneven steps (20, 30, 60 Hz)
 // smoothly (straight pieces between the centres kinked it at each), straight past the ends at the
-// end slopes, and straight between centres of even steps. vals must increase.
+// end slopes, and straight between centres of even steps. vals must increase, at least two of them.
 double axis_value_at(const std::vector<double>& vals, double c);
 // Its inverse: the cell coordinate of value v.
 double axis_cell_coordinate(const std::vector<double>& vals, double v);

@@ -184,7 +184,7 @@ TEST(Map, ALineOfPointsGetsItsMontageInOneRowAndItsDamping) {
   }
   EXPECT_EQ(runs, 3);
   // The picture as tall as its one row and the key need: the tiles fill a quarter of its height or
-  // more (on the 1300 px of a full plane they filled a fifth, the rest white).
+  // more (drawn at a full plane's height, most of it was white).
   EXPECT_LT(montage.height, 1000);
   EXPECT_GT(y_hi - y_lo, montage.height / 4);
   fs::remove_all(dir);

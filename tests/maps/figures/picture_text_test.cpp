@@ -182,7 +182,7 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
 }
 
 // A resting bed's psi is a bound and its edge a phase transition: its cell is one band up to the
-// boundary (bilinear bands from 0.002 to the neighbours' 4 crossed it with six) and no iso-line or
+// boundary (bilinear bands from 0.002 to the neighbours' 4 crossed it with most of the scale) and no iso-line or
 // its label lies inside it.
 TEST(Pictures, TheDampingContourDrawsARestingBedInItsOwnBandUpToItsBoundary) {
   const fs::path dir = make_plane();
@@ -218,7 +218,9 @@ TEST(Pictures, TheDampingContourNamesACornerRegionBesideTheFrame) {
   expect_legible_text(img);
   // The frame ends at the last column's middle (under the label "5"), the band bar's title beyond.
   auto text = [&](const std::string& s) {
-    return *std::find_if(img.texts.begin(), img.texts.end(), [&](const TextBox& b) { return b.text == s; });
+    const auto at = std::find_if(img.texts.begin(), img.texts.end(), [&](const TextBox& b) { return b.text == s; });
+    EXPECT_NE(at, img.texts.end()) << "no text \"" << s << "\"";
+    return at == img.texts.end() ? TextBox{} : *at;
   };
   const int frame_right = (text("5").left + text("5").right) / 2, bar_left = text("ψ (log scale)").left;
   const auto beside = std::find_if(img.texts.begin(), img.texts.end(), [&](const TextBox& b) {
