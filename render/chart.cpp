@@ -160,17 +160,18 @@ Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const st
 std::vector<double> log_ticks(double lo, double hi) {
   // Within a factor of 2.5 the 1-2-5 values could leave the points a third of the axis (30-44 Hz on
   // 20-50): even steps of 1, 2 or 5 x 10^n instead.
+  // The ends beyond the data by a margin (a point on the axis line is half hidden).
+  const double margin = 0.03 * std::max(hi - lo, 0.3);
   if (hi > lo && hi - lo < std::log10(2.5)) {
-    double a = std::pow(10.0, lo), b = std::pow(10.0, hi);
+    double a = std::pow(10.0, lo - margin), b = std::pow(10.0, hi + margin);
     int n = 0;
     nice_range(a, b, n);
     std::vector<double> t;
     for (int k = 0; k < n && a > 0; ++k) t.push_back(std::log10(a + k * (b - a) / (n - 1)));
     if (t.size() >= 2) return t;
   }
-  // The ends on the round values nearest outside the data and a margin (a point on the axis line is
-  // half hidden; 15-150 Hz ends on 12-200, not 10-200), the ticks between them on the 1-2-5 values.
-  const double margin = 0.03 * std::max(hi - lo, 0.3);
+  // The ends on the round values nearest outside that (15-150 Hz ends on 12-200, not 10-200), the
+  // ticks between them on the 1-2-5 values.
   lo -= margin, hi += margin;
   auto values = [&](std::initializer_list<double> mantissas) {
     std::vector<double> all;
@@ -198,10 +199,9 @@ std::vector<double> log_ticks(double lo, double hi) {
   }
   return t;
 }
-bool end_label_crowded(const std::vector<double>& ticks, std::size_t k) {
-  constexpr double kNearest = 0.15;  // decades: closer, an end's label touches its neighbour's
-  if (ticks.size() < 3 || (k != 0 && k + 1 != ticks.size())) return false;
-  return k == 0 ? ticks[1] - ticks[0] < kNearest : ticks[k] - ticks[k - 1] < kNearest;
+bool end_label_crowded(const std::vector<double>& tick_px, std::size_t k, double room_px) {
+  if (tick_px.size() < 3 || (k != 0 && k + 1 != tick_px.size())) return false;
+  return std::fabs(tick_px[k] - tick_px[k == 0 ? 1 : k - 1]) < room_px;
 }
 namespace {
 // A tick's value as written: plainly from 0.001 to 10^4, else as 2×10⁶ (`%g`'s 2e+06 reads poorly).
@@ -268,16 +268,21 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   // The ticks labelled with their values, a light grid line at each.
   const int font = std::max(kSmallestFontPx, ctx.height() / 50);
   const Rgb grid{215, 215, 215}, ink{25, 25, 25};
+  // An end's label only where it keeps clear of its neighbour's (x: their half widths and a gap).
+  std::vector<double> x_px, y_px;
+  double x_room = 0;
+  for (double v : xt) x_px.push_back(f.view->px_x(f.wx(v))), x_room = std::max<double>(x_room, PlaneView::text_width_px(tick_text(v), font));
+  for (double v : yt) y_px.push_back(f.view->px_y(f.wy(v)));
   for (std::size_t k = 0; k < xt.size(); ++k) {
     const double v = xt[k], x = f.wx(v);
     if (v > xl && v < xh) f.view->add_polyline({x, x}, {0, kHeight}, grid, 1);
-    if (!end_label_crowded(xt, k))
+    if (!end_label_crowded(x_px, k, x_room + 8))
       f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(0)) - font - 10, font, ink, 1);
   }
   for (std::size_t k = 0; k < yt.size(); ++k) {
     const double v = yt[k], y = f.wy(v);
     if (v > yl && v < yh) f.view->add_polyline({0, f.width}, {y, y}, grid, 1);
-    if (!end_label_crowded(yt, k))
+    if (!end_label_crowded(y_px, k, font + 4))
       f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(0)) - 8, static_cast<int>(f.view->px_y(y)) - font / 2, font, ink, 2);
   }
   for (const auto& l : lines) {

@@ -54,8 +54,9 @@ struct LevelLine {
 // over more than two decades the decades alone between those ends; within a factor of 2.5 even
 // 1-2-5 x 10^n steps.
 std::vector<double> log_ticks(double lo, double hi);
-// Whether tick k, an end, lies too near its neighbour for both labels (the end's is left out).
-bool end_label_crowded(const std::vector<double>& ticks, std::size_t k);
+// Whether tick k (ticks at pixels tick_px), an end, lies within room_px of its neighbour: too near
+// for both labels (the end's is left out).
+bool end_label_crowded(const std::vector<double>& tick_px, std::size_t k, double room_px);
 // y_covers: values the y axis covers besides the points' (panels side by side on one range); <= 0: none.
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
                    const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {},

@@ -287,15 +287,15 @@ TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRange) {
   // Data on decades: the ends just beyond them, not a whole decade further (0.1-1000).
   EXPECT_EQ(tick_values(1, 100), (std::vector<double>{0.8, 1, 10, 100, 120}));
   EXPECT_EQ(tick_values(1e-4, 0.1), (std::vector<double>{8e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.15}));
-  // An end a hair from a tick keeps its place but not its label (120 beside 100).
-  const std::vector<double> decades{std::log10(0.8), 0, 1, 2, std::log10(120)};
-  EXPECT_TRUE(rheomap::render::end_label_crowded(decades, 0) && rheomap::render::end_label_crowded(decades, 4));
-  EXPECT_FALSE(rheomap::render::end_label_crowded(decades, 1) || rheomap::render::end_label_crowded(decades, 2));
-  const std::vector<double> paper{std::log10(12), std::log10(20), std::log10(50), 2, std::log10(200)};
-  EXPECT_FALSE(rheomap::render::end_label_crowded(paper, 0) || rheomap::render::end_label_crowded(paper, 4));
+  // An end a hair from a tick keeps its place but not its label (120 beside 100, 25 px apart).
+  const std::vector<double> px{100, 125, 400, 675, 700};
+  EXPECT_TRUE(rheomap::render::end_label_crowded(px, 0, 30) && rheomap::render::end_label_crowded(px, 4, 30));
+  EXPECT_FALSE(rheomap::render::end_label_crowded(px, 1, 30) || rheomap::render::end_label_crowded(px, 2, 30));
+  EXPECT_FALSE(rheomap::render::end_label_crowded(px, 0, 20));
   // A frequency sweep of 30-44 Hz: its own steps, not 20-50.
-  EXPECT_EQ(tick_values(30, 44), (std::vector<double>{30, 35, 40, 45}));
-  EXPECT_EQ(tick_values(0.0051, 0.0062), (std::vector<double>{0.005, 0.0055, 0.006, 0.0065}));
+  EXPECT_EQ(tick_values(30, 44), (std::vector<double>{25, 30, 35, 40, 45}));  // 30 itself is not on the frame
+  EXPECT_EQ(tick_values(0.0051, 0.0062), (std::vector<double>{0.0045, 0.005, 0.0055, 0.006, 0.0065}));
+  EXPECT_EQ(tick_values(26, 32), (std::vector<double>{24, 26, 28, 30, 32, 34}));  // a host's frequencies
 }
 
 namespace rheomap::render {
