@@ -208,7 +208,8 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
       const double cz = (cut(c / nx, z0, z1) + cut(c / nx + 1.0, z0, z1)) / 2, cx = (cut(nx - 1, x0, x1) + x1) / 2;
       const int x = static_cast<int>(view.px_x(x1)) + 14, y = static_cast<int>(view.px_y(cz)) - font / 2;
       const render::PixelRect box = render::PlaneView::estimated_box(name, x, y, font, 0);
-      if (!view.clear_of_text(box) || box.right >= key_left) continue;  // clear of the band bar and notes drawn later
+      // Clear of the band bar and notes drawn later, by the name's measured width (the estimate runs long).
+      if (!view.clear_of_text(box) || x + render::PlaneView::text_width_px(name, font) >= key_left) continue;
       view.add_polyline({cx, x1 + 10 / view.px_per_m()}, {cz, cz}, {20, 20, 20}, 1.5);
       view.add_text(name, x, y, font, {20, 20, 20}, 0);
       named = true;

@@ -227,6 +227,10 @@ TEST(Pictures, TheDampingContourNamesACornerRegionBesideTheFrame) {
     return b.text == "undulations" && b.left > frame_right && b.right < bar_left;
   });
   ASSERT_NE(beside, img.texts.end()) << "the corner's region is not named beside the frame";
+  // The longest name too, where it fits before the key (bidirectional Leidenfrost at the top right).
+  EXPECT_TRUE(std::any_of(img.texts.begin(), img.texts.end(), [&](const TextBox& b) {
+    return b.text == "bidirectional Leidenfrost" && b.left > frame_right && b.right < bar_left;
+  }));
   // At the top row's height: between the rows f = 80 Hz and f = 100 Hz (its label the frame's top).
   const int middle = (beside->bottom + beside->top) / 2;
   EXPECT_GT(middle, (text("80").bottom + text("80").top) / 2);
