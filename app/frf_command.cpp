@@ -1,7 +1,7 @@
 // rheomap frf SCENE.toml --out DIR --from HZ --to HZ: the host's frequency response. The scene's
 // host (its [host] section) is run at each frequency (a sweep of drive.frequency_hz, one point
-// folder each); each run's steady amplitude and lag with their intervals (maps/analysis/
-// host_response.hpp), the empty host's and the rigid added mass's exact response beside them, the
+// folder each); each run's steady amplitude and lag with their intervals, as its analysis wrote
+// them into its summary.json (maps/analysis/host_response.hpp), the empty host's and the rigid added mass's exact response beside them, the
 // peak, the effective damping ratio and the resonance shift: frf.csv, frf.json, frf.png.
 #include <algorithm>
 #include <cmath>
@@ -14,11 +14,11 @@
 #include "app/output_folder.hpp"
 #include "app/point_process.hpp"
 #include "maps/analysis/host_response.hpp"
+#include "maps/analysis/run_summary.hpp"
 #include "maps/figures/drawing_errors.hpp"
 #include "maps/figures/frf_picture.hpp"
 #include "maps/sweep/sweep_run.hpp"
 #include "render/image.hpp"
-#include "sim/run_file.hpp"
 
 namespace rheomap {
 namespace fs = std::filesystem;
@@ -167,14 +167,17 @@ int frf_command(const FrfArgs& a) {
   for (std::size_t first = 0; first < spec.points.size(); first += a.points) {
     std::vector<MeasuredResponse> measured;
     double particle_mass_kg = 0;
-    for (std::size_t k = first; k < first + a.points; ++k) {
-      try {
-        const RunReader run(run_file_path((fs::path(a.out) / spec.points[k].folder).string()).string());
-        measured.push_back(measure_host_response(run));
-        particle_mass_kg = run.total_mass_kg();
-      } catch (const h5::Error& e) {
-        std::fprintf(stderr, "rheomap frf: %s (left out)\n", e.what());
+    for (std::size_t k = first; k < first + a.points; ++k) {  // from each run's summary: no run file needed
+      const fs::path dir = fs::path(a.out) / spec.points[k].folder;
+      const auto summary = RunSummary::read(RunSummary::in(dir));
+      const auto response = summary ? summary->host_response() : std::nullopt;
+      if (!response) {
+        std::fprintf(stderr, "rheomap frf: %s: no host response in its summary (left out; `rheomap analyze %s` measures it "
+                             "from its run.h5)\n", dir.c_str(), dir.c_str());
+        continue;
       }
+      measured.push_back(*response);
+      particle_mass_kg = summary->total_mass_kg().value_or(0);
     }
     const Scene scene = load_scene_file(a.scene, spec.points[first].overrides);  // its host, designed or not
     designs.push_back({design_axes ? design_name(spec, spec.points[first], design_axes) : "",

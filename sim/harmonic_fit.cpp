@@ -1,6 +1,7 @@
 #include "sim/harmonic_fit.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace rheomap {
 
@@ -32,10 +33,21 @@ bool HarmonicFit::solve(double& amplitude_m, double& lag_rad) const {
   return true;
 }
 
-SteadyAmplitude steady_amplitude(const std::vector<double>& amplitude_m) {
-  SteadyAmplitude s;
-  s.cut = mser5_cut(amplitude_m);
-  s.amplitude_m = batch_means_interval(std::vector<double>(amplitude_m.begin() + s.cut.start, amplitude_m.end()));
+SteadyResponse steady_response_of(const std::vector<double>& amplitude_m, const std::vector<double>& lag_rad) {
+  std::vector<double> x, lag;
+  for (std::size_t c = 0; c < amplitude_m.size() && c < lag_rad.size(); ++c)
+    if (std::isfinite(amplitude_m[c]) && std::isfinite(lag_rad[c])) x.push_back(amplitude_m[c]), lag.push_back(lag_rad[c]);
+  SteadyResponse s;
+  s.fitted_cycles = static_cast<int>(x.size());
+  if (x.empty()) return s;
+  constexpr double kTurn = 2 * std::numbers::pi;
+  const double last = lag.back();
+  for (double& l : lag) l += kTurn * std::round((last - l) / kTurn);
+  s.cut = mser5_cut(x);
+  const auto from = static_cast<long>(s.cut.start);
+  s.amplitude_m = batch_means_interval(std::vector<double>(x.begin() + from, x.end()));
+  s.lag_rad = batch_means_interval(std::vector<double>(lag.begin() + from, lag.end()));
+  s.lag_rad.mean -= kTurn * std::round(s.lag_rad.mean / kTurn);
   return s;
 }
 

@@ -51,16 +51,19 @@ bool psi_converged(const CycleSeries& c, const RunControlSpec& rc) {
          !c.levels.two_levels && c.psi && c.psi_half_width && *c.psi_half_width <= psi_tolerance(rc, *c.psi);
 }
 
+namespace {
+bool host_response_known(const SteadyResponse& a, const RunControlSpec& rc) {
+  return a.stationary() && a.stationary_cycles() >= rc.min_stationary_cycles && a.amplitude_m.half_width >= 0 &&
+         a.amplitude_m.half_width <= rc.tolerance * std::fabs(a.amplitude_m.mean);
+}
+}  // namespace
+
 StopReason judge_host_stop(const std::vector<CycleRecord>& cycles, const RunControlSpec& rc) {
   if (static_cast<int>(cycles.size()) < rc.min_stationary_cycles) return StopReason::Running;
-  std::vector<double> x;  // the cycles fitted (rheomap frf leaves out the same)
-  for (const auto& c : cycles)
-    if (std::isfinite(c.host_amplitude_m) && std::isfinite(c.host_lag_rad)) x.push_back(c.host_amplitude_m);
-  const SteadyAmplitude a = steady_amplitude(x);
-  const bool known = a.cut.judged && a.cut.stationary &&
-                     static_cast<int>(x.size() - a.cut.start) >= rc.min_stationary_cycles && a.amplitude_m.half_width >= 0 &&
-                     a.amplitude_m.half_width <= rc.tolerance * std::fabs(a.amplitude_m.mean);
-  return known ? StopReason::Converged : StopReason::Running;
+  std::vector<double> x(cycles.size()), lag(cycles.size());
+  std::transform(cycles.begin(), cycles.end(), x.begin(), [](const CycleRecord& c) { return c.host_amplitude_m; });
+  std::transform(cycles.begin(), cycles.end(), lag.begin(), [](const CycleRecord& c) { return c.host_lag_rad; });
+  return host_response_known(steady_response_of(x, lag), rc) ? StopReason::Converged : StopReason::Running;
 }
 
 StopReason judge_stop(const std::vector<CycleRecord>& cycles, double reference_energy_J, const RunControlSpec& rc) {

@@ -53,7 +53,8 @@ StopReason judge_stop(const std::vector<CycleRecord>& cycles, double reference_e
 
 // A host's run is judged on what it is run for, the host's amplitude per cycle: Converged once that
 // series is judged stationary, holds min_stationary_cycles after its cut, and its mean's 95 %
-// half-width is within tolerance x the mean (rheomap frf reads the same series the same way).
+// half-width is within tolerance x the mean (sim/harmonic_fit.hpp's steady_response_of: the run's
+// analysis reports that fit over the cycles judged, so the stop and the result agree).
 StopReason judge_host_stop(const std::vector<CycleRecord>& cycles, const RunControlSpec& rc);
 
 }  // namespace rheomap

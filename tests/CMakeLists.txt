@@ -37,6 +37,7 @@ rheomap_test(maps/analysis/cg_test rheomap_analysis)
 rheomap_test(maps/analysis/analysis_test rheomap_analysis)
 rheomap_test(maps/analysis/body_order_test rheomap_analysis)
 rheomap_test(maps/analysis/accuracy_test rheomap_analysis rheomap_render)
+rheomap_test(maps/analysis/host_response_test rheomap_analysis)
 rheomap_renders(accuracy_test)
 
 rheomap_test(maps/sweep/refined_plane_test rheomap_sweep)

@@ -12,32 +12,29 @@
 #include "sim/harmonic_fit.hpp"
 
 namespace rheomap {
-MeasuredResponse measure_host_response(const RunReader& run) {
+MeasuredResponse measured_response(double frequency_hz, const SteadyResponse& s) {
   MeasuredResponse m;
-  m.frequency_hz = run.scene().drive.frequency_hz;
-  const auto fitted = run.cycles("host_amplitude_m"), fitted_lag = run.cycles("host_lag_rad");
-  std::vector<double> amplitude, lag;
-  for (std::size_t c = 0; c < fitted.size() && c < fitted_lag.size(); ++c)
-    if (std::isfinite(fitted[c]) && std::isfinite(fitted_lag[c])) amplitude.push_back(fitted[c]), lag.push_back(fitted_lag[c]);
-  m.cycles = static_cast<int>(amplitude.size());
-  if (amplitude.empty()) return m;
-  // Each lag taken within pi of the last cycle's: while the ringing beats against the drive the
-  // fitted lag turns through whole turns, which must not be counted.
-  constexpr double kTurn = 2 * std::numbers::pi;
-  const double last = lag.back();
-  for (double& l : lag) l += kTurn * std::round((last - l) / kTurn);
-  const SteadyAmplitude steady = steady_amplitude(amplitude);
-  m.warm_up_cycles = static_cast<int>(steady.cut.start);
-  m.stationary = steady.cut.judged && steady.cut.stationary;
-  const MeanInterval li = batch_means_interval(std::vector<double>(lag.begin() + steady.cut.start, lag.end()));
-  m.amplitude_m = steady.amplitude_m.mean, m.amplitude_half_width_m = steady.amplitude_m.half_width;
-  m.lag_rad = li.mean - kTurn * std::round(li.mean / kTurn), m.lag_half_width_rad = li.half_width;  // in [-pi, pi]
+  m.frequency_hz = frequency_hz;
+  m.cycles = s.fitted_cycles, m.warm_up_cycles = static_cast<int>(s.cut.start), m.stationary = s.stationary();
+  m.amplitude_m = s.amplitude_m.mean, m.amplitude_half_width_m = s.amplitude_m.half_width;
+  m.lag_rad = s.lag_rad.mean, m.lag_half_width_rad = s.lag_rad.half_width;
   return m;
+}
+
+MeasuredResponse measure_host_response(const RunReader& run, int judged_cycles) {
+  auto x = run.cycles("host_amplitude_m"), lag = run.cycles("host_lag_rad");
+  if (judged_cycles > 0) {
+    x.resize(std::min(x.size(), static_cast<std::size_t>(judged_cycles)));
+    lag.resize(std::min(lag.size(), static_cast<std::size_t>(judged_cycles)));
+  }
+  return measured_response(run.scene().drive.frequency_hz, steady_response_of(x, lag));
 }
 
 namespace {
 // The largest of the sampled amplitudes, refined by the vertex of the parabola through it and its
-// neighbours where that lies between them.
+// neighbours in (f^2, 1 / X^2) where that lies between them: a linear oscillator driven by a force
+// has 1 / X^2 = ((k - M w^2)^2 + (c w)^2) / F^2, a parabola in w^2, so its peak is read exactly
+// from any three samples around it (a bed's response is read against that model).
 struct Peak {
   std::size_t top = 0;
   double frequency_hz = 0, amplitude_m = 0;
@@ -48,17 +45,15 @@ Peak peak_of(const std::vector<double>& f, const std::vector<double>& x) {
     if (x[i] > x[pk.top]) pk.top = i;
   const std::size_t top = pk.top;
   pk.frequency_hz = f[top], pk.amplitude_m = x[top];
-  if (top > 0 && top + 1 < x.size()) {
-    const double x0 = f[top - 1], x1 = f[top], x2 = f[top + 1];
-    const double y0 = x[top - 1], y1 = x[top], y2 = x[top + 1];
+  if (top > 0 && top + 1 < x.size() && x[top - 1] > 0 && x[top + 1] > 0) {
+    const double x0 = f[top - 1] * f[top - 1], x1 = f[top] * f[top], x2 = f[top + 1] * f[top + 1];
+    const double y0 = 1 / (x[top - 1] * x[top - 1]), y1 = 1 / (x[top] * x[top]), y2 = 1 / (x[top + 1] * x[top + 1]);
     const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
     const double A = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
     const double B = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
     const double C = (x1 * x2 * (x1 - x2) * y0 + x2 * x0 * (x2 - x0) * y1 + x0 * x1 * (x0 - x1) * y2) / d;
-    if (A < 0) {
-      const double xv = -B / (2 * A);
-      if (xv > x0 && xv < x2) pk.frequency_hz = xv, pk.amplitude_m = C - B * B / (4 * A);
-    }
+    const double xv = -B / (2 * A), least = C - B * B / (4 * A);
+    if (A > 0 && xv > x0 && xv < x2 && least > 0) pk.frequency_hz = std::sqrt(xv), pk.amplitude_m = 1 / std::sqrt(least);
   }
   return pk;
 }
@@ -75,15 +70,12 @@ FrequencyResponse frequency_response(const HostSpec& h, double particle_mass_kg,
   r.empty_peak_m = peak_steady_amplitude_m(h, h.mass_kg);
   const auto& p = r.points;
   if (p.empty()) return r;
-  std::vector<double> f, x, rigid;
-  for (const auto& q : p) {
-    f.push_back(q.frequency_hz), x.push_back(q.amplitude_m);
-    rigid.push_back(steady_response(h, h.mass_kg + particle_mass_kg, q.frequency_hz).amplitude_m);
-  }
+  std::vector<double> f, x;
+  for (const auto& q : p) f.push_back(q.frequency_hz), x.push_back(q.amplitude_m);
   const Peak peak = peak_of(f, x);
   const std::size_t top = peak.top;
   r.peak_hz = peak.frequency_hz, r.peak_amplitude_m = peak.amplitude_m, r.peak_half_width_m = p[top].amplitude_half_width_m;
-  r.rigid_peak_m = peak_of(f, rigid).amplitude_m;  // read as the runs are: most of the grid's error cancels
+  r.rigid_peak_m = peak_steady_amplitude_m(h, h.mass_kg + particle_mass_kg);
   // The SDOF's peak amplification Q = 1 / (2 zeta sqrt(1 - zeta^2)), solved for zeta (a base
   // excitation's transmissibility peaks at the same Q to first order in zeta).
   r.amplification = r.peak_amplitude_m / (h.base() ? h.base_amplitude_m : h.force_amplitude_N / k);
@@ -136,8 +128,7 @@ void FrequencyResponse::write_json(const std::string& path) const {
                                   {"from_half_power", zeta_half_power ? nlohmann::json(*zeta_half_power) : nlohmann::json()}};
   j["resonance_hz"] = {{"measured", peak_hz}, {"empty_host", empty_hz}, {"rigid_added_mass", rigid_hz}};
   j["peak_reduction"] = {{"against_empty_host", reduction_vs_empty()}, {"against_rigid_added_mass", reduction_vs_rigid()}};
-  // The rigid mass's peak read from its exact response at the runs' frequencies, as theirs is read.
-  j["reference_peak_amplitude_m"] = {{"empty_host_exact", empty_peak_m}, {"rigid_added_mass_sampled", rigid_peak_m}};
+  j["reference_peak_amplitude_m"] = {{"empty_host_exact", empty_peak_m}, {"rigid_added_mass_exact", rigid_peak_m}};
   std::ofstream(path) << j.dump(2) << '\n';
 }
 

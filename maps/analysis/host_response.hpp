@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/harmonic_fit.hpp"
 #include "sim/host.hpp"
 #include "sim/run_reader.hpp"
 
@@ -22,22 +23,24 @@ struct MeasuredResponse {
   int cycles = 0, warm_up_cycles = 0;
   bool stationary = false;  // the amplitude series no longer drifts after the cut
 };
-// From run.h5's per-cycle fits (/cycles/host_amplitude_m, host_lag_rad). Throws h5::Error for a file
+MeasuredResponse measured_response(double frequency_hz, const SteadyResponse& s);
+// From run.h5's per-cycle fits (/cycles/host_amplitude_m, host_lag_rad), over the first
+// judged_cycles (a converged stop's: what run control judged; 0: all). Throws h5::Error for a file
 // without them (a run from before 2026-12-21: run it again).
-MeasuredResponse measure_host_response(const RunReader& run);
+MeasuredResponse measure_host_response(const RunReader& run, int judged_cycles);
 
 struct FrequencyResponse {
   HostSpec host;
   double particle_mass_kg = 0;
   std::vector<MeasuredResponse> points;  // by frequency
-  double peak_hz = 0, peak_amplitude_m = 0;  // the largest, refined by a parabola through its neighbours
+  double peak_hz = 0, peak_amplitude_m = 0;  // the largest, refined through its neighbours (exact for a linear oscillator)
   double peak_half_width_m = -1;             // the 95 % half-width of the largest point's amplitude (-1: none)
   double amplification = 0;                 // at the peak: X k / F0 (force) or X / Y (base)
   double zeta_from_peak = 0;                // the SDOF whose peak amplification that is
   std::optional<double> zeta_half_power;    // (f2 - f1) / (2 f_peak), where both sides fall below peak / sqrt 2
   double empty_hz = 0, rigid_hz = 0;        // sqrt(k / M) and sqrt(k / (M + m)), / (2 pi)
   double empty_peak_m = 0;  // the empty host's exact peak
-  double rigid_peak_m = 0;  // the bed held rigid: its exact response at these frequencies, its peak read as the runs' is
+  double rigid_peak_m = 0;  // the bed held rigid: its exact peak
   // What the particles' motion takes off the peak: 1 - X_peak / X_peak of the same mass held rigid
   // (the damping a design buys beyond its mass), and against the empty host.
   double reduction_vs_rigid() const { return rigid_peak_m > 0 ? 1 - peak_amplitude_m / rigid_peak_m : 0.0; }

@@ -210,6 +210,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   const Scene& s = run.scene();
   if (run.frames() == 0 || s.drive.record_cycles == 0) throw h5::Error("the run has no recorded cycles to analyse");
   a.damping = damping_measures(run, opt.judged_cycles);
+  if (s.host.present()) a.host_response = measure_host_response(run, opt.judged_cycles);
   const double d = s.particles.mean_diameter_m();
   const cg::PlaneCells cells =
       cg::cells_for_box(s.container.size_m.x, s.container.size_m.y, s.container.size_m.z, opt.cell_over_d * d);

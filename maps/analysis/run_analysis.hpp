@@ -1,11 +1,13 @@
 #pragma once
 // One run's analysis: coarse-grained fields (time-averaged and by drive phase), damping measures,
 // order parameters and the phase label.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "maps/analysis/cg_fields.hpp"
 #include "maps/analysis/damping.hpp"
+#include "maps/analysis/host_response.hpp"
 #include "maps/analysis/phase.hpp"
 #include "maps/analysis/phase_classifier.hpp"
 #include "sim/run_reader.hpp"
@@ -29,6 +31,8 @@ struct RunAnalysis {
   // by cycle): a bed that lands every second cycle is seen landing.
   std::vector<cg::Fields> period_binned;
   OrderParameters order;
+  // A host's steady response over the cycles judged (the one its run control stopped on).
+  std::optional<MeasuredResponse> host_response;
   Phase phase = Phase::solid;
   // The phase rules read a bed under gravity along the drive; one without (weightless, or gravity
   // along another axis) gets no label, and this says why.

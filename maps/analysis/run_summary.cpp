@@ -308,6 +308,19 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
       {"two_levels", cs.levels.two_levels},
       {"levels_J", {cs.levels.low, cs.levels.high}},
       {"fraction_high", cs.levels.fraction_high}};
+  if (const auto& h = a.host_response) {
+    auto interval = [](double hw) { return hw >= 0 ? json(hw) : json(nullptr); };
+    j["host_response"] = {{"frequency_hz", h->frequency_hz},
+                          {"amplitude_m", h->amplitude_m},
+                          {"amplitude_half_width_95_m", interval(h->amplitude_half_width_m)},
+                          {"lag_rad", h->lag_rad},
+                          {"lag_half_width_95_rad", interval(h->lag_half_width_rad)},
+                          {"fitted_cycles", h->cycles},
+                          {"warm_up_cycles", h->warm_up_cycles},
+                          {"stationary", h->stationary}};
+  } else {
+    j.erase("host_response");
+  }
   j["apparent_mass_kg"] = finite_or_null(d.apparent_mass_kg.mean);
   j["phase_lag_rad"] = finite_or_null(d.phase_lag_rad.mean);
   j["damping"]["apparent_mass_kg"] = mean_spread(d.apparent_mass_kg);
@@ -364,6 +377,20 @@ std::optional<double> RunSummary::psi_upper_bound() const { return number_in(j_,
 std::string RunSummary::stop_reason() const { return field<std::string>(object_in(j_, "run_control"), "stop_reason", ""); }
 int RunSummary::cycles_run() const { return field(object_in(j_, "run_control"), "cycles_run", 0); }
 int RunSummary::judged_at_cycle() const { return field(object_in(j_, "run_control"), "judged_at_cycle", 0); }
+std::optional<MeasuredResponse> RunSummary::host_response() const {
+  const json& h = object_in(j_, "host_response");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  MeasuredResponse m;
+  m.frequency_hz = field(h, "frequency_hz", nan), m.amplitude_m = field(h, "amplitude_m", nan);
+  m.lag_rad = field(h, "lag_rad", nan);
+  if (!std::isfinite(m.frequency_hz) || !std::isfinite(m.amplitude_m) || !std::isfinite(m.lag_rad)) return std::nullopt;
+  m.amplitude_half_width_m = field(h, "amplitude_half_width_95_m", -1.0);
+  m.lag_half_width_rad = field(h, "lag_half_width_95_rad", -1.0);
+  m.cycles = field(h, "fitted_cycles", 0), m.warm_up_cycles = field(h, "warm_up_cycles", 0);
+  m.stationary = field(h, "stationary", false);
+  return m;
+}
+
 int RunSummary::judged_cycles() const { return stop_reason() == stop_reason_name(StopReason::Converged) ? judged_at_cycle() : 0; }
 std::optional<double> RunSummary::loss_factor() const { return number("loss_factor"); }
 std::optional<double> RunSummary::dissipated_per_cycle_J() const { return number("dissipated_per_cycle_J"); }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "maps/analysis/damping.hpp"
+#include "maps/analysis/host_response.hpp"
 #include "maps/analysis/phase.hpp"
 #include "sim/run.hpp"
 #include "sim/scene.hpp"
@@ -60,6 +61,9 @@ class RunSummary {
   // The order parameters that decided the label (summary.json's order_parameters), by name.
   static const std::vector<std::string>& order_parameter_names();
   std::optional<double> order_parameter(const std::string& name) const;
+  // A host's steady response as the analysis measured it (none: no host, or analysed before it was
+  // written: `rheomap analyze` writes it from run.h5).
+  std::optional<MeasuredResponse> host_response() const;
   std::optional<double> loss_factor() const;
   std::optional<double> dissipated_per_cycle_J() const;
   MeanSpread dissipated_over_cycles() const;  // the analysis's mean, spread and cycles of the wall work

@@ -9,6 +9,12 @@
 #include "render/headless_context.hpp"
 
 namespace rheomap {
+namespace {
+render::Rgb pale(render::Rgb c) {  // halfway to white
+  auto half = [](unsigned char v) { return static_cast<unsigned char>(v + (255 - v) / 2); };
+  return {half(c.r), half(c.g), half(c.b)};
+}
+}  // namespace
 
 render::Image frf_picture(const FrequencyResponse& r) {
   if (r.points.empty()) return {};
@@ -47,15 +53,23 @@ render::Image frf_designs_picture(const std::vector<DesignResponse>& designs) {
     const double f = lo * std::pow(hi / lo, double(k) / kCurve);
     empty.x.push_back(f), empty.y.push_back(1e3 * steady_response(host, host.mass_kg, f).amplitude_m);
   }
-  std::vector<render::PointSeries> series{empty};
+  std::vector<render::PointSeries> series{empty}, held;
   const int n = static_cast<int>(designs.size());
   for (int d = 0; d < n; ++d) {
     const FrequencyResponse& r = designs[d].response;
     if (r.points.empty()) continue;
     char name[160];
     std::snprintf(name, sizeof name, "%s: %.1f %%", designs[d].name.c_str(), 100 * r.reduction_vs_rigid());
-    // Ordered designs in ordered colours (the sequential map), as the damping curves' amplitudes.
-    auto s = render::PointSeries::named(name, render::map_colour(render::ColourMap::Sequential, n > 1 ? 0.85 * d / (n - 1) : 0.0));
+    // Ordered designs in ordered colours (the sequential map), as the damping curves' amplitudes;
+    // each one's mass held rigid (what its reduction is read against) a paler curve of its colour.
+    const render::Rgb colour = render::map_colour(render::ColourMap::Sequential, n > 1 ? 0.85 * d / (n - 1) : 0.0);
+    auto rigid = render::PointSeries::named(designs[d].name + ", held rigid (exact)", pale(colour), true, false);
+    for (int k = 0; k <= kCurve; ++k) {
+      const double f = lo * std::pow(hi / lo, double(k) / kCurve);
+      rigid.x.push_back(f), rigid.y.push_back(1e3 * steady_response(host, host.mass_kg + r.particle_mass_kg, f).amplitude_m);
+    }
+    held.push_back(std::move(rigid));
+    auto s = render::PointSeries::named(name, colour);
     for (const auto& q : r.points) {
       const double hw = std::max(0.0, q.amplitude_half_width_m);
       s.x.push_back(q.frequency_hz), s.y.push_back(1e3 * q.amplitude_m);
@@ -64,6 +78,7 @@ render::Image frf_designs_picture(const std::vector<DesignResponse>& designs) {
     }
     series.push_back(std::move(s));
   }
+  series.insert(series.begin() + 1, held.begin(), held.end());  // under the runs
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
   return render::draw_log_log(ctx, "Host response by design (%: peak reduction against the mass held rigid; open: drifting)",
                               "f (Hz)", "host amplitude X (mm)", series);

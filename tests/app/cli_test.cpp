@@ -919,6 +919,18 @@ TEST(CliRender, FrfOfAHostFindsTheAddedMassResonanceAndDrawsIt) {
   EXPECT_GT(count({214, 39, 40}), 200) << "no runs";
   EXPECT_GT(count({44, 120, 200}), 200) << "no rigid-mass curve";
   EXPECT_GT(count({120, 120, 120}), 200) << "no empty-host curve";
+  // The response is read from the summaries: without a single run file it is drawn the same.
+  int removed = 0;
+  for (const auto& e : fs::directory_iterator(out))
+    if (e.is_directory()) removed += fs::remove(e.path() / "run.h5");
+  ASSERT_EQ(removed, 8);
+  const Result again = run("frf " + scene + " --out " + out + " --from 33 --to 40 --points 8 --quiet --cache-dir " +
+                           (dir / "cache").string());
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(again.err.find("left out"), std::string::npos) << again.err;
+  const auto j2 = read_json(fs::path(out) / "frf.json");
+  EXPECT_EQ(j2["peak"], j["peak"]);
+  EXPECT_EQ(j2["effective_damping_ratio"], j["effective_damping_ratio"]);
   // A scene without a host, or a frequency range that is none: exit 2, named.
   std::ofstream(dir / "plain.toml") << sixty_spheres("0.001", 4, 2);
   const Result none = run("frf " + (dir / "plain.toml").string() + " --out " + (dir / "x").string() + " --from 30 --to 40");

@@ -199,14 +199,18 @@ TEST(Host, RunControlStopsOnceTheHostsAmplitudeIsKnown) {
   EXPECT_EQ(r.stop, StopReason::Converged);
   EXPECT_LT(r.cycles.size(), 200u);
   EXPECT_GE(static_cast<int>(r.cycles.size()), s.run_control.min_stationary_cycles);
-  std::vector<double> x;
-  for (const auto& c : r.cycles) x.push_back(c.host_amplitude_m);
+  std::vector<double> x, lag;
+  for (const auto& c : r.cycles) x.push_back(c.host_amplitude_m), lag.push_back(c.host_lag_rad);
   // The ringing decays as exp(-zeta w t): after 30 cycles below 1e-4 of its start.
   EXPECT_NEAR(x.back(), exact, 1e-3 * exact);
-  const SteadyAmplitude a = steady_amplitude(x);
+  // What it reports (the fit over the cycles it judged) is what it stopped on: within tolerance.
+  ASSERT_GT(r.judged_at_cycle, 0);
+  const SteadyResponse a = steady_response_of(std::vector<double>(x.begin(), x.begin() + r.judged_at_cycle),
+                                              std::vector<double>(lag.begin(), lag.begin() + r.judged_at_cycle));
   ASSERT_GE(a.amplitude_m.half_width, 0);
   EXPECT_LE(a.amplitude_m.half_width, 0.01 * a.amplitude_m.mean);
   EXPECT_NEAR(a.amplitude_m.mean, exact, 0.01 * exact);
+  EXPECT_NEAR(a.lag_rad.mean, steady_response(s.host, s.host.mass_kg, f).phase_rad, 0.02);
   const RunReader file(run_file_path((dir.path / "adaptive").string()).string());
   EXPECT_EQ(file.cycles("host_amplitude_m"), x);
   // The same run at fixed length runs all its cycles, the fits the same cycle by cycle.
