@@ -159,16 +159,26 @@ Image draw_stacked_bars(HeadlessContext& ctx, const std::string& title, const st
 
 std::vector<double> log_ticks(double lo, double hi) {
   // Within a factor of 2.5 the 1-2-5 values could leave the points a third of the axis (30-44 Hz on
-  // 20-50): even steps of 1, 2 or 5 x 10^n instead.
+  // 20-50): even steps of 1, 2 or 5 x 10^n instead, the finer one where the coarser's ends would
+  // leave more than kBlankEnd of the axis empty (0.145-0.29 on 0.1-0.3), up to kMostTicks ticks.
   // The ends beyond the data by a margin (a point on the axis line is half hidden).
   const double margin = 0.03 * std::max(hi - lo, 0.3);
   if (hi > lo && hi - lo < std::log10(2.5)) {
-    double a = std::pow(10.0, lo - margin), b = std::pow(10.0, hi + margin);
-    int n = 0;
-    nice_range(a, b, n);
-    std::vector<double> t;
-    for (int k = 0; k < n && a > 0; ++k) t.push_back(std::log10(a + k * (b - a) / (n - 1)));
-    if (t.size() >= 2) return t;
+    constexpr double kBlankEnd = 0.15, kPastATick = 1e-3;
+    constexpr int kMostTicks = 12;
+    const double a = std::pow(10.0, lo - margin), b = std::pow(10.0, hi + margin);
+    std::vector<double> best;
+    for (double step = one_two_five_at_least((b - a) / 5); step > 0;) {
+      const double first = std::floor(a / step + kPastATick) * step, last = std::ceil(b / step - kPastATick) * step;
+      const long n = std::lround((last - first) / step) + 1;
+      if (!(first > 0) || n > kMostTicks) break;
+      best.clear();
+      for (long k = 0; k < n; ++k) best.push_back(std::log10(first + k * step));
+      const double span = best.back() - best.front();
+      if (std::log10(a) - best.front() <= kBlankEnd * span && best.back() - std::log10(b) <= kBlankEnd * span) break;
+      step = one_two_five_at_most(0.99 * step);  // the next finer 1-2-5 step
+    }
+    if (best.size() >= 2) return best;
   }
   // The ends on the round values nearest outside that (15-150 Hz ends on 12-200, not 10-200), the
   // ticks between them on the 1-2-5 values.
@@ -225,7 +235,8 @@ std::string tick_text(double log_value) {
 }  // namespace
 
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
-                   const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines, std::pair<double, double> y_covers) {
+                   const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines, std::pair<double, double> y_covers,
+                   const std::vector<double>& x_ticks) {
   double xl = 1e300, xh = -1e300, yl = 1e300, yh = -1e300;
   auto take_y = [&](double v) {
     if (v > 0) yl = std::min(yl, std::log10(v)), yh = std::max(yh, std::log10(v));
@@ -244,7 +255,16 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   // Ends and ticks on the 1-2-5 values around the points; names at the curves' ends need room right
   // of the last points, inside the chart (beyond it is the legend).
   const bool end_labels = std::any_of(series.begin(), series.end(), [](const PointSeries& s) { return !s.end_label.empty(); });
-  const std::vector<double> xt = log_ticks(xl, xh), yt = log_ticks(yl, yh);
+  std::vector<double> xt = log_ticks(xl, xh);
+  const std::vector<double> yt = log_ticks(yl, yh);
+  if (x_ticks.size() >= 2 && x_ticks.size() <= static_cast<std::size_t>(kMostXTicks)) {  // the given values between the same ends
+    std::vector<double> t{xt.front()};
+    for (double v : x_ticks)
+      if (v > 0 && std::log10(v) > xt.front() + 1e-9 && std::log10(v) < xt.back() - 1e-9) t.push_back(std::log10(v));
+    std::sort(t.begin() + 1, t.end());
+    t.push_back(xt.back());
+    xt = t;
+  }
   const double last_x = xh;
   xl = xt.front(), xh = xt.back(), yl = yt.front(), yh = yt.back();
   if (end_labels) {  // past the last tick where it must be: the leader and the widest name right of the last point
@@ -273,9 +293,21 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   double x_room = 0;
   for (double v : xt) x_px.push_back(f.view->px_x(f.wx(v))), x_room = std::max<double>(x_room, PlaneView::text_width_px(tick_text(v), font));
   for (double v : yt) y_px.push_back(f.view->px_y(f.wy(v)));
+  // The interior labels left to right, each clear of the one before, and the last one always (a
+  // sweep's highest frequency), those before it too near it left out.
+  std::vector<char> shown(xt.size(), 1);
+  if (xt.size() > 3) {
+    double last_label_px = -1e300;
+    for (std::size_t k = 1; k + 1 < xt.size(); ++k)
+      if ((shown[k] = x_px[k] - last_label_px >= x_room + 8)) last_label_px = x_px[k];
+    const std::size_t top = xt.size() - 2;
+    shown[top] = 1;
+    for (std::size_t k = top - 1; k >= 1 && x_px[top] - x_px[k] < x_room + 8; --k) shown[k] = 0;
+  }
   for (std::size_t k = 0; k < xt.size(); ++k) {
     const double v = xt[k], x = f.wx(v);
     if (v > xl && v < xh) f.view->add_polyline({x, x}, {0, kHeight}, grid, 1);
+    if (!shown[k]) continue;
     if (!end_label_crowded(x_px, k, x_room + 8))
       f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(0)) - font - 10, font, ink, 1);
   }

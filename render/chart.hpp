@@ -58,9 +58,12 @@ std::vector<double> log_ticks(double lo, double hi);
 // for both labels (the end's is left out).
 bool end_label_crowded(const std::vector<double>& tick_px, std::size_t k, double room_px);
 // y_covers: values the y axis covers besides the points' (panels side by side on one range); <= 0: none.
+// x_ticks: values ticked on x between its ends instead of the 1-2-5 ones (a sweep's frequencies;
+// used where there are 2 to kMostXTicks of them); a label that would touch the one before it is left out.
+constexpr int kMostXTicks = 12;
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
                    const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {},
-                   std::pair<double, double> y_covers = {0, 0});
+                   std::pair<double, double> y_covers = {0, 0}, const std::vector<double>& x_ticks = {});
 
 // A ranking: one row per entry, top to bottom in the order given, its value marked and its
 // interval [lo, hi] drawn as a bar, the label left of the axis, on a linear x axis from 0.

@@ -366,8 +366,26 @@ int PlaneView::text_width_px(const std::string& text, int size_px) {
 
 PlaneView::FittedTitle PlaneView::fitted_title(const std::string& title, int left_px, int W, int size_px) {
   FittedTitle t{title, 1};
-  const auto colon = title.find(": ");
-  if (colon != std::string::npos && left_px + text_width_px(title, size_px) > W - 10) t.text.replace(colon, 2, ":\n"), t.lines = 2;
+  auto fits = [&](const std::string& line) { return left_px + text_width_px(line, size_px) <= W - 10; };
+  if (fits(title)) return t;
+  // After the first ": " or the first "; ", whichever gives the narrower longer line (both lines
+  // fitting), else after the last space that leaves a first line that fits.
+  std::size_t best = std::string::npos;
+  int best_px = 1 << 30;
+  for (const char* mark : {": ", "; "})
+    if (const auto at = title.find(mark); at != std::string::npos && fits(title.substr(0, at + 1)) && fits(title.substr(at + 2))) {
+      const int px = std::max(text_width_px(title.substr(0, at + 1), size_px), text_width_px(title.substr(at + 2), size_px));
+      if (px < best_px) best = at, best_px = px;
+    }
+  if (best != std::string::npos) {
+    t.text.replace(best + 1, 1, "\n"), t.lines = 2;
+    return t;
+  }
+  for (auto at = title.rfind(' '); at != std::string::npos && at > 0; at = title.rfind(' ', at - 1))
+    if (fits(title.substr(0, at))) {
+      t.text[at] = '\n', t.lines = 2;
+      return t;
+    }
   return t;
 }
 

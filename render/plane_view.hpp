@@ -78,8 +78,9 @@ class PlaneView {
   // The width in pixels a single line of text will take in the pictures' font (measured by VTK's
   // text renderer; the estimate above where it cannot measure).
   static int text_width_px(const std::string& text, int size_px);
-  // A title from left_px that fits the picture's width W on one line, else broken after its first
-  // ": " onto a second: the text to draw and its lines (1 or 2).
+  // A title from left_px that fits the picture's width W on one line, else broken onto a second
+  // after its first ": " or "; " (the one with the narrower longer line), else after a space: the
+  // text to draw and its lines (1 or 2).
   struct FittedTitle {
     std::string text;
     int lines = 1;

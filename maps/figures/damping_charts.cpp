@@ -110,7 +110,7 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, c
   }
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
   return render::draw_log_log(ctx, "Damping curves" + at + ": ψ against f at each A (A in mm at each curve's end)", "f [Hz]",
-                              "ψ [-]", series, {}, {lo, hi});
+                              "ψ [-]", series, {}, {lo, hi}, t.axes[p.az].values);  // ticked at the swept frequencies
 }
 
 render::Image ranking_picture(const SweepTable& t, const std::string& at) {

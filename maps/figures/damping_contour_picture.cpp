@@ -116,10 +116,17 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   std::vector<int> cat(p.point.size(), -1);
   for (std::size_t c = 0; c < psi.size(); ++c)
     if (p.point[c] >= 0) psi[c] = t.points[p.point[c]].psi, cat[c] = map_category(t.points[p.point[c]]);
-  // Levels from every point of the sweep: the planes of a parameter study share one colour scale.
+  // Levels from every point of the sweep (the planes of a parameter study share one colour scale)
+  // where the bed moves: a resting bed's psi is a bound, drawn in its own grey, not a band (the
+  // moving beds' bands would otherwise reach down to it, a band like any other).
+  const int solid = static_cast<int>(std::find(kPhases.begin(), kPhases.end(), Phase::solid) - kPhases.begin());
   double lo = 1e300, hi = -1e300;
-  for (const auto& q : t.points)
-    if (q.has_psi()) lo = std::min(lo, std::max(q.psi, kPsiFloor)), hi = std::max(hi, std::max(q.psi, kPsiFloor));
+  for (const bool moving_only : {true, false}) {  // only resting beds: the bound's own scale
+    for (const auto& q : t.points)
+      if (q.has_psi() && !(moving_only && map_category(q) == solid))
+        lo = std::min(lo, std::max(q.psi, kPsiFloor)), hi = std::max(hi, std::max(q.psi, kPsiFloor));
+    if (hi > lo) break;
+  }
   if (!(hi > lo)) return {};
   const bool log_scale = log_levels(lo, hi).size() >= 4;
   const std::vector<double> levels = log_scale ? log_levels(lo, hi) : even_levels(lo, hi);
@@ -135,7 +142,6 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   // A resting bed's psi is a bound, and its boundary a phase transition: its cells keep their own
   // value up to the boundary and the moving beds' bands are interpolated among themselves, so no
   // band is drawn where the bed rests and none of the moving beds' is pulled towards the bound.
-  const int solid = static_cast<int>(std::find(kPhases.begin(), kPhases.end(), Phase::solid) - kPhases.begin());
   std::vector<double> moving = log_psi;
   bool any_solid = false;
   for (std::size_t c = 0; c < moving.size(); ++c)
@@ -156,6 +162,12 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   // to the nodes' extent [0.5, n - 0.5], where the bands end: beyond it the paper is bare.
   const double x0 = 0.5, x1 = nx - 0.5, z0 = 0.5, z1 = nz - 0.5;
   auto cut = [](double v, double lo, double hi) { return std::clamp(v, lo, hi); };
+  // The resting beds' cells in their grey (the phase map's), edge to edge (no band's rim round them).
+  const render::Rgb resting_grey = category_colours()[solid].second;
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i)
+      if (cat[static_cast<std::size_t>(k) * nx + i] == solid)
+        view.add_filled_rectangle({cut(i, x0, x1), cut(k, z0, z1), cut(i + 1.0, x0, x1), cut(k + 1.0, z0, z1)}, resting_grey, 1);
   bool boundaries = false;  // the title's key names them only where some are drawn
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i) {
@@ -249,11 +261,23 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   const int n = static_cast<int>(levels.size()) - 1;
   for (int b = 0; b < n; ++b) bands.push_back(render::map_colour(render::ColourMap::Sequential, (b + 0.5) / n));
   for (double l : levels) edges.push_back(level_text(l));
-  if (lo <= kPsiFloor) edges.front() = "≤ " + edges.front();  // resting beds' bounds, drawn at the floor
+  if (lo <= kPsiFloor) edges.front() = "≤ " + edges.front();  // a moving bed's psi below the floor, drawn at it
   const std::string scale = log_scale ? " (log scale)" : " (linear scale)";
-  view.add_band_bar(bands, edges, "ψ" + scale, {key_left + 10, 160, key_left + 50, H - 160}, 15);
-  view.add_text(title + scale + (boundaries ? "; white lines: phase boundaries" : "; one phase throughout"), 150, H - 50, 20,
-                {20, 20, 20});
+  view.add_band_bar(bands, edges, "ψ" + scale, {key_left + 10, 190, key_left + 50, H - 160}, 15);
+  if (any_solid) {  // what the grey holds: the resting beds' bound, or the largest psi measured on one
+    double measured = 0;
+    for (int q : p.point)
+      if (q >= 0 && map_category(t.points[q]) == solid && t.points[q].has_psi() &&
+          !(t.points[q].summary && t.points[q].summary->psi_upper_bound()))
+        measured = std::max(measured, t.points[q].psi);
+    char key[64];
+    if (measured > kPsiFloor) std::snprintf(key, sizeof key, "solid: ψ ≤ %.2g", measured);
+    else std::snprintf(key, sizeof key, "solid (resting): ψ < %g", kPsiFloor);
+    view.add_legend({key}, {resting_grey}, key_left + 10, 172, 15);
+  }
+  const render::PlaneView::FittedTitle fitted = render::PlaneView::fitted_title(
+      title + scale + (boundaries ? "; white lines: phase boundaries" : "; one phase throughout"), 150, W, 20);
+  view.add_text(fitted.text, 150, H - 50 - (fitted.lines - 1) * 24, 20, {20, 20, 20});
   return view.render();
 }
 

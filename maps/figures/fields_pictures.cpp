@@ -41,9 +41,9 @@ double robust_max(const std::vector<double>& v) {
 }  // namespace
 
 FieldScale field_colour_scale(const std::vector<double>& v) {
-  const double hi = robust_max(v), lo = percentile(v, 0.01);
+  const double hi = robust_max(v), lo = percentile(v, 0.01), median = percentile(v, 0.5);
   // A hot floor under a cold cluster spans decades: a linear scale draws the cluster in one shade.
-  if (lo > 0 && hi / lo > kLogScaleSpan) return {std::max(lo, hi / kLogScaleDepth), hi, true};
+  if (lo > 0 && (hi / lo > kLogScaleSpan || hi / median > kMedianSpan)) return {std::max(lo, hi / kLogScaleDepth), hi, true};
   return {0.0, hi, false};
 }
 
@@ -126,7 +126,9 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
       render::write_png(render::draw_field(ctx, grid, v, {}, {}, st), (fs::path(dir) / "fields" / file).string());
     };
     draw_scaled(f.time_averaged.at("temperature"), "T [m²/s²]", "Granular temperature T", "temperature.png");
-    draw_scaled(f.time_averaged.at("speed"), "|u| [m/s]", "Mean speed |u|", "speed.png");
+    // |u| of the mass-weighted mean velocity u = <p> / <m>: the mean flow's speed, not the spheres'
+    // mean speed (their fluctuations are the temperature).
+    draw_scaled(f.time_averaged.at("speed"), "|u| [m/s]", "Speed of the mean flow |u|", "speed.png");
     // By drive phase over the motion's period (a bed landing every second cycle is seen landing):
     // a panel per bin, a row of four (one cycle: two rows) or a row per cycle, one colour range, the
     // point named above them.

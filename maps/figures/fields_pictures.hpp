@@ -10,8 +10,10 @@ constexpr double kPackingColourTop = 0.65, kDilutePackingFraction = 0.15;
 double packing_colour_top(const std::vector<double>& phi);
 
 // A temperature's or speed's colour scale: 0 to the 99th percentile of the cells; where the 1st
-// percentile is more than kLogScaleSpan below that, log10 from it (at most kLogScaleDepth down).
-constexpr double kLogScaleSpan = 100, kLogScaleDepth = 1e4;
+// percentile is more than kLogScaleSpan below that, or the median more than kMedianSpan below it
+// (half the cells in the scale's bottom tenth: a hot rim round a cold core), log10 from the 1st
+// percentile (at most kLogScaleDepth down).
+constexpr double kLogScaleSpan = 100, kMedianSpan = 10, kLogScaleDepth = 1e4;
 struct FieldScale {
   double lo, hi;
   bool log;

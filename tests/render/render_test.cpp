@@ -278,7 +278,7 @@ std::vector<double> tick_values(double lo, double hi) {
 }
 }  // namespace
 
-TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRange) {
+TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRangeWithoutEmptyEnds) {
   EXPECT_EQ(tick_values(0.003, 0.04), (std::vector<double>{0.0025, 0.005, 0.01, 0.02, 0.05}));
   // The paper's frequencies: the axis ends a little beyond them, not a sixth of a decade (10).
   EXPECT_EQ(tick_values(15, 150), (std::vector<double>{12, 20, 50, 100, 200}));
@@ -292,10 +292,13 @@ TEST(Chart, LogAxesTickAtOneTwoFiveDecadesOrEvenStepsOverANarrowRange) {
   EXPECT_TRUE(rheomap::render::end_label_crowded(px, 0, 30) && rheomap::render::end_label_crowded(px, 4, 30));
   EXPECT_FALSE(rheomap::render::end_label_crowded(px, 1, 30) || rheomap::render::end_label_crowded(px, 2, 30));
   EXPECT_FALSE(rheomap::render::end_label_crowded(px, 0, 20));
-  // A frequency sweep of 30-44 Hz: its own steps, not 20-50.
-  EXPECT_EQ(tick_values(30, 44), (std::vector<double>{25, 30, 35, 40, 45}));  // 30 itself is not on the frame
-  EXPECT_EQ(tick_values(0.0051, 0.0062), (std::vector<double>{0.0045, 0.005, 0.0055, 0.006, 0.0065}));
-  EXPECT_EQ(tick_values(26, 32), (std::vector<double>{24, 26, 28, 30, 32, 34}));  // a host's frequencies
+  // A frequency sweep of 30-44 Hz: its own steps, not 20-50, and fine enough that neither end of
+  // the axis is more than 15 % empty (steps of 5 would start it at 25, 27 % below the data).
+  EXPECT_EQ(tick_values(30, 44), (std::vector<double>{28, 30, 32, 34, 36, 38, 40, 42, 44, 46}));  // 30 itself is not on the frame
+  EXPECT_EQ(tick_values(0.0051, 0.0062), (std::vector<double>{0.0048, 0.005, 0.0052, 0.0054, 0.0056, 0.0058, 0.006, 0.0062, 0.0064}));
+  EXPECT_EQ(tick_values(26, 32), (std::vector<double>{25, 26, 27, 28, 29, 30, 31, 32, 33}));  // a host's frequencies
+  // Two psi with their intervals, 0.145-0.294: from 0.14, not from 0.1 (a third of the axis empty).
+  EXPECT_EQ(tick_values(0.1445, 0.294), (std::vector<double>{0.14, 0.16, 0.18, 0.2, 0.22, 0.24, 0.26, 0.28, 0.3, 0.32}));
 }
 
 namespace rheomap::render {
@@ -346,6 +349,27 @@ TEST(Chart, TickLabelsAreTheChartsTextAndAnEndAHairPastATickStopsThere) {
       const auto &a = img.texts[i], &b = img.texts[j];
       EXPECT_TRUE(a.right <= b.left || b.right <= a.left || a.top <= b.bottom || b.top <= a.bottom) << a.text << " over " << b.text;
     }
+}
+
+// A title too long for its picture breaks where it reads as two parts, each line inside the
+// picture: at "; " where the colon's break would leave a longer line (the damping contour's key
+// after its name), at ": " where that is the better one, and at a space without either.
+TEST(Chart, ALongTitleBreaksWhereItsLinesAreShortestAndBothFit) {
+  const std::string contour = "Specific damping capacity ψ at gap Ly = 5 mm (sweep gap_study_quick) (log scale); white lines: phase boundaries";
+  const int W = 1280, left = 150, font = 20;
+  const PlaneView::FittedTitle c = PlaneView::fitted_title(contour, left, W, font);
+  ASSERT_EQ(c.lines, 2);
+  EXPECT_EQ(c.text.substr(c.text.find('\n') - 1, 2), ";\n") << c.text;
+  for (const std::string& line : {c.text.substr(0, c.text.find('\n')), c.text.substr(c.text.find('\n') + 1)})
+    EXPECT_LE(left + PlaneView::text_width_px(line, font), W - 10) << line;
+  const PlaneView::FittedTitle chart =
+      PlaneView::fitted_title("Damping curves (sweep paper): ψ against f at each A (A in mm at each curve's end)", 100, 640, 16);
+  EXPECT_NE(chart.text.find(":\n"), std::string::npos) << chart.text;
+  const PlaneView::FittedTitle plain =
+      PlaneView::fitted_title("a title with no colon and no semicolon that is far too long for a narrow picture", 20, 400, 16);
+  ASSERT_EQ(plain.lines, 2);
+  EXPECT_LE(20 + PlaneView::text_width_px(plain.text.substr(0, plain.text.find('\n')), 16), 390);
+  EXPECT_EQ(PlaneView::fitted_title("short", 20, 400, 16).text, "short");
 }
 
 // A small chart (640 x 360) with a long title and a long legend entry: the title breaks after its

@@ -123,7 +123,8 @@ TEST(Pictures, ADiluteBedsPackingFractionIsColouredToItsOwnTop) {
 }
 
 // Temperature and speed take a log scale where their cells span more than two decades (a hot floor
-// under a cold Leidenfrost cluster: linear, the cluster is one shade), from the 1st percentile to
+// under a cold Leidenfrost cluster: linear, the cluster is one shade) or most of them lie far below
+// the top (the median under a tenth of it), from the 1st percentile to
 // the 99th but at most four decades down; an even field keeps 0 to its 99th percentile.
 TEST(Pictures, AFieldSpanningDecadesIsColouredOnALogScale) {
   std::vector<double> even(1000), cluster(1000);
@@ -138,6 +139,14 @@ TEST(Pictures, AFieldSpanningDecadesIsColouredOnALogScale) {
   EXPECT_NEAR(std::log10(log.lo), -4.96, 0.01);  // the 1st
   for (int k = 0; k <= 10; ++k) cluster[k] = 1e-12;  // the coldest cells, below its 1st percentile
   EXPECT_NEAR(rheomap::field_colour_scale(cluster).lo, rheomap::field_colour_scale(cluster).hi * 1e-4, 1e-12);  // four decades at most
+  // Within two decades, but nine cells in ten within a thirtieth of the top: a cold core under a
+  // hot rim, log too (linear, the core would be one shade).
+  std::vector<double> core(1000);
+  for (int k = 0; k < 1000; ++k) core[k] = k < 900 ? 0.02 + 0.01 * k / 899.0 : 0.3 + 0.7 * (k - 900) / 99.0;
+  const rheomap::FieldScale cored = rheomap::field_colour_scale(core);
+  EXPECT_TRUE(cored.log);
+  EXPECT_LT(cored.hi / cored.lo, rheomap::kLogScaleSpan);
+  EXPECT_NEAR(cored.lo, 0.02, 1e-3);
   std::vector<double> resting(1000, 0.0);
   resting[999] = 1;  // a resting bed's zeros: no log scale without a positive 1st percentile
   EXPECT_FALSE(rheomap::field_colour_scale(resting).log);
@@ -165,13 +174,14 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
   const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
   const Image img = rheomap::damping_contour_picture(t, rheomap::sweep_plane(t), "Damping contour");
   expect_legible_text(img);
-  // psi from 0.002 (below run control's floor 0.005) to 4: the 1-2-5 edges 0.005 ... 5, nine bands.
-  for (const char* edge : {"≤ 0.005", "0.01", "0.02", "0.05", "0.1", "0.2", "0.5", "1", "2", "5"})
-    EXPECT_TRUE(has_text(img, edge)) << "no band edge " << edge;
-  EXPECT_FALSE(has_text(img, "10"));
-  for (int b = 0; b < 9; ++b)
-    EXPECT_GT(pixels_of(img, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, (b + 0.5) / 9)), 300)
-        << "band " << b << " of 9 is not drawn";
+  // The moving beds' psi from 0.031 to 4: the 1-2-5 edges 0.02 ... 5, seven bands; the resting
+  // bed's bound (< 0.005) is no band but its own grey, keyed as what it is.
+  for (const char* edge : {"0.02", "0.05", "0.1", "0.2", "0.5", "1", "2", "5"}) EXPECT_TRUE(has_text(img, edge)) << "no band edge " << edge;
+  EXPECT_FALSE(has_text(img, "10") || has_text(img, "0.01") || has_text(img, "≤ 0.005") || has_text(img, "≤ 0.02"));
+  for (int b = 0; b < 7; ++b)
+    EXPECT_GT(pixels_of(img, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, (b + 0.5) / 7)), 300)
+        << "band " << b << " of 7 is not drawn";
+  EXPECT_TRUE(has_text(img, "solid (resting): ψ < 0.005"));
   EXPECT_TRUE(has_text(img, "Leidenfrost"));  // a region named where it is
   EXPECT_TRUE(has_text(img, "solid"));        // short enough for its corner cell
   // The failed point's cell blanked (a whole cell of the 5 x 5 frame: ~ (520 / 4)^2 / 2 px), not interpolated.
@@ -181,17 +191,19 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
   fs::remove_all(dir);
 }
 
-// A resting bed's psi is a bound and its edge a phase transition: its cell is one band up to the
-// boundary (bilinear bands from 0.002 to the neighbours' 4 crossed it with most of the scale) and no iso-line or
-// its label lies inside it.
+// A resting bed's psi is a bound and its edge a phase transition: its cell is the phase map's
+// grey up to the boundary (bilinear bands from 0.002 to the neighbours' 4 crossed it with most of
+// the scale; a band of its own would look like the lowest moving bed's) and no iso-line or its
+// label lies inside it.
 TEST(Pictures, TheDampingContourDrawsARestingBedInItsOwnBandUpToItsBoundary) {
   const fs::path dir = make_plane();
   const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
   const Image img = rheomap::damping_contour_picture(t, rheomap::sweep_plane(t), "Damping contour");
   const auto solid = std::find_if(img.texts.begin(), img.texts.end(), [](const TextBox& b) { return b.text == "solid"; });
   ASSERT_NE(solid, img.texts.end());
-  // Around the name, inside the corner's quarter cell (120 px a cell here): the lowest band's colour.
-  const rheomap::render::Rgb lowest = rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, 0.5 / 9);
+  // Around the name, inside the corner's quarter cell (120 px a cell here): the resting grey.
+  const rheomap::render::Rgb grey = rheomap::category_colours()[0].second;
+  ASSERT_EQ(rheomap::category_colours()[0].first.substr(0, 5), "solid");
   const int cx = (solid->left + solid->right) / 2, cy = (solid->bottom + solid->top) / 2;
   int same = 0, all = 0;
   for (int y = cy - 22; y <= cy + 22; ++y)
@@ -199,10 +211,10 @@ TEST(Pictures, TheDampingContourDrawsARestingBedInItsOwnBandUpToItsBoundary) {
       if (x >= solid->left - 3 && x <= solid->right + 3 && y >= solid->bottom - 3 && y <= solid->top + 3) continue;  // the name
       const unsigned char* p = img.at(x, y);
       ++all;
-      same += std::abs(p[0] - lowest.r) <= 2 && std::abs(p[1] - lowest.g) <= 2 && std::abs(p[2] - lowest.b) <= 2;
+      same += std::abs(p[0] - grey.r) <= 2 && std::abs(p[1] - grey.g) <= 2 && std::abs(p[2] - grey.b) <= 2;
     }
   ASSERT_GT(all, 200);
-  EXPECT_GT(same, 0.95 * all) << same << " of " << all << " pixels in the resting bed's band";
+  EXPECT_GT(same, 0.95 * all) << same << " of " << all << " pixels in the resting bed's grey";
   fs::remove_all(dir);
 }
 
@@ -292,6 +304,9 @@ TEST(Pictures, TheDampingChartsMarkThePointNotConvergedOpenAndColourAmplitudesAp
   const Image curves = rheomap::damping_curves_picture(t, rheomap::sweep_plane(t));
   expect_legible_text(curves);
   for (const char* a : {"A = 1 mm", "A = 3 mm", "A = 5 mm", "not converged"}) EXPECT_TRUE(has_text(curves, a)) << a;
+  // The f axis ticked at the frequencies swept (a 1-2-5 axis would say 50 and none of 40-80).
+  for (const char* f : {"20", "40", "60", "80", "100"}) EXPECT_TRUE(has_text(curves, f)) << "no tick at f = " << f;
+  EXPECT_FALSE(has_text(curves, "50"));
   EXPECT_GT(holes_ringed_by(curves, rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, 0.9), 6), 4);
   for (const auto& [name, colour] : rheomap::category_colours()) {  // no amplitude in a phase's hue (greys are ink)
     if (colour.r != colour.g || colour.g != colour.b) {
