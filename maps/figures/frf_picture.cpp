@@ -14,6 +14,18 @@ render::Rgb pale(render::Rgb c) {  // halfway to white
   auto half = [](unsigned char v) { return static_cast<unsigned char>(v + (255 - v) / 2); };
   return {half(c.r), half(c.g), half(c.b)};
 }
+// The marks' key, listed by glyphs: the bars, and an open mark where some run still drifts.
+void add_mark_key(std::vector<render::PointSeries>& series) {
+  bool open = false;
+  for (const auto& s : series) open = open || std::find(s.open.begin(), s.open.end(), 1) != s.open.end();
+  auto key = [&](const std::string& glyph, const std::string& says) {
+    auto k = render::PointSeries::named(says, {20, 20, 20}, false, false);
+    k.labels = {glyph};
+    series.push_back(std::move(k));
+  };
+  key("I", "bar: 95 % interval of X");
+  if (open) key("□", "amplitude still drifting");
+}
 }  // namespace
 
 render::Image frf_picture(const FrequencyResponse& r) {
@@ -27,7 +39,7 @@ render::Image frf_picture(const FrequencyResponse& r) {
     empty.x.push_back(f), empty.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg, f).amplitude_m);
     rigid.x.push_back(f), rigid.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg + r.particle_mass_kg, f).amplitude_m);
   }
-  auto runs = render::PointSeries::named("runs, 95 % (open: drifting)", {214, 39, 40});
+  auto runs = render::PointSeries::named("runs", {214, 39, 40});
   for (const auto& q : r.points) {
     runs.x.push_back(q.frequency_hz), runs.y.push_back(1e3 * q.amplitude_m);
     const double hw = std::max(0.0, q.amplitude_half_width_m);
@@ -38,7 +50,9 @@ render::Image frf_picture(const FrequencyResponse& r) {
   const int n = std::snprintf(title, sizeof title, "Host response: resonance %.4g Hz, ζ_eff %.2g (peak)", r.peak_hz, r.zeta_from_peak);
   if (r.zeta_half_power && n > 0) std::snprintf(title + n, sizeof title - n, ", %.2g (half power)", *r.zeta_half_power);
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
-  return render::draw_log_log(ctx, title, "f (Hz)", "host amplitude X (mm)", {empty, rigid, runs});
+  std::vector<render::PointSeries> series{empty, rigid, runs};
+  add_mark_key(series);
+  return render::draw_log_log(ctx, title, "f (Hz)", "host amplitude X (mm)", series);
 }
 
 render::Image frf_designs_picture(const std::vector<DesignResponse>& designs) {
@@ -79,9 +93,10 @@ render::Image frf_designs_picture(const std::vector<DesignResponse>& designs) {
     series.push_back(std::move(s));
   }
   series.insert(series.begin() + 1, held.begin(), held.end());  // under the runs
+  add_mark_key(series);
   render::HeadlessContext ctx(render::GlBackend::Egl, 1280, 800);
-  return render::draw_log_log(ctx, "Host response by design (%: peak reduction against the mass held rigid; open: drifting)",
-                              "f (Hz)", "host amplitude X (mm)", series);
+  return render::draw_log_log(ctx, "Host response by design (%: its peak's reduction against its mass held rigid)", "f (Hz)",
+                              "host amplitude X (mm)", series);
 }
 
 }  // namespace rheomap

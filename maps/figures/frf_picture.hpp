@@ -8,7 +8,8 @@
 namespace rheomap {
 
 render::Image frf_picture(const FrequencyResponse& r);
-// Designs compared on one host: each design's measured response (its interval), and the empty
+// Designs compared on one host: each design's measured response (its interval) over its mass held
+// rigid (exact, a paler curve of its colour, what its reduction is read against), and the empty
 // host's exact curve; the legend names each design with its peak reduction against its mass held rigid.
 render::Image frf_designs_picture(const std::vector<DesignResponse>& designs);
 

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "maps/figures/fields_pictures.hpp"
+#include "maps/figures/frf_picture.hpp"
 #include "maps/figures/plane_labels.hpp"
 #include "maps/figures/sweep_pictures.hpp"
 #include "maps/sweep/sweep_table.hpp"
@@ -372,4 +373,37 @@ TEST(Pictures, AnUnevenAxisMapsCellsToValuesSmoothlyThroughTheCentres) {
     EXPECT_NEAR(rheomap::axis_cell_coordinate(f, v), c, 1e-9);
   }
   for (double c = 0; c <= 4; c += 0.125) EXPECT_NEAR(rheomap::axis_value_at(even, c), 15 * (c + 0.5), 1e-9);
+}
+
+// Designs on one host: each design's runs over its own mass held rigid (what its reduction is read
+// against: a paler curve of its colour), the empty host's curve, and a key to the marks, the open
+// one only where a run still drifts.
+TEST(Pictures, TheDesignsResponseDrawsEachDesignOverItsMassHeldRigid) {
+  rheomap::HostSpec h;
+  h.mass_kg = 0.5, h.natural_frequency_hz = 30, h.damping_ratio = 0.02, h.force_amplitude_N = 1;
+  std::vector<rheomap::DesignResponse> designs;
+  for (const double m : {0.03, 0.13}) {
+    std::vector<rheomap::MeasuredResponse> runs;
+    for (int k = 0; k < 9; ++k) {
+      rheomap::MeasuredResponse q;
+      q.frequency_hz = 24 + k;
+      q.amplitude_m = 0.6 * rheomap::steady_response(h, h.mass_kg + m, q.frequency_hz).amplitude_m;
+      q.amplitude_half_width_m = 0.01 * q.amplitude_m, q.stationary = !(m > 0.1 && k == 4);
+      runs.push_back(q);
+    }
+    designs.push_back({"particles.count = " + std::to_string(m > 0.1 ? 2000 : 500), rheomap::frequency_response(h, m, runs)});
+  }
+  const Image img = rheomap::frf_designs_picture(designs);
+  expect_legible_text(img);
+  for (const char* t : {"particles.count = 500: 40.0 %", "particles.count = 2000: 40.0 %", "particles.count = 500, held rigid (exact)",
+                        "particles.count = 2000, held rigid (exact)", "empty host (exact)", "bar: 95 % interval of X",
+                        "amplitude still drifting"})
+    EXPECT_TRUE(has_text(img, t)) << "no \"" << t << "\"";
+  const int n = 2;
+  for (int d = 0; d < n; ++d) {  // the runs' colour and the paler rigid curve's, as frf_picture.cpp draws them
+    const auto c = rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, 0.85 * d / (n - 1));
+    auto half = [](unsigned char v) { return static_cast<unsigned char>(v + (255 - v) / 2); };
+    EXPECT_GT(pixels_of(img, c), 200) << "design " << d;
+    EXPECT_GT(pixels_of(img, {half(c.r), half(c.g), half(c.b)}), 200) << "design " << d << ": no rigid-mass curve";
+  }
 }
