@@ -46,6 +46,9 @@ std::vector<double> axis_values(const toml::value& v, const std::string& where) 
     const auto& nv = a.as_array()[2];
     if (!nv.is_integer() || nv.as_integer() < 1) throw SceneError(where + ": n must be a positive integer");
     const long n = nv.as_integer();
+    if (static_cast<std::size_t>(n) > kMostSweepPoints)
+      throw SceneError(where + ": n = " + std::to_string(n) + " values, beyond the " + std::to_string(kMostSweepPoints) +
+                       " points a sweep may hold");
     if (log && (lo <= 0 || hi <= 0)) throw SceneError(where + ": logspace needs lo, hi > 0");
     for (long k = 0; k < n; ++k) {
       const double u = n == 1 ? 0.0 : static_cast<double>(k) / (n - 1);
@@ -95,7 +98,12 @@ std::pair<double, double> amplitude_and_frequency(const std::map<std::string, do
 std::vector<SweepPoint> grid_points(const SweepSpec& s, const std::string& path) {
   std::vector<SweepPoint> out;
   std::size_t total = 1;
-  for (const auto& a : s.axes) total *= a.values.size();
+  for (const auto& a : s.axes) {
+    if (a.values.size() > kMostSweepPoints / total)
+      throw SceneError(path + ": the grid's axes make more than the " + std::to_string(kMostSweepPoints) +
+                       " points a sweep may hold");
+    total *= a.values.size();
+  }
   bool dimensionless = false;
   for (const auto& a : s.axes) dimensionless |= a.key == kGammaAxis || a.key == kShakingStrengthAxis;
   for (std::size_t n = 0; n < total; ++n) {

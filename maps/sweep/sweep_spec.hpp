@@ -14,6 +14,10 @@ namespace rheomap {
 // fix A and f for each point (Gamma = A w^2 / g, S = A^2 w^2 / (g d), d the mean diameter).
 inline constexpr const char* kGammaAxis = "gamma";
 inline constexpr const char* kShakingStrengthAxis = "shaking_strength";
+// The most points a sweep may hold (on an axis, or all its axes together): at the paper scene's
+// few hundred core-seconds a point, 10^5 points are a core-century; a count beyond it is a slip,
+// and would be allocated before anything ran.
+inline constexpr std::size_t kMostSweepPoints = 100000;
 
 struct SweepAxis {
   std::string key;  // a scene key, e.g. "drive.amplitude_m", an element "container.size_m[1]", or gamma / shaking_strength

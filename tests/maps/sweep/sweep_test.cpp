@@ -571,7 +571,12 @@ TEST(Sweep, BadSweepFilesFailBeforeRunningAnything) {
         std::string("gamma = [2.0, 3.0]\n"),  // Gamma alone does not fix A and f
         std::string("\"container.size_m[3]\" = [0.004]\n"),
         // 300 spheres are fewer than fit (0.52 of the box) but more than insertion places (at random or on the lattice)
-        std::string("\"particles.count\" = [60, 300]\n")}) {
+        std::string("\"particles.count\" = [60, 300]\n"),
+        // More points than a sweep may hold (fuzzing found 10^12 values allocated before any check),
+        // on one axis or by the product of two.
+        std::string("\"drive.frequency_hz\" = { linspace = [15.0, 300.0, 1000000000000] }\n"),
+        std::string("\"drive.amplitude_m\" = { linspace = [0.001, 0.002, 1000] }\n"
+                    "\"drive.frequency_hz\" = { linspace = [15.0, 300.0, 1000] }\n")}) {
     const fs::path dir = make_sweep("bad", grid);
     EXPECT_EQ(shell(bin + " sweep " + (dir / "sweep.toml").string() + " --out " + (dir / "out").string() + " --quiet"), 2)
         << grid;
