@@ -1,9 +1,11 @@
 #include "sim/h5.hpp"
 
+#include <array>
 #include <limits>
 #include <numeric>
 
 namespace rheomap::h5 {
+constexpr long double kMostChunkBytes = 64 << 20;
 
 void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
@@ -139,7 +141,27 @@ std::vector<hsize_t> dims(hid_t parent, const std::string& path) {
     if (n != 0 && values > std::numeric_limits<hsize_t>::max() / n) throw Error(path + ": dimensions overflow");
     values *= n;
   }
+  // Numbers of at most 8 bytes: libhdf5 converts through a buffer of the values times the file
+  // type's size, which a hostile type claims in gigabytes.
+  {
+    Handle type(H5Dget_type(set), H5Tclose);
+    const H5T_class_t kind = H5Tget_class(type);
+    if ((kind != H5T_FLOAT && kind != H5T_INTEGER) || H5Tget_size(type) > 8)
+      throw Error(path + ": not a dataset of numbers (its type: class " + std::to_string(static_cast<int>(kind)) + ", " +
+                  std::to_string(H5Tget_size(type)) + " bytes)");
+  }
   Handle plist(H5Dget_create_plist(set), H5Pclose);
+  // libhdf5 allocates a whole chunk to read from it: a chunk's claimed size is checked too (the
+  // files this program writes use chunks of at most 4 MiB).
+  if (H5Pget_layout(plist) == H5D_CHUNKED) {
+    std::array<hsize_t, H5S_MAX_RANK> chunk{};
+    const int chunk_rank = H5Pget_chunk(plist, H5S_MAX_RANK, chunk.data());
+    Handle type(H5Dget_type(set), H5Tclose);
+    long double bytes = H5Tget_size(type);
+    for (int k = 0; k < std::min(chunk_rank, H5S_MAX_RANK); ++k) bytes *= chunk[static_cast<std::size_t>(k)];
+    if (chunk_rank < 0 || bytes > kMostChunkBytes)
+      throw Error(path + ": chunks of " + std::to_string(static_cast<double>(bytes)) + " bytes, beyond what this program writes or reads");
+  }
   const int filters = H5Pget_nfilters(plist);
   const hsize_t stored = H5Dget_storage_size(set);
   const long double can_hold = (filters > 0 ? 1100.0L : 1.0L) * stored + (1u << 20);
@@ -175,7 +197,11 @@ std::string read_string_attribute(hid_t obj, const std::string& name) {
   if (H5Aexists(obj, name.c_str()) <= 0) throw Error("no attribute " + name);
   Handle attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
   Handle type(H5Aget_type(attr), H5Tclose);
-  std::string s(H5Tget_size(type), '\0');
+  // The size its type claims checked against what the file stores for it before it is allocated.
+  const std::size_t size = H5Tget_size(type);
+  if (H5Tget_class(type) != H5T_STRING || size == 0 || size > H5Aget_storage_size(attr))
+    throw Error("attribute " + name + ": not a string of the " + std::to_string(H5Aget_storage_size(attr)) + " bytes it stores");
+  std::string s(size, '\0');
   Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(mem, s.size());
   H5Aread(attr, mem, s.data());

@@ -28,6 +28,7 @@ rheomap_test(sim/run_control_test rheomap_sim)
 rheomap_test(sim/recording_extension_test rheomap_sim)
 rheomap_test(sim/warm_start_test rheomap_sim)
 rheomap_test(sim/checkpoint_test rheomap_sim)
+rheomap_test(sim/h5_reader_test rheomap_sim)
 rheomap_test(sim/host_test rheomap_sim)
 
 rheomap_test(render/render_test rheomap_render)
