@@ -116,7 +116,7 @@ void print_design_ranking(const std::vector<DesignResponse>& designs, const std:
     }
     char reduction[48];
     if (r.peak_half_width_m >= 0)
-      std::snprintf(reduction, sizeof reduction, "%.1f +- %.1f %%", 100 * r.reduction_vs_rigid(), 100 * r.peak_half_width_m / r.rigid_peak_m);
+      std::snprintf(reduction, sizeof reduction, "%.1f +- %.2g %%", 100 * r.reduction_vs_rigid(), 100 * r.peak_half_width_m / r.rigid_peak_m);
     else
       std::snprintf(reduction, sizeof reduction, "%.1f %%", 100 * r.reduction_vs_rigid());
     std::printf("%4d  %-44s %10.4g %14.4g %16.4g %12s %8.3g\n", ++rank, designs[d].name.c_str(), r.peak_hz,

@@ -52,14 +52,16 @@ struct LevelLine {
 // round values (1, 1.2, 1.5, 2, 2.5, 3, 4, ... 8 x 10^n) nearest outside the data and a margin (3 %
 // of its span, or of 0.3 decade if less), the ticks between them the 1-2-5 values (1, 2, 5, 10, ...);
 // over more than two decades the decades alone between those ends; within a factor of 2.5 even
-// 1-2-5 x 10^n steps.
+// 1-2-5 x 10^n steps, the finer one where the coarser would leave more than 15 % of the axis empty
+// at an end (at most 12 ticks).
 std::vector<double> log_ticks(double lo, double hi);
 // Whether tick k (ticks at pixels tick_px), an end, lies within room_px of its neighbour: too near
 // for both labels (the end's is left out).
 bool end_label_crowded(const std::vector<double>& tick_px, std::size_t k, double room_px);
 // y_covers: values the y axis covers besides the points' (panels side by side on one range); <= 0: none.
 // x_ticks: values ticked on x between its ends instead of the 1-2-5 ones (a sweep's frequencies;
-// used where there are 2 to kMostXTicks of them); a label that would touch the one before it is left out.
+// used where there are 2 to kMostXTicks of them); a label that would touch the one before it is left
+// out, and the last one always kept (those just before it left out instead).
 constexpr int kMostXTicks = 12;
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,
                    const std::vector<PointSeries>& series, const std::vector<LevelLine>& lines = {},

@@ -1,6 +1,7 @@
 #include "sim/h5.hpp"
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -151,22 +152,23 @@ std::vector<hsize_t> dims(hid_t parent, const std::string& path) {
                   std::to_string(H5Tget_size(type)) + " bytes)");
   }
   Handle plist(H5Dget_create_plist(set), H5Pclose);
-  // libhdf5 allocates a whole chunk to read from it: a chunk's claimed size is checked too (the
-  // files this program writes use chunks of at most 4 MiB).
+  const int filters = H5Pget_nfilters(plist);
+  const hsize_t stored = H5Dget_storage_size(set);
+  const long double can_hold = (filters > 0 ? 1100.0L : 1.0L) * stored + (1u << 20);
+  if (static_cast<long double>(values) * 8 > can_hold)
+    throw Error(path + ": claims " + std::to_string(values) + " values but stores " + std::to_string(stored) + " bytes");
+  // libhdf5 allocates a whole chunk to read from it: a chunk's claimed size is checked too, against
+  // 64 MiB or, where more (run.h5's chunk is a frame, which grows with the spheres), twice the data.
   if (H5Pget_layout(plist) == H5D_CHUNKED) {
     std::array<hsize_t, H5S_MAX_RANK> chunk{};
     const int chunk_rank = H5Pget_chunk(plist, H5S_MAX_RANK, chunk.data());
     Handle type(H5Dget_type(set), H5Tclose);
     long double bytes = H5Tget_size(type);
     for (int k = 0; k < std::min(chunk_rank, H5S_MAX_RANK); ++k) bytes *= chunk[static_cast<std::size_t>(k)];
-    if (chunk_rank < 0 || bytes > kMostChunkBytes)
+    const long double data_bytes = static_cast<long double>(values) * H5Tget_size(type);
+    if (chunk_rank < 0 || bytes > std::max(kMostChunkBytes, 2 * data_bytes))
       throw Error(path + ": chunks of " + std::to_string(static_cast<double>(bytes)) + " bytes, beyond what this program writes or reads");
   }
-  const int filters = H5Pget_nfilters(plist);
-  const hsize_t stored = H5Dget_storage_size(set);
-  const long double can_hold = (filters > 0 ? 1100.0L : 1.0L) * stored + (1u << 20);
-  if (static_cast<long double>(values) * 8 > can_hold)
-    throw Error(path + ": claims " + std::to_string(values) + " values but stores " + std::to_string(stored) + " bytes");
   return d;
 }
 
@@ -215,6 +217,14 @@ double read_double_attribute(hid_t obj, const std::string& name) {
   double v = 0;
   H5Aread(attr, H5T_NATIVE_DOUBLE, &v);
   return v;
+}
+
+int read_count_attribute(hid_t obj, const std::string& name, int lo, int hi) {
+  const double v = read_double_attribute(obj, name);
+  if (!(v >= lo && v <= hi) || v != std::floor(v))
+    throw Error("attribute " + name + " = " + std::to_string(v) + ": expected a whole number from " + std::to_string(lo) + " to " +
+                std::to_string(hi));
+  return static_cast<int>(v);
 }
 
 }  // namespace rheomap::h5

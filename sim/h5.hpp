@@ -79,5 +79,8 @@ std::vector<double> read_doubles(hid_t parent, const std::string& path);
 std::vector<double> read_rows(hid_t parent, const std::string& path, hsize_t first, hsize_t count);
 std::string read_string_attribute(hid_t obj, const std::string& name);
 double read_double_attribute(hid_t obj, const std::string& name);
+// A count stored as a number (frames a cycle, cells along x): a whole number in [lo, hi], checked
+// before it becomes an int (a hostile file's 1e93 would overflow it); else Error naming it.
+int read_count_attribute(hid_t obj, const std::string& name, int lo, int hi);
 
 }  // namespace rheomap::h5

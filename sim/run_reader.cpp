@@ -6,7 +6,9 @@
 namespace rheomap {
 
 namespace {
-constexpr double kMostFramesPerCycle = 1e6, kMostCycles = 1e9;  // far beyond any run, well inside an int
+// Far beyond any run (the scene allows 10^4 frames a cycle), well inside an int.
+constexpr int kMostFramesPerCycle = 1000000;
+constexpr double kMostCycles = 1e9;
 // The rows of a 1-D series that read back: a run killed between two flushes may leave its tail unwritten.
 std::vector<double> readable_prefix(hid_t f, const std::string& path) {
   try {
@@ -50,7 +52,7 @@ RunReader::RunReader(const std::string& path) : path_(path) {
       const auto x = h5::read_rows(file_, "/particles/position", k, 1);
       h5::read_rows(file_, "/particles/velocity", k, 1);
       if (rotation_) h5::read_rows(file_, "/particles/angular_velocity", k, 1);
-      return std::any_of(x.begin(), x.end(), [](double v) { return v != 0; });
+      return x.empty() || std::any_of(x.begin(), x.end(), [](double v) { return v != 0; });  // an empty box's frames hold no sphere
     } catch (const h5::Error&) {
       return false;
     }
@@ -58,10 +60,8 @@ RunReader::RunReader(const std::string& path) : path_(path) {
   while (n > 0 && !written(n - 1)) --n;
   times_.resize(n);
   box_z_.resize(n);
-  double frames_per_cycle = 0;
   try {
     scene_ = load_scene_text(h5::read_string_attribute(file_, "scene"), path + " (scene attribute)");
-    frames_per_cycle = h5::read_double_attribute(file_, "frames_per_cycle");
     // Files from before drive_start_s was written: the recording began (cycles - record_cycles) after it.
     drive_start_s_ = H5Aexists(file_, "drive_start_s") > 0
                          ? h5::read_double_attribute(file_, "drive_start_s")
@@ -70,11 +70,13 @@ RunReader::RunReader(const std::string& path) : path_(path) {
   } catch (const std::exception& e) {
     throw h5::Error(path + ": the run's scene cannot be read: " + e.what());
   }
-  // What the analysis turns into counts (frames a cycle, a frame's cycle) checked as numbers first:
-  // a hostile file's 1e93 would overflow the int it becomes.
-  if (!(frames_per_cycle >= 1 && frames_per_cycle <= kMostFramesPerCycle))
-    throw h5::Error(path + ": frames_per_cycle = " + std::to_string(frames_per_cycle) + " is no count of frames a cycle");
-  frames_per_cycle_ = static_cast<int>(frames_per_cycle);
+  try {
+    frames_per_cycle_ = h5::read_count_attribute(file_, "frames_per_cycle", 1, kMostFramesPerCycle);
+  } catch (const h5::Error& e) {
+    throw h5::Error(path + ": " + e.what());
+  }
+  // The frame times the analysis turns into cycles (ints) checked as times of the drive first: a
+  // hostile file's 1e93 s would overflow the int it becomes.
   if (!std::isfinite(drive_start_s_)) throw h5::Error(path + ": drive_start_s is not a time");
   for (double t : times_)
     if (!(std::fabs((t - drive_start_s_) * scene_.drive.frequency_hz) < kMostCycles))

@@ -8,9 +8,14 @@ namespace rheomap {
 FieldsFile FieldsFile::read(const std::filesystem::path& file) {
   h5::Handle f = h5::open_file_read(file.string());
   FieldsFile out;
-  out.nx = static_cast<int>(h5::read_double_attribute(f, "nx"));
-  out.nz = static_cast<int>(h5::read_double_attribute(f, "nz"));
-  out.phase_bins = static_cast<int>(h5::read_double_attribute(f, "phase_bins"));
+  constexpr int kMostCells = 1 << 20, kMostBins = 1 << 12;  // along one axis; drive-phase bins: far beyond any grid
+  try {
+    out.nx = h5::read_count_attribute(f, "nx", 1, kMostCells);
+    out.nz = h5::read_count_attribute(f, "nz", 1, kMostCells);
+    out.phase_bins = h5::read_count_attribute(f, "phase_bins", 1, kMostBins);
+  } catch (const h5::Error& e) {
+    throw h5::Error(file.string() + ": " + e.what());
+  }
   out.dx_m = h5::read_double_attribute(f, "dx_m");
   out.dz_m = h5::read_double_attribute(f, "dz_m");
   out.depth_m = h5::read_double_attribute(f, "depth_m");

@@ -308,7 +308,7 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
       {"two_levels", cs.levels.two_levels},
       {"levels_J", {cs.levels.low, cs.levels.high}},
       {"fraction_high", cs.levels.fraction_high}};
-  if (const auto& h = a.host_response) {
+  if (const auto& h = a.host_response; h && h->cycles > 0) {  // no cycle fitted: no response, not X = 0
     auto interval = [](double hw) { return hw >= 0 ? json(hw) : json(nullptr); };
     j["host_response"] = {{"frequency_hz", h->frequency_hz},
                           {"amplitude_m", h->amplitude_m},

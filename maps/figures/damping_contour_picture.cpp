@@ -265,14 +265,16 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   const std::string scale = log_scale ? " (log scale)" : " (linear scale)";
   view.add_band_bar(bands, edges, "ψ" + scale, {key_left + 10, 190, key_left + 50, H - 160}, 15);
   if (any_solid) {  // what the grey holds: the resting beds' bound, or the largest psi measured on one
-    double measured = 0;
-    for (int q : p.point)
-      if (q >= 0 && map_category(t.points[q]) == solid && t.points[q].has_psi() &&
-          !(t.points[q].summary && t.points[q].summary->psi_upper_bound()))
-        measured = std::max(measured, t.points[q].psi);
+    double measured = 0, bound = 0;
+    for (int q : p.point) {
+      if (q < 0 || map_category(t.points[q]) != solid || !t.points[q].has_psi()) continue;
+      const auto upper = t.points[q].summary ? t.points[q].summary->psi_upper_bound() : std::nullopt;
+      if (upper) bound = std::max(bound, *upper);
+      else measured = std::max(measured, t.points[q].psi);
+    }
     char key[64];
-    if (measured > kPsiFloor) std::snprintf(key, sizeof key, "solid: ψ ≤ %.2g", measured);
-    else std::snprintf(key, sizeof key, "solid (resting): ψ < %g", kPsiFloor);
+    if (measured > bound || !(bound > 0)) std::snprintf(key, sizeof key, "solid: ψ ≤ %.2g", measured);
+    else std::snprintf(key, sizeof key, "solid (resting): ψ < %g", bound);
     view.add_legend({key}, {resting_grey}, key_left + 10, 172, 15);
   }
   const render::PlaneView::FittedTitle fitted = render::PlaneView::fitted_title(

@@ -1,5 +1,5 @@
 // The coarse-grained fields as pictures: packing fraction with the mean flow, granular
-// temperature, mean speed, and the packing fraction by drive phase as a strip of panels.
+// temperature, the mean flow's speed, and the packing fraction by drive phase as a strip of panels.
 #include "maps/figures/fields_pictures.hpp"
 
 #include <algorithm>

@@ -14,6 +14,16 @@ render::Rgb pale(render::Rgb c) {  // halfway to white
   auto half = [](unsigned char v) { return static_cast<unsigned char>(v + (255 - v) / 2); };
   return {half(c.r), half(c.g), half(c.b)};
 }
+// A mass's exact steady response on the host, a curve over [lo, hi] spaced evenly in log f.
+render::PointSeries exact_curve(std::string name, render::Rgb colour, const HostSpec& h, double mass_kg, double lo, double hi) {
+  constexpr int kCurve = 200;
+  auto c = render::PointSeries::named(std::move(name), colour, true, false);
+  for (int k = 0; k <= kCurve; ++k) {
+    const double f = lo * std::pow(hi / lo, double(k) / kCurve);
+    c.x.push_back(f), c.y.push_back(1e3 * steady_response(h, mass_kg, f).amplitude_m);
+  }
+  return c;
+}
 // The marks' key, listed by glyphs: the bars, and an open mark where some run still drifts.
 void add_mark_key(std::vector<render::PointSeries>& series) {
   bool open = false;
@@ -31,14 +41,8 @@ void add_mark_key(std::vector<render::PointSeries>& series) {
 render::Image frf_picture(const FrequencyResponse& r) {
   if (r.points.empty()) return {};
   const double lo = r.points.front().frequency_hz, hi = r.points.back().frequency_hz;
-  auto empty = render::PointSeries::named("empty host (exact)", {120, 120, 120}, true, false);
-  auto rigid = render::PointSeries::named("bed as rigid mass (exact)", {44, 120, 200}, true, false);
-  constexpr int kCurve = 200;
-  for (int k = 0; k <= kCurve; ++k) {
-    const double f = lo * std::pow(hi / lo, double(k) / kCurve);
-    empty.x.push_back(f), empty.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg, f).amplitude_m);
-    rigid.x.push_back(f), rigid.y.push_back(1e3 * steady_response(r.host, r.host.mass_kg + r.particle_mass_kg, f).amplitude_m);
-  }
+  const auto empty = exact_curve("empty host (exact)", {120, 120, 120}, r.host, r.host.mass_kg, lo, hi);
+  const auto rigid = exact_curve("bed as rigid mass (exact)", {44, 120, 200}, r.host, r.host.mass_kg + r.particle_mass_kg, lo, hi);
   auto runs = render::PointSeries::named("runs", {214, 39, 40});
   for (const auto& q : r.points) {
     runs.x.push_back(q.frequency_hz), runs.y.push_back(1e3 * q.amplitude_m);
@@ -61,13 +65,7 @@ render::Image frf_designs_picture(const std::vector<DesignResponse>& designs) {
     for (const auto& q : d.response.points) lo = std::min(lo, q.frequency_hz), hi = std::max(hi, q.frequency_hz);
   if (!(hi > lo)) return {};
   const HostSpec& host = designs.front().response.host;
-  auto empty = render::PointSeries::named("empty host (exact)", {120, 120, 120}, true, false);
-  constexpr int kCurve = 200;
-  for (int k = 0; k <= kCurve; ++k) {
-    const double f = lo * std::pow(hi / lo, double(k) / kCurve);
-    empty.x.push_back(f), empty.y.push_back(1e3 * steady_response(host, host.mass_kg, f).amplitude_m);
-  }
-  std::vector<render::PointSeries> series{empty}, held;
+  std::vector<render::PointSeries> series{exact_curve("empty host (exact)", {120, 120, 120}, host, host.mass_kg, lo, hi)}, held;
   const int n = static_cast<int>(designs.size());
   for (int d = 0; d < n; ++d) {
     const FrequencyResponse& r = designs[d].response;
@@ -77,12 +75,7 @@ render::Image frf_designs_picture(const std::vector<DesignResponse>& designs) {
     // Ordered designs in ordered colours (the sequential map), as the damping curves' amplitudes;
     // each one's mass held rigid (what its reduction is read against) a paler curve of its colour.
     const render::Rgb colour = render::map_colour(render::ColourMap::Sequential, n > 1 ? 0.85 * d / (n - 1) : 0.0);
-    auto rigid = render::PointSeries::named(designs[d].name + ", held rigid (exact)", pale(colour), true, false);
-    for (int k = 0; k <= kCurve; ++k) {
-      const double f = lo * std::pow(hi / lo, double(k) / kCurve);
-      rigid.x.push_back(f), rigid.y.push_back(1e3 * steady_response(host, host.mass_kg + r.particle_mass_kg, f).amplitude_m);
-    }
-    held.push_back(std::move(rigid));
+    held.push_back(exact_curve(designs[d].name + ", held rigid (exact)", pale(colour), host, host.mass_kg + r.particle_mass_kg, lo, hi));
     auto s = render::PointSeries::named(name, colour);
     for (const auto& q : r.points) {
       const double hw = std::max(0.0, q.amplitude_half_width_m);

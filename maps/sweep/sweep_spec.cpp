@@ -99,7 +99,7 @@ std::vector<SweepPoint> grid_points(const SweepSpec& s, const std::string& path)
   std::vector<SweepPoint> out;
   std::size_t total = 1;
   for (const auto& a : s.axes) {
-    if (a.values.size() > kMostSweepPoints / total)
+    if (total && a.values.size() > kMostSweepPoints / total)
       throw SceneError(path + ": the grid's axes make more than the " + std::to_string(kMostSweepPoints) +
                        " points a sweep may hold");
     total *= a.values.size();

@@ -919,7 +919,7 @@ TEST(CliRender, FrfOfAHostFindsTheAddedMassResonanceAndDrawsIt) {
   EXPECT_GT(count({214, 39, 40}), 200) << "no runs";
   EXPECT_GT(count({44, 120, 200}), 200) << "no rigid-mass curve";
   EXPECT_GT(count({120, 120, 120}), 200) << "no empty-host curve";
-  // The response is read from the summaries: without a single run file it is drawn the same.
+  // The response is read from the summaries: without a single run file the same peak and damping ratios.
   int removed = 0;
   for (const auto& e : fs::directory_iterator(out))
     if (e.is_directory()) removed += fs::remove(e.path() / "run.h5");
@@ -941,6 +941,32 @@ TEST(CliRender, FrfOfAHostFindsTheAddedMassResonanceAndDrawsIt) {
       run("frf " + scene + " --out " + (dir / "z").string() + " --from 30 --to 40 --set drive.record_cycles=0");
   EXPECT_EQ(unrecorded.code, 2);
   EXPECT_NE(unrecorded.err.find("drive.record_cycles"), std::string::npos) << unrecorded.err;
+  fs::remove_all(dir);
+}
+
+// No particles: the box on its host is the textbook oscillator, through frf's whole path (the run,
+// its analysis writing the response into the summary, frf reading it) within 1 % in amplitude.
+TEST(CliRender, FrfOfAnEmptyBoxIsTheTextbookOscillator) {
+  const fs::path dir = temp_dir("frf_empty");
+  std::ofstream(dir / "host.toml") << kGentleHost;
+  const std::string out = (dir / "frf").string();
+  const Result r = run("frf " + (dir / "host.toml").string() + " --out " + out + " --from 30 --to 36 --points 3 --quiet " +
+                       "--set particles.count=0 --cache-dir " + (dir / "cache").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("left out"), std::string::npos) << r.err;
+  std::ifstream csv(fs::path(out) / "frf.csv");
+  std::string line;
+  std::getline(csv, line);  // frequency_hz, amplitude_m, ..., empty_host_amplitude_m (8), ...
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> c;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell == "yes" || cell == "no" ? 0.0 : std::stod(cell));
+    ASSERT_GE(c.size(), 9u);
+    EXPECT_NEAR(c[1], c[8], 0.01 * c[8]) << "at " << c[0] << " Hz";
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3);
   fs::remove_all(dir);
 }
 

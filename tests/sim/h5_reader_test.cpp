@@ -80,6 +80,10 @@ TEST(H5Reader, ARunFilesTimesAreTimesOfItsDrive) {
   const std::string why = error_of([&] { RunReader run(found); });
   EXPECT_NE(why.find("no time of this run's drive"), std::string::npos) << why;
   EXPECT_NE(why.find(found), std::string::npos) << "the file is not named: " << why;
+  // A dataset whose type claims 4 GB a value (libhdf5 allocated 4 GB to read this 184 kB file).
+  const std::string wide = std::string(RHEOMAP_SOURCE_DIR) + "/tests/fuzz/corpus/run_file/type_claims_4gb.h5";
+  const std::string refused = error_of([&] { RunReader run(wide); });
+  EXPECT_NE(refused.find("not a dataset of numbers"), std::string::npos) << refused;
   // The real run files beside it still open.
   EXPECT_EQ(error_of([] { RunReader run(std::string(RHEOMAP_SOURCE_DIR) + "/tests/fuzz/corpus/run_file/one_sphere.h5"); }), "");
 }

@@ -203,8 +203,10 @@ TEST(Host, RunControlStopsOnceTheHostsAmplitudeIsKnown) {
   for (const auto& c : r.cycles) x.push_back(c.host_amplitude_m), lag.push_back(c.host_lag_rad);
   // The ringing decays as exp(-zeta w t): after 30 cycles below 1e-4 of its start.
   EXPECT_NEAR(x.back(), exact, 1e-3 * exact);
-  // What it reports (the fit over the cycles it judged) is what it stopped on: within tolerance.
+  // The fit over the cycles it judged, which the analysis reports (measure_host_response with
+  // judged_cycles), is within tolerance: the stop and the reported result are one fit.
   ASSERT_GT(r.judged_at_cycle, 0);
+  ASSERT_LE(static_cast<std::size_t>(r.judged_at_cycle), x.size());
   const SteadyResponse a = steady_response_of(std::vector<double>(x.begin(), x.begin() + r.judged_at_cycle),
                                               std::vector<double>(lag.begin(), lag.begin() + r.judged_at_cycle));
   ASSERT_GE(a.amplitude_m.half_width, 0);

@@ -196,7 +196,7 @@ TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions)
 // grey up to the boundary (bilinear bands from 0.002 to the neighbours' 4 crossed it with most of
 // the scale; a band of its own would look like the lowest moving bed's) and no iso-line or its
 // label lies inside it.
-TEST(Pictures, TheDampingContourDrawsARestingBedInItsOwnBandUpToItsBoundary) {
+TEST(Pictures, TheDampingContourDrawsARestingBedInThePhaseMapsGreyUpToItsBoundary) {
   const fs::path dir = make_plane();
   const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
   const Image img = rheomap::damping_contour_picture(t, rheomap::sweep_plane(t), "Damping contour");
