@@ -1,5 +1,6 @@
 #include "sim/h5.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -153,7 +154,14 @@ std::vector<hsize_t> dims(hid_t parent, const std::string& path) {
   }
   Handle plist(H5Dget_create_plist(set), H5Pclose);
   const int filters = H5Pget_nfilters(plist);
-  const hsize_t stored = H5Dget_storage_size(set);
+  // What it stores, as the file says, but never more than the file itself holds (a hostile file's
+  // dataset may claim terabytes stored).
+  hsize_t file_bytes = 0;
+  {
+    Handle file(H5Iget_file_id(set), H5Fclose);
+    if (H5Fget_filesize(file, &file_bytes) < 0) throw Error(path + ": the file's size is unreadable");
+  }
+  const hsize_t stored = std::min(H5Dget_storage_size(set), file_bytes);
   const long double can_hold = (filters > 0 ? 1100.0L : 1.0L) * stored + (1u << 20);
   if (static_cast<long double>(values) * 8 > can_hold)
     throw Error(path + ": claims " + std::to_string(values) + " values but stores " + std::to_string(stored) + " bytes");
