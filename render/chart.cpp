@@ -257,7 +257,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   const bool end_labels = std::any_of(series.begin(), series.end(), [](const PointSeries& s) { return !s.end_label.empty(); });
   std::vector<double> xt = log_ticks(xl, xh);
   const std::vector<double> yt = log_ticks(yl, yh);
-  if (x_ticks.size() >= 2 && x_ticks.size() <= static_cast<std::size_t>(kMostXTicks)) {  // the given values between the same ends
+  if (!x_ticks.empty() && x_ticks.size() <= static_cast<std::size_t>(kMostXTicks)) {  // the given values between the same ends
     std::vector<double> t{xt.front()};
     for (double v : x_ticks)
       if (v > 0 && std::log10(v) > xt.front() + 1e-9 && std::log10(v) < xt.back() - 1e-9) t.push_back(std::log10(v));

@@ -60,7 +60,7 @@ std::vector<double> log_ticks(double lo, double hi);
 bool end_label_crowded(const std::vector<double>& tick_px, std::size_t k, double room_px);
 // y_covers: values the y axis covers besides the points' (panels side by side on one range); <= 0: none.
 // x_ticks: values ticked on x between its ends instead of the 1-2-5 ones (a sweep's frequencies;
-// used where there are 2 to kMostXTicks of them); a label that would touch the one before it is left
+// used where there are 1 to kMostXTicks of them); a label that would touch the one before it is left
 // out, and the last one always kept (those just before it left out instead).
 constexpr int kMostXTicks = 12;
 Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::string& x_title, const std::string& y_title,

@@ -72,6 +72,7 @@ void set_font(vtkTextProperty* p, int size_px, double r, double g, double b) {
   }
   p->SetFontSize(std::max(size_px, kSmallestFontPx));
   p->SetColor(r, g, b);
+  p->SetLineSpacing(1.25);  // a broken title's second line clear of the first's descenders (underscores)
   p->ShadowOff();
   p->ItalicOff();
   p->BoldOff();

@@ -11,9 +11,9 @@ double packing_colour_top(const std::vector<double>& phi);
 
 // A temperature's or speed's colour scale: 0 to the 99th percentile of the cells; where the 1st
 // percentile is more than kLogScaleSpan below that, or the median more than kMedianSpan below it
-// (half the cells in the scale's bottom tenth: a hot rim round a cold core), log10 from the 1st
+// (half the cells in the scale's bottom fifth: a hot rim round a cold core), log10 from the 1st
 // percentile (at most kLogScaleDepth down).
-constexpr double kLogScaleSpan = 100, kMedianSpan = 10, kLogScaleDepth = 1e4;
+constexpr double kLogScaleSpan = 100, kMedianSpan = 5, kLogScaleDepth = 1e4;
 struct FieldScale {
   double lo, hi;
   bool log;

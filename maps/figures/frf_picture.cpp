@@ -33,7 +33,7 @@ void add_mark_key(std::vector<render::PointSeries>& series) {
     k.labels = {glyph};
     series.push_back(std::move(k));
   };
-  key("I", "bar: 95 % interval of X");
+  key("I", "bar: 95 % interval of X (inside the mark where unseen)");
   if (open) key("□", "amplitude still drifting");
 }
 }  // namespace

@@ -325,6 +325,15 @@ TEST(Chart, APointsLabelKeepsOffTheLines) {
 // A run's last sample a hair past cycle 20 and a force of -1e-6 M g do not add a step of axis; the
 // tick labels are the chart's own text (VTK 9.1's axis drew them ~1.5 x larger), clear of each other
 // and of the titles.
+// A line of points at one frequency (a gap study's) is ticked at it, not only at 50 and 70.
+TEST(Chart, ASingleSweptFrequencyIsTicked) {
+  HeadlessContext ctx(GlBackend::Egl, 1280, 800);
+  auto s = PointSeries::named("points", {214, 39, 40}, false);
+  s.x = {60.0, 60.0}, s.y = {0.2, 0.3};
+  const Image img = draw_log_log(ctx, "one frequency", "f [Hz]", "ψ", {s}, {}, {0, 0}, {60.0});
+  EXPECT_TRUE(std::any_of(img.texts.begin(), img.texts.end(), [](const TextBox& t) { return t.text == "60"; }));
+}
+
 TEST(Chart, TickLabelsAreTheChartsTextAndAnEndAHairPastATickStopsThere) {
   HeadlessContext ctx(GlBackend::Egl, 1280, 720);
   std::vector<double> x, y;

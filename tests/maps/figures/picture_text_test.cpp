@@ -148,6 +148,10 @@ TEST(Pictures, AFieldSpanningDecadesIsColouredOnALogScale) {
   EXPECT_TRUE(cored.log);
   EXPECT_LT(cored.hi / cored.lo, rheomap::kLogScaleSpan);
   EXPECT_NEAR(cored.lo, 0.02, 1e-3);
+  // The demo bed's temperature: its median a seventh of the top, nine cells in ten in the bottom
+  // fifth of a linear scale.
+  for (int k = 0; k < 1000; ++k) core[k] = k < 900 ? 0.001 + 0.0015 * k / 899.0 : 0.003 + 0.0106 * (k - 900) / 99.0;
+  EXPECT_TRUE(rheomap::field_colour_scale(core).log);
   std::vector<double> resting(1000, 0.0);
   resting[999] = 1;  // a resting bed's zeros: no log scale without a positive 1st percentile
   EXPECT_FALSE(rheomap::field_colour_scale(resting).log);
@@ -396,7 +400,7 @@ TEST(Pictures, TheDesignsResponseDrawsEachDesignOverItsMassHeldRigid) {
   const Image img = rheomap::frf_designs_picture(designs);
   expect_legible_text(img);
   for (const char* t : {"particles.count = 500: 40.0 %", "particles.count = 2000: 40.0 %", "particles.count = 500, held rigid (exact)",
-                        "particles.count = 2000, held rigid (exact)", "empty host (exact)", "bar: 95 % interval of X",
+                        "particles.count = 2000, held rigid (exact)", "empty host (exact)", "bar: 95 % interval of X (inside the mark where unseen)",
                         "amplitude still drifting"})
     EXPECT_TRUE(has_text(img, t)) << "no \"" << t << "\"";
   const int n = 2;
