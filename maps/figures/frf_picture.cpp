@@ -4,16 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "maps/figures/plane_labels.hpp"
 #include "render/chart.hpp"
 #include "render/colour_map.hpp"
 #include "render/headless_context.hpp"
 
 namespace rheomap {
 namespace {
-render::Rgb pale(render::Rgb c) {  // halfway to white
-  auto half = [](unsigned char v) { return static_cast<unsigned char>(v + (255 - v) / 2); };
-  return {half(c.r), half(c.g), half(c.b)};
-}
 // A mass's exact steady response on the host, a curve over [lo, hi] spaced evenly in log f.
 render::PointSeries exact_curve(std::string name, render::Rgb colour, const HostSpec& h, double mass_kg, double lo, double hi) {
   constexpr int kCurve = 200;

@@ -55,6 +55,23 @@ render::Rgb pale(render::Rgb c) {
   return {towards_white(c.r), towards_white(c.g), towards_white(c.b)};
 }
 
+std::string axis_spacing_note(const std::vector<double>& v) {
+  if (v.size() < 3) return "";
+  auto even = [](const std::vector<double>& s) {  // every step within 1 % of the mean step
+    const double mean = (s.back() - s.front()) / (s.size() - 1);
+    for (std::size_t k = 1; k < s.size(); ++k)
+      if (!(std::fabs(s[k] - s[k - 1] - mean) <= 0.01 * std::fabs(mean))) return false;
+    return true;
+  };
+  if (even(v)) return "";
+  if (std::all_of(v.begin(), v.end(), [](double x) { return x > 0; })) {
+    std::vector<double> logs;
+    for (double x : v) logs.push_back(std::log(x));
+    if (even(logs)) return " (log scale)";
+  }
+  return " (points evenly spaced, not to scale)";
+}
+
 std::string axis_title(const std::string& key) {
   if (key == "drive.amplitude_m") return "A [mm]";
   if (key == "drive.frequency_hz") return "f [Hz]";
@@ -115,14 +132,15 @@ void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane&
   const int left = static_cast<int>(view.px_x(inset * cw)), bottom = static_cast<int>(view.px_y(inset * ch));
   for (int i = 0; i < p.nx; ++i)
     view.add_text(ax.text(ax.values[i]), static_cast<int>(view.px_x((i + 0.5) * cw)), bottom - 28, font, ink, 1);
-  view.add_text(axis_title(ax.key), static_cast<int>(view.px_x(p.nx * cw / 2)), bottom - 62, font + 2, ink, 1);
+  view.add_text(axis_title(ax.key) + axis_spacing_note(ax.values), static_cast<int>(view.px_x(p.nx * cw / 2)), bottom - 62,
+                font + 2, ink, 1);
   if (p.az < 0) return;  // a row of points: no vertical axis
   const auto& az = t.axes[p.az];
   for (int k = 0; k < p.nz; ++k)
     view.add_text(az.text(az.values[k]), left - 12, static_cast<int>(view.px_y((k + 0.5) * ch)) - font / 2, font, ink, 2);
   // Above the value column: a long title (S = ...) has no room beside the axis.
-  view.add_text(axis_title(az.key), std::max(10, left - 120), static_cast<int>(view.px_y((p.nz - inset) * ch)) + 12, font + 2,
-                ink, 0);
+  view.add_text(axis_title(az.key) + axis_spacing_note(az.values), std::max(10, left - 120),
+                static_cast<int>(view.px_y((p.nz - inset) * ch)) + 12, font + 2, ink, 0);
 }
 
 // Fritsch and Butland (1984)'s slopes for unit spacing: the harmonic mean of the secants beside a

@@ -17,6 +17,10 @@ const std::vector<std::pair<std::string, render::Rgb>>& category_colours();
 int map_category(const SweepTable::Point& p);
 
 std::string axis_title(const std::string& key);  // "A [mm]", "f [Hz]", "Gamma", ... or the key
+// A plane draws its points a cell apart whatever their values: "" for values in even steps,
+// " (log scale)" for even ratios, else " (points evenly spaced, not to scale)", said after the
+// axis title so that no one reads a setting between points off a ruler.
+std::string axis_spacing_note(const std::vector<double>& values);
 // An axis at one of its values, as a title says it: "gap Ly = 5 mm", "spheres = 2000".
 std::string axis_value_phrase(const std::string& key, const std::string& value);
 // Where a non-drive axis is varied, a point's values on those axes, for naming the points of a

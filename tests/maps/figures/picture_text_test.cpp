@@ -361,6 +361,15 @@ TEST(Pictures, PsiAgainstGammaNamesEachPointsDesignValue) {
 // A line of constant Gamma through a plane of uneven steps (f = 20, 30, 60 Hz) crosses the row
 // centres without a kink: the axis's mapping from cell coordinate to value is smooth and monotone
 // through the centres; on even steps it stays straight (the paper's map drawn as before).
+// A plane draws its points a cell apart: an axis whose values are not in even steps says so.
+TEST(Pictures, AnAxisNotToScaleSaysSo) {
+  EXPECT_EQ(rheomap::axis_spacing_note({15, 30, 45, 60}), "");
+  EXPECT_EQ(rheomap::axis_spacing_note({0.001, 0.01, 0.1}), " (log scale)");
+  EXPECT_EQ(rheomap::axis_spacing_note({20, 30, 60}), " (points evenly spaced, not to scale)");  // the gap study's f
+  EXPECT_EQ(rheomap::axis_spacing_note({0.5, 2, 5}), " (points evenly spaced, not to scale)");   // the quick map's A
+  EXPECT_EQ(rheomap::axis_spacing_note({20, 30}), "");  // two points: one step, nothing between to misread
+}
+
 TEST(Pictures, AnUnevenAxisMapsCellsToValuesSmoothlyThroughTheCentres) {
   const std::vector<double> f{20, 30, 60}, even{15, 30, 45, 60};
   for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(rheomap::axis_value_at(f, k + 0.5), f[k]);
@@ -406,8 +415,7 @@ TEST(Pictures, TheDesignsResponseDrawsEachDesignOverItsMassHeldRigid) {
   const int n = 2;
   for (int d = 0; d < n; ++d) {  // the runs' colour and the paler rigid curve's, as frf_picture.cpp draws them
     const auto c = rheomap::render::map_colour(rheomap::render::ColourMap::Sequential, 0.85 * d / (n - 1));
-    auto half = [](unsigned char v) { return static_cast<unsigned char>(v + (255 - v) / 2); };
     EXPECT_GT(pixels_of(img, c), 200) << "design " << d;
-    EXPECT_GT(pixels_of(img, {half(c.r), half(c.g), half(c.b)}), 200) << "design " << d << ": no rigid-mass curve";
+    EXPECT_GT(pixels_of(img, rheomap::pale(c)), 200) << "design " << d << ": no rigid-mass curve";
   }
 }
