@@ -41,6 +41,12 @@ struct PointSeries {
     s.name = std::move(name), s.colour = colour, s.joined = joined, s.marked = marked;
     return s;
   }
+  // A legend entry with no point of its own, listed by a glyph: a key to the marks ("I": a bar).
+  static PointSeries key(std::string glyph, std::string says) {
+    PointSeries k = named(std::move(says), {20, 20, 20}, false, false);
+    k.labels = {std::move(glyph)};
+    return k;
+  }
 };
 // A horizontal line across the chart at y, labelled at its right end (a tolerance).
 struct LevelLine {

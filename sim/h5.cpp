@@ -145,13 +145,12 @@ std::vector<hsize_t> dims(hid_t parent, const std::string& path) {
   }
   // Numbers of at most 8 bytes: libhdf5 converts through a buffer of the values times the file
   // type's size, which a hostile type claims in gigabytes.
-  {
-    Handle type(H5Dget_type(set), H5Tclose);
-    const H5T_class_t kind = H5Tget_class(type);
-    if ((kind != H5T_FLOAT && kind != H5T_INTEGER) || H5Tget_size(type) > 8)
-      throw Error(path + ": not a dataset of numbers (its type: class " + std::to_string(static_cast<int>(kind)) + ", " +
-                  std::to_string(H5Tget_size(type)) + " bytes)");
-  }
+  Handle type(H5Dget_type(set), H5Tclose);
+  const H5T_class_t kind = H5Tget_class(type);
+  const std::size_t value_bytes = H5Tget_size(type);
+  if ((kind != H5T_FLOAT && kind != H5T_INTEGER) || value_bytes > 8)
+    throw Error(path + ": not a dataset of numbers (its type: class " + std::to_string(static_cast<int>(kind)) + ", " +
+                std::to_string(value_bytes) + " bytes)");
   Handle plist(H5Dget_create_plist(set), H5Pclose);
   const int filters = H5Pget_nfilters(plist);
   // What it stores, as the file says, but never more than the file itself holds (a hostile file's
@@ -170,24 +169,18 @@ std::vector<hsize_t> dims(hid_t parent, const std::string& path) {
   if (H5Pget_layout(plist) == H5D_CHUNKED) {
     std::array<hsize_t, H5S_MAX_RANK> chunk{};
     const int chunk_rank = H5Pget_chunk(plist, H5S_MAX_RANK, chunk.data());
-    Handle type(H5Dget_type(set), H5Tclose);
-    long double bytes = H5Tget_size(type);
+    long double bytes = value_bytes;
     for (int k = 0; k < std::min(chunk_rank, H5S_MAX_RANK); ++k) bytes *= chunk[static_cast<std::size_t>(k)];
-    const long double data_bytes = static_cast<long double>(values) * H5Tget_size(type);
+    const long double data_bytes = static_cast<long double>(values) * value_bytes;
     if (chunk_rank < 0 || bytes > std::max(kMostChunkBytes, 2 * data_bytes))
       throw Error(path + ": chunks of " + std::to_string(static_cast<double>(bytes)) + " bytes, beyond what this program writes or reads");
   }
   return d;
 }
 
-std::vector<double> read_doubles(hid_t parent, const std::string& path) {
-  const auto d = dims(parent, path);
-  const hsize_t rows = d.empty() ? 1 : d[0];
-  return read_rows(parent, path, 0, rows);
-}
-
-std::vector<double> read_rows(hid_t parent, const std::string& path, hsize_t first, hsize_t count) {
-  auto d = dims(parent, path);
+namespace {
+// Rows [first, first + count) of a dataset whose dimensions d were checked (dims()).
+std::vector<double> read_checked_rows(hid_t parent, const std::string& path, std::vector<hsize_t> d, hsize_t first, hsize_t count) {
   Handle set(H5Dopen2(parent, path.c_str(), H5P_DEFAULT), H5Dclose);
   Handle file_space(H5Dget_space(set), H5Sclose);
   if (d.empty()) d = {1};
@@ -201,6 +194,16 @@ std::vector<double> read_rows(hid_t parent, const std::string& path, hsize_t fir
   if (H5Dread(set, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, out.data()) < 0)
     throw Error(path + ": cannot read (truncated file?)");
   return out;
+}
+}  // namespace
+
+std::vector<double> read_doubles(hid_t parent, const std::string& path) {
+  const auto d = dims(parent, path);  // checked once for the read below
+  return read_checked_rows(parent, path, d, 0, d.empty() ? 1 : d[0]);
+}
+
+std::vector<double> read_rows(hid_t parent, const std::string& path, hsize_t first, hsize_t count) {
+  return read_checked_rows(parent, path, dims(parent, path), first, count);
 }
 
 std::string read_string_attribute(hid_t obj, const std::string& name) {

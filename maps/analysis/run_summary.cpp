@@ -15,6 +15,7 @@ namespace {
 using nlohmann::json;
 json mean_spread(const MeanSpread& m) { return {{"mean", m.mean}, {"spread", m.spread}, {"cycles", m.cycles}}; }
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json half_width_or_null(double hw) { return hw >= 0 ? json(hw) : json(nullptr); }  // -1: no interval
 // j[key] as a T where j is an object holding a value of that type; else the fallback. A summary
 // written by someone else may hold anything: a wrong type reads as missing, never throws.
 template <class T>
@@ -302,19 +303,18 @@ void RunSummary::add_analysis(const RunAnalysis& a, const std::vector<std::strin
       {"batches", cs.wall_work_J.batches},
       {"effective_samples", cs.wall_work_J.effective_samples},
       {"wall_work_mean_J", cs.wall_work_J.mean},
-      {"wall_work_half_width_95_J", cs.wall_work_J.half_width >= 0 ? json(cs.wall_work_J.half_width) : json(nullptr)},
+      {"wall_work_half_width_95_J", half_width_or_null(cs.wall_work_J.half_width)},
       {"psi", optional_number(cs.psi)},
       {"psi_half_width_95", optional_number(cs.psi_half_width)},
       {"two_levels", cs.levels.two_levels},
       {"levels_J", {cs.levels.low, cs.levels.high}},
       {"fraction_high", cs.levels.fraction_high}};
   if (const auto& h = a.host_response; h && h->cycles > 0) {  // no cycle fitted: no response, not X = 0
-    auto interval = [](double hw) { return hw >= 0 ? json(hw) : json(nullptr); };
     j["host_response"] = {{"frequency_hz", h->frequency_hz},
                           {"amplitude_m", h->amplitude_m},
-                          {"amplitude_half_width_95_m", interval(h->amplitude_half_width_m)},
+                          {"amplitude_half_width_95_m", half_width_or_null(h->amplitude_half_width_m)},
                           {"lag_rad", h->lag_rad},
-                          {"lag_half_width_95_rad", interval(h->lag_half_width_rad)},
+                          {"lag_half_width_95_rad", half_width_or_null(h->lag_half_width_rad)},
                           {"fitted_cycles", h->cycles},
                           {"warm_up_cycles", h->warm_up_cycles},
                           {"stationary", h->stationary}};

@@ -36,15 +36,10 @@ std::vector<render::PointSeries> drawn(std::vector<render::PointSeries> series) 
   if (d.empty()) return d;  // nothing to draw, and so no key
   // The marks' key, listed by glyphs (entries with no point of their own). A log axis has no 0: a
   // bound's bar, and an interval reaching 0, are drawn down to the axis.
-  auto key = [&](const std::string& glyph, const std::string& says) {
-    auto k = render::PointSeries::named(says, {20, 20, 20}, false, false);
-    k.labels = {glyph};
-    d.push_back(std::move(k));
-  };
-  key("I", "bar: 95 % interval");
-  key("↓", "to the axis: a bound,");
-  key(" ", "or an interval reaching 0");
-  if (open) key("□", "not converged");
+  d.push_back(render::PointSeries::key("I", "bar: 95 % interval"));
+  d.push_back(render::PointSeries::key("↓", "to the axis: a bound,"));
+  d.push_back(render::PointSeries::key(" ", "or an interval reaching 0"));
+  if (open) d.push_back(render::PointSeries::key("□", "not converged"));
   return d;
 }
 

@@ -25,13 +25,8 @@ render::PointSeries exact_curve(std::string name, render::Rgb colour, const Host
 void add_mark_key(std::vector<render::PointSeries>& series) {
   bool open = false;
   for (const auto& s : series) open = open || std::find(s.open.begin(), s.open.end(), 1) != s.open.end();
-  auto key = [&](const std::string& glyph, const std::string& says) {
-    auto k = render::PointSeries::named(says, {20, 20, 20}, false, false);
-    k.labels = {glyph};
-    series.push_back(std::move(k));
-  };
-  key("I", "bar: 95 % interval of X (inside the mark where unseen)");
-  if (open) key("□", "amplitude still drifting");
+  series.push_back(render::PointSeries::key("I", "bar: 95 % interval of X (inside the mark where unseen)"));
+  if (open) series.push_back(render::PointSeries::key("□", "amplitude still drifting"));
 }
 }  // namespace
 
