@@ -502,12 +502,17 @@ bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms,
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
-  for (int k = 0; k < 1000 && !ready(); ++k) ::usleep(10 * 1000);
-  ::usleep(delay_ms * 1000);
-  ::kill(pid, SIGKILL);
   int status = 0;
   rusage used{};
-  ::wait4(pid, &status, 0, &used);
+  // Waits for as long as the child takes to get ready (a fixed limit once killed it before it had
+  // written its file, on a machine loaded by sanitized builds): ctest's timeout bounds a hang.
+  pid_t ended = 0;
+  while (!ready() && (ended = ::wait4(pid, &status, WNOHANG, &used)) == 0) ::usleep(10 * 1000);
+  if (ended == 0) {
+    ::usleep(delay_ms * 1000);
+    ::kill(pid, SIGKILL);
+    ::wait4(pid, &status, 0, &used);
+  }
   if (used_cpu_s) *used_cpu_s = rheomap::cpu_seconds(used);
   return WIFSIGNALED(status);
 }
