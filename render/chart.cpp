@@ -214,23 +214,38 @@ bool end_label_crowded(const std::vector<double>& tick_px, std::size_t k, double
   return std::fabs(tick_px[k] - tick_px[k == 0 ? 1 : k - 1]) < room_px;
 }
 namespace {
-// A tick's value as written: plainly from 0.001 to 10^4, else as 2×10⁶ (`%g`'s 2e+06 reads poorly).
-std::string tick_text(double log_value) {
+// A tick's value as written: plainly from 0.001 to 10^4, else as 2×10 with its power of ten
+// apart, drawn raised at nearly the digits' size (superscript glyphs are ~6 px at a chart's font).
+struct TickText {
+  std::string base, power;  // power: "" for a plain value
+};
+TickText tick_text(double log_value) {
   const double v = std::pow(10.0, log_value);
   char b[32];
   if (v >= 1e-3 && v < 1e5) {
     std::snprintf(b, sizeof b, "%g", v);
-    return b;
+    return {b, ""};
   }
   const int e = static_cast<int>(std::floor(log_value + 1e-9));
   const double mantissa = std::round(v / std::pow(10.0, e) * 1000) / 1000;  // narrow axes step by 0.05 x 10^e
-  static const char* const digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-  std::string power = "10";
-  if (e < 0) power += "⁻";
-  for (char c : std::to_string(std::abs(e))) power += digits[c - '0'];
-  if (mantissa == 1) return power;
-  std::snprintf(b, sizeof b, "%g×", mantissa);
-  return b + power;
+  const std::string power = (e < 0 ? "−" : "") + std::to_string(std::abs(e));
+  if (mantissa == 1) return {"10", power};
+  std::snprintf(b, sizeof b, "%g×10", mantissa);
+  return {b, power};
+}
+int power_font(int font) { return std::max(kSmallestFontPx, 4 * font / 5); }
+int tick_width_px(const TickText& t, int font) {
+  return PlaneView::text_width_px(t.base, font) + (t.power.empty() ? 0 : PlaneView::text_width_px(t.power, power_font(font)));
+}
+// align as add_text's: 0 left of x, 1 centred on it, 2 right of it.
+void add_tick_text(PlaneView& view, const TickText& t, int x, int y, int font, Rgb ink, int align) {
+  if (t.power.empty()) {
+    view.add_text(t.base, x, y, font, ink, align);
+    return;
+  }
+  const int left = x - (align == 0 ? 0 : align == 1 ? tick_width_px(t, font) / 2 : tick_width_px(t, font));
+  view.add_text(t.base, left, y, font, ink, 0);
+  view.add_text(t.power, left + PlaneView::text_width_px(t.base, font) + 1, y + font / 2, power_font(font), ink, 0);
 }
 }  // namespace
 
@@ -291,7 +306,7 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
   // An end's label only where it keeps clear of its neighbour's (x: their half widths and a gap).
   std::vector<double> x_px, y_px;
   double x_room = 0;
-  for (double v : xt) x_px.push_back(f.view->px_x(f.wx(v))), x_room = std::max<double>(x_room, PlaneView::text_width_px(tick_text(v), font));
+  for (double v : xt) x_px.push_back(f.view->px_x(f.wx(v))), x_room = std::max<double>(x_room, tick_width_px(tick_text(v), font));
   for (double v : yt) y_px.push_back(f.view->px_y(f.wy(v)));
   // The interior labels left to right, each clear of the one before, and the last one always (a
   // sweep's highest frequency), those before it too near it left out.
@@ -309,13 +324,13 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
     if (v > xl && v < xh) f.view->add_polyline({x, x}, {0, kHeight}, grid, 1);
     if (!shown[k]) continue;
     if (!end_label_crowded(x_px, k, x_room + 8))
-      f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(0)) - font - 10, font, ink, 1);
+      add_tick_text(*f.view, tick_text(v), static_cast<int>(f.view->px_x(x)), static_cast<int>(f.view->px_y(0)) - font - 10, font, ink, 1);
   }
   for (std::size_t k = 0; k < yt.size(); ++k) {
     const double v = yt[k], y = f.wy(v);
     if (v > yl && v < yh) f.view->add_polyline({0, f.width}, {y, y}, grid, 1);
     if (!end_label_crowded(y_px, k, font + 4))
-      f.view->add_text(tick_text(v), static_cast<int>(f.view->px_x(0)) - 8, static_cast<int>(f.view->px_y(y)) - font / 2, font, ink, 2);
+      add_tick_text(*f.view, tick_text(v), static_cast<int>(f.view->px_x(0)) - 8, static_cast<int>(f.view->px_y(y)) - font / 2, font, ink, 2);
   }
   for (const auto& l : lines) {
     if (!(l.y > 0)) continue;
@@ -387,7 +402,9 @@ Image draw_log_log(HeadlessContext& ctx, const std::string& title, const std::st
         const double lo = k < s.y_lo.size() && s.y_lo[k] > 0 ? f.wy(std::log10(s.y_lo[k])) : 0.0;
         f.view->add_polyline({x, x}, {lo, f.wy(std::log10(s.y_hi[k]))}, s.colour, 1.5);
       }
-      if (s.marked && k < s.open.size() && s.open[k]) {  // an open square, whole over the lines: a less sure value
+      if (s.marked && k < s.bound.size() && s.bound[k]) {  // a triangle pointing down: below this
+        f.view->add_filled_polygon({x - 1.3 * mark, x + 1.3 * mark, x}, {y + mark, y + mark, y - 1.3 * mark}, s.colour, 1);
+      } else if (s.marked && k < s.open.size() && s.open[k]) {  // an open square, whole over the lines: a less sure value
         f.view->add_filled_rectangle({x - mark, y - mark, x + mark, y + mark}, s.colour, 1);
         f.view->add_filled_rectangle({x - mark / 2, y - mark / 2, x + mark / 2, y + mark / 2}, {255, 255, 255}, 2);
       } else if (s.marked) {

@@ -34,6 +34,7 @@ struct PointSeries {
   std::vector<double> y_lo, y_hi;  // empty, or one per point
   bool marked = true;              // false: a curve (an exact one), its points not marked; labels drawn on the points
   std::vector<char> open;          // empty, or one per point: 1 draws its mark as an open square
+  std::vector<char> bound;         // empty, or one per point: 1 when y is an upper bound, drawn ▼ (the value lies below)
   std::string end_label;           // written right of the last point, spread clear of the other series' (direct labels)
   // An empty series of that name and colour, to be filled point by point.
   static PointSeries named(std::string name, Rgb colour, bool joined = true, bool marked = true) {

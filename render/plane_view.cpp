@@ -504,10 +504,25 @@ void PlaneView::add_polyline(const std::vector<double>& x, const std::vector<dou
   impl_->renderer->AddActor(flat_actor(pd, colour, width_px));
 }
 
+namespace {
+double layer_depth(int layer) { return layer == 0 ? 0.02 : -0.16 - 0.001 * (layer - 1); }  // polylines lie at -0.15
+}  // namespace
+
 void PlaneView::add_filled_rectangle(WorldRect r, Rgb colour, int layer) {
-  const double y = layer == 0 ? 0.02 : -0.16 - 0.001 * (layer - 1);  // polylines lie at -0.15
+  const double y = layer_depth(layer);
   const double corners[4][3] = {{r.x0, y, r.z0}, {r.x1, y, r.z0}, {r.x1, y, r.z1}, {r.x0, y, r.z1}};
   impl_->renderer->AddActor(flat_actor(quad(corners), colour, 1.0));
+}
+
+void PlaneView::add_filled_polygon(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, int layer) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> cell;
+  cell->InsertNextCell(static_cast<vtkIdType>(x.size()));
+  for (std::size_t k = 0; k < x.size(); ++k) cell->InsertCellPoint(pts->InsertNextPoint(x[k], layer_depth(layer), z[k]));
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(cell);
+  impl_->renderer->AddActor(flat_actor(pd, colour, 1.0));
 }
 
 namespace {

@@ -105,6 +105,8 @@ class PlaneView {
   void add_polyline(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, double width_px);
   // layer 0: behind the polylines; 1, 2: in front of them (a mark that must stay whole), 2 over 1.
   void add_filled_rectangle(WorldRect r, Rgb colour, int layer = 0);
+  // A convex polygon through the points in order (a mark's triangle), layered as a rectangle.
+  void add_filled_polygon(const std::vector<double>& x, const std::vector<double>& z, Rgb colour, int layer = 0);
   // Values at the nodes of a grid (node (i, k) at (x0 + i dx, z0 + k dz), nx x nz nodes): filled
   // bands between the levels, coloured through the map over [levels.front(), levels.back()].
   void add_filled_contours(const PlaneGrid& nodes, const std::vector<double>& values, const std::vector<double>& levels,

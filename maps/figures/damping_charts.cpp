@@ -14,8 +14,8 @@
 namespace rheomap {
 namespace {
 
-// A point's psi into a series: the value, and its interval (or, for a bound, the bar below it);
-// a point not converged drawn as an open square.
+// A point's psi into a series: the value, and its interval (or, for a bound, the bar below it,
+// its mark a triangle pointing down); a point not converged drawn as an open square.
 void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
   const auto bound = q.summary ? q.summary->psi_upper_bound() : std::nullopt;
   const double hw = q.summary ? q.summary->psi_half_width().value_or(0.0) : 0.0;  // none: no bar
@@ -23,22 +23,25 @@ void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
   s.y_lo.push_back(bound ? 0.0 : q.psi - hw);
   s.y_hi.push_back(bound ? *bound : q.psi + hw);
   s.open.push_back(not_converged(q));
+  s.bound.push_back(bound.has_value());
 }
 
 // The series that have points, and where any point is open, a legend entry saying what that means.
 std::vector<render::PointSeries> drawn(std::vector<render::PointSeries> series) {
   std::vector<render::PointSeries> d;
-  bool open = false;
+  bool open = false, bound = false, to_zero = false;
   for (auto& s : series) {
     open = open || std::find(s.open.begin(), s.open.end(), 1) != s.open.end();
+    bound = bound || std::find(s.bound.begin(), s.bound.end(), 1) != s.bound.end();
+    for (std::size_t k = 0; k < s.y_lo.size(); ++k) to_zero = to_zero || (!(k < s.bound.size() && s.bound[k]) && s.y_hi[k] > 0 && !(s.y_lo[k] > 0));
     if (!s.x.empty()) d.push_back(std::move(s));
   }
   if (d.empty()) return d;  // nothing to draw, and so no key
   // The marks' key, listed by glyphs (entries with no point of their own). A log axis has no 0: a
   // bound's bar, and an interval reaching 0, are drawn down to the axis.
   d.push_back(render::PointSeries::key("I", "bar: 95 % interval"));
-  d.push_back(render::PointSeries::key("↓", "to the axis: a bound,"));
-  d.push_back(render::PointSeries::key(" ", "or an interval reaching 0"));
+  if (to_zero) d.push_back(render::PointSeries::key(" ", "(to the axis: reaching 0)"));
+  if (bound) d.push_back(render::PointSeries::key("▼", "a bound: ψ lies below it"));
   if (open) d.push_back(render::PointSeries::key("□", "not converged"));
   return d;
 }
@@ -84,7 +87,7 @@ render::Image damping_curves_picture(const SweepTable& t, const SweepPlane& p, c
       const int q = p.point[static_cast<std::size_t>(k) * p.nx + i];
       if (q >= 0 && t.points[q].inferred) {  // inferred, not run: the curve broken there, not bridged
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        s.x.push_back(t.axes[p.az].values[k]), s.y.push_back(nan), s.y_lo.push_back(nan), s.y_hi.push_back(nan), s.open.push_back(0);
+        s.x.push_back(t.axes[p.az].values[k]), s.y.push_back(nan), s.y_lo.push_back(nan), s.y_hi.push_back(nan), s.open.push_back(0), s.bound.push_back(0);
         continue;
       }
       if (q < 0 || !t.points[q].has_psi()) continue;

@@ -148,16 +148,17 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     if (cat[c] == solid) moving[c] = std::nan(""), any_solid = true;
   fill_missing(moving, nx, nz);  // a cell without psi (failed) filled from the moving beds beside it
   fill_missing(log_psi, nx, nz);
+  // The bands run on under the resting beds' grey: their own value there would squeeze every band
+  // between it and their neighbours' into the node spacing astride the boundary, a fringe.
   const std::vector<double> lines = upsampled(any_solid && std::isfinite(moving.front()) ? moving : log_psi, nx, nz);
-  std::vector<double> fine = lines;
-  std::vector<char> resting(fine.size(), 0);  // the nodes inside a resting bed's cell: no iso-line there
+  std::vector<char> resting(lines.size(), 0);  // the nodes inside a resting bed's cell: no iso-line there
   const int mx = (nx - 1) * kUpsample + 1;
-  for (std::size_t n = 0; any_solid && n < fine.size(); ++n) {
+  for (std::size_t n = 0; any_solid && n < lines.size(); ++n) {
     const int i = std::min(nx - 1, static_cast<int>(0.5 + double(n % mx) / kUpsample)),
               k = std::min(nz - 1, static_cast<int>(0.5 + double(n / mx) / kUpsample));
-    if (cat[static_cast<std::size_t>(k) * nx + i] == solid) fine[n] = log_psi[static_cast<std::size_t>(k) * nx + i], resting[n] = 1;
+    resting[n] = cat[static_cast<std::size_t>(k) * nx + i] == solid;
   }
-  view.add_filled_contours(nodes, fine, log_levels_, render::ColourMap::Sequential);
+  view.add_filled_contours(nodes, lines, log_levels_, render::ColourMap::Sequential);
   // Phase boundaries: the edges between cells of different phases (cells [i, i+1] x [k, k+1]), cut
   // to the nodes' extent [0.5, n - 0.5], where the bands end: beyond it the paper is bare.
   const double x0 = 0.5, x1 = nx - 0.5, z0 = 0.5, z1 = nz - 0.5;

@@ -322,6 +322,56 @@ TEST(Chart, APointsLabelKeepsOffTheLines) {
   EXPECT_EQ(struck, 0) << "the label at [" << label->left << ", " << label->right << "] x [" << label->bottom << ", " << label->top << "]";
 }
 
+// A bound (a resting bed's psi, known only to lie below it) is drawn as a triangle pointing down,
+// a measured value as a square: the rows of the bound's mark narrow downwards, the square's do not.
+TEST(Chart, ABoundPointsDownAndAValueIsASquare) {
+  HeadlessContext ctx(GlBackend::Egl, 1280, 800);
+  const Rgb bound_ink{214, 39, 40}, value_ink{31, 119, 180};
+  auto bound = PointSeries::named("", bound_ink, false), value = PointSeries::named("", value_ink, false);  // unnamed: no legend
+  bound.x = {10.0}, bound.y = {0.005}, bound.bound = {1};
+  value.x = {50.0}, value.y = {0.5};
+  const Image img = draw_log_log(ctx, "marks", "f", "ψ", {bound, value});
+  // Each mark's rows (bottom up), their widths in its colour.
+  auto widths = [&](Rgb c) {
+    std::vector<int> w;
+    for (int y = 0; y < img.height; ++y) {
+      int n = 0;
+      for (int x = 0; x < img.width; ++x) n += channel_distance(img.at(x, y), c) <= 30;
+      if (n) w.push_back(n);
+    }
+    return w;
+  };
+  const std::vector<int> b = widths(bound_ink), v = widths(value_ink);
+  ASSERT_GE(b.size(), 8u);
+  ASSERT_GE(v.size(), 8u);
+  EXPECT_GE(b.back(), 3 * b.front()) << "the bound's top row against its bottom row";
+  EXPECT_LE(std::abs(v.back() - v.front()), 2) << "the square's";
+}
+
+// A log axis past 10^5 or under 0.001 writes its powers of ten as 10 with the exponent raised
+// beside it, the exponent's own text at least 11 px high (superscript glyphs were ~6 px: the
+// work-precision picture's 2×10⁶ steps), clear of the 10 it belongs to.
+TEST(Chart, PowersOfTenAreWrittenLegibly) {
+  HeadlessContext ctx(GlBackend::Egl, 2000, 640);
+  auto s = PointSeries::named("runs", {31, 119, 180});
+  s.x = {1.7e6, 6e6, 1.8e7}, s.y = {2e-4, 1e-3, 8e-3};
+  const Image img = draw_log_log(ctx, "work", "time steps driven", "error", {s});
+  int powers = 0;
+  for (const TextBox& t : img.texts) {
+    for (const char* small : {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹", "⁻"})
+      EXPECT_EQ(t.text.find(small), std::string::npos) << t.text;
+    if (t.text.size() < 2 || t.text.substr(t.text.size() - 2) != "10") continue;
+    // Its exponent: the next text, right of it and raised.
+    const TextBox& e = *(&t + 1);
+    EXPECT_TRUE(e.text == "6" || e.text == "7" || e.text == "−4" || e.text == "−3" || e.text == "−2") << t.text << " then " << e.text;
+    EXPECT_GE(e.left, t.right) << t.text;
+    EXPECT_GT(e.bottom, t.bottom + 3) << t.text;
+    EXPECT_GE(e.top - e.bottom, 11) << e.text;
+    ++powers;
+  }
+  EXPECT_GE(powers, 4) << "10⁶ and 10⁷ on x, 10⁻⁴ ... 10⁻² on y";
+}
+
 // A run's last sample a hair past cycle 20 and a force of -1e-6 M g do not add a step of axis; the
 // tick labels are the chart's own text (VTK 9.1's axis drew them ~1.5 x larger), clear of each other
 // and of the titles.

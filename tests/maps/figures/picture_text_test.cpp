@@ -220,6 +220,19 @@ TEST(Pictures, TheDampingContourDrawsARestingBedInThePhaseMapsGreyUpToItsBoundar
     }
   ASSERT_GT(all, 200);
   EXPECT_GT(same, 0.95 * all) << same << " of " << all << " pixels in the resting bed's grey";
+  // Right of the grey, past the white boundary, the neighbour's band at once: no fringe of the
+  // bands between its value and the resting bed's squeezed into the node spacing astride the edge.
+  auto is = [&](int x, rheomap::render::Rgb c, int tol) {
+    const unsigned char* p = img.at(x, cy);
+    return std::abs(p[0] - c.r) <= tol && std::abs(p[1] - c.g) <= tol && std::abs(p[2] - c.b) <= tol;
+  };
+  int x = solid->right + 4;
+  while (x < img.width && is(x, grey, 2)) ++x;
+  while (x < img.width && !is(x, grey, 2) && std::min({img.at(x, cy)[0], img.at(x, cy)[1], img.at(x, cy)[2]}) > 200) ++x;  // the white line
+  ASSERT_LT(x + 12, img.width);
+  const unsigned char* band = img.at(x, cy);
+  for (int k = 1; k <= 12; ++k)
+    EXPECT_TRUE(is(x + k, {band[0], band[1], band[2]}, 6)) << "a fringe " << k << " px right of the boundary (x = " << x << ")";
   fs::remove_all(dir);
 }
 
@@ -301,6 +314,7 @@ TEST(Pictures, TheDampingChartsMarkThePointNotConvergedOpenAndColourAmplitudesAp
   const Image gamma = rheomap::damping_vs_gamma_picture(t);
   expect_legible_text(gamma);
   EXPECT_TRUE(has_text(gamma, "not converged") && has_text(gamma, "□"));
+  EXPECT_TRUE(has_text(gamma, "▼") && has_text(gamma, "a bound: ψ lies below it")) << "the resting bed's bound keyed";
   EXPECT_TRUE(has_text(gamma, "bidirectional Leidenfrost"));
   const auto purple = rheomap::category_colours()[5].second;  // bidirectional Leidenfrost, where the open point is
   ASSERT_EQ(rheomap::category_colours()[5].first, "bidirectional Leidenfrost");
@@ -308,7 +322,8 @@ TEST(Pictures, TheDampingChartsMarkThePointNotConvergedOpenAndColourAmplitudesAp
 
   const Image curves = rheomap::damping_curves_picture(t, rheomap::sweep_plane(t));
   expect_legible_text(curves);
-  for (const char* a : {"A = 1 mm", "A = 3 mm", "A = 5 mm", "not converged"}) EXPECT_TRUE(has_text(curves, a)) << a;
+  for (const char* a : {"A = 1 mm", "A = 3 mm", "A = 5 mm", "not converged", "▼"}) EXPECT_TRUE(has_text(curves, a)) << a;
+  EXPECT_FALSE(has_text(curves, "↓")) << "the key's glyphs are the marks drawn";
   // The f axis ticked at the frequencies swept (a 1-2-5 axis would say 50 and none of 40-80).
   for (const char* f : {"20", "40", "60", "80", "100"}) EXPECT_TRUE(has_text(curves, f)) << "no tick at f = " << f;
   EXPECT_FALSE(has_text(curves, "50"));
