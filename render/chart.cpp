@@ -115,7 +115,12 @@ Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vect
   for (const auto& s : series)
     for (double v : s.y)
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-  Frame f = frame(ctx, title, x.front(), x.back(), lo, hi, x_title, y_title, series, 5);
+  // A series at 0 throughout (a lid never touched) lies on the axis, hidden: its legend says so.
+  std::vector<Series> listed = series;
+  for (auto& s : listed)
+    if (!s.y.empty() && std::all_of(s.y.begin(), s.y.end(), [](double v) { return !std::isfinite(v) || v == 0; }))
+      s.name += " (0 throughout)";
+  Frame f = frame(ctx, title, x.front(), x.back(), lo, hi, x_title, y_title, listed, 5);
   if (lo < 0 && hi > 0) f.view->add_polyline({0, f.width}, {f.wy(0), f.wy(0)}, {160, 160, 160}, 1);  // the zero line
   for (const auto& s : series) {
     // A NaN ends a piece of the line: a series drawn only where it is defined.

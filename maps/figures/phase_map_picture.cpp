@@ -90,7 +90,6 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
   std::vector<render::Rgb> legend;
   for (std::size_t k = 0; k < used.size(); ++k)
     if (used[k]) names.push_back(category_colours()[k].first), legend.push_back(palette[k]);
-  if (any_inferred) names.push_back("pale: inferred, not run"), legend.push_back(pale(render::Rgb{120, 120, 120}));
   const int W = 1280, H = 800;
   render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
   render::PlaneView view(ctx, {0, 0, double(p.nx), double(p.nz)}, {150, 110, W - 390, H - 90});
@@ -137,6 +136,11 @@ render::Image phase_map_picture(const SweepTable& t, const SweepPlane& p, const 
   view.add_text("none: too few steady cycles)", W - 300, below - 40, 14, {25, 25, 25});
   int note = below - 64;
   if (any_multistable) view.add_text("white frame: two states found", W - 300, note, 14, {25, 25, 25}), note -= 20;
+  if (any_inferred) {  // pale in its phase's colour, not a swatch of its own: said, not keyed
+    view.add_text("pale cell, ~ψ: inferred from the", W - 300, note, 14, {25, 25, 25});
+    view.add_text("   points run round it, not run", W - 300, note - 20, 14, {25, 25, 25});
+    note -= 44;
+  }
   if (any_unconverged) {
     view.add_text("*: stopped at the maximum cycles,", W - 300, note, 14, {25, 25, 25});
     view.add_text("   ψ not known to the tolerance", W - 300, note - 20, 14, {25, 25, 25});

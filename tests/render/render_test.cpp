@@ -410,6 +410,18 @@ TEST(Chart, TickLabelsAreTheChartsTextAndAnEndAHairPastATickStopsThere) {
     }
 }
 
+// A series at 0 throughout lies on the x axis, where no one sees it: its legend says so (a run
+// whose bed never touched the lid had an entry for the lid's force and no line anyone could find).
+TEST(Chart, ASeriesAtZeroThroughoutSaysSoInItsLegend) {
+  HeadlessContext ctx(GlBackend::Egl, 1280, 720);
+  std::vector<double> x, floor, lid(50, 0.0);
+  for (int k = 0; k < 50; ++k) x.push_back(k * 0.1), floor.push_back(k % 10 == 3 ? 8.0 : 0.0);
+  const Image img = draw_lines(ctx, "forces", x, "drive cycle", "force / M g", {{"floor", floor, {44, 160, 44}}, {"lid", lid, {214, 39, 40}}});
+  auto has = [&](const std::string& s) { return std::any_of(img.texts.begin(), img.texts.end(), [&](const TextBox& t) { return t.text == s; }); };
+  EXPECT_TRUE(has("floor"));
+  EXPECT_TRUE(has("lid (0 throughout)"));
+}
+
 // A title too long for its picture breaks where it reads as two parts, each line inside the
 // picture: at "; " where the colon's break would leave a longer line (the damping contour's key
 // after its name), at ": " where that is the better one, and at a space without either.

@@ -174,6 +174,21 @@ TEST(Pictures, ThePhaseMapNamesEveryPhaseInItsColourAndItsTextsAreLegibleAndApar
   fs::remove_all(dir);
 }
 
+// A refined map's inferred cell is its phase's colour paled, so the key says what pale means in
+// words (a grey swatch "pale: inferred" matched no cell: they are pale blue, pale red, ...).
+TEST(Pictures, ARefinedPhaseMapSaysWhatAPaleCellIs) {
+  const fs::path dir = make_plane();
+  rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  t.refined = true;
+  for (int q : {7, 17}) t.points[q].inferred = true, t.points[q].summary.reset();
+  const Image img = rheomap::phase_map_picture(t, rheomap::sweep_plane(t), "Phase map");
+  expect_legible_text(img);
+  EXPECT_TRUE(has_text(img, "pale cell, ~ψ: inferred from the"));
+  EXPECT_FALSE(has_text(img, "pale: inferred, not run")) << "a swatch of no cell's colour";
+  EXPECT_GT(pixels_of(img, rheomap::pale(rheomap::category_colours()[1].second)), 2000) << "the inferred bouncing bed's pale blue";
+  fs::remove_all(dir);
+}
+
 TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions) {
   const fs::path dir = make_plane();
   const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
