@@ -68,8 +68,8 @@ void accumulate_frame(const PlaneCells& c, double reach, double (*weight)(const 
         }
       }
     if (total <= 0) continue;  // a sphere outside the grid (cannot happen inside the box)
-    const float* v = &f.velocity[3 * p];
-    const double v2 = double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2];  // for sum m |v|^2 phi
+    const double v[3] = {f.velocity[3 * p], f.velocity[3 * p + 1], f.velocity[3 * p + 2] - f.box_vz_m_s};  // in the box's frame
+    const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];  // for sum m |v|^2 phi
     for (std::size_t q = 0; q < w.size(); ++q) {
       // Weights normalised over the cells in the box: each sphere's mass lands inside it, whole.
       const double phi = w[q] / total * inv_volume;

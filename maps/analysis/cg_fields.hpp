@@ -28,6 +28,9 @@ struct SphereFrame {
   std::size_t n;
   double box_z_m;  // container floor, lab frame
   double density_kg_m3;
+  // The container's velocity: the cells move with it, so their flow is the spheres' relative to it
+  // (a lab-frame mean over a cycle would credit each cell with the box's speed when the bed is there).
+  double box_vz_m_s = 0;
 };
 
 // Kernel (any type with weight(r2) and cutoff_m()), coordinates (PlaneCells) and fields

@@ -237,7 +237,7 @@ RunAnalysis analyse_run(const RunReader& run, const AnalysisOptions& opt) {
   std::vector<std::vector<double>> surface;  // h(x) of each frame, about its mean over x
   for (std::size_t k = 0; k < run.frames(); ++k) {
     const RunFrame f = run.frame(k);
-    const cg::SphereFrame sf{f.position.data(), f.velocity.data(), run.radius_m().data(), run.particles(), f.box_z_m, rho};
+    const cg::SphereFrame sf{f.position.data(), f.velocity.data(), run.radius_m().data(), run.particles(), f.box_z_m, rho, f.box_vz_m_s};
     cg::FieldSums one;
     one.resize(cells.cells());
     cg.accumulate(sf, one);

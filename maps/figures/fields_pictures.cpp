@@ -83,19 +83,11 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     st.quantity = "φ [-]";
     st.lo = 0;
     st.hi = phi_hi;
-    // The mean flow: each drive-phase bin's mean velocity, bins weighted alike (a mass-weighted time
-    // average would credit each cell with the velocity the bouncing bed has when it fills the cell).
-    auto bin_mean = [&](const char* name) {
-      const auto& all = f.phase_binned.at(name);  // bins x nz x nx
-      std::vector<double> out(static_cast<std::size_t>(nx) * nz, 0.0), n(out.size(), 0.0);
-      for (int b = 0; b < bins; ++b)
-        for (std::size_t c = 0; c < out.size(); ++c)
-          if (std::isfinite(all[b * out.size() + c])) out[c] += all[b * out.size() + c], n[c] += 1;
-      for (std::size_t c = 0; c < out.size(); ++c) out[c] = n[c] == bins ? out[c] / bins : 0.0;
-      return out;
-    };
+    // The mean flow: the mass-weighted time average in the box's frame, <rho u> / <rho>, whose
+    // vertical flux through any height is zero over a period (each phase bin weighted alike drew a
+    // bouncing bed's dilated upstroke as a drift of the whole bed).
     // Arrows where there is a bed (phi >= 0.1): a few ballistic spheres make no mean flow.
-    auto vx = bin_mean("velocity_x"), vz = bin_mean("velocity_z");
+    auto vx = f.time_averaged.at("velocity_x"), vz = f.time_averaged.at("velocity_z");
     bool dense = false;
     double fastest = 0;
     for (std::size_t k = 0; k < vx.size(); ++k)
@@ -126,7 +118,7 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
       render::write_png(render::draw_field(ctx, grid, v, {}, {}, st), (fs::path(dir) / "fields" / file).string());
     };
     draw_scaled(f.time_averaged.at("temperature"), "T [m²/s²]", "Granular temperature T", "temperature.png");
-    // |u| of the mass-weighted mean velocity u = <p> / <m>: the mean flow's speed, not the spheres'
+    // |u| of the mass-weighted mean velocity in the box's frame, u = <p> / <m>: the mean flow's speed, not the spheres'
     // mean speed (their fluctuations are the temperature).
     draw_scaled(f.time_averaged.at("speed"), "|u| [m/s]", "Speed of the mean flow |u|", "speed.png");
     // By drive phase over the motion's period (a bed landing every second cycle is seen landing):

@@ -1,5 +1,6 @@
 // Coarse-graining against numbers known without the code: a lattice's packing fraction, the total
 // mass, a uniform translation, and a velocity distribution of known variance.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -96,6 +97,43 @@ TEST(CoarseGraining, RandomVelocitiesGiveTheirVariance) {
       if (bulk(i, k))
         t += f.temperature_m2_s2[k * kCells.nx + i] * f.density_kg_m3[k * kCells.nx + i], w += f.density_kg_m3[k * kCells.nx + i];
   EXPECT_NEAR(t / w / (sigma * sigma), 1.0, 0.02);
+}
+
+// A slab bouncing in a shaken box (the box's floor at -A cos(theta), the slab B sin(theta) above its
+// mean place in the box): the mean flow in the box's cells is nothing, as no sphere goes anywhere
+// over a cycle. In the lab frame the upper cells, filled while the box rises, read nearly A omega
+// up and the lower ones as much down: the drift a mass-weighted lab mean draws.
+TEST(CoarseGraining, ABedBouncingInAShakenBoxHasNoMeanFlowInTheBox) {
+  const double A = 0.002, B = 0.008, w = 2 * std::numbers::pi * 30;
+  std::vector<Lattice> frames(64);
+  std::vector<SphereFrame> views;
+  for (int j = 0; j < 64; ++j) {
+    Lattice& L = frames[j];
+    const double theta = 2 * std::numbers::pi * j / 64, box_z = -A * std::cos(theta), box_vz = A * w * std::sin(theta);
+    std::vector<float> pos, vel;
+    std::vector<double> radius;
+    for (std::size_t p = 0; p < L.radius.size(); ++p)
+      if (L.pos[3 * p + 2] < 6 * kD) {  // the lattice's lowest six layers: a slab 12 mm thick, 16 mm up on average
+        pos.insert(pos.end(), {L.pos[3 * p], L.pos[3 * p + 1], float(box_z + L.pos[3 * p + 2] + 0.010 + B * std::sin(theta))});
+        vel.insert(vel.end(), {0.f, 0.f, float(box_vz + B * w * std::cos(theta))});
+        radius.push_back(L.radius[p]);
+      }
+    L.pos = pos, L.vel = vel, L.radius = radius;
+    SphereFrame f = L.frame(box_z);
+    f.box_vz_m_s = box_vz;
+    views.push_back(f);
+  }
+  const Fields f = grain(views);
+  double top = 0;
+  for (double rho : f.density_kg_m3) top = std::max(top, rho);
+  int filled = 0;
+  for (int c = 0; c < kCells.cells(); ++c) {
+    if (!(f.density_kg_m3[c] > 0.01 * top)) continue;
+    ++filled;
+    EXPECT_LT(std::fabs(f.vz_m_s[c]), 1e-3 * B * w) << "cell " << c % kCells.nx << ", " << c / kCells.nx;
+    EXPECT_LT(std::fabs(f.vx_m_s[c]), 1e-6);
+  }
+  EXPECT_GT(filled, kCells.cells() / 2);
 }
 
 // The kernel is a swappable part: Lucy's kernel (cutoff 3 d/2) keeps the mass and finds the
