@@ -71,18 +71,36 @@ void fill_missing(std::vector<double>& v, int nx, int nz) {
   }
 }
 
-// Bilinear between the points: (nx - 1) * kUpsample + 1 nodes along x.
-std::vector<double> upsampled(const std::vector<double>& v, int nx, int nz) {
+// Where x (in cells) lies between the points placed at `at`: the point below it and the fraction of
+// the way to the next.
+std::pair<int, double> between(const std::vector<double>& at, double x) {
+  int i = 0;
+  while (i + 2 < static_cast<int>(at.size()) && x > at[i + 1]) ++i;
+  return {i, std::clamp((x - at[i]) / (at[i + 1] - at[i]), 0.0, 1.0)};
+}
+
+// Bilinear between the points at their places: (nx - 1) * kUpsample + 1 nodes along x, evenly
+// spaced from the first point to the last.
+std::vector<double> upsampled(const std::vector<double>& v, const AxisPlacement& x, const AxisPlacement& z) {
+  const int nx = static_cast<int>(x.at.size()), nz = static_cast<int>(z.at.size());
   const int mx = (nx - 1) * kUpsample + 1, mz = (nz - 1) * kUpsample + 1;
   std::vector<double> out(static_cast<std::size_t>(mx) * mz);
   for (int k = 0; k < mz; ++k)
     for (int i = 0; i < mx; ++i) {
-      const int i0 = std::min(i / kUpsample, nx - 2), k0 = std::min(k / kUpsample, nz - 2);
-      const double u = double(i) / kUpsample - i0, w = double(k) / kUpsample - k0;
+      const auto [i0, u] = between(x.at, 0.5 + double(i) / kUpsample);
+      const auto [k0, w] = between(z.at, 0.5 + double(k) / kUpsample);
       out[static_cast<std::size_t>(k) * mx + i] = (1 - u) * (1 - w) * v[k0 * nx + i0] + u * (1 - w) * v[k0 * nx + i0 + 1] +
                                                   (1 - u) * w * v[(k0 + 1) * nx + i0] + u * w * v[(k0 + 1) * nx + i0 + 1];
     }
   return out;
+}
+
+// A cell's edges along an axis: the frame's ends and the midpoints between neighbouring points.
+std::vector<double> cell_edges(const std::vector<double>& at) {
+  std::vector<double> e{0.5};
+  for (std::size_t k = 1; k < at.size(); ++k) e.push_back((at[k - 1] + at[k]) / 2);
+  e.push_back(static_cast<double>(at.size()) - 0.5);
+  return e;
 }
 
 // The connected regions of one category (4-neighbours): for each, its cells.
@@ -139,6 +157,10 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   render::HeadlessContext ctx(render::GlBackend::Egl, W, H);
   render::PlaneView view(ctx, {0, 0, double(nx), double(nz)}, {150, 110, W - 330, H - 90});
   const render::PlaneGrid nodes{(nx - 1) * kUpsample + 1, (nz - 1) * kUpsample + 1, 0.5, 0.5, 1.0 / kUpsample, 1.0 / kUpsample};
+  // The points placed by value (a band between uneven points drawn to scale), each cell (i, k)
+  // spanning [ex[i], ex[i + 1]] x [ez[k], ez[k + 1]] around its point.
+  const AxisPlacement xa = place_by_value(t.axes[p.ax].values), za = place_by_value(t.axes[p.az].values);
+  const std::vector<double> ex = cell_edges(xa.at), ez = cell_edges(za.at);
   // A resting bed's psi is a bound, and its boundary a phase transition: its cells keep their own
   // value up to the boundary and the moving beds' bands are interpolated among themselves, so no
   // band is drawn where the bed rests and none of the moving beds' is pulled towards the bound.
@@ -150,36 +172,38 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   fill_missing(log_psi, nx, nz);
   // The bands run on under the resting beds' grey: their own value there would squeeze every band
   // between it and their neighbours' into the node spacing astride the boundary, a fringe.
-  const std::vector<double> lines = upsampled(any_solid && std::isfinite(moving.front()) ? moving : log_psi, nx, nz);
+  const std::vector<double> lines = upsampled(any_solid && std::isfinite(moving.front()) ? moving : log_psi, xa, za);
   std::vector<char> resting(lines.size(), 0);  // the nodes inside a resting bed's cell: no iso-line there
   const int mx = (nx - 1) * kUpsample + 1;
+  auto cell_of = [](const std::vector<double>& e, double x) {
+    int i = 0;
+    while (i + 2 < static_cast<int>(e.size()) && x >= e[i + 1]) ++i;
+    return i;
+  };
   for (std::size_t n = 0; any_solid && n < lines.size(); ++n) {
-    const int i = std::min(nx - 1, static_cast<int>(0.5 + double(n % mx) / kUpsample)),
-              k = std::min(nz - 1, static_cast<int>(0.5 + double(n / mx) / kUpsample));
+    const int i = cell_of(ex, 0.5 + double(n % mx) / kUpsample), k = cell_of(ez, 0.5 + double(n / mx) / kUpsample);
     resting[n] = cat[static_cast<std::size_t>(k) * nx + i] == solid;
   }
   view.add_filled_contours(nodes, lines, log_levels_, render::ColourMap::Sequential);
-  // Phase boundaries: the edges between cells of different phases (cells [i, i+1] x [k, k+1]), cut
-  // to the nodes' extent [0.5, n - 0.5], where the bands end: beyond it the paper is bare.
-  const double x0 = 0.5, x1 = nx - 0.5, z0 = 0.5, z1 = nz - 0.5;
-  auto cut = [](double v, double lo, double hi) { return std::clamp(v, lo, hi); };
+  // Phase boundaries: the edges between cells of different phases, inside the nodes' extent
+  // [0.5, n - 0.5], where the bands end: beyond it the paper is bare.
+  const double x0 = ex.front(), x1 = ex.back(), z0 = ez.front(), z1 = ez.back();
   // The resting beds' cells in their grey (the phase map's), edge to edge (no band's rim round them).
   const render::Rgb resting_grey = category_colours()[solid].second;
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i)
-      if (cat[static_cast<std::size_t>(k) * nx + i] == solid)
-        view.add_filled_rectangle({cut(i, x0, x1), cut(k, z0, z1), cut(i + 1.0, x0, x1), cut(k + 1.0, z0, z1)}, resting_grey, 1);
+      if (cat[static_cast<std::size_t>(k) * nx + i] == solid) view.add_filled_rectangle({ex[i], ez[k], ex[i + 1], ez[k + 1]}, resting_grey, 1);
   bool boundaries = false;  // the title's key names them only where some are drawn
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i) {
       const int c = cat[static_cast<std::size_t>(k) * nx + i];
       if (i + 1 < nx && cat[static_cast<std::size_t>(k) * nx + i + 1] != c)
-        view.add_polyline({i + 1.0, i + 1.0}, {cut(k, z0, z1), cut(k + 1.0, z0, z1)}, {255, 255, 255}, 4), boundaries = true;
+        view.add_polyline({ex[i + 1], ex[i + 1]}, {ez[k], ez[k + 1]}, {255, 255, 255}, 4), boundaries = true;
       if (k + 1 < nz && cat[static_cast<std::size_t>(k + 1) * nx + i] != c)
-        view.add_polyline({cut(i, x0, x1), cut(i + 1.0, x0, x1)}, {k + 1.0, k + 1.0}, {255, 255, 255}, 4), boundaries = true;
+        view.add_polyline({ex[i], ex[i + 1]}, {ez[k + 1], ez[k + 1]}, {255, 255, 255}, 4), boundaries = true;
     }
   view.add_rectangle({x0, z0, x1, z1}, {40, 40, 40}, 1.5);
-  label_plane(view, t, p, 1.0, 1.0, 16, 0.5);  // first: the labels placed below keep clear of these
+  label_plane(view, t, p, xa, &za, 16, 0.5);  // first: the labels placed below keep clear of these
   const int font = 14;
   // A failed point has no psi: its cell is blanked, not filled from its neighbours, and says so.
   const int failed = static_cast<int>(category_colours().size()) - 1;
@@ -187,8 +211,9 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     for (int i = 0; i < nx; ++i)
       if (cat[static_cast<std::size_t>(k) * nx + i] == failed) {
         const render::Rgb black = category_colours().back().second;  // failed, as on the phase map
-        view.add_filled_rectangle({cut(i, x0, x1), cut(k, z0, z1), cut(i + 1.0, x0, x1), cut(k + 1.0, z0, z1)}, black, 1);
-        view.add_text("failed", static_cast<int>(view.px_x(i + 0.5)), static_cast<int>(view.px_y(k + 0.5)) - 6, 12, {255, 255, 255}, 1);
+        view.add_filled_rectangle({ex[i], ez[k], ex[i + 1], ez[k + 1]}, black, 1);
+        view.add_text("failed", static_cast<int>(view.px_x((ex[i] + ex[i + 1]) / 2)), static_cast<int>(view.px_y((ez[k] + ez[k + 1]) / 2)) - 6,
+                      12, {255, 255, 255}, 1);
       }
   // Each region's phase named at its innermost cell, largest regions first, else (a region of the
   // last column) beside the frame; a name that would cover another is left to the phase map's legend.
@@ -206,7 +231,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     bool named = false;
     for (const auto& [same, c] : inner) {
       const int i = c % nx, k = c / nx;  // at the middle of the cell's part inside the frame
-      const double cx = (cut(i, x0, x1) + cut(i + 1.0, x0, x1)) / 2, cz = (cut(k, z0, z1) + cut(k + 1.0, z0, z1)) / 2;
+      const double cx = (ex[i] + ex[i + 1]) / 2, cz = (ez[k] + ez[k + 1]) / 2;
       const int x = static_cast<int>(view.px_x(cx)), y = static_cast<int>(view.px_y(cz)) - font / 2;
       const render::PixelRect box = render::PlaneView::estimated_box(name, x, y, font, 1);
       if (!view.clear_of_text(box) || box.left < view.px_x(x0) || box.right > view.px_x(x1)) continue;
@@ -218,7 +243,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     // the frame at its height, a leader from its middle to the name.
     for (int c : cells) {
       if (named || c % nx != nx - 1) continue;
-      const double cz = (cut(c / nx, z0, z1) + cut(c / nx + 1.0, z0, z1)) / 2, cx = (cut(nx - 1, x0, x1) + x1) / 2;
+      const double cz = (ez[c / nx] + ez[c / nx + 1]) / 2, cx = (ex[nx - 1] + x1) / 2;
       const int x = static_cast<int>(view.px_x(x1)) + 14, y = static_cast<int>(view.px_y(cz)) - font / 2;
       const render::PixelRect box = render::PlaneView::estimated_box(name, x, y, font, 0);
       // Clear of the band bar and notes drawn later, by the name's measured width (the estimate runs long).
@@ -237,7 +262,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     for (int k = 0; k < nz; ++k)
       for (int i = 0; i < nx; ++i)
         if (const int q = p.point[static_cast<std::size_t>(k) * nx + i]; q >= 0 && t.points[q].summary)
-          view.add_filled_rectangle({i + 0.47, k + 0.47, i + 0.53, k + 0.53}, {20, 20, 20});
+          view.add_filled_rectangle({xa.at[i] - 0.03, za.at[k] - 0.03, xa.at[i] + 0.03, za.at[k] + 0.03}, {20, 20, 20});
     view.add_text("dots: the points run (refined map)", key_left, 95, font, {20, 20, 20}, 0);
   }
   // The points' typical uncertainty beside the bands: a band finer than it is noise, not design.

@@ -54,5 +54,19 @@ double axis_cell_coordinate(const std::vector<double>& vals, double v);
 // the cells' middles); the axes are labelled along the frame.
 void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, double cw, double ch, int font,
                  double inset = 0);
+// Where a plane places its points along an axis when it draws them by value (the damping contour,
+// whose bands run between them): each point's coordinate in cells, the first at 0.5 and the last at
+// n - 0.5, to scale in the value (even steps), in its logarithm (even ratios, or uneven steps spanning
+// a factor of 4 or more: a frequency axis of 15, 45, 120 Hz), else in the value; and what the axis
+// title adds ("" or " (log scale)").
+// Values not increasing: a cell apart, as label_plane draws them, and its note.
+struct AxisPlacement {
+  std::vector<double> at;
+  std::string note;
+};
+AxisPlacement place_by_value(const std::vector<double>& values);
+// label_plane with each axis's points at those places (z may be null for a row of points).
+void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, const AxisPlacement& x,
+                 const AxisPlacement* z, int font, double inset);
 
 }  // namespace rheomap

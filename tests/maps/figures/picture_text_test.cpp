@@ -30,16 +30,18 @@ namespace {
 // the plane, its interval 2 % of it; the highest drive stopped at its maximum, not converged.
 // narrow: every point a bouncing bed with psi 1.5-1.9 (a screening's candidates), none failed.
 // interval: psi's 95 % half-width as a fraction of it.
-fs::path make_plane(bool narrow = false, double interval = 0.02) {
+// a, f: the axes (another plane's, with its phases and psi by the same rules).
+fs::path make_plane(bool narrow = false, double interval = 0.02, const std::vector<double>& a = {0.001, 0.002, 0.003, 0.004, 0.005},
+                    const std::vector<double>& f = {20, 40, 60, 80, 100}) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_pictures_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::vector<double> a = {0.001, 0.002, 0.003, 0.004, 0.005}, f = {20, 40, 60, 80, 100};
+  const int na = static_cast<int>(a.size()), nf = static_cast<int>(f.size());
   nlohmann::json sj;
   sj["axes"] = {{{"key", "drive.amplitude_m"}, {"values", a}}, {{"key", "drive.frequency_hz"}, {"values", f}}};
-  for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 5; ++j) {
-      const int n = i * 5 + j;
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nf; ++j) {
+      const int n = i * nf + j;
       char folder[8];
       std::snprintf(folder, sizeof folder, "p%03d", n);
       sj["points"].push_back({{"index", n}, {"folder", folder}, {"values", {a[i], f[j]}}});
@@ -398,6 +400,36 @@ TEST(Pictures, AnAxisNotToScaleSaysSo) {
   EXPECT_EQ(rheomap::axis_spacing_note({20, 30, 60}), " (points evenly spaced, not to scale)");  // the gap study's f
   EXPECT_EQ(rheomap::axis_spacing_note({0.5, 2, 5}), " (points evenly spaced, not to scale)");   // the quick map's A
   EXPECT_EQ(rheomap::axis_spacing_note({20, 30}), "");  // two points: one step, nothing between to misread
+}
+
+// The damping contour's bands run between the points, so it places them by value: even steps a
+// cell apart as before, uneven ones to scale (by their logarithm where they span a factor of 4 or
+// more: the quick map's A = 0.5, 2, 5 mm and f = 15, 45, 120 Hz were drawn evenly spaced).
+TEST(Pictures, TheDampingContourPlacesUnevenPointsByValue) {
+  using rheomap::place_by_value;
+  EXPECT_EQ(place_by_value({15, 30, 45, 60}).at, (std::vector<double>{0.5, 1.5, 2.5, 3.5}));
+  EXPECT_EQ(place_by_value({15, 30, 45, 60}).note, "");
+  const auto log = place_by_value({0.0005, 0.002, 0.005});
+  EXPECT_NEAR(log.at[1], 0.5 + 2 * std::log10(4.0), 1e-12);
+  EXPECT_EQ(log.note, " (log scale)");
+  EXPECT_NEAR(place_by_value({20, 30, 60}).at[1], 1.0, 1e-12);  // a factor of 3: linear, 30 Hz a quarter of the way
+  EXPECT_EQ(place_by_value({20, 30, 60}).note, "");
+  EXPECT_EQ(place_by_value({60, 30, 20}).at, (std::vector<double>{0.5, 1.5, 2.5}));  // not increasing: a cell apart, and said
+  EXPECT_EQ(place_by_value({60, 30, 20}).note, " (points evenly spaced, not to scale)");
+
+  const fs::path dir = make_plane(false, 0.02, {0.0005, 0.002, 0.005}, {15, 45, 120});
+  const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
+  const Image img = rheomap::damping_contour_picture(t, rheomap::sweep_plane(t), "Damping contour");
+  expect_legible_text(img);
+  auto centre_of = [&](const std::string& s) {
+    const auto b = std::find_if(img.texts.begin(), img.texts.end(), [&](const TextBox& b) { return b.text == s; });
+    EXPECT_NE(b, img.texts.end()) << s;
+    return b == img.texts.end() ? 0.0 : (b->left + b->right) / 2.0;
+  };
+  const double x05 = centre_of("0.5"), x2 = centre_of("2"), x5 = centre_of("5");
+  EXPECT_NEAR((x2 - x05) / (x5 - x05), std::log10(4.0), 0.02) << "A = 2 mm where log A puts it";
+  EXPECT_TRUE(has_text(img, "A [mm] (log scale)") && has_text(img, "f [Hz] (log scale)"));
+  fs::remove_all(dir);
 }
 
 TEST(Pictures, AnUnevenAxisMapsCellsToValuesSmoothlyThroughTheCentres) {
