@@ -11,6 +11,7 @@
 #include "maps/analysis/fields_file.hpp"
 #include "maps/analysis/run_summary.hpp"
 #include "maps/figures/drawing_errors.hpp"
+#include "maps/figures/plane_labels.hpp"
 #include "render/field_picture.hpp"
 #include "render/plane_view.hpp"
 #include "render/round_numbers.hpp"
@@ -64,7 +65,7 @@ int draw_fields(const std::string& dir, const std::string& gl, int W, int H, boo
     char title[280];
     std::string phase, summary_phase;
     if (const auto summary = RunSummary::read(RunSummary::in(dir)); summary && summary->phase())
-      summary_phase = phase_title(*summary->phase()), phase = ", " + summary_phase;
+      summary_phase = phase_words(*summary), phase = ", " + summary_phase;
     auto titled = [&](const char* what, const std::string& after = "") {
       std::snprintf(title, sizeof title, "%s, time-averaged over %zu frames: A = %.3g mm, f = %.3g Hz%s%s", what, run.frames(),
                     s.drive.amplitude_m * 1e3, s.drive.frequency_hz, phase.c_str(), after.c_str());

@@ -48,6 +48,11 @@ std::string psi_value_label(const SweepTable::Point& p) {
   return b;
 }
 
+std::string phase_words(const RunSummary& s) {
+  if (!s.phase()) return "";
+  return phase_title(*s.phase()) + (s.lid_contact() ? ", striking the lid" : "");
+}
+
 bool not_converged(const SweepTable::Point& p) { return p.summary && p.summary->stop_reason() == "maximum"; }
 
 render::Rgb pale(render::Rgb c) {

@@ -30,6 +30,10 @@ std::string design_values_phrase(const SweepTable& t, const SweepTable::Point& p
 // The non-drive axes' names, for the chart's title ("wall friction μ_w"); "" where there are none.
 std::string design_axes_name(const SweepTable& t);
 
+// A run's phase as a picture's title says it: "bouncing bed", and ", striking the lid" where the
+// bed is thrown against it (a slab at the lid is still its phase, but not the same damper).
+std::string phase_words(const RunSummary& s);
+
 // A point's psi as the maps print it: "ψ 0.48", "ψ 0.92*" (not converged), or a resting bed's bound "ψ < 0.005".
 std::string psi_label(const SweepTable::Point& p);
 // psi alone, as a cell prints it under its symbol: "0.48", "~0.48" (inferred), "< 0.005", "0.92*"

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "maps/analysis/run_summary.hpp"
+#include "maps/figures/plane_labels.hpp"
 #include "render/movie.hpp"
 #include "render/snapshot.hpp"
 #include "sim/drive.hpp"
@@ -92,7 +93,7 @@ int render_run(const RenderRequest& r) {
     }
     std::string phase;
     if (const auto summary = RunSummary::read(RunSummary::in(r.dir)); summary && summary->phase())
-      phase = phase_title(*summary->phase());
+      phase = phase_words(*summary);
     const Scene& s = run.scene();
     render::SnapshotStyle style;
     style.box_width_m = s.container.size_m.x;

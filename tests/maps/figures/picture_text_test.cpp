@@ -191,6 +191,20 @@ TEST(Pictures, ARefinedPhaseMapSaysWhatAPaleCellIs) {
   fs::remove_all(dir);
 }
 
+// A slab thrown against the lid is a bouncing bed by its phase, and a different damper: a run's
+// pictures say so in their titles (the a4f60 gallery run's read "bouncing bed" alone).
+TEST(Pictures, ARunsTitleSaysWhereItsBedStrikesTheLid) {
+  const fs::path dir = fs::temp_directory_path() / ("rheomap_phase_words_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const bool lid : {false, true}) {
+    std::ofstream(dir / "summary.json") << nlohmann::json{{"status", "ok"}, {"phase", "bouncing_bed"}, {"lid_contact", lid}}.dump();
+    const auto s = rheomap::RunSummary::read((dir / "summary.json").string());
+    ASSERT_TRUE(s.has_value());
+    EXPECT_EQ(rheomap::phase_words(*s), lid ? "bouncing bed, striking the lid" : "bouncing bed");
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Pictures, TheDampingContourIsOnALogScaleWithABandPerStepAndNamesItsRegions) {
   const fs::path dir = make_plane();
   const rheomap::SweepTable t = rheomap::read_sweep_table(dir);
