@@ -30,6 +30,10 @@ BodyOrderSums::BodyOrderSums(const std::vector<double>& radius_m, double length_
 
 void BodyOrderSums::add(const RunFrame& f, int bin) {
   const std::size_t n = radius_.size();
+  if (n == 0) {  // an empty box (a host alone): no bed to measure, no size to make columns of
+    ++frames_, ++floor_.frames[bin], ++lid_.frames[bin];
+    return;
+  }
   double px = 0, py = 0, pz = 0;
   for (std::size_t k = 0; k < n; ++k)
     px += mass_[k] * f.velocity[3 * k], py += mass_[k] * f.velocity[3 * k + 1], pz += mass_[k] * f.velocity[3 * k + 2];

@@ -77,5 +77,18 @@ TEST(BodyOrder, TheFloorLayerIsDenseInTheBinWhereTheBedLands) {
   EXPECT_NEAR(s.lid_layer_phi(), std::numbers::pi / 12, 1e-6) << "bin 3: one frame of two at the lid";
 }
 
+// An empty box (a host run alone) has no bed: every measure reads nothing, not NaN, and no column
+// width is made from a diameter of 0 (UBSan: inf cast to int, in `rheomap frf` of an empty box).
+TEST(BodyOrder, AnEmptyBoxMeasuresNothing) {
+  BodyOrderSums s({}, kLx, kLz, kLx * kLy, 2);
+  RunFrame f;
+  f.box_z_m = 0.001, f.box_vz_m_s = 0.2;
+  for (int bin : {0, 1, 0}) s.add(f, bin);
+  EXPECT_EQ(s.collective_motion(), 0.0);
+  EXPECT_EQ(s.column_wave_m_s(), 0.0);
+  EXPECT_EQ(s.floor_layer_phi(), 0.0);
+  EXPECT_EQ(s.lid_layer_phi(), 0.0);
+}
+
 }  // namespace
 }  // namespace rheomap
