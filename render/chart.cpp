@@ -118,7 +118,8 @@ Image draw_lines(HeadlessContext& ctx, const std::string& title, const std::vect
   // A series at 0 throughout (a lid never touched) lies on the axis, hidden: its legend says so.
   std::vector<Series> listed = series;
   for (auto& s : listed)
-    if (!s.y.empty() && std::all_of(s.y.begin(), s.y.end(), [](double v) { return !std::isfinite(v) || v == 0; }))
+    if (std::any_of(s.y.begin(), s.y.end(), [](double v) { return v == 0; }) &&
+        std::all_of(s.y.begin(), s.y.end(), [](double v) { return !std::isfinite(v) || v == 0; }))
       s.name += " (0 throughout)";
   Frame f = frame(ctx, title, x.front(), x.back(), lo, hi, x_title, y_title, listed, 5);
   if (lo < 0 && hi > 0) f.view->add_polyline({0, f.width}, {f.wy(0), f.wy(0)}, {160, 160, 160}, 1);  // the zero line
@@ -220,7 +221,7 @@ bool end_label_crowded(const std::vector<double>& tick_px, std::size_t k, double
 }
 namespace {
 // A tick's value as written: plainly from 0.001 to 10^4, else as 2×10 with its power of ten
-// apart, drawn raised at nearly the digits' size (superscript glyphs are ~6 px at a chart's font).
+// apart, drawn raised at nearly the digits' size (superscript glyphs are too small to read).
 struct TickText {
   std::string base, power;  // power: "" for a plain value
 };
@@ -242,15 +243,18 @@ int power_font(int font) { return std::max(kSmallestFontPx, 4 * font / 5); }
 int tick_width_px(const TickText& t, int font) {
   return PlaneView::text_width_px(t.base, font) + (t.power.empty() ? 0 : PlaneView::text_width_px(t.power, power_font(font)));
 }
-// align as add_text's: 0 left of x, 1 centred on it, 2 right of it.
+// align as add_text's: 0 starts the text at x, 1 centres it there, 2 ends it there. A label whose
+// raised power would cover a text already drawn (the y title above the top tick) is left out.
 void add_tick_text(PlaneView& view, const TickText& t, int x, int y, int font, Rgb ink, int align) {
   if (t.power.empty()) {
     view.add_text(t.base, x, y, font, ink, align);
     return;
   }
   const int left = x - (align == 0 ? 0 : align == 1 ? tick_width_px(t, font) / 2 : tick_width_px(t, font));
+  const int power_x = left + PlaneView::text_width_px(t.base, font) + 1, power_y = y + font / 2;
+  if (!view.clear_of_text(PlaneView::estimated_box(t.power, power_x, power_y, power_font(font), 0))) return;
   view.add_text(t.base, left, y, font, ink, 0);
-  view.add_text(t.power, left + PlaneView::text_width_px(t.base, font) + 1, y + font / 2, power_font(font), ink, 0);
+  view.add_text(t.power, power_x, power_y, power_font(font), ink, 0);
 }
 }  // namespace
 

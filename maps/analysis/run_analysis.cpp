@@ -110,9 +110,9 @@ void profile_order(const cg::PlaneCells& cells, const cg::Fields& time_averaged,
 // thermal speed (after Rivas et al.).
 void roll_order(const cg::PlaneCells& cells, const RunAnalysis& a, const std::vector<std::vector<cg::FieldSums>>& part_bins,
                 double d, const AnalysisOptions& opt, OrderParameters& o) {
-  // Each mode is averaged over the drive-phase bins with equal weight: a plain time average would
-  // weight each cell by when the moving bed fills it, and a bouncing bed's edges would pass for rolls. Rolls persist at every
-  // phase and survive the average. Only the interior counts (>= 3 d from the side walls): friction at the side walls drives a
+  // Each mode is taken within each drive-phase bin (its row mean removed) and averaged over the bins
+  // with equal weight: rolls persist at every phase and survive the average, while a bouncing bed's
+  // edges, which fill some bins' cells and not others', would pass for rolls in one average of all frames. Only the interior counts (>= 3 d from the side walls): friction at the side walls drives a
   // down-flow along them in every shaken bed, which is not buoyancy convection.
   const int i_lo = std::min(cells.nx / 4, static_cast<int>(std::ceil(3 * d / cells.dx)));
   const int i_hi = cells.nx - i_lo;

@@ -26,12 +26,13 @@ void add_point(render::PointSeries& s, double x, const SweepTable::Point& q) {
   s.bound.push_back(bound.has_value());
 }
 
-// The series that have points, and where any point is open, a legend entry saying what that means.
+// The series that have points, and a key to the marks drawn: the bar, and where any are drawn, the
+// bound's triangle and the open square.
 std::vector<render::PointSeries> drawn(std::vector<render::PointSeries> series) {
   std::vector<render::PointSeries> d;
   bool open = false, bound = false, to_zero = false;
   for (auto& s : series) {
-    open = open || std::find(s.open.begin(), s.open.end(), 1) != s.open.end();
+    for (std::size_t k = 0; k < s.open.size(); ++k) open = open || (s.open[k] && !(k < s.bound.size() && s.bound[k]));  // a bound is drawn ▼ only
     bound = bound || std::find(s.bound.begin(), s.bound.end(), 1) != s.bound.end();
     for (std::size_t k = 0; k < s.y_lo.size(); ++k) to_zero = to_zero || (!(k < s.bound.size() && s.bound[k]) && s.y_hi[k] > 0 && !(s.y_lo[k] > 0));
     if (!s.x.empty()) d.push_back(std::move(s));

@@ -12,8 +12,7 @@ namespace rheomap {
 namespace {
 
 constexpr double kPsiFloor = 0.005;  // run control's absolute floor: a resting bed reads "< 0.005"
-constexpr int kUpsample = 15;  // nodes per cell: bands follow bilinear psi, not a triangulation; odd: a
-                               // boundary between cells falls between nodes, where the solid bed's step is
+constexpr int kUpsample = 15;  // nodes per cell: bands follow bilinear psi, not a triangulation
 
 // The 1-2-5 levels from the largest at or below lo to the smallest at or above hi.
 std::vector<double> log_levels(double lo, double hi) {
@@ -71,11 +70,17 @@ void fill_missing(std::vector<double>& v, int nx, int nz) {
   }
 }
 
+// The interval of increasing marks (two at least) that x lies in: i with marks[i] <= x < marks[i + 1],
+// the first or the last one beyond the ends.
+int interval_of(const std::vector<double>& marks, double x) {
+  const auto above = std::upper_bound(marks.begin() + 1, marks.end() - 1, x);
+  return static_cast<int>(above - marks.begin()) - 1;
+}
+
 // Where x (in cells) lies between the points placed at `at`: the point below it and the fraction of
 // the way to the next.
 std::pair<int, double> between(const std::vector<double>& at, double x) {
-  int i = 0;
-  while (i + 2 < static_cast<int>(at.size()) && x > at[i + 1]) ++i;
+  const int i = interval_of(at, x);
   return {i, std::clamp((x - at[i]) / (at[i + 1] - at[i]), 0.0, 1.0)};
 }
 
@@ -161,9 +166,8 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   // spanning [ex[i], ex[i + 1]] x [ez[k], ez[k + 1]] around its point.
   const AxisPlacement xa = place_by_value(t.axes[p.ax].values), za = place_by_value(t.axes[p.az].values);
   const std::vector<double> ex = cell_edges(xa.at), ez = cell_edges(za.at);
-  // A resting bed's psi is a bound, and its boundary a phase transition: its cells keep their own
-  // value up to the boundary and the moving beds' bands are interpolated among themselves, so no
-  // band is drawn where the bed rests and none of the moving beds' is pulled towards the bound.
+  // A resting bed's psi is a bound, and its boundary a phase transition: the moving beds' bands are
+  // interpolated among themselves (none pulled towards the bound) and the resting cells drawn grey.
   std::vector<double> moving = log_psi;
   bool any_solid = false;
   for (std::size_t c = 0; c < moving.size(); ++c)
@@ -175,13 +179,8 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
   const std::vector<double> lines = upsampled(any_solid && std::isfinite(moving.front()) ? moving : log_psi, xa, za);
   std::vector<char> resting(lines.size(), 0);  // the nodes inside a resting bed's cell: no iso-line there
   const int mx = (nx - 1) * kUpsample + 1;
-  auto cell_of = [](const std::vector<double>& e, double x) {
-    int i = 0;
-    while (i + 2 < static_cast<int>(e.size()) && x >= e[i + 1]) ++i;
-    return i;
-  };
   for (std::size_t n = 0; any_solid && n < lines.size(); ++n) {
-    const int i = cell_of(ex, 0.5 + double(n % mx) / kUpsample), k = cell_of(ez, 0.5 + double(n / mx) / kUpsample);
+    const int i = interval_of(ex, 0.5 + double(n % mx) / kUpsample), k = interval_of(ez, 0.5 + double(n / mx) / kUpsample);
     resting[n] = cat[static_cast<std::size_t>(k) * nx + i] == solid;
   }
   view.add_filled_contours(nodes, lines, log_levels_, render::ColourMap::Sequential);
@@ -203,7 +202,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
         view.add_polyline({ex[i], ex[i + 1]}, {ez[k + 1], ez[k + 1]}, {255, 255, 255}, 4), boundaries = true;
     }
   view.add_rectangle({x0, z0, x1, z1}, {40, 40, 40}, 1.5);
-  label_plane(view, t, p, xa, &za, 16, 0.5);  // first: the labels placed below keep clear of these
+  label_plane(view, t, p, xa, &za, 16, 0.5, 0.5);  // first: the labels placed below keep clear of these
   const int font = 14;
   // A failed point has no psi: its cell is blanked, not filled from its neighbours, and says so.
   const int failed = static_cast<int>(category_colours().size()) - 1;
@@ -262,7 +261,7 @@ render::Image damping_contour_picture(const SweepTable& t, const SweepPlane& p, 
     for (int k = 0; k < nz; ++k)
       for (int i = 0; i < nx; ++i)
         if (const int q = p.point[static_cast<std::size_t>(k) * nx + i]; q >= 0 && t.points[q].summary)
-          view.add_filled_rectangle({xa.at[i] - 0.03, za.at[k] - 0.03, xa.at[i] + 0.03, za.at[k] + 0.03}, {20, 20, 20});
+          view.add_filled_rectangle({xa.at[i] - 0.03, za.at[k] - 0.03, xa.at[i] + 0.03, za.at[k] + 0.03}, {20, 20, 20}, 2);  // over the grey
     view.add_text("dots: the points run (refined map)", key_left, 95, font, {20, 20, 20}, 0);
   }
   // The points' typical uncertainty beside the bands: a band finer than it is noise, not design.

@@ -130,56 +130,63 @@ std::string design_axes_name(const SweepTable& t) {
   return out;
 }
 
+namespace {
+// Uneven steps spanning this factor or more are placed by their logarithm.
+constexpr double kLogSpan = 4;
+
+AxisPlacement a_cell_apart(const std::vector<double>& values, double cell) {
+  AxisPlacement a{{}, axis_spacing_note(values)};
+  for (std::size_t k = 0; k < values.size(); ++k) a.at.push_back((k + 0.5) * cell);
+  return a;
+}
+}  // namespace
+
 void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, double cw, double ch, int font,
                  double inset) {
-  auto cells = [](const std::vector<double>& values, double size) {  // a cell apart, cells of the given size
-    AxisPlacement a{{}, axis_spacing_note(values)};
-    for (std::size_t k = 0; k < values.size(); ++k) a.at.push_back((k + 0.5) * size);
-    return a;
-  };
-  const AxisPlacement x = cells(t.axes[p.ax].values, cw);
-  if (p.az < 0) return label_plane(view, t, p, x, nullptr, font, inset * cw);
-  const AxisPlacement z = cells(t.axes[p.az].values, ch);
-  // The inset in the view's units: the same along both axes where the cells are (cw == ch).
-  label_plane(view, t, p, x, &z, font, inset * cw);
+  const AxisPlacement x = a_cell_apart(t.axes[p.ax].values, cw);
+  if (p.az < 0) return label_plane(view, t, p, x, nullptr, font, inset * cw, 0);
+  const AxisPlacement z = a_cell_apart(t.axes[p.az].values, ch);
+  label_plane(view, t, p, x, &z, font, inset * cw, inset * ch);
 }
 
 void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, const AxisPlacement& x,
-                 const AxisPlacement* z, int font, double inset) {
+                 const AxisPlacement* z, int font, double inset_x, double inset_z) {
   const render::Rgb ink{25, 25, 25};
   const auto& ax = t.axes[p.ax];
-  const double x_end = x.at.empty() ? 0 : x.at.back() + x.at.front();  // the frame's far edge: as far past the last as the first lies in
-  const int left = static_cast<int>(view.px_x(inset)), bottom = static_cast<int>(view.px_y(inset));
-  for (int i = 0; i < p.nx; ++i)
-    view.add_text(ax.text(ax.values[i]), static_cast<int>(view.px_x(x.at[i])), bottom - 28, font, ink, 1);
+  const double x_end = x.at.back() + x.at.front();  // the far edge: as far past the last point as the first lies in
+  const int left = static_cast<int>(view.px_x(inset_x)), bottom = static_cast<int>(view.px_y(inset_z));
+  // A value too near the one before to be read beside it (points placed by value) is left out.
+  for (int i = 0; i < p.nx; ++i) {
+    const std::string v = ax.text(ax.values[i]);
+    const int px = static_cast<int>(view.px_x(x.at[i]));
+    if (view.clear_of_text(render::PlaneView::estimated_box(v, px, bottom - 28, font, 1))) view.add_text(v, px, bottom - 28, font, ink, 1);
+  }
   view.add_text(axis_title(ax.key) + x.note, static_cast<int>(view.px_x(x_end / 2)), bottom - 62, font + 2, ink, 1);
   if (!z) return;  // a row of points: no vertical axis
   const auto& az = t.axes[p.az];
-  for (int k = 0; k < p.nz; ++k)
-    view.add_text(az.text(az.values[k]), left - 12, static_cast<int>(view.px_y(z->at[k])) - font / 2, font, ink, 2);
+  for (int k = 0; k < p.nz; ++k) {
+    const std::string v = az.text(az.values[k]);
+    const int py = static_cast<int>(view.px_y(z->at[k])) - font / 2;
+    if (view.clear_of_text(render::PlaneView::estimated_box(v, left - 12, py, font, 2))) view.add_text(v, left - 12, py, font, ink, 2);
+  }
   // Above the value column: a long title (S = ...) has no room beside the axis.
   const double z_end = z->at.back() + z->at.front();
-  view.add_text(axis_title(az.key) + z->note, std::max(10, left - 120), static_cast<int>(view.px_y(z_end - inset)) + 12, font + 2,
+  view.add_text(axis_title(az.key) + z->note, std::max(10, left - 120), static_cast<int>(view.px_y(z_end - inset_z)) + 12, font + 2,
                 ink, 0);
 }
 
 AxisPlacement place_by_value(const std::vector<double>& v) {
   const int n = static_cast<int>(v.size());
-  AxisPlacement a;
   bool increasing = n >= 2;
   for (int k = 1; k < n; ++k) increasing = increasing && v[k] > v[k - 1];
-  if (!increasing) {
-    a.note = axis_spacing_note(v);
-    for (int k = 0; k < n; ++k) a.at.push_back(k + 0.5);
-    return a;
-  }
+  if (!increasing) return a_cell_apart(v, 1);
   // Even steps stay linear and even ratios logarithmic (both a cell apart, as the phase map draws
-  // them); uneven ones by the logarithm where they span a factor of 4 or more.
+  // them); uneven ones by the logarithm where they span kLogSpan or more.
   const std::string spacing = axis_spacing_note(v);
-  const bool log = spacing == " (log scale)" || (!spacing.empty() && v.front() > 0 && v.back() >= 4 * v.front());
+  const bool log = spacing == " (log scale)" || (!spacing.empty() && v.front() > 0 && v.back() >= kLogSpan * v.front());
   auto u = [&](double x) { return log ? std::log(x) : x; };
+  AxisPlacement a{{}, log ? " (log scale)" : ""};
   for (double x : v) a.at.push_back(0.5 + (n - 1) * (u(x) - u(v.front())) / (u(v.back()) - u(v.front())));
-  a.note = log ? " (log scale)" : "";
   return a;
 }
 

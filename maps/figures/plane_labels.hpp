@@ -61,7 +61,7 @@ void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane&
 // Where a plane places its points along an axis when it draws them by value (the damping contour,
 // whose bands run between them): each point's coordinate in cells, the first at 0.5 and the last at
 // n - 0.5, to scale in the value (even steps), in its logarithm (even ratios, or uneven steps spanning
-// a factor of 4 or more: a frequency axis of 15, 45, 120 Hz), else in the value; and what the axis
+// a factor of a few: a frequency axis of 15, 45, 120 Hz), else in the value; and what the axis
 // title adds ("" or " (log scale)").
 // Values not increasing: a cell apart, as label_plane draws them, and its note.
 struct AxisPlacement {
@@ -69,8 +69,9 @@ struct AxisPlacement {
   std::string note;
 };
 AxisPlacement place_by_value(const std::vector<double>& values);
-// label_plane with each axis's points at those places (z may be null for a row of points).
+// label_plane with each axis's points at those places (z may be null for a row of points), the
+// frame's margins inset_x and inset_z in the view's units.
 void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane& p, const AxisPlacement& x,
-                 const AxisPlacement* z, int font, double inset);
+                 const AxisPlacement* z, int font, double inset_x, double inset_z);
 
 }  // namespace rheomap

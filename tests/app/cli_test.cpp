@@ -1,6 +1,7 @@
 // The rheomap command as a user meets it: bad input, what a run writes, the scene reference.
 #include <signal.h>
 #include <sys/resource.h>
+#include <cerrno>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -507,11 +508,12 @@ bool run_killed(const std::vector<std::string>& args, Ready ready, int delay_ms,
   // Waits for as long as the child takes to get ready (a fixed limit once killed it before it had
   // written its file, on a machine loaded by sanitized builds): ctest's timeout bounds a hang.
   pid_t ended = 0;
-  while (!ready() && (ended = ::wait4(pid, &status, WNOHANG, &used)) == 0) ::usleep(10 * 1000);
-  if (ended == 0) {
+  while (!ready() && ((ended = ::wait4(pid, &status, WNOHANG, &used)) == 0 || (ended < 0 && errno == EINTR))) ::usleep(10 * 1000);
+  if (ended <= 0) {  // running (or not to be waited for): killed, then reaped
     ::usleep(delay_ms * 1000);
     ::kill(pid, SIGKILL);
-    ::wait4(pid, &status, 0, &used);
+    while (::wait4(pid, &status, 0, &used) < 0 && errno == EINTR) {
+    }
   }
   if (used_cpu_s) *used_cpu_s = rheomap::cpu_seconds(used);
   return WIFSIGNALED(status);

@@ -349,21 +349,23 @@ TEST(Chart, ABoundPointsDownAndAValueIsASquare) {
 }
 
 // A log axis past 10^5 or under 0.001 writes its powers of ten as 10 with the exponent raised
-// beside it, the exponent's own text at least 11 px high (superscript glyphs were ~6 px: the
-// work-precision picture's 2×10⁶ steps), clear of the 10 it belongs to.
+// beside it, the exponent's own text as tall as the legibility rule asks (superscript glyphs were
+// too small to read: the work-precision picture's steps), clear of the 10 it belongs to.
 TEST(Chart, PowersOfTenAreWrittenLegibly) {
   HeadlessContext ctx(GlBackend::Egl, 2000, 640);
   auto s = PointSeries::named("runs", {31, 119, 180});
   s.x = {1.7e6, 6e6, 1.8e7}, s.y = {2e-4, 1e-3, 8e-3};
   const Image img = draw_log_log(ctx, "work", "time steps driven", "error", {s});
   int powers = 0;
-  for (const TextBox& t : img.texts) {
+  for (std::size_t k = 0; k < img.texts.size(); ++k) {
+    const TextBox& t = img.texts[k];
     for (const char* small : {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹", "⁻"})
       EXPECT_EQ(t.text.find(small), std::string::npos) << t.text;
     if (t.text.size() < 2 || t.text.substr(t.text.size() - 2) != "10") continue;
-    // Its exponent: the next text, right of it and raised.
-    const TextBox& e = *(&t + 1);
-    EXPECT_TRUE(e.text == "6" || e.text == "7" || e.text == "−4" || e.text == "−3" || e.text == "−2") << t.text << " then " << e.text;
+    // Its exponent: the next text, right of it and raised (0.001 and up are written plainly).
+    ASSERT_LT(k + 1, img.texts.size()) << t.text << " ends the texts";
+    const TextBox& e = img.texts[k + 1];
+    EXPECT_TRUE(e.text == "6" || e.text == "7" || e.text == "−4") << t.text << " then " << e.text;
     EXPECT_GE(e.left, t.right) << t.text;
     EXPECT_GT(e.bottom, t.bottom + 3) << t.text;
     EXPECT_GE(e.top - e.bottom, 11) << e.text;

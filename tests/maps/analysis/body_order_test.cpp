@@ -78,7 +78,8 @@ TEST(BodyOrder, TheFloorLayerIsDenseInTheBinWhereTheBedLands) {
 }
 
 // An empty box (a host run alone) has no bed: every measure reads nothing, not NaN, and no column
-// width is made from a diameter of 0 (UBSan: inf cast to int, in `rheomap frf` of an empty box).
+// width is made from a diameter of 0 (an inf cast to int: this fails under UBSan, scripts/sanitize,
+// where `rheomap frf` of an empty box stopped; a release build happened to read 4 columns).
 TEST(BodyOrder, AnEmptyBoxMeasuresNothing) {
   BodyOrderSums s({}, kLx, kLz, kLx * kLy, 2);
   RunFrame f;

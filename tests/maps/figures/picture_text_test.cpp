@@ -30,7 +30,8 @@ namespace {
 // the plane, its interval 2 % of it; the highest drive stopped at its maximum, not converged.
 // narrow: every point a bouncing bed with psi 1.5-1.9 (a screening's candidates), none failed.
 // interval: psi's 95 % half-width as a fraction of it.
-// a, f: the axes (another plane's, with its phases and psi by the same rules).
+// a, f: other axes; the phases and psi follow from each point's indices as above, the failed and
+// the unconverged points only where the plane has a 13th and a 25th point.
 fs::path make_plane(bool narrow = false, double interval = 0.02, const std::vector<double>& a = {0.001, 0.002, 0.003, 0.004, 0.005},
                     const std::vector<double>& f = {20, 40, 60, 80, 100}) {
   const fs::path dir = fs::temp_directory_path() / ("rheomap_pictures_" + std::to_string(::getpid()));
