@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace rheomap {
 namespace {
@@ -155,19 +156,28 @@ void label_plane(render::PlaneView& view, const SweepTable& t, const SweepPlane&
   const auto& ax = t.axes[p.ax];
   const double x_end = x.at.back() + x.at.front();  // the far edge: as far past the last point as the first lies in
   const int left = static_cast<int>(view.px_x(inset_x)), bottom = static_cast<int>(view.px_y(inset_z));
-  // A value too near the one before to be read beside it (points placed by value) is left out.
+  // A value too near the one before it on its axis to be read beside it (points placed by value)
+  // is left out; the other axis's labels are clear of it by their places.
+  int last_right = std::numeric_limits<int>::min();
   for (int i = 0; i < p.nx; ++i) {
     const std::string v = ax.text(ax.values[i]);
     const int px = static_cast<int>(view.px_x(x.at[i]));
-    if (view.clear_of_text(render::PlaneView::estimated_box(v, px, bottom - 28, font, 1))) view.add_text(v, px, bottom - 28, font, ink, 1);
+    const render::PixelRect box = render::PlaneView::estimated_box(v, px, bottom - 28, font, 1);
+    if (box.left < last_right) continue;
+    view.add_text(v, px, bottom - 28, font, ink, 1);
+    last_right = box.right;
   }
   view.add_text(axis_title(ax.key) + x.note, static_cast<int>(view.px_x(x_end / 2)), bottom - 62, font + 2, ink, 1);
   if (!z) return;  // a row of points: no vertical axis
   const auto& az = t.axes[p.az];
+  int last_top = std::numeric_limits<int>::min();
   for (int k = 0; k < p.nz; ++k) {
     const std::string v = az.text(az.values[k]);
     const int py = static_cast<int>(view.px_y(z->at[k])) - font / 2;
-    if (view.clear_of_text(render::PlaneView::estimated_box(v, left - 12, py, font, 2))) view.add_text(v, left - 12, py, font, ink, 2);
+    const render::PixelRect box = render::PlaneView::estimated_box(v, left - 12, py, font, 2);
+    if (box.bottom < last_top) continue;
+    view.add_text(v, left - 12, py, font, ink, 2);
+    last_top = box.top;
   }
   // Above the value column: a long title (S = ...) has no room beside the axis.
   const double z_end = z->at.back() + z->at.front();

@@ -444,6 +444,7 @@ TEST(Pictures, TheDampingContourPlacesUnevenPointsByValue) {
   const double x05 = centre_of("0.5"), x2 = centre_of("2"), x5 = centre_of("5");
   EXPECT_NEAR((x2 - x05) / (x5 - x05), std::log10(4.0), 0.02) << "A = 2 mm where log A puts it";
   EXPECT_TRUE(has_text(img, "A [mm] (log scale)") && has_text(img, "f [Hz] (log scale)"));
+  for (const char* f : {"15", "45", "120"}) EXPECT_TRUE(has_text(img, f)) << "f = " << f << " unlabelled";  // the lowest beside A's first
   fs::remove_all(dir);
 }
 
